@@ -1,0 +1,31 @@
+# cg2glsl: every target sets itself up (system packages, .venv, the package).
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+
+.PHONY: setup test demo bench bench-gpu fuzz compare-report update-goldens update-snapshots clean
+
+setup: $(STAMP)
+
+$(STAMP): pyproject.toml scripts/setup-system.sh
+	bash scripts/setup-system.sh
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -e '.[dev]'
+	touch $(STAMP)
+
+test: setup
+	$(PY) -m pytest -q
+
+demo: setup
+	$(PY) -m cg2glsl.demo
+
+bench: setup
+	$(PY) -m benchmarks
+
+update-snapshots: setup
+	$(PY) -m pytest -q tests/test_snapshots.py --update-snapshots
+
+clean:
+	rm -rf build .pytest_cache

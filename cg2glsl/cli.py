@@ -1,0 +1,318 @@
+"""cg2glsl command line.
+
+    cg2glsl translate FILE.cg --entry main --target 330 -o out.frag
+    cg2glsl validate out.frag shader.cg
+    cg2glsl render frag.cg --entry main -o out.png
+    cg2glsl diff a.png b.png --heatmap d.png
+
+Exit codes: 0 success, 1 translation/validation errors (or images that
+differ), 2 usage errors. Only this module prints, and diagnostics always go
+through `diagnostics.render`; heavy imports (numpy, moderngl) happen inside
+the commands that need them, so `translate` starts fast.
+"""
+from __future__ import annotations
+
+import json
+import os
+import sys
+
+import click
+
+from . import __version__
+
+TARGET_NAMES = ("110", "120", "330", "450", "300es")
+EXT = {"vertex": "vert", "fragment": "frag"}
+
+
+def _targets(values) -> list[str]:
+    out = []
+    for v in values:
+        for t in v.split(","):
+            t = t.strip().lower()
+            if not t:
+                continue
+            if t not in TARGET_NAMES:
+                raise click.BadParameter(f"'{t}' is not one of {', '.join(TARGET_NAMES)}", param_hint="--target")
+            if t not in out:
+                out.append(t)
+    return out or ["330"]
+
+
+def _defines(values) -> dict[str, str]:
+    out = {}
+    for v in values:
+        name, _, value = v.partition("=")
+        if not name or not name.replace("_", "a").isalnum() or name[0].isdigit():
+            raise click.BadParameter(f"'{v}' is not NAME or NAME=VALUE", param_hint="-D")
+        out[name] = value if _ else "1"
+    return out
+
+
+def _print_diags(result, *, quiet_warnings=False) -> int:
+    from .diagnostics import render
+    n = 0
+    for d in result.diagnostics:
+        if quiet_warnings and not d.is_error:
+            continue
+        click.echo(render(d, result.line_map, default_file=result.path), err=True)
+        n += d.is_error
+    return n
+
+
+def _read_source(path: str) -> str:
+    from .preprocess import MAX_SOURCE_BYTES
+    if path == "-":
+        return sys.stdin.read()
+    try:
+        size = os.path.getsize(path)
+        if size > MAX_SOURCE_BYTES:
+            raise click.ClickException(f"{path}: file is larger than {MAX_SOURCE_BYTES} bytes")
+        with open(path, "rb") as fh:
+            data = fh.read()
+    except OSError as e:
+        raise click.ClickException(f"{path}: {e.strerror or e}")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError:
+        return data.decode("latin-1")
+
+
+class _Group(click.Group):
+    def main(self, *args, **kwargs):
+        try:
+            return super().main(*args, **kwargs)
+        except KeyboardInterrupt:  # pragma: no cover
+            click.echo("interrupted", err=True)
+            sys.exit(130)
+
+
+@click.group(cls=_Group, context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(__version__, prog_name="cg2glsl")
+def main():
+    """Translate NVIDIA Cg vertex and fragment programs to readable, validated GLSL.
+
+    Targets: 110 (compatibility), 120, 330 (core, the default), 450 and 300es
+    (OpenGL ES 3.0). Every output is checked with glslangValidator unless
+    --no-validate is given.
+    """
+
+
+@main.command()
+@click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False, allow_dash=True))
+@click.option("--entry", "-e", default="main", show_default=True, help="Entry function.")
+@click.option("--stage", "-s", type=click.Choice(["vertex", "fragment"]),
+              help="Program stage (inferred from the entry's output semantics when omitted).")
+@click.option("--target", "-t", "targets", multiple=True, metavar="TARGET",
+              help="110, 120, 330, 450 or 300es; repeat or comma-separate for several [default: 330].")
+@click.option("-o", "--output", type=click.Path(dir_okay=False, allow_dash=True),
+              help="Output file ('-' for stdout; the default for one file and one target).")
+@click.option("--out-dir", type=click.Path(file_okay=False),
+              help="Write FILE.ENTRY.vert|frag per input (one folder per target when several).")
+@click.option("--reflect", type=click.Path(dir_okay=False), help="Write the interface as JSON (one output).")
+@click.option("--reflect-all", is_flag=True, help="With --out-dir: write a .json beside each output.")
+@click.option("-D", "defines", multiple=True, metavar="NAME[=VALUE]", help="Define a preprocessor macro.")
+@click.option("-I", "include_dirs", multiple=True, type=click.Path(file_okay=False), help="Add an include folder.")
+@click.option("--no-validate", is_flag=True, help="Do not run glslangValidator.")
+@click.option("--max-errors", default=20, show_default=True, type=click.IntRange(1, 1000))
+@click.option("--quiet", "-q", is_flag=True, help="Print errors only, no warnings.")
+def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_all, defines, include_dirs,
+              no_validate, max_errors, quiet):
+    """Translate Cg FILES to GLSL.
+
+    On any error nothing is written for that program; with --out-dir the
+    other files are still translated and the exit status is 1.
+    """
+    from .compiler import Source, attach_validation
+    from .fsutil import atomic_write
+
+    tlist = _targets(targets)
+    defs = _defines(defines)
+    if output and out_dir:
+        raise click.UsageError("use either -o or --out-dir, not both")
+    if not out_dir and (len(files) > 1 or len(tlist) > 1):
+        raise click.UsageError("several files or targets need --out-dir")
+    if reflect and out_dir:
+        raise click.UsageError("--reflect names one file; with --out-dir use --reflect-all")
+    if reflect_all and not out_dir:
+        raise click.UsageError("--reflect-all needs --out-dir")
+
+    results = []
+    for path in files:
+        text = _read_source(path)
+        src = Source(text, path if path != "-" else "<stdin>", defines=defs, include_dirs=list(include_dirs))
+        results.extend(src.translate_targets(entry, tlist, stage=stage, max_errors=max_errors))
+
+    if not no_validate:
+        ok = [r for r in results if r.ok]
+        if ok:
+            from .tools import glslang
+            try:
+                verdicts = glslang.validate_many([(r.stage, r.glsl) for r in ok])
+            except glslang.ValidatorMissing as e:
+                raise click.ClickException(str(e))
+            for r, v in zip(ok, verdicts):
+                attach_validation(r, v)
+
+    failed = 0
+    for r in results:
+        failed += _print_diags(r, quiet_warnings=quiet) > 0 or not r.ok
+
+    if not out_dir:
+        r = results[0]
+        if not r.ok:
+            sys.exit(1)
+        if output and output != "-":
+            atomic_write(output, r.glsl)
+        else:
+            click.echo(r.glsl, nl=False)
+        if reflect:
+            atomic_write(reflect, json.dumps(r.reflection, indent=2) + "\n")
+        return
+
+    for r in results:
+        if not r.ok:
+            continue
+        stem = os.path.splitext(os.path.basename(r.path))[0]
+        folder = os.path.join(out_dir, r.target) if len(tlist) > 1 else out_dir
+        base = os.path.join(folder, f"{stem}.{r.entry}.{EXT[r.stage]}")
+        atomic_write(base, r.glsl)
+        if reflect_all:
+            atomic_write(base + ".json", json.dumps(r.reflection, indent=2) + "\n")
+    if failed:
+        click.echo(f"{failed} of {len(results)} translations failed", err=True)
+        sys.exit(1)
+
+
+@main.command()
+@click.argument("files", nargs=-1, required=True, type=click.Path(exists=True, dir_okay=False))
+@click.option("--entry", "-e", default="main", show_default=True, help="Entry function (for .cg inputs).")
+@click.option("--stage", "-s", type=click.Choice(["vertex", "fragment"]), help="Stage of .glsl inputs.")
+@click.option("--target", "-t", "targets", multiple=True, metavar="TARGET", help="Targets for .cg inputs.")
+@click.option("-D", "defines", multiple=True, metavar="NAME[=VALUE]")
+@click.option("-I", "include_dirs", multiple=True, type=click.Path(file_okay=False))
+def validate(files, entry, stage, targets, defines, include_dirs):
+    """Validate GLSL files (.vert, .frag, .glsl) or Cg files (translated first) with glslangValidator."""
+    from .compiler import Source, attach_validation
+    from .tools import glslang
+
+    tlist = _targets(targets)
+    defs = _defines(defines)
+    failed = 0
+    total = 0
+    for path in files:
+        ext = os.path.splitext(path)[1].lower()
+        if ext == ".cg":
+            src = Source(_read_source(path), path, defines=defs, include_dirs=list(include_dirs))
+            rs = src.translate_targets(entry, tlist, stage=stage)
+            ok = [r for r in rs if r.ok]
+            try:
+                for r, v in zip(ok, glslang.validate_many([(r.stage, r.glsl) for r in ok])):
+                    attach_validation(r, v)
+            except glslang.ValidatorMissing as e:
+                raise click.ClickException(str(e))
+            for r in rs:
+                total += 1
+                bad = _print_diags(r) > 0 or not r.ok
+                failed += bad
+                if not bad:
+                    click.echo(f"{path}: {r.entry} ({r.stage}, GLSL {r.target}): ok")
+            continue
+        st = stage or {".vert": "vertex", ".vs": "vertex", ".frag": "fragment", ".fs": "fragment"}.get(ext)
+        if st is None:
+            raise click.UsageError(f"{path}: cannot tell the stage from '{ext}'; pass --stage")
+        total += 1
+        try:
+            v = glslang.validate(st, _read_source(path))
+        except glslang.ValidatorMissing as e:
+            raise click.ClickException(str(e))
+        for m in v.messages:
+            where = f"{path}:{m.line}" if m.line else path
+            click.echo(f"{where}: {m.severity}: {m.text}", err=True)
+        if v.failure:
+            click.echo(f"{path}: error: {v.failure}", err=True)
+        if v.ok:
+            click.echo(f"{path}: ok")
+        else:
+            failed += 1
+    if failed:
+        click.echo(f"{failed} of {total} failed validation", err=True)
+        sys.exit(1)
+
+
+def _parse_size(value: str) -> tuple[int, int]:
+    try:
+        w, h = value.lower().split("x")
+        w, h = int(w), int(h)
+        if not (1 <= w <= 8192 and 1 <= h <= 8192):
+            raise ValueError
+        return w, h
+    except ValueError:
+        raise click.BadParameter(f"'{value}' is not WIDTHxHEIGHT (1..8192)", param_hint="--size")
+
+
+def _parse_uniform(text: str):
+    name, eq, value = text.partition("=")
+    if not eq or not name:
+        raise click.BadParameter(f"'{text}' is not NAME=VALUE", param_hint="--uniform")
+    try:
+        parts = [float(v) for v in value.replace(",", " ").split()]
+    except ValueError:
+        raise click.BadParameter(f"'{text}': values must be numbers", param_hint="--uniform")
+    if not parts:
+        raise click.BadParameter(f"'{text}': no value", param_hint="--uniform")
+    return name, parts[0] if len(parts) == 1 else parts
+
+
+@main.command()
+@click.argument("file", type=click.Path(exists=True, dir_okay=False))
+@click.option("--entry", "-e", default="main", show_default=True, help="Fragment entry.")
+@click.option("--vertex", "vertex_file", type=click.Path(exists=True, dir_okay=False),
+              help="Vertex program (default: a full-screen quad feeding TEXCOORDn = (u, v, 0, 1)).")
+@click.option("--vertex-entry", default="main", show_default=True)
+@click.option("--target", "-t", default="330", type=click.Choice(TARGET_NAMES), show_default=True)
+@click.option("--size", default="512x512", show_default=True, help="WIDTHxHEIGHT.")
+@click.option("--uniform", "-u", "uniforms", multiple=True, metavar="NAME=V[,V...]",
+              help="Uniform value by Cg name; matrices as 16 row-major numbers.")
+@click.option("--texture", "textures", multiple=True, metavar="SAMPLER=IMAGE.png", help="Bind an image.")
+@click.option("--blend", type=click.Choice(["none", "alpha"]), default="none", show_default=True)
+@click.option("-D", "defines", multiple=True, metavar="NAME[=VALUE]")
+@click.option("-I", "include_dirs", multiple=True, type=click.Path(file_okay=False))
+@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False), help="PNG to write.")
+def render(file, entry, vertex_file, vertex_entry, target, size, uniforms, textures, blend, defines,
+           include_dirs, output):
+    """Translate and render a fragment program headless (moderngl, EGL) to a PNG."""
+    from .render import cli_render
+    w, h = _parse_size(size)
+    values = dict(_parse_uniform(u) for u in uniforms)
+    tex = {}
+    for t in textures:
+        name, eq, path = t.partition("=")
+        if not eq:
+            raise click.BadParameter(f"'{t}' is not SAMPLER=IMAGE", param_hint="--texture")
+        tex[name] = path
+    code, messages = cli_render.render_command(
+        file, entry, vertex_file, vertex_entry, target, (w, h), values, tex, blend,
+        _defines(defines), list(include_dirs), output)
+    for m in messages:
+        click.echo(m, err=True)
+    sys.exit(code)
+
+
+@main.command()
+@click.argument("image_a", type=click.Path(dir_okay=False))
+@click.argument("image_b", type=click.Path(dir_okay=False))
+@click.option("--tolerance", default=2.0, show_default=True, type=click.FloatRange(0, 255),
+              help="Per-channel difference allowed, in 8-bit steps.")
+@click.option("--max-fraction", default=0.005, show_default=True, type=click.FloatRange(0, 1),
+              help="Share of pixels allowed over the tolerance.")
+@click.option("--heatmap", type=click.Path(dir_okay=False), help="Write a heat map of the differences.")
+def diff(image_a, image_b, tolerance, max_fraction, heatmap):
+    """Compare two images: max error, RMSE, PSNR, share of pixels over tolerance (exit 1 when over)."""
+    from .render.imgdiff import diff_command_main
+    code, report = diff_command_main(image_a, image_b, tolerance, max_fraction, heatmap)
+    click.echo(report, err=code == 2)
+    sys.exit(code)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    main()

@@ -1,0 +1,182 @@
+"""The pipeline: Cg source -> GLSL for one entry and target.
+
+    preprocess -> parse -> sema.analyze -> glsl.Writer -> (glslangValidator)
+
+Each stage reports into one Sink and the pipeline stops after a stage that
+reported an error. Nothing here prints or writes files: the CLI does.
+Any unexpected exception becomes an "internal error" diagnostic naming the
+input, never a traceback.
+"""
+from __future__ import annotations
+
+import traceback
+from dataclasses import dataclass, field
+
+from .diagnostics import Diagnostic, Severity, Sink, TooManyErrors
+from .preprocess import MAX_SOURCE_BYTES, Preprocessed, preprocess
+from .source import LineMap, Span
+
+STAGES = ("vertex", "fragment")
+
+
+@dataclass
+class Result:
+    path: str
+    entry: str
+    target: str
+    stage: str | None = None
+    glsl: str | None = None
+    reflection: dict | None = None
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+    line_map: LineMap | None = None
+    line_spans: list = field(default_factory=list)
+    validated: bool = False
+
+    @property
+    def ok(self) -> bool:
+        return self.glsl is not None and not any(d.is_error for d in self.diagnostics)
+
+    @property
+    def errors(self) -> list[Diagnostic]:
+        return [d for d in self.diagnostics if d.is_error]
+
+
+class Source:
+    """One Cg file, preprocessed once and translated for any number of entries and targets."""
+
+    def __init__(self, text: str, path: str = "<input>", *, defines=None, include_dirs=()):
+        self.path = path
+        self.text = text
+        self.pre: Preprocessed | None = None
+        self.pre_diags: list[Diagnostic] = []
+        if len(text) > MAX_SOURCE_BYTES:
+            self.pre_diags.append(Diagnostic(Severity.ERROR, f"source is larger than {MAX_SOURCE_BYTES} bytes",
+                                             code="limit", file=path))
+            return
+        try:
+            self.pre = preprocess(text, path, defines=defines, include_dirs=include_dirs)
+            self.pre_diags = list(self.pre.diagnostics)
+        except Exception as e:  # pragma: no cover - defensive
+            self.pre_diags.append(_internal(e, path))
+
+    @property
+    def line_map(self) -> LineMap | None:
+        return self.pre.line_map if self.pre else None
+
+    def translate(self, entry: str, *, stage: str | None = None, target: str = "330",
+                  max_errors: int = 20) -> Result:
+        return self.translate_targets(entry, [target], stage=stage, max_errors=max_errors)[0]
+
+    def translate_targets(self, entry: str, targets: list[str], *, stage: str | None = None,
+                          max_errors: int = 20) -> list[Result]:
+        """Parse and check once, then write each target."""
+        results = [Result(self.path, entry, t, line_map=self.line_map) for t in targets]
+        if self.pre is None or any(d.is_error for d in self.pre_diags):
+            for r in results:
+                r.diagnostics = list(self.pre_diags)
+            return results
+        from .glsl import targets as tg
+        for r in results:
+            if r.target not in tg.TARGETS:
+                r.diagnostics = [Diagnostic(Severity.ERROR, f"unknown target '{r.target}' "
+                                            f"(choose from {', '.join(tg.TARGETS)})", code="usage")]
+        sink = Sink(max_errors)
+        sink.items.extend(d for d in self.pre_diags)
+        prog = None
+        try:
+            from .sema.check import analyze
+            from .syntax.parser import parse
+            module = parse(self.pre.text, sink)
+            if module is not None and not sink.has_errors:
+                prog = analyze(module, entry, stage, sink)
+        except TooManyErrors:
+            sink.items.append(Diagnostic(Severity.ERROR, f"too many errors ({max_errors}); stopping",
+                                         code="limit", file=self.path))
+        except RecursionError:
+            sink.items.append(Diagnostic(Severity.ERROR, "program nested too deeply to analyse", code="limit",
+                                         file=self.path))
+        except Exception as e:
+            sink.items.append(_internal(e, self.path))
+        front = list(sink.items)
+        for r in results:
+            if r.diagnostics:
+                continue
+            r.diagnostics = list(front)
+            if prog is None or any(d.is_error for d in front):
+                continue
+            r.stage = prog.stage
+            self._write(prog, r, max_errors)
+        return results
+
+    def _write(self, prog, r: Result, max_errors: int):
+        from .glsl import targets as tg
+        from .glsl.writer import Unsupported, Writer
+        sink = Sink(max_errors)
+        try:
+            out = Writer(prog, tg.get(r.target), sink, self.pre.comments).write()
+        except (Unsupported, TooManyErrors):
+            out = None
+        except RecursionError:
+            sink.error(None, "program nested too deeply to write", code="limit")
+            out = None
+        except Exception as e:
+            sink.items.append(_internal(e, self.path))
+            out = None
+        r.diagnostics += sink.items
+        if out is not None and not sink.has_errors:
+            r.glsl = out.text
+            r.reflection = out.reflection
+            r.line_spans = out.line_spans
+
+
+def attach_validation(r: Result, v) -> None:
+    """Fold glslangValidator's verdict on our own output into `r`.
+
+    A translation that succeeds must validate; when it does not, that is our
+    bug, and it is reported as an internal error pointing at the Cg line
+    that produced the failing GLSL line.
+    """
+    r.validated = True
+    if v.failure:
+        r.diagnostics.append(Diagnostic(Severity.ERROR, v.failure, code="validator", file=r.path))
+        r.glsl = None
+        return
+    for m in v.messages:
+        span = r.line_spans[m.line - 1] if m.line and 0 < m.line <= len(r.line_spans) else None
+        glsl_line = ""
+        if m.line and r.glsl:
+            lines = r.glsl.split("\n")
+            if 0 < m.line <= len(lines):
+                glsl_line = lines[m.line - 1].strip()
+        notes = [f"generated GLSL line {m.line}: {glsl_line}"] if m.line else []
+        if m.severity == "error":
+            notes.append("cg2glsl produced GLSL that glslangValidator rejects: this is a cg2glsl bug, "
+                         "please report it with this input")
+            r.diagnostics.append(Diagnostic(Severity.ERROR, f"internal error: GLSL {r.target} validation failed: "
+                                            f"{m.text}", span, notes, code="internal", file=None if span else r.path))
+        else:
+            r.diagnostics.append(Diagnostic(Severity.WARNING, f"glslang: {m.text}", span, notes, code="validator",
+                                            file=None if span else r.path))
+    if not v.ok:
+        r.glsl = None
+        if not any(d.is_error for d in r.diagnostics):
+            r.diagnostics.append(Diagnostic(Severity.ERROR, f"internal error: GLSL {r.target} validation failed",
+                                            code="internal", file=r.path))
+
+
+def _internal(e: BaseException, path: str) -> Diagnostic:
+    tb = traceback.extract_tb(e.__traceback__)
+    where = f" at {tb[-1].filename.rsplit('/', 1)[-1]}:{tb[-1].lineno}" if tb else ""
+    return Diagnostic(Severity.ERROR, f"internal compiler error: {type(e).__name__}: {e}{where}",
+                      notes=[f"this is a bug in cg2glsl; please report it with the input file {path}"],
+                      code="internal", file=path)
+
+
+def compile(text: str, *, path: str = "<input>", entry: str = "main", stage: str | None = None,
+            target: str = "330", defines=None, include_dirs=(), validate: bool = False) -> Result:
+    """Translate one Cg entry point to GLSL. `validate=True` also runs glslangValidator."""
+    r = Source(text, path, defines=defines, include_dirs=include_dirs).translate(entry, stage=stage, target=target)
+    if validate and r.ok:
+        from .tools import glslang
+        attach_validation(r, glslang.validate(r.stage, r.glsl))
+    return r

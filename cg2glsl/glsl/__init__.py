@@ -1,0 +1,1 @@
+"""The GLSL back end: target table, name assignment, writer."""

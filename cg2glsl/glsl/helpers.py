@@ -1,0 +1,117 @@
+"""GLSL helper functions for Cg built-ins whose meaning GLSL lacks.
+
+Each helper is generated for the GLSL type a program uses it with and
+emitted once, before the user's functions. Names start with `cg_`, a prefix
+the namer keeps free of user identifiers.
+"""
+from __future__ import annotations
+
+from ..sema.types import Numeric
+
+
+def glsl_vec(n: int, kind: str = "float") -> str:
+    prefix = {"float": "", "int": "i", "bool": "b", "uint": "u"}[kind]
+    if n <= 1:
+        return {"float": "float", "int": "int", "bool": "bool", "uint": "uint"}[kind]
+    return f"{prefix}vec{n}"
+
+
+def _not_zero(t: str, n: int, x: str) -> str:
+    """float mask (1.0 where x != 0) of type t."""
+    if n <= 1:
+        return f"float({x} != 0.0)"
+    return f"{t}(notEqual({x}, {t}(0.0)))"
+
+
+def helper_source(name: str, t: Numeric, target) -> str:
+    n = t.size if not t.is_matrix else t.rows
+    T = glsl_vec(n) if not t.is_matrix else None
+    B = glsl_vec(n, "bool") if not t.is_matrix else None
+    if name == "fmod":
+        return (f"{T} cg_fmod({T} x, {T} y)\n{{\n"
+                "    // Cg's fmod keeps the sign of x; GLSL's mod() takes the sign of y\n"
+                "    return sign(x) * fract(abs(x / y)) * abs(y);\n}")
+    if name == "trunc":
+        return f"{T} cg_trunc({T} x)\n{{\n    return sign(x) * floor(abs(x));\n}}"
+    if name == "lit":
+        return ("vec4 cg_lit(float NdotL, float NdotH, float m)\n{\n"
+                "    float specular = (NdotL < 0.0 || NdotH < 0.0) ? 0.0 : pow(NdotH, m);\n"
+                "    return vec4(1.0, max(NdotL, 0.0), specular, 1.0);\n}")
+    if name == "sincos":
+        return f"void cg_sincos({T} a, out {T} s, out {T} c)\n{{\n    s = sin(a);\n    c = cos(a);\n}}"
+    if name == "modf":
+        trunc = "trunc(x)" if target.builtin_round else "sign(x) * floor(abs(x))"
+        return f"{T} cg_modf({T} x, out {T} ip)\n{{\n    ip = {trunc};\n    return x - ip;\n}}"
+    if name == "frexp":
+        nz = _not_zero(T, n, "x")
+        return (f"{T} cg_frexp({T} x, out {T} e)\n{{\n"
+                f"    // mantissa in [0.5, 1) and exponent; both 0 for x == 0, as in C\n"
+                f"    {T} nonzero = {nz};\n"
+                f"    e = nonzero * (floor(log2(max(abs(x), {T}(1.0e-37)))) + 1.0);\n"
+                f"    {T} m = x * exp2(-e);\n"
+                f"    // log2 may round an exact power of two down: renormalise\n"
+                f"    {T} big = {('float(abs(m) >= 1.0)' if n <= 1 else f'{T}(greaterThanEqual(abs(m), {T}(1.0)))')};\n"
+                f"    e += big;\n"
+                f"    return nonzero * m * exp2(-big);\n}}")
+    if name == "isnan":
+        body = "x != x" if n <= 1 else "notEqual(x, x)"
+        return f"{B} cg_isnan({T} x)\n{{\n    return {body};\n}}"
+    if name == "isinf":
+        if n <= 1:
+            body = "x == x && x != 0.0 && x * 2.0 == x"
+        else:
+            body = f"{B}({T}(equal(x, x)) * {T}(notEqual(x, {T}(0.0))) * {T}(equal(x * 2.0, x)))"
+        return f"{B} cg_isinf({T} x)\n{{\n    // x == 2x only for 0 and infinities\n    return {body};\n}}"
+    if name == "isfinite":
+        if n <= 1:
+            body = "x == x && (x == 0.0 || x * 2.0 != x)"
+        else:
+            body = (f"{B}({T}(equal(x, x)) * max({T}(equal(x, {T}(0.0))), "
+                    f"{T}(notEqual(x * 2.0, x))))")
+        return f"{B} cg_isfinite({T} x)\n{{\n    return {body};\n}}"
+    if name == "sinh":
+        return f"{T} cg_sinh({T} x)\n{{\n    return (exp(x) - exp(-x)) * 0.5;\n}}"
+    if name == "cosh":
+        return f"{T} cg_cosh({T} x)\n{{\n    return (exp(x) + exp(-x)) * 0.5;\n}}"
+    if name == "tanh":
+        return f"{T} cg_tanh({T} x)\n{{\n    {T} e = exp(2.0 * x);\n    return (e - 1.0) / (e + 1.0);\n}}"
+    if name == "determinant":
+        return _determinant(t.rows)
+    if name == "transpose":
+        return _transpose(t)
+    raise KeyError(name)
+
+
+def _determinant(n: int) -> str:
+    if n == 2:
+        body = "return m[0][0] * m[1][1] - m[0][1] * m[1][0];"
+        return f"float cg_determinant(mat2 m)\n{{\n    {body}\n}}"
+    if n == 3:
+        body = ("return dot(m[0], cross(m[1], m[2]));")
+        return f"float cg_determinant(mat3 m)\n{{\n    {body}\n}}"
+    return ("float cg_determinant(mat4 m)\n{\n"
+            "    // cofactor expansion along the first row (a row of the Cg matrix is m[i])\n"
+            "    float b00 = m[0][0] * m[1][1] - m[0][1] * m[1][0];\n"
+            "    float b01 = m[0][0] * m[1][2] - m[0][2] * m[1][0];\n"
+            "    float b02 = m[0][0] * m[1][3] - m[0][3] * m[1][0];\n"
+            "    float b03 = m[0][1] * m[1][2] - m[0][2] * m[1][1];\n"
+            "    float b04 = m[0][1] * m[1][3] - m[0][3] * m[1][1];\n"
+            "    float b05 = m[0][2] * m[1][3] - m[0][3] * m[1][2];\n"
+            "    float b06 = m[2][0] * m[3][1] - m[2][1] * m[3][0];\n"
+            "    float b07 = m[2][0] * m[3][2] - m[2][2] * m[3][0];\n"
+            "    float b08 = m[2][0] * m[3][3] - m[2][3] * m[3][0];\n"
+            "    float b09 = m[2][1] * m[3][2] - m[2][2] * m[3][1];\n"
+            "    float b10 = m[2][1] * m[3][3] - m[2][3] * m[3][1];\n"
+            "    float b11 = m[2][2] * m[3][3] - m[2][3] * m[3][2];\n"
+            "    return b00 * b11 - b01 * b10 + b02 * b09 + b03 * b08 - b04 * b07 + b05 * b06;\n}")
+
+
+def _transpose(t: Numeric) -> str:
+    r, c = t.rows, t.cols
+    if r != c:
+        raise KeyError("transpose of a non-square matrix needs GLSL 1.20")
+    ty = f"mat{r}"
+    cols = []
+    for j in range(c):
+        cols.append(f"vec{r}(" + ", ".join(f"m[{i}][{j}]" for i in range(r)) + ")")
+    return f"{ty} cg_transpose({ty} m)\n{{\n    return {ty}({', '.join(cols)});\n}}"

@@ -1,0 +1,390 @@
+"""The entry point's interface: binding semantics -> GLSL globals and main().
+
+The user's entry function is kept as an ordinary GLSL function (their names,
+their structure); a generated `main()` feeds it from attributes, varyings and
+built-ins and stores its results. Uniform parameters become uniforms under
+their Cg names. The same facts become the `--reflect` JSON.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..sema.check import VarSym
+from ..sema.types import Array, Numeric, Sampler, StructType
+from ..tables import semantics as S
+from .helpers import glsl_vec
+
+
+@dataclass
+class Slot:
+    """One leaf of the entry's inputs or outputs."""
+    path: str                 # Cg path: "IN.position", "oColor", "main" (a returned value)
+    semantic: str             # canonical (TEXCOORD0, POSITION, COLOR0...)
+    written_as: str           # the Cg semantic as written
+    type: Numeric
+    access: str               # GLSL expression of the leaf in main() ("IN.position", "oColor")
+    glsl: str = ""            # attribute / varying / built-in it binds to
+    glsl_type: str = ""
+    location: int | None = None
+    kind: str = ""            # attribute | varying | builtin | fragout
+
+
+class Interface:
+    def __init__(self, writer):
+        self.w = writer
+        self.prog = writer.prog
+        self.stage = self.prog.stage
+        self.inputs: list[Slot] = []
+        self.outputs: list[Slot] = []
+        self.uniforms: list[VarSym] = []
+        self.locals: list[tuple[str, object]] = []    # (name, VarSym/type) declared in main()
+
+    # ---- planning (before names are assigned)
+    def plan(self):
+        entry = self.prog.entry
+        for p in entry.params:
+            if p.kind == "uniform":
+                self.uniforms.append(p)
+            elif p.direction == "in":
+                self.collect(p, self.inputs, "in")
+            elif p.direction == "out":
+                self.collect(p, self.outputs, "out")
+            else:
+                self.collect(p, self.inputs, "in")
+                self.collect(p, self.outputs, "out")
+        if entry.ret is not None and not isinstance(entry.ret, type(None)) and entry.ret.cg() != "void":
+            if isinstance(entry.ret, StructType):
+                self.leaves(entry.ret, "cg_result", None, self.outputs, entry.decl.name_span, "cg_result")
+            else:
+                sem = entry.semantic
+                if sem is None:
+                    self.w.sink.error(entry.decl.name_span, f"entry '{entry.name}' returns a value without "
+                                      "a binding semantic (add ': COLOR' or ': POSITION')", code="semantic")
+                    from .writer import Unsupported
+                    raise Unsupported()
+                self.add_slot(self.outputs, entry.name, sem.name, entry.ret, "cg_result", entry.decl.name_span)
+        self.uniforms += [g for g in self.prog.globals if g.kind == "uniform"]
+        self.bind_inputs()
+        self.bind_outputs()
+
+    def collect(self, p: VarSym, slots, direction):
+        if p.semantic is not None:
+            self.add_slot(slots, p.name, p.semantic.name, p.type, p.name, p.span, p)
+        else:
+            self.leaves(p.type, p.name, None, slots, p.span, p.name, p)
+
+    def leaves(self, t, path, sem, slots, span, access, sym=None):
+        if isinstance(t, StructType):
+            for f in t.fields:
+                fa = f"{access}.{f.name}"
+                if f.semantic:
+                    self.add_slot(slots, f"{path}.{f.name}", f.semantic, f.type, fa, span, sym, field_of=(t, f.name))
+                elif isinstance(f.type, StructType):
+                    self.leaves(f.type, f"{path}.{f.name}", None, slots, span, fa, sym)
+                else:
+                    self.w.sink.error(span, f"member '{f.name}' of struct '{t.name}' (in '{path}') has no "
+                                      "binding semantic", code="semantic")
+            return
+        self.w.sink.error(span, f"'{path}' has no binding semantic", code="semantic")
+
+    def add_slot(self, slots, path, semantic, t, access, span, sym=None, field_of=None):
+        from .writer import Unsupported
+        if isinstance(t, Array) or not isinstance(t, Numeric) or t.is_matrix:
+            self.w.sink.error(span, f"varying '{path}' of type {t}: only scalars and vectors can be bound "
+                              f"to a semantic ({semantic})", code="semantic")
+            raise Unsupported()
+        slot = Slot(path, S.canonical(semantic), semantic, t, access)
+        slot.span = span
+        slot.sym = sym
+        slot.field_of = field_of
+        slots.append(slot)
+
+    def bind_inputs(self):
+        from .writer import Unsupported
+        used_locations = {}
+        for s in self.inputs:
+            if self.stage == "vertex":
+                loc = S.ATTRIBUTE_LOCATIONS.get(s.semantic)
+                if loc is None:
+                    self.w.sink.error(s.span, f"semantic {s.written_as} is not a vertex input", code="semantic")
+                    raise Unsupported()
+                if loc in used_locations:
+                    free = next(i for i in range(16) if i not in used_locations)
+                    self.w.sink.warning(s.span, f"{s.written_as} shares attribute {loc} with "
+                                        f"{used_locations[loc]}; '{s.path}' moves to location {free}")
+                    loc = free
+                used_locations[loc] = s.written_as
+                s.kind, s.location = "attribute", loc
+                s.glsl = s.path.replace(".", "_").replace("[", "_").replace("]", "")
+                s.glsl_type = self.w.type_name(s.type.with_base("float"), False)
+            else:
+                if s.semantic in S.FRAGMENT_IN_BUILTINS:
+                    b = S.FRAGMENT_IN_BUILTINS[s.semantic]
+                    s.kind, s.glsl, s.glsl_type = "builtin", b.glsl, b.glsl_type
+                elif s.semantic in S.VARYINGS:
+                    name, n = S.VARYINGS[s.semantic]
+                    s.kind, s.glsl, s.glsl_type = "varying", name, glsl_vec(n)
+                else:
+                    self.w.sink.error(s.span, f"semantic {s.written_as} is not a fragment input", code="semantic")
+                    raise Unsupported()
+
+    def bind_outputs(self):
+        from .writer import Unsupported
+        tg = self.w.target
+        if self.stage == "vertex":
+            for s in self.outputs:
+                if s.semantic in S.VERTEX_OUT_BUILTINS:
+                    b = S.VERTEX_OUT_BUILTINS[s.semantic]
+                    s.kind, s.glsl, s.glsl_type = "builtin", b.glsl, b.glsl_type
+                    if s.semantic.startswith("CLP") and not tg.modern_texture:
+                        s.glsl = "gl_ClipVertex"
+                        self.w.sink.error(s.span, f"{s.written_as}: clip distances need GLSL 1.30 or later",
+                                          code="unsupported")
+                        raise Unsupported()
+                elif s.semantic in S.VARYINGS:
+                    name, n = S.VARYINGS[s.semantic]
+                    s.kind, s.glsl, s.glsl_type = "varying", name, glsl_vec(n)
+                else:
+                    self.w.sink.error(s.span, f"semantic {s.written_as} is not a vertex output", code="semantic")
+                    raise Unsupported()
+            if not any(s.glsl == "gl_Position" for s in self.outputs):
+                self.w.sink.warning(self.prog.entry.decl.name_span,
+                                    f"vertex program '{self.prog.entry.name}' writes no POSITION")
+        else:
+            colors = [S.color_output_index(s.semantic) for s in self.outputs]
+            multi = any(c is not None and c > 0 for c in colors)
+            for s, ci in zip(self.outputs, colors):
+                if ci is not None:
+                    s.kind = "fragout"
+                    s.glsl_type = "vec4"
+                    if tg.frag_out_variable:
+                        s.glsl = "cg_FragColor" if ci == 0 else f"cg_FragData{ci}"
+                        s.location = ci
+                    else:
+                        s.glsl = f"gl_FragData[{ci}]" if multi else "gl_FragColor"
+                elif s.semantic == "DEPTH":
+                    s.kind, s.glsl, s.glsl_type = "builtin", "gl_FragDepth", "float"
+                else:
+                    self.w.sink.error(s.span, f"semantic {s.written_as} is not a fragment output", code="semantic")
+                    raise Unsupported()
+        seen = {}
+        for s in self.outputs:
+            if s.glsl in seen:
+                self.w.sink.error(s.span, f"'{s.path}' and '{seen[s.glsl]}' are both bound to {s.written_as}",
+                                  code="semantic")
+                raise Unsupported()
+            seen[s.glsl] = s.path
+
+    def reserved_names(self) -> set[str]:
+        names = {s.glsl for s in self.inputs + self.outputs if s.kind in ("attribute",)}
+        return names | {"main"}
+
+    def name_uniforms(self):
+        """Uniform parameters of the entry keep their Cg names (binding by name)."""
+        taken = {s.glsl for s in self.inputs if s.kind == "attribute"}
+        taken |= {g.glsl for g in self.prog.globals if g.glsl}
+        for u in self.uniforms:
+            if u.glsl is None or u.kind == "uniform" and u in self.prog.entry.params:
+                u.glsl = self.w._global_unique(u.name, taken) if u.glsl is None else u.glsl
+        # textures: TEXUNITn honoured, the rest numbered in declaration order
+        self.bindings = {}
+        fixed = set()
+        for u in self.uniforms:
+            if isinstance(u.type, Sampler) and u.semantic is not None:
+                unit = S.is_texunit(u.semantic.name)
+                if unit is None and u.semantic.argument:
+                    unit = S.is_texunit(u.semantic.argument) or _register_unit(u.semantic.argument)
+                if unit is not None:
+                    self.bindings[u] = unit
+                    fixed.add(unit)
+        nxt = 0
+        for u in self.uniforms:
+            if _has_sampler(u.type) and u not in self.bindings:
+                while nxt in fixed:
+                    nxt += 1
+                self.bindings[u] = nxt
+                nxt += 1 if not isinstance(u.type, Array) else (u.type.size or 1)
+
+    # ---- emission
+    def write_declarations(self):
+        w = self.w
+        tg = w.target
+        for u in self.uniforms:
+            w.emit(f"uniform {w.decl(u.type, u.glsl, u)};", u.span)
+        if self.uniforms:
+            w.emit("")
+        declared = set()
+        for s in self.inputs:
+            if s.kind == "attribute":
+                qual = "in" if tg.in_out else "attribute"
+                loc = f"layout(location = {s.location}) " if tg.layout_locations else ""
+                w.emit(f"{loc}{qual} {s.glsl_type} {s.glsl};  // {s.written_as}")
+            elif s.kind == "varying" and s.glsl not in declared:
+                declared.add(s.glsl)
+                qual = "in" if tg.in_out else "varying"
+                w.emit(f"{qual} {s.glsl_type} {s.glsl};  // {s.semantic}")
+        for s in self.outputs:
+            if s.kind == "varying" and s.glsl not in declared:
+                declared.add(s.glsl)
+                qual = "out" if tg.in_out else "varying"
+                w.emit(f"{qual} {s.glsl_type} {s.glsl};  // {s.semantic}")
+            elif s.kind == "fragout" and tg.frag_out_variable and s.glsl not in declared:
+                declared.add(s.glsl)
+                loc = f"layout(location = {s.location}) " if tg.layout_locations else ""
+                w.emit(f"{loc}out {w.type_name(Numeric('float', 4))} {s.glsl};  // {s.written_as}")
+
+    def write_main(self, init_globals):
+        w = self.w
+        entry = self.prog.entry
+        w.emit("void main()")
+        w.emit("{")
+        w.indent += 1
+        for g in init_globals:
+            if isinstance(g.type, Array) and not w.target.array_constructors:
+                for line in w.array_assignments(g.glsl, g.decl.init, g.type):
+                    w.emit(line)
+            else:
+                w.emit(f"{g.glsl} = {w.init_expr(g.decl.init, g.type)};")
+        args = []
+        declared_locals = set()
+        for p in entry.params:
+            if p.kind == "uniform":
+                continue
+            name = w.local_name(p)
+            if p.semantic is not None and p.direction == "in":
+                slot = next(s for s in self.inputs if s.sym is p)
+                args.append(self.read_slot(slot))
+                continue
+            # a local in main(): structs, out and inout parameters
+            w.emit(f"{w.decl(p.type, name, p)};")
+            declared_locals.add(name)
+            if p.direction in ("in", "inout"):
+                for s in self.inputs:
+                    if s.sym is p:
+                        w.emit(f"{self.access(s)} = {self.read_slot(s)};")
+            args.append(name)
+        call = f"{entry.glsl}({', '.join(args)})"
+        ret = entry.ret
+        if ret.cg() == "void":
+            w.emit(f"{call};")
+        elif isinstance(ret, StructType):
+            w.emit(f"{w.type_name(ret)} cg_result = {call};")
+        else:
+            w.emit(f"{w.type_name(ret)} cg_result = {call};")
+        for s in self.outputs:
+            w.emit(f"{s.glsl} = {self.write_value(s)};")
+        w.indent -= 1
+        w.emit("}")
+
+    def access(self, s: Slot) -> str:
+        """The GLSL spelling of a slot's Cg path inside main()."""
+        parts = s.access.split(".")
+        if parts[0] == "cg_result":
+            head = "cg_result"
+            t = self.prog.entry.ret
+        else:
+            sym = s.sym
+            head = self.w.local_name(sym)
+            t = sym.type
+        out = head
+        for name in parts[1:]:
+            out += "." + self.w.field_names[(t, name)]
+            t = t.field(name).type
+        return out
+
+    def read_slot(self, s: Slot) -> str:
+        """An input slot's value, converted to the Cg parameter's type."""
+        w = self.w
+        t = s.type
+        gt = w.type_name(t, False)
+        if s.kind == "attribute":
+            src = s.glsl
+            return src if not (t.is_int or t.is_bool) else f"{gt}({src})"
+        if s.glsl == "gl_FrontFacing":
+            # Cg's FACE is +1 for front-facing fragments, -1 for back-facing
+            return f"(gl_FrontFacing ? {gt}(1.0) : {gt}(-1.0))" if not t.is_bool else "gl_FrontFacing"
+        n = 4 if s.glsl_type == "vec4" else 1
+        src = s.glsl
+        if t.size < n:
+            src = f"{src}.{'xyzw'[:t.size]}"
+        elif t.size > n:
+            src = f"{glsl_vec(t.size)}({src}{', 0.0' * (t.size - n - 1)}{', 1.0' if t.size - n >= 1 else ''})"
+        if not t.is_float:
+            src = f"{gt}({src})"
+        return src
+
+    def write_value(self, s: Slot) -> str:
+        """An output slot's value widened to its GLSL variable (vec4 varyings get 0, 0, 1 padding)."""
+        t = s.type
+        v = self.access(s)
+        if not t.is_float:
+            v = f"{self.w.type_name(t.with_base('float'), False)}({v})"
+        want = {"vec4": 4, "vec3": 3, "vec2": 2, "float": 1, "bool": 1}.get(s.glsl_type, 4)
+        have = t.size
+        if have == want:
+            return v
+        if have > want:
+            return f"{v}.{'xyzw'[:want]}" if want > 1 else f"{v}.x"
+        pad = ["0.0", "0.0", "0.0", "1.0"][have:want]
+        return f"{s.glsl_type}({v}, {', '.join(pad)})"
+
+    # ---- reflection (the --reflect JSON)
+    def reflection(self) -> dict:
+        w = self.w
+        prog = self.prog
+
+        def slot_json(s: Slot):
+            return {"name": s.path if not s.path.startswith("cg_result") else prog.entry.name + s.path[9:],
+                    "semantic": s.written_as.upper(), "type": s.type.cg(), "glsl": s.glsl,
+                    "location": s.location}
+
+        uniforms = []
+        for u in self.uniforms:
+            for path, t, gpath in _uniform_leaves(w, u.type, u.name, u.glsl):
+                uniforms.append({"name": path, "type": t.cg(), "glsl": gpath,
+                                 "binding": self.sampler_binding(u, path) if _has_sampler(t) else None})
+        return {
+            "stage": prog.stage,
+            "entry": prog.entry.name,
+            "target": w.target.name,
+            "inputs": [slot_json(s) for s in self.inputs],
+            "outputs": [slot_json(s) for s in self.outputs],
+            "uniforms": uniforms,
+        }
+
+    def sampler_binding(self, u, path):
+        base = self.bindings.get(u)
+        if base is None:
+            return None
+        if isinstance(u.type, Array) and "[" in path:
+            idx = int(path[path.index("[") + 1:path.index("]")])
+            return base + idx
+        return base
+
+
+def _has_sampler(t) -> bool:
+    while isinstance(t, Array):
+        t = t.elem
+    return isinstance(t, Sampler)
+
+
+def _register_unit(arg: str):
+    a = arg.lower()
+    if a.startswith("s") and a[1:].isdigit():
+        return int(a[1:])
+    return None
+
+
+def _uniform_leaves(w, t, path, gpath):
+    """(Cg path, Cg type, GLSL path) for each leaf a host sets."""
+    if isinstance(t, StructType):
+        for f in t.fields:
+            yield from _uniform_leaves(w, f.type, f"{path}.{f.name}", f"{gpath}.{w.field_names[(t, f.name)]}")
+    elif isinstance(t, Array) and isinstance(t.elem, StructType) and t.size is not None:
+        for i in range(t.size):
+            yield from _uniform_leaves(w, t.elem, f"{path}[{i}]", f"{gpath}[{i}]")
+    elif isinstance(t, Array) and isinstance(t.elem, Sampler) and t.size is not None:
+        for i in range(t.size):
+            yield f"{path}[{i}]", t.elem, f"{gpath}[{i}]"
+    else:
+        yield path, t, gpath

@@ -1,0 +1,1 @@
+"""Rendering: headless OpenGL harness (harness.py), NumPy reference renderer and image comparison."""

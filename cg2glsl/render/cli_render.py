@@ -1,0 +1,97 @@
+"""`cg2glsl render`: translate a fragment (and optionally a vertex) program and draw it.
+
+Without --vertex, a full-screen quad feeds every varying the fragment
+program reads: TEXCOORDn = (u, v, 0, 1), COLOR0/1 = (u, v, 0.5, 1), FOG = u,
+with u growing rightwards and v upwards. With --vertex, the quad's corners
+are POSITION (clip space) and TEXCOORD0 (u, v). Uniforms not given on the
+command line are 0 (listed in a warning); samplers without --texture read
+(0, 0, 0, 1).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+
+def default_varying(semantic: str):
+    s = semantic.upper()
+    if s.startswith("COLOR") or s.startswith("COL"):
+        return lambda u, v: (u, v, 0.5 + 0 * u, 1 + 0 * u)
+    if s.startswith("FOG"):
+        return lambda u, v: (u,)
+    return lambda u, v: (u, v, 0 * u, 1 + 0 * u)
+
+
+def _translate(path, entry, target, stage, defines, include_dirs):
+    from ..compiler import Source, attach_validation
+    from ..diagnostics import render as render_diag
+    from ..tools import glslang
+    with open(path, encoding="utf-8", errors="replace") as fh:
+        text = fh.read()
+    src = Source(text, path, defines=defines, include_dirs=include_dirs)
+    r = src.translate(entry, stage=stage, target=target)
+    if r.ok:
+        try:
+            attach_validation(r, glslang.validate(r.stage, r.glsl))
+        except glslang.ValidatorMissing:
+            pass
+    messages = [render_diag(d, r.line_map, default_file=path) for d in r.diagnostics]
+    return r, messages
+
+
+def render_command(frag_path, entry, vertex_path, vertex_entry, target, size, uniforms, textures, blend,
+                   defines, include_dirs, output):
+    """All of `cg2glsl render`; returns (exit code, messages)."""
+    from . import harness
+    from .imgdiff import load_image, save_png, ImageError
+
+    messages: list[str] = []
+    fr, msgs = _translate(frag_path, entry, target, "fragment", defines, include_dirs)
+    messages += msgs
+    if not fr.ok:
+        return 1, messages
+    vr = None
+    if vertex_path:
+        vr, msgs = _translate(vertex_path, vertex_entry, target, "vertex", defines, include_dirs)
+        messages += msgs
+        if not vr.ok:
+            return 1, messages
+    try:
+        ctx = harness.get_context()
+    except harness.RenderUnavailable as e:
+        return 1, messages + [f"error: no OpenGL context for rendering: {e}"]
+    if target not in harness.supported_targets(ctx):
+        return 1, messages + [f"error: this OpenGL context cannot compile GLSL {target}"]
+    tex = {}
+    for name, path in textures.items():
+        try:
+            img = load_image(path)
+        except ImageError as e:
+            return 1, messages + [f"error: {e}"]
+        tex[name] = harness.Texture(np.flipud(img).copy(), filter="linear", wrap="repeat")
+    known = {u["name"] for r in (fr, vr) if r for u in r.reflection["uniforms"]}
+    unknown = sorted(set(uniforms) - known)
+    if unknown:
+        return 2, messages + [f"error: no uniform named {', '.join(unknown)} (uniforms: {', '.join(sorted(known)) or 'none'})"]
+    missing = sorted(n for n in known if n not in uniforms and n not in tex
+                     and not any(u["name"] == n and u["binding"] is not None
+                                 for r in (fr, vr) if r for u in r.reflection["uniforms"]))
+    if missing:
+        messages.append(f"warning: uniforms left at 0: {', '.join(missing)}")
+    values = {k: np.asarray(v, dtype=np.float32).reshape(4, 4) if isinstance(v, list) and len(v) == 16
+              else v for k, v in uniforms.items()}
+    state = harness.RenderState(clear_color=(0, 0, 0, 1), blend=None if blend == "none" else blend)
+    fprog = harness.Program(fr.glsl, fr.reflection)
+    try:
+        if vr is None:
+            reads = [i["semantic"] for i in fr.reflection["inputs"] if not i["glsl"].startswith("gl_")]
+            res = harness.render_fullscreen(ctx, fprog, size=size, varyings={s: default_varying(s) for s in reads},
+                                            uniforms=values, textures=tex, state=state, allow_missing=True)
+        else:
+            res = harness.render(ctx, harness.Program(vr.glsl, vr.reflection), fprog, size=size,
+                                 mesh=harness.Mesh.quad(), uniforms=values, textures=tex, state=state,
+                                 allow_missing=True)
+    except harness.RenderError as e:
+        return 1, messages + [f"error: {e}"]
+    save_png(output, res.rgba8)
+    messages.append(f"wrote {output} ({size[0]}x{size[1]}, GLSL {target}, {ctx.info.get('GL_RENDERER', '?')})")
+    return 0, messages

@@ -1,0 +1,1 @@
+"""Semantic analysis: names, types, overloads, implicit conversions."""

@@ -1,0 +1,1348 @@
+"""Semantic analysis: ast.Module -> Program (typed AST plus facts for the back end).
+
+Every expression gets its Cg type in `.ty`; every implicit Cg conversion is
+made explicit as an `ast.Convert` node, so the GLSL writer never re-derives a
+type. Only the entry function and what it reaches are checked and emitted:
+files that hold several entries (vertex, geometry and fragment programs of
+one effect) translate one entry at a time, as cgc does.
+
+Errors are reported into the Sink and analysis goes on, so one run lists
+them all; the caller stops before emission if any were reported.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..diagnostics import Sink
+from ..source import Span
+from ..syntax import ast
+from ..tables import intrinsics as itab
+from . import types as T
+from .types import Array, Numeric, Sampler, StructType, Type
+
+SWIZZLE_SETS = ("xyzw", "rgba", "stpq")
+
+
+@dataclass(eq=False)
+class VarSym:
+    name: str
+    type: Type
+    kind: str                       # uniform | global | const | local | param
+    span: Span | None = None
+    direction: str = "in"           # in | out | inout (parameters)
+    semantic: ast.Semantic | None = None
+    is_const: bool = False
+    used: bool = False
+    decl: object = None             # ast.VarDecl | ast.Param
+    const_value: object = None      # folded value of a const scalar, for array sizes
+    glsl: str | None = None         # name in the output, set by the namer
+    order: int = 0
+
+
+@dataclass(eq=False)
+class FuncSym:
+    name: str
+    params: list[VarSym]
+    ret: Type
+    decl: ast.Function
+    semantic: ast.Semantic | None = None
+    glsl: str | None = None
+    checked: bool = False
+    order: int = 0
+
+
+@dataclass
+class Program:
+    """What sema hands to the back end."""
+    module: ast.Module
+    entry: FuncSym
+    stage: str                                     # vertex | fragment
+    functions: list[FuncSym]                       # reachable, in source order (entry last-ish)
+    structs: list[StructType]                      # in declaration order, all that are used
+    globals: list[VarSym]                          # used globals (uniform, static, const), in order
+    helpers: dict[str, set] = field(default_factory=dict)   # helper name -> set of GLSL types
+    features: set = field(default_factory=set)     # e.g. "derivatives", "texture_lod", "bitwise"
+    shadow_samplers: set = field(default_factory=set)   # VarSym ids used with shadow lookups
+    uses_discard: bool = False
+
+
+class _Scope:
+    __slots__ = ("names", "parent")
+
+    def __init__(self, parent=None):
+        self.names: dict[str, VarSym] = {}
+        self.parent = parent
+
+    def lookup(self, name):
+        s = self
+        while s is not None:
+            v = s.names.get(name)
+            if v is not None:
+                return v
+            s = s.parent
+        return None
+
+
+class _Fail(Exception):
+    """An expression could not be typed; already reported."""
+
+
+ERROR = T.Numeric("float")    # stand-in type after an error, to keep going
+
+
+def analyze(module: ast.Module, entry_name: str, stage: str | None, sink: Sink,
+            entry_span_hint: Span | None = None) -> Program | None:
+    return _Checker(module, sink).run(entry_name, stage)
+
+
+class _Checker:
+    MAX_DEPTH = 200
+
+    def __init__(self, module: ast.Module, sink: Sink):
+        self.module = module
+        self.sink = sink
+        self.structs: dict[str, StructType] = {}
+        self.struct_order: list[StructType] = []
+        self.typedefs: dict[str, Type] = {}
+        self.globals = _Scope()
+        self.global_list: list[VarSym] = []
+        self.functions: dict[str, list[FuncSym]] = {}
+        self.current: FuncSym | None = None
+        self.stage = "fragment"
+        self.helpers: dict[str, set] = {}
+        self.features: set = set()
+        self.shadow_samplers: set = set()
+        self.uses_discard = False
+        self.worklist: list[FuncSym] = []
+        self.loop_depth = 0
+        self.depth = 0
+        self._order = 0
+        self._struct_uid = 0
+        self.struct_uses: set = set()        # types named inside checked function bodies
+
+    # ---- diagnostics
+    def error(self, span, msg, notes=None):
+        self.sink.error(span, msg, code="type", notes=notes)
+
+    def warn(self, span, msg):
+        self.sink.warning(span, msg, code="type")
+
+    # ---- driver
+    def run(self, entry_name: str, stage: str | None) -> Program | None:
+        for item in self.module.items:
+            try:
+                self.declare_top(item)
+            except _Fail:
+                pass
+        cands = self.functions.get(entry_name, [])
+        defined = [f for f in cands if f.decl.body is not None]
+        if not defined:
+            names = sorted(n for n, fs in self.functions.items() if any(f.decl.body for f in fs))
+            hint = f"; functions defined: {', '.join(names)}" if names else ""
+            self.sink.error(None, f"entry function '{entry_name}' not found{hint}", code="entry")
+            return None
+        if len(defined) > 1:
+            self.error(defined[1].decl.name_span, f"entry function '{entry_name}' is overloaded; "
+                       "cannot choose an entry")
+            return None
+        entry = defined[0]
+        self.stage = stage or self.infer_stage(entry)
+        self.entry = entry
+        self.check_entry_signature(entry)
+        self.worklist.append(entry)
+        while self.worklist:
+            f = self.worklist.pop()
+            if not f.checked:
+                f.checked = True
+                self.check_function(f)
+        if self.sink.has_errors:
+            return None
+        used_funcs = sorted((f for fs in self.functions.values() for f in fs if f.checked),
+                            key=lambda f: f.order)
+        used_globals = [g for g in self.global_list if g.used]
+        used_structs = self.used_structs(used_funcs, used_globals)
+        return Program(self.module, entry, self.stage, used_funcs, used_structs, used_globals,
+                       self.helpers, self.features, self.shadow_samplers, self.uses_discard)
+
+    def infer_stage(self, entry: FuncSym) -> str:
+        """vertex if the entry outputs POSITION; fragment if COLOR/DEPTH (or nothing)."""
+        from ..tables.semantics import canonical
+        sems = []
+        if entry.semantic is not None:
+            sems.append(canonical(entry.semantic.name))
+        for p in entry.params:
+            if p.direction in ("out", "inout"):
+                sems += [canonical(s) for s in self.semantics_in(p.type, p.semantic)]
+        if isinstance(entry.ret, StructType):
+            sems += [canonical(s) for s in self.semantics_in(entry.ret, None)]
+        if "POSITION" in sems:
+            return "vertex"
+        return "fragment"
+
+    def semantics_in(self, t, sem):
+        if sem is not None:
+            return [sem.name]
+        out = []
+        if isinstance(t, StructType):
+            for f in t.fields:
+                if f.semantic:
+                    out.append(f.semantic)
+                else:
+                    out += self.semantics_in(f.type, None)
+        return out
+
+    def used_structs(self, funcs, globals_):
+        """Structs the output needs, each after the structs its members use."""
+        roots = set(self.struct_uses)
+        for g in globals_:
+            roots.add(g.type)
+        for f in funcs:
+            roots.add(f.ret)
+            roots.update(p.type for p in f.params)
+        seen: list[StructType] = []
+
+        def visit(t):
+            if isinstance(t, Array):
+                visit(t.elem)
+            elif isinstance(t, StructType) and t not in seen:
+                for fl in t.fields:
+                    visit(fl.type)
+                seen.append(t)
+        for t in self.struct_order:
+            if t in roots:
+                visit(t)
+        for t in roots:
+            visit(t)
+        return seen
+
+    # ---- declarations
+    def next_order(self):
+        self._order += 1
+        return self._order
+
+    def declare_top(self, item):
+        if isinstance(item, ast.TypeRef):          # `struct X {...};`
+            self.resolve_type(item, [])
+        elif isinstance(item, ast.Typedef):
+            t = self.resolve_type(item.type, item.dims)
+            self.typedefs[item.name] = t
+        elif isinstance(item, ast.GlobalDecl):
+            for d in item.decls:
+                self.declare_global(d)
+        elif isinstance(item, ast.Function):
+            self.declare_function(item)
+
+    def declare_global(self, d: ast.VarDecl):
+        t = self.resolve_type(d.type, d.dims)
+        q = set(d.qualifiers)
+        if "static" in q:
+            kind = "const" if "const" in q else "global"
+        elif "const" in q and d.init is not None and "uniform" not in q:
+            kind = "const"
+        else:
+            kind = "uniform"       # Cg: a non-static global is a uniform parameter
+        if isinstance(t, Sampler):
+            kind = "uniform"
+        sym = VarSym(d.name, t, kind, d.name_span, semantic=d.semantic, is_const=kind in ("const", "uniform"),
+                     decl=d, order=self.next_order())
+        if d.init is not None:
+            if kind == "uniform":
+                self.warn(d.init.span, f"initializer of uniform '{d.name}' dropped: "
+                          "the application sets uniforms (GLSL uniforms take no default before 1.20)")
+                d.init = None
+            else:
+                scope = _Scope(self.globals)
+                try:
+                    d.init = self.check_init(d.init, t, scope)
+                    if kind == "const" and isinstance(t, Numeric) and t.is_scalar:
+                        sym.const_value = self.fold(d.init)
+                except _Fail:
+                    pass
+        d.symbol = sym
+        if d.name in self.globals.names:
+            self.error(d.name_span, f"redefinition of '{d.name}'")
+        self.globals.names[d.name] = sym
+        self.global_list.append(sym)
+
+    def declare_function(self, fn: ast.Function):
+        ret = self.resolve_type(fn.ret, [])
+        params = []
+        for p in fn.params:
+            pt = self.resolve_type(p.type, p.dims)
+            q = set(p.qualifiers)
+            direction = "inout" if "inout" in q else "out" if "out" in q else "in"
+            kind = "uniform" if "uniform" in q else "param"
+            v = VarSym(p.name, pt, kind, p.span, direction, p.semantic, decl=p)
+            p.symbol = v
+            params.append(v)
+        sym = FuncSym(fn.name, params, ret, fn, fn.semantic, order=self.next_order())
+        fn.symbol = sym
+        overloads = self.functions.setdefault(fn.name, [])
+        for other in overloads:
+            if [p.type for p in other.params] == [p.type for p in params]:
+                if other.decl.body is None and fn.body is not None:
+                    overloads.remove(other)          # a prototype, now defined
+                    sym.order = other.order
+                    break
+                if fn.body is None:
+                    return                            # a later prototype of a defined function
+                if other.decl.body is not None:
+                    self.error(fn.name_span, f"redefinition of function '{fn.name}'")
+                    return
+        overloads.append(sym)
+
+    def resolve_type(self, tref: ast.TypeRef, dims) -> Type:
+        if tref.struct is not None:
+            t = self.declare_struct(tref.struct)
+        else:
+            name = tref.name
+            t = T.builtin_type(name)
+            if t is None:
+                t = self.structs.get(name) or self.typedefs.get(name)
+            if t is None:
+                if name.startswith("AttribArray<"):
+                    t = T.Array(T.builtin_type(name[12:-1]) or ERROR, None)
+                else:
+                    self.error(tref.span, f"unknown type '{name}'")
+                    raise _Fail()
+        if self.current is not None:
+            self.struct_uses.add(t.elem if isinstance(t, Array) else t)
+        for d in reversed(dims):
+            size = None
+            if d is not None:
+                size = self.const_int(d)
+            t = Array(t, size)
+        return t
+
+    def declare_struct(self, sd: ast.StructDef) -> StructType:
+        fields = []
+        names = set()
+        for f in sd.fields:
+            ft = self.resolve_type(f.type, f.dims)
+            if f.name in names:
+                self.error(f.span, f"duplicate member '{f.name}' in struct '{sd.name}'")
+            names.add(f.name)
+            fields.append(T.Field(f.name, ft, f.semantic.name if f.semantic else None))
+        self._struct_uid += 1
+        st = StructType(sd.name or f"anon_struct{self._struct_uid}", tuple(fields), self._struct_uid)
+        if sd.name:
+            self.structs[sd.name] = st
+        self.struct_order.append(st)
+        sd.symbol = st
+        return st
+
+    def const_int(self, e) -> int | None:
+        try:
+            e2 = self.check_expr(e, _Scope(self.globals))
+        except _Fail:
+            return None
+        v = self.fold(e2)
+        if isinstance(v, (int, float)) and not isinstance(v, bool) and int(v) == v and v > 0:
+            return int(v)
+        self.error(e.span, "array size must be a positive integer constant")
+        return None
+
+    def fold(self, e):
+        """Value of a constant scalar expression, or None."""
+        if isinstance(e, ast.Literal):
+            return e.value
+        if isinstance(e, ast.Convert):
+            v = self.fold(e.operand)
+            if v is None:
+                return None
+            if isinstance(e.ty, Numeric) and e.ty.is_scalar:
+                return float(v) if e.ty.is_float else int(v) if e.ty.is_int else bool(v)
+            return None
+        if isinstance(e, ast.Name) and isinstance(e.symbol, VarSym) and e.symbol.kind == "const":
+            return e.symbol.const_value
+        if isinstance(e, ast.Unary) and e.op in "-+":
+            v = self.fold(e.operand)
+            return None if v is None else (-v if e.op == "-" else v)
+        if isinstance(e, ast.Binary) and e.op in ("+", "-", "*", "/"):
+            a, b = self.fold(e.left), self.fold(e.right)
+            if a is None or b is None:
+                return None
+            try:
+                if e.op == "+":
+                    return a + b
+                if e.op == "-":
+                    return a - b
+                if e.op == "*":
+                    return a * b
+                if isinstance(a, int) and isinstance(b, int):
+                    return int(a / b)
+                return a / b
+            except ZeroDivisionError:
+                return None
+        return None
+
+    # ---- entry interface checks (binding semantics themselves are lowered later)
+    def check_entry_signature(self, f: FuncSym):
+        for p in f.params:
+            if p.kind == "uniform":
+                continue
+            if isinstance(p.type, Sampler):
+                p.kind = "uniform"     # a sampler parameter is uniform by nature
+                continue
+            if p.semantic is None and not self.all_fields_bound(p.type):
+                self.error(p.span, f"varying parameter '{p.name}' of entry '{f.name}' has no binding "
+                           "semantic (add e.g. ': TEXCOORD0', or declare it 'uniform')")
+
+    def all_fields_bound(self, t) -> bool:
+        if isinstance(t, StructType):
+            return all(fl.semantic or self.all_fields_bound(fl.type) for fl in t.fields)
+        return False
+
+    # ---- function bodies
+    def check_function(self, f: FuncSym):
+        self.current = f
+        scope = _Scope(self.globals)
+        for p in f.params:
+            if p.name in scope.names:
+                self.error(p.span, f"duplicate parameter '{p.name}'")
+            scope.names[p.name] = p
+            if p.decl.default is not None:
+                try:
+                    p.decl.default = self.coerce(self.check_expr(p.decl.default, scope), p.type, p.decl.default.span)
+                except _Fail:
+                    pass
+        body = f.decl.body
+        self.check_block_items(body.body, _Scope(scope))
+        if f.ret != T.VOID and not self.always_returns(body):
+            if f.decl.body.body:
+                self.warn(f.decl.name_span, f"function '{f.name}' may end without returning a value")
+        self.current = None
+
+    def always_returns(self, s) -> bool:
+        if isinstance(s, ast.Return):
+            return True
+        if isinstance(s, ast.Jump) and s.kind == "discard":
+            return True
+        if isinstance(s, ast.Block):
+            return any(self.always_returns(x) for x in s.body)
+        if isinstance(s, ast.If):
+            return s.other is not None and self.always_returns(s.then) and self.always_returns(s.other)
+        return False
+
+    def check_block_items(self, items, scope):
+        for i, s in enumerate(items):
+            try:
+                items[i] = self.check_stmt(s, scope)
+            except _Fail:
+                pass
+
+    def check_stmt(self, s, scope):
+        self.depth += 1
+        try:
+            if self.depth > self.MAX_DEPTH:
+                self.sink.error(s.span, f"statements nested more than {self.MAX_DEPTH} deep", code="limit")
+                raise _Fail()
+            return self._check_stmt(s, scope)
+        finally:
+            self.depth -= 1
+
+    def _check_stmt(self, s, scope):
+        if isinstance(s, ast.Block):
+            self.check_block_items(s.body, _Scope(scope))
+        elif isinstance(s, ast.DeclStmt):
+            if s.struct is not None and s.struct.symbol is None:
+                self.declare_struct(s.struct)
+            for d in s.decls:
+                self.declare_local(d, scope)
+        elif isinstance(s, ast.ExprStmt):
+            s.expr = self.check_expr(s.expr, scope, statement=True)
+        elif isinstance(s, ast.If):
+            s.cond = self.condition(self.check_expr(s.cond, scope))
+            s.then = self.check_stmt(s.then, _Scope(scope))
+            if s.other is not None:
+                s.other = self.check_stmt(s.other, _Scope(scope))
+        elif isinstance(s, ast.For):
+            inner = _Scope(scope)
+            if s.init is not None:
+                s.init = self.check_stmt(s.init, inner)
+            if s.cond is not None:
+                s.cond = self.condition(self.check_expr(s.cond, inner))
+            if s.step is not None:
+                s.step = self.check_expr(s.step, inner, statement=True)
+            self.loop_depth += 1
+            s.body = self.check_stmt(s.body, _Scope(inner))
+            self.loop_depth -= 1
+        elif isinstance(s, ast.While):
+            s.cond = self.condition(self.check_expr(s.cond, scope))
+            self.loop_depth += 1
+            s.body = self.check_stmt(s.body, _Scope(scope))
+            self.loop_depth -= 1
+        elif isinstance(s, ast.DoWhile):
+            self.loop_depth += 1
+            s.body = self.check_stmt(s.body, _Scope(scope))
+            self.loop_depth -= 1
+            s.cond = self.condition(self.check_expr(s.cond, scope))
+        elif isinstance(s, ast.Jump):
+            if s.kind in ("break", "continue") and self.loop_depth == 0:
+                self.error(s.span, f"'{s.kind}' outside a loop")
+            if s.kind == "discard":
+                if self.stage != "fragment":
+                    self.error(s.span, "'discard' is only allowed in fragment programs")
+                self.uses_discard = True
+        elif isinstance(s, ast.Return):
+            ret = self.current.ret
+            if s.value is None:
+                if ret != T.VOID:
+                    self.error(s.span, f"function '{self.current.name}' must return a value of type {ret}")
+            else:
+                v = self.check_expr(s.value, scope)
+                if ret == T.VOID:
+                    self.error(s.value.span, f"void function '{self.current.name}' cannot return a value")
+                else:
+                    s.value = self.coerce(v, ret, s.value.span)
+        return s
+
+    def declare_local(self, d: ast.VarDecl, scope: _Scope):
+        t = self.resolve_type(d.type, d.dims)
+        q = set(d.qualifiers)
+        if "uniform" in q:
+            self.error(d.name_span, f"local variable '{d.name}' cannot be uniform")
+        is_const = "const" in q
+        if d.init is not None:
+            d.init = self.check_init(d.init, t, scope)
+            if isinstance(t, Array) and t.size is None and isinstance(d.init.ty, Array):
+                t = d.init.ty
+        elif is_const:
+            self.error(d.name_span, f"const variable '{d.name}' needs an initializer")
+        if isinstance(t, Array) and t.size is None:
+            self.error(d.name_span, f"array '{d.name}' needs a size")
+        if d.name in scope.names:
+            self.error(d.name_span, f"redefinition of '{d.name}'")
+        kind = "local"
+        sym = VarSym(d.name, t, kind, d.name_span, is_const=is_const, decl=d, order=self.next_order())
+        if "static" in q:
+            sym.kind = "local"   # function-static: GLSL has none; a local keeps the value per call
+        if is_const and isinstance(t, Numeric) and t.is_scalar and d.init is not None:
+            sym.const_value = self.fold(d.init)
+        d.symbol = sym
+        scope.names[d.name] = sym
+
+    def check_init(self, e, t: Type, scope):
+        if isinstance(e, ast.InitList):
+            return self.check_init_list(e, t, scope)
+        v = self.check_expr(e, scope)
+        return self.coerce(v, t, e.span)
+
+    def check_init_list(self, e: ast.InitList, t: Type, scope):
+        """`{ ... }` initializers: arrays, structs, and vectors/matrices by components."""
+        if isinstance(t, Array):
+            items = [self.check_init(i, t.elem, scope) for i in e.items]
+            size = t.size if t.size is not None else len(items)
+            if len(items) != size:
+                self.error(e.span, f"{len(items)} initializers for an array of {size}")
+            e.items = items
+            e.ty = Array(t.elem, size)
+            return e
+        if isinstance(t, StructType):
+            if len(e.items) != len(t.fields):
+                self.error(e.span, f"{len(e.items)} initializers for struct '{t.name}' of {len(t.fields)} members")
+                raise _Fail()
+            e.items = [self.check_init(i, f.type, scope) for i, f in zip(e.items, t.fields)]
+            e.ty = t
+            return e
+        if isinstance(t, Numeric):
+            # {1, 2, 3} for a float3; {{..},{..}} for a matrix: flatten to a constructor
+            flat = []
+            for i in e.items:
+                if isinstance(i, ast.InitList):
+                    flat += i.items
+                else:
+                    flat.append(i)
+            args = [self.check_expr(a, scope) for a in flat]
+            node = ast.Construct(e.span, ast.TypeRef(t.cg(), e.span), args)
+            return self.finish_construct(node, t)
+        self.error(e.span, f"initializer list for a value of type {t}")
+        raise _Fail()
+
+    def condition(self, e):
+        """`if (x)`: Cg converts any scalar to bool."""
+        t = e.ty
+        if isinstance(t, Numeric) and t.is_scalar:
+            return e if t.is_bool else self.convert(e, T.BOOL)
+        if isinstance(t, Numeric) and t.is_vector:
+            self.error(e.span, f"condition has vector type {t}; use any() or all()")
+            raise _Fail()
+        self.error(e.span, f"condition has type {t}, not a scalar")
+        raise _Fail()
+
+    # ---- conversions
+    def convert(self, e, t):
+        if e.ty == t:
+            return e
+        if isinstance(e, ast.Literal) and isinstance(t, Numeric) and t.is_scalar:
+            # fold literal conversions: 1 -> 1.0 in a float context
+            if t.is_float:
+                return ast.Literal(e.span, "float", float(e.value), e.text, ty=t)
+            if t.is_int:
+                return ast.Literal(e.span, "int", int(e.value), e.text, ty=t)
+            if t.is_bool:
+                return ast.Literal(e.span, "bool", bool(e.value), e.text, ty=t)
+        c = ast.Convert(e.span, e, ty=t)
+        return c
+
+    def coerce(self, e, t: Type, span, explicit=False):
+        """Make expression `e` a value of type `t` as Cg would implicitly (or by cast)."""
+        s = e.ty
+        if s == t:
+            return e
+        if isinstance(s, Numeric) and isinstance(t, Numeric):
+            if s.is_float and t.is_float and (s.rows, s.cols) == (t.rows, t.cols):
+                return self.convert(e, t)      # float/half/fixed: same GLSL type
+            if s.is_scalar:
+                return self.convert(e, t)      # promotion (smear) and base change
+            if s.is_vector and t.is_vector:
+                if t.rows < s.rows:
+                    if not explicit:
+                        self.warn(span, f"implicit truncation from {s} to {t}")
+                    return self.convert(e, t)
+                if t.rows == s.rows:
+                    return self.convert(e, t)
+            if s.is_vector and t.is_scalar:
+                if not explicit:
+                    self.warn(span, f"implicit truncation from {s} to {t}")
+                return self.convert(e, t)
+            if s.is_matrix and t.is_matrix and t.rows <= s.rows and t.cols <= s.cols:
+                if (t.rows, t.cols) != (s.rows, s.cols) and not explicit:
+                    self.warn(span, f"implicit truncation from {s} to {t}")
+                return self.convert(e, t)
+            if explicit and s.is_matrix and t.is_vector and t.rows <= s.components:
+                pass
+            self.error(span, f"cannot convert {s} to {t}")
+            raise _Fail()
+        if isinstance(s, Sampler) and isinstance(t, Sampler):
+            if s.kind == t.kind or t.kind == "" or s.kind == "":
+                return e
+        if isinstance(s, Array) and isinstance(t, Array):
+            if s.elem == t.elem and (t.size is None or s.size == t.size):
+                return e
+        if isinstance(s, StructType) and isinstance(t, StructType) and s.name == t.name and s.fields == t.fields:
+            return e
+        self.error(span, f"cannot convert {s} to {t}")
+        raise _Fail()
+
+    # ---- expressions
+    def check_expr(self, e, scope, statement=False):
+        self.depth += 1
+        try:
+            if self.depth > self.MAX_DEPTH:
+                self.sink.error(e.span, f"expression nested more than {self.MAX_DEPTH} deep", code="limit")
+                raise _Fail()
+            method = getattr(self, "expr_" + type(e).__name__)
+            out = method(e, scope)
+            if out.ty is None:
+                out.ty = ERROR
+            return out
+        finally:
+            self.depth -= 1
+
+    def expr_Literal(self, e, scope):
+        e.ty = {"float": T.FLOAT, "int": T.INT, "bool": T.BOOL}[e.kind]
+        if e.kind == "float" and e.text[-1:] in "hH":
+            e.ty = T.HALF
+        elif e.kind == "float" and e.text[-1:] in "xX":
+            e.ty = Numeric("fixed")
+        return e
+
+    def expr_Name(self, e, scope):
+        sym = scope.lookup(e.name)
+        if sym is None:
+            if e.name in self.functions or e.name in itab.ALL_NAMES:
+                self.error(e.span, f"'{e.name}' is a function; call it with (...)")
+            else:
+                self.error(e.span, f"undeclared identifier '{e.name}'")
+            raise _Fail()
+        sym.used = True
+        e.symbol = sym
+        e.ty = sym.type
+        return e
+
+    def expr_Convert(self, e, scope):
+        return e
+
+    def expr_InitList(self, e, scope):
+        self.error(e.span, "an initializer list is only allowed in a declaration")
+        raise _Fail()
+
+    def expr_Comma(self, e, scope):
+        e.items = [self.check_expr(i, scope, statement=True) for i in e.items]
+        e.ty = e.items[-1].ty
+        return e
+
+    def expr_Paren(self, e, scope):  # pragma: no cover - parens are dropped by the parser
+        return self.check_expr(e.expr, scope)
+
+    def expr_Member(self, e, scope):
+        e.base = self.check_expr(e.base, scope)
+        bt = e.base.ty
+        if isinstance(bt, StructType):
+            f = bt.field(e.name)
+            if f is None:
+                names = ", ".join(x.name for x in bt.fields)
+                self.error(e.name_span, f"struct '{bt.name}' has no member '{e.name}'",
+                           notes=[f"members of '{bt.name}': {names}"])
+                raise _Fail()
+            e.ty = f.type
+            return e
+        if isinstance(bt, Numeric) and not bt.is_matrix:
+            comps = self.parse_swizzle(e.name, bt.size, e.name_span, bt)
+            e.swizzle = comps
+            e.ty = Numeric(bt.base, len(comps) if len(comps) > 1 else 0)
+            return e
+        if isinstance(bt, Numeric) and bt.is_matrix:
+            elems = self.parse_matrix_swizzle(e.name, bt, e.name_span)
+            e.matrix_swizzle = elems
+            e.ty = Numeric(bt.base, len(elems) if len(elems) > 1 else 0)
+            return e
+        self.error(e.name_span, f"type {bt} has no member '{e.name}'")
+        raise _Fail()
+
+    def parse_swizzle(self, name, size, span, bt):
+        if len(name) > 4:
+            self.error(span, f"invalid swizzle '.{name}': at most 4 components")
+            raise _Fail()
+        for letters in SWIZZLE_SETS:
+            if all(c in letters for c in name):
+                comps = tuple(letters.index(c) for c in name)
+                bad = [name[i] for i, c in enumerate(comps) if c >= size]
+                if bad:
+                    self.error(span, f"invalid swizzle '.{name}' of {bt}: component '{bad[0]}' "
+                               f"is beyond its {size} component{'s' if size > 1 else ''}")
+                    raise _Fail()
+                return comps
+        self.error(span, f"invalid swizzle '.{name}' of {bt} (components are xyzw or rgba, not mixed)")
+        raise _Fail()
+
+    def parse_matrix_swizzle(self, name, mt, span):
+        import re
+        m0 = re.fullmatch(r"(_m[0-3][0-3])+", name)
+        m1 = re.fullmatch(r"(_[1-4][1-4])+", name)
+        if m0:
+            pairs = [(int(name[i + 2]), int(name[i + 3])) for i in range(0, len(name), 4)]
+        elif m1:
+            pairs = [(int(name[i + 1]) - 1, int(name[i + 2]) - 1) for i in range(0, len(name), 3)]
+        else:
+            self.error(span, f"invalid matrix swizzle '.{name}' of {mt} (use ._m00 or ._11 forms)")
+            raise _Fail()
+        if len(pairs) > 4:
+            self.error(span, f"matrix swizzle '.{name}' selects more than 4 elements")
+            raise _Fail()
+        for r, c in pairs:
+            if r >= mt.rows or c >= mt.cols:
+                self.error(span, f"matrix swizzle '.{name}' is outside {mt}")
+                raise _Fail()
+        return tuple(pairs)
+
+    def expr_Index(self, e, scope):
+        e.base = self.check_expr(e.base, scope)
+        idx = self.check_expr(e.index, scope)
+        it = idx.ty
+        if not (isinstance(it, Numeric) and it.is_scalar and not it.is_bool):
+            self.error(e.index.span, f"array index must be a scalar number, not {it}")
+            raise _Fail()
+        e.index = idx if it.is_int else self.convert(idx, T.INT)
+        bt = e.base.ty
+        if isinstance(bt, Array):
+            e.ty = bt.elem
+            v = self.fold(e.index)
+            if isinstance(v, int) and bt.size is not None and not 0 <= v < bt.size:
+                self.error(e.index.span, f"index {v} is out of range for {bt}")
+        elif isinstance(bt, Numeric) and bt.is_matrix:
+            e.ty = bt.row()
+        elif isinstance(bt, Numeric) and bt.is_vector:
+            e.ty = bt.scalar()
+        else:
+            self.error(e.span, f"type {bt} cannot be indexed")
+            raise _Fail()
+        return e
+
+    def expr_Unary(self, e, scope):
+        e.operand = self.check_expr(e.operand, scope)
+        t = e.operand.ty
+        if not isinstance(t, Numeric):
+            self.error(e.span, f"operator '{e.op[:2] if e.op[0] in '+-' and len(e.op) > 1 else e.op}' "
+                       f"cannot be applied to {t}")
+            raise _Fail()
+        if e.op in ("++pre", "--pre", "++post", "--post"):
+            self.require_lvalue(e.operand, f"operand of '{e.op[:2]}'")
+            e.ty = t
+        elif e.op == "!":
+            bt = t.with_base("bool")
+            e.operand = self.convert(e.operand, bt)
+            e.ty = bt
+        elif e.op == "~":
+            if not t.is_int:
+                self.error(e.span, f"operator '~' needs an integer operand, not {t}")
+                raise _Fail()
+            self.features.add("bitwise")
+            e.ty = t
+        else:
+            if t.is_bool:
+                t = t.with_base("float")
+                e.operand = self.convert(e.operand, t)
+            e.ty = t
+        return e
+
+    def common_numeric(self, a: Numeric, b: Numeric, span, what):
+        """Result type of a component-wise binary operation (Cg's rules)."""
+        base = self.common_base(a.base, b.base)
+        if a.is_scalar:
+            return Numeric(base, b.rows, b.cols)
+        if b.is_scalar:
+            return Numeric(base, a.rows, a.cols)
+        if a.is_vector and b.is_vector:
+            if a.rows != b.rows:
+                n = min(a.rows, b.rows)
+                self.warn(span, f"{what} of {a} and {b}: the longer operand is truncated to {n} components")
+                return Numeric(base, n)
+            return Numeric(base, a.rows)
+        if a.is_matrix and b.is_matrix and (a.rows, a.cols) == (b.rows, b.cols):
+            return Numeric(base, a.rows, a.cols)
+        self.error(span, f"incompatible operands {a} and {b} for {what}")
+        raise _Fail()
+
+    @staticmethod
+    def common_base(x, y):
+        if x == y:
+            return x
+        order = ["bool", "int", "uint", "fixed", "half", "float", "double"]
+        if x in T.FLOAT_BASES or y in T.FLOAT_BASES:
+            fx = x if x in T.FLOAT_BASES else None
+            fy = y if y in T.FLOAT_BASES else None
+            if fx and fy:
+                return "float" if "float" in (fx, fy) or "double" in (fx, fy) else max(fx, fy, key=order.index)
+            return fx or fy
+        return max(x, y, key=order.index)
+
+    def expr_Binary(self, e, scope):
+        e.left = self.check_expr(e.left, scope)
+        e.right = self.check_expr(e.right, scope)
+        a, b = e.left.ty, e.right.ty
+        op = e.op
+        if not (isinstance(a, Numeric) and isinstance(b, Numeric)):
+            bad = a if not isinstance(a, Numeric) else b
+            self.error(e.span, f"operator '{op}' cannot be applied to {a} and {b}"
+                       if isinstance(bad, (StructType, Sampler, Array)) else f"invalid operands to '{op}'")
+            raise _Fail()
+        if op in ("&&", "||"):
+            rt = self.common_numeric(a.with_base("bool"), b.with_base("bool"), e.span, f"'{op}'")
+            e.left = self.coerce(e.left, rt, e.left.span, explicit=True)
+            e.right = self.coerce(e.right, rt, e.right.span, explicit=True)
+            e.ty = rt
+            return e
+        if op in ("<", ">", "<=", ">=", "==", "!="):
+            ct = self.common_numeric(a, b, e.span, f"comparison '{op}'")
+            if ct.is_matrix:
+                self.error(e.span, f"comparison '{op}' of matrices")
+                raise _Fail()
+            e.left = self.coerce(e.left, ct, e.left.span, explicit=True)
+            e.right = self.coerce(e.right, ct, e.right.span, explicit=True)
+            e.ty = ct.with_base("bool")
+            return e
+        if op in ("&", "|", "^", "<<", ">>"):
+            if not (a.is_int or a.is_bool) or not (b.is_int or b.is_bool):
+                self.error(e.span, f"operands of '{op}' must be integers, not {a} and {b}")
+                raise _Fail()
+            rt = self.common_numeric(a, b, e.span, f"'{op}'")
+            if op in ("&", "|", "^") and rt.is_bool:
+                pass
+            else:
+                self.features.add("bitwise")
+            e.left = self.coerce(e.left, rt, e.left.span, explicit=True)
+            e.right = self.coerce(e.right, rt, e.right.span, explicit=True)
+            e.ty = rt
+            return e
+        # arithmetic + - * / %
+        if a.is_bool:
+            a = a.with_base("float")
+        if b.is_bool:
+            b = b.with_base("float")
+        rt = self.common_numeric(a, b, e.span, f"'{op}'")
+        if op == "%":
+            if rt.is_float:
+                self.helpers.setdefault("fmod", set()).add(rt.with_base("float"))
+            elif not rt.is_int:
+                self.error(e.span, f"operands of '%' must be numbers, not {a} and {b}")
+                raise _Fail()
+        e.left = self.coerce(e.left, Numeric(rt.base, e.left.ty.rows, e.left.ty.cols) if e.left.ty.is_scalar
+                             else rt, e.left.span, explicit=True)
+        e.right = self.coerce(e.right, Numeric(rt.base, e.right.ty.rows, e.right.ty.cols) if e.right.ty.is_scalar
+                              else rt, e.right.span, explicit=True)
+        e.ty = rt
+        return e
+
+    def expr_Assign(self, e, scope):
+        e.target = self.check_expr(e.target, scope)
+        self.require_lvalue(e.target, "left side of assignment")
+        v = self.check_expr(e.value, scope)
+        tt = e.target.ty
+        if e.op == "=":
+            e.value = self.coerce(v, tt, e.value.span)
+        else:
+            op = e.op[:-1]
+            if not isinstance(tt, Numeric) or not isinstance(v.ty, Numeric):
+                self.error(e.span, f"operator '{e.op}' cannot be applied to {tt} and {v.ty}")
+                raise _Fail()
+            if op in ("&", "|", "^", "<<", ">>"):
+                self.features.add("bitwise")
+            if op == "%" and tt.is_float:
+                self.helpers.setdefault("fmod", set()).add(tt.with_base("float"))
+            vt = v.ty
+            if vt.is_scalar:
+                e.value = self.convert(v, Numeric(tt.base))
+            else:
+                e.value = self.coerce(v, tt, e.value.span)
+        e.ty = tt
+        return e
+
+    def require_lvalue(self, e, what):
+        root = e
+        while isinstance(root, (ast.Member, ast.Index)):
+            if isinstance(root, ast.Member) and root.swizzle is not None and len(set(root.swizzle)) != len(root.swizzle):
+                self.error(root.name_span, f"{what}: swizzle '.{root.name}' repeats a component")
+                raise _Fail()
+            if isinstance(root, ast.Member) and root.matrix_swizzle is not None and len(root.matrix_swizzle) > 1:
+                self.error(root.name_span, f"{what}: cannot assign through matrix swizzle '.{root.name}'")
+                raise _Fail()
+            root = root.base
+        if isinstance(root, ast.Name) and isinstance(root.symbol, VarSym):
+            sym = root.symbol
+            if sym.kind == "uniform":
+                self.error(e.span, f"{what}: cannot assign to uniform '{sym.name}'")
+                raise _Fail()
+            if sym.is_const or sym.kind == "const":
+                self.error(e.span, f"{what}: cannot assign to const '{sym.name}'")
+                raise _Fail()
+            if sym.kind == "param" and sym.direction == "in":
+                sym.written = True   # GLSL allows writing in-parameters too
+            return
+        self.error(e.span, f"{what} is not assignable")
+        raise _Fail()
+
+    def expr_Ternary(self, e, scope):
+        c = self.check_expr(e.cond, scope)
+        a = self.check_expr(e.then, scope)
+        b = self.check_expr(e.other, scope)
+        ct = c.ty
+        if not isinstance(ct, Numeric) or ct.is_matrix:
+            self.error(e.cond.span, f"condition of '?:' has type {ct}")
+            raise _Fail()
+        if isinstance(a.ty, Numeric) and isinstance(b.ty, Numeric):
+            rt = self.common_numeric(a.ty, b.ty, e.span, "'?:'")
+            if ct.is_vector:
+                # component-wise select: the branches take the condition's size
+                rt = Numeric(rt.base, ct.rows) if not rt.is_scalar or True else rt
+                if rt.rows != ct.rows:
+                    rt = Numeric(rt.base, ct.rows)
+                e.cond = self.convert(c, ct.with_base("bool"))
+            else:
+                e.cond = self.condition(c)
+            e.then = self.coerce(a, rt, a.span, explicit=True)
+            e.other = self.coerce(b, rt, b.span, explicit=True)
+            e.ty = rt
+            return e
+        if a.ty == b.ty and ct.is_scalar:
+            e.cond = self.condition(c)
+            e.then, e.other, e.ty = a, b, a.ty
+            return e
+        self.error(e.span, f"branches of '?:' have incompatible types {a.ty} and {b.ty}")
+        raise _Fail()
+
+    def expr_Cast(self, e, scope):
+        t = self.resolve_type(e.type, e.dims)
+        v = self.check_expr(e.operand, scope)
+        if isinstance(t, Numeric) and isinstance(v.ty, Numeric):
+            s = v.ty
+            if t.is_vector and s.is_vector and t.rows > s.rows:
+                self.error(e.span, f"cannot cast {s} to {t}")
+                raise _Fail()
+            out = self.coerce(v, t, e.span, explicit=True)
+            if out is v:
+                return v
+            return out
+        return self.coerce(v, t, e.span, explicit=True)
+
+    def expr_Construct(self, e, scope):
+        t = self.resolve_type(e.type, [])
+        e.args = [self.check_expr(a, scope) for a in e.args]
+        if isinstance(t, StructType):
+            if len(e.args) != len(t.fields):
+                self.error(e.span, f"constructor of '{t.name}' takes {len(t.fields)} arguments")
+                raise _Fail()
+            e.args = [self.coerce(a, f.type, a.span) for a, f in zip(e.args, t.fields)]
+            e.ty = t
+            return e
+        if not isinstance(t, Numeric):
+            self.error(e.span, f"cannot construct a value of type {t}")
+            raise _Fail()
+        return self.finish_construct(e, t)
+
+    def finish_construct(self, e, t: Numeric):
+        total = 0
+        for a in e.args:
+            at = a.ty
+            if not isinstance(at, Numeric):
+                self.error(a.span, f"constructor argument of type {at} for {t}")
+                raise _Fail()
+            total += at.components
+        need = t.components
+        if len(e.args) == 1 and e.args[0].ty.is_scalar:
+            out = self.convert(e.args[0], t) if not (t.is_scalar and e.args[0].ty == t) else e.args[0]
+            if isinstance(out, ast.Convert):
+                out.span = e.span
+            return out
+        if len(e.args) == 1 and isinstance(e.args[0].ty, Numeric) and e.args[0].ty.is_matrix and t.is_matrix:
+            return self.coerce(e.args[0], t, e.span, explicit=True)
+        if total != need:
+            self.error(e.span, f"{t} constructor needs {need} components, got {total}")
+            raise _Fail()
+        # Constructors convert component bases themselves (GLSL does too), but
+        # literals print better as the target base.
+        e.args = [self.convert(a, a.ty.with_base(t.base)) if isinstance(a, ast.Literal) else a for a in e.args]
+        e.ty = t
+        return e
+
+    # ---- calls
+    def expr_Call(self, e, scope):
+        if e.method_of is not None:
+            self.error(e.name_span, f"method call '.{e.name}()' is not supported (Cg interfaces are not translated)")
+            raise _Fail()
+        e.args = [self.check_expr(a, scope) for a in e.args]
+        user = self.functions.get(e.name)
+        if user:
+            best = self.resolve_user(e, user)
+            if best is not None:
+                return best
+        if e.name == "mul":
+            return self.call_mul(e)
+        if e.name in itab.TEXTURE_FUNCS:
+            return self.call_texture(e)
+        rows = itab.INTRINSICS_BY_NAME.get(e.name)
+        if rows:
+            return self.call_intrinsic(e, rows)
+        if user:
+            self.no_overload(e, [self.describe_user(f) for f in user])
+        self.error(e.name_span, f"undeclared function '{e.name}'")
+        raise _Fail()
+
+    def describe_user(self, f: FuncSym):
+        ps = ", ".join(("" if p.direction == "in" else p.direction + " ") + p.type.cg() for p in f.params)
+        return f"{f.name}({ps})"
+
+    def arg_list(self, e):
+        return ", ".join(str(a.ty) for a in e.args)
+
+    def no_overload(self, e, candidates):
+        self.error(e.name_span, f"no matching overload for '{e.name}({self.arg_list(e)})'",
+                   notes=[f"candidates: {', '.join(candidates)}"] if candidates else None)
+        raise _Fail()
+
+    def conversion_cost(self, s: Type, t: Type) -> int | None:
+        """How far Cg must stretch to pass an `s` where a `t` is expected (None: it can't)."""
+        if s == t:
+            return 0
+        if isinstance(s, Numeric) and isinstance(t, Numeric):
+            if (s.rows, s.cols) == (t.rows, t.cols):
+                if s.is_float and t.is_float:
+                    return 1
+                return 2
+            if s.is_scalar:
+                return 3 + (0 if s.base == t.base or (s.is_float and t.is_float) else 1)
+            if s.is_vector and t.is_vector and t.rows < s.rows:
+                return 6
+            if s.is_vector and t.is_scalar:
+                return 8
+            return None
+        if isinstance(s, Sampler) and isinstance(t, Sampler):
+            return 0 if s.kind == t.kind else (1 if "" in (s.kind, t.kind) else None)
+        if isinstance(s, Array) and isinstance(t, Array):
+            return 0 if s.elem == t.elem and (t.size is None or s.size == t.size) else None
+        if isinstance(s, StructType) and isinstance(t, StructType):
+            return 0 if s.name == t.name and s.fields == t.fields else None
+        return None
+
+    def resolve_user(self, e, overloads):
+        scored = []
+        for f in overloads:
+            if len(f.params) != len(e.args):
+                continue
+            cost = 0
+            for a, p in zip(e.args, f.params):
+                c = self.conversion_cost(a.ty, p.type)
+                if c is None or (p.direction != "in" and c > 1):
+                    cost = None
+                    break
+                cost += c
+            if cost is not None:
+                scored.append((cost, f))
+        if not scored:
+            return None
+        scored.sort(key=lambda x: x[0])
+        if len(scored) > 1 and scored[0][0] == scored[1][0]:
+            self.error(e.name_span, f"ambiguous call to overloaded function '{e.name}({self.arg_list(e)})'",
+                       notes=[f"candidates: {self.describe_user(scored[0][1])}, {self.describe_user(scored[1][1])}"])
+            raise _Fail()
+        f = scored[0][1]
+        for i, (a, p) in enumerate(zip(e.args, f.params)):
+            if p.direction != "in":
+                self.require_lvalue(a, f"argument {i + 1} of '{e.name}' ('{p.direction}' parameter)")
+            else:
+                e.args[i] = self.coerce(a, p.type, a.span)
+        e.target = f
+        e.ty = f.ret
+        if not f.checked:
+            self.worklist.append(f)
+        return e
+
+    # -- built-ins from the table
+    def call_intrinsic(self, e, rows):
+        best = None
+        for row in rows:
+            m = self.match_row(row, e.args)
+            if m is not None and (best is None or m[0] < best[0]):
+                best = (m[0], row, m[1], m[2])
+        if best is None:
+            self.no_overload(e, [self.describe_row(r) for r in rows])
+        _cost, row, param_types, result = best
+        if "f" == row.stages and self.stage != "fragment":
+            self.error(e.name_span, f"'{e.name}' is only available in fragment programs")
+            raise _Fail()
+        for i, (a, pt, pat) in enumerate(zip(e.args, param_types, row.params)):
+            if pat.startswith("&"):
+                self.require_lvalue(a, f"argument {i + 1} of '{e.name}' (out parameter)")
+                if a.ty.with_base("float") != pt.with_base("float") if isinstance(a.ty, Numeric) else True:
+                    self.error(a.span, f"argument {i + 1} of '{e.name}' must be a {pt} variable, not {a.ty}")
+                    raise _Fail()
+            else:
+                e.args[i] = self.coerce(a, pt, a.span, explicit=False)
+        if row.helper:
+            key = param_types[0] if param_types else result
+            self.helpers.setdefault(row.helper, set()).add(key.with_base("float") if isinstance(key, Numeric) else key)
+        if row.name in ("ddx", "ddy", "fwidth"):
+            self.features.add("derivatives")
+        if row.name == "clip":
+            self.uses_discard = True
+        e.target = row
+        e.ty = result
+        return e
+
+    def describe_row(self, row):
+        names = {"gF": "genF", "gI": "genI", "gB": "genB", "gN": "genType", "F": "float", "I": "int",
+                 "F2": "float2", "F3": "float3", "F4": "float4", "Mq": "floatNxN", "M": "floatRxC"}
+        ps = ", ".join(("out " if p.startswith("&") else "") + names.get(p.lstrip("&"), p) for p in row.params)
+        return f"{row.name}({ps})"
+
+    def match_row(self, row, args):
+        """(cost, parameter types, result type) if `args` fit `row`, else None."""
+        if len(args) != len(row.params):
+            return None
+        best = None
+        sizes = [0, 2, 3, 4] if any(p.lstrip("&")[:1] == "g" for p in row.params) else [None]
+        msizes = [2, 3, 4] if any(p == "Mq" for p in row.params) else [None]
+        for n in sizes:
+            for q in msizes:
+                ptypes = []
+                cost = 0
+                ok = True
+                gbase = self.generic_base(row, args)
+                for a, pat in zip(args, row.params):
+                    pt = self.pattern_type(pat.lstrip("&"), n, q, a.ty, gbase)
+                    if pt is None:
+                        ok = False
+                        break
+                    c = self.conversion_cost(a.ty, pt)
+                    if c is None or (pat.startswith("&") and c > 1):
+                        ok = False
+                        break
+                    ptypes.append(pt)
+                    cost += c
+                if ok and (best is None or cost < best[0]):
+                    result = self.pattern_type(row.result, n, q, ptypes[0] if ptypes else None, gbase)
+                    best = (cost, ptypes, result)
+        return best
+
+    @staticmethod
+    def generic_base(row, args):
+        """half/fixed arguments keep their precision in the result (half4 lerp(half4, ...))."""
+        bases = {a.ty.base for a, p in zip(args, row.params)
+                 if p.lstrip("&") == "gF" and isinstance(a.ty, Numeric) and a.ty.is_float}
+        if len(bases) == 1:
+            return bases.pop()
+        return "float"
+
+    def pattern_type(self, pat, n, q, actual, gbase):
+        if pat in ("gF", "gI", "gB", "gN"):
+            if pat == "gN":
+                if not isinstance(actual, Numeric) or actual.is_matrix:
+                    return None
+                base = actual.base
+            else:
+                base = {"gF": gbase, "gI": "int", "gB": "bool"}[pat]
+            return Numeric(base, n or 0)
+        if pat == "F":
+            return Numeric(gbase)
+        if pat == "I":
+            return T.INT
+        if pat == "B":
+            return T.BOOL
+        if pat == "V":
+            return T.VOID
+        if pat in ("F2", "F3", "F4"):
+            return Numeric(gbase, int(pat[1]))
+        if pat == "Mq":
+            return Numeric("float", q, q)
+        if pat == "M":
+            if isinstance(actual, Numeric) and actual.is_matrix:
+                return actual.with_base("float")
+            return None
+        if pat == "Mt":
+            if isinstance(actual, Numeric) and actual.is_matrix:
+                return Numeric(actual.base, actual.cols, actual.rows)
+            return None
+        return None
+
+    # -- mul
+    def call_mul(self, e):
+        if len(e.args) != 2:
+            self.error(e.name_span, f"'mul' takes 2 arguments, got {len(e.args)}")
+            raise _Fail()
+        a, b = e.args
+        at, bt = a.ty, b.ty
+        if not (isinstance(at, Numeric) and isinstance(bt, Numeric)):
+            self.no_overload(e, ["mul(matrix, vector)", "mul(vector, matrix)", "mul(matrix, matrix)"])
+        base = self.common_base(at.base, bt.base)
+        if base == "bool":
+            base = "float"
+        if at.is_matrix and bt.is_matrix:
+            if at.cols != bt.rows:
+                self.error(e.span, f"mul({at}, {bt}): inner dimensions differ ({at.cols} vs {bt.rows})")
+                raise _Fail()
+            e.ty = Numeric(base, at.rows, bt.cols)
+            form = ("matrix", "matrix")
+        elif at.is_matrix and not bt.is_matrix:
+            if bt.is_scalar or bt.rows != at.cols:
+                if bt.is_vector and bt.rows > at.cols:
+                    self.warn(b.span, f"mul({at}, {bt}): vector truncated to {at.cols} components")
+                    e.args[1] = b = self.convert(b, Numeric(bt.base, at.cols))
+                else:
+                    self.error(e.span, f"mul({at}, {bt}): a {at.rows}x{at.cols} matrix needs a {at.cols}-vector")
+                    raise _Fail()
+            e.ty = Numeric(base, at.rows)
+            form = ("matrix", "vector")
+        elif bt.is_matrix and not at.is_matrix:
+            if at.is_scalar or at.rows != bt.rows:
+                if at.is_vector and at.rows > bt.rows:
+                    self.warn(a.span, f"mul({at}, {bt}): vector truncated to {bt.rows} components")
+                    e.args[0] = a = self.convert(a, Numeric(at.base, bt.rows))
+                else:
+                    self.error(e.span, f"mul({at}, {bt}): a {bt.rows}x{bt.cols} matrix needs a {bt.rows}-vector")
+                    raise _Fail()
+            e.ty = Numeric(base, bt.cols)
+            form = ("vector", "matrix")
+        elif at.is_vector and bt.is_vector:
+            if at.rows != bt.rows:
+                self.error(e.span, f"mul({at}, {bt}): vectors of different sizes")
+                raise _Fail()
+            e.ty = Numeric(base)
+            form = ("vector", "vector")
+        else:
+            # a scalar operand: component-wise scaling
+            e.ty = Numeric(base, max(at.rows, bt.rows), max(at.cols, bt.cols))
+            form = ("scalar", "any")
+        # GLSL needs matching float types on both sides
+        for i, x in enumerate(e.args):
+            if isinstance(x.ty, Numeric) and not x.ty.is_float:
+                e.args[i] = self.convert(x, x.ty.with_base("float"))
+        e.target = ("mul", form)
+        return e
+
+    # -- textures
+    def call_texture(self, e):
+        kind, form = itab.TEXTURE_FUNCS[e.name]
+        args = e.args
+        if not args or not isinstance(args[0].ty, Sampler):
+            self.error(e.name_span, f"first argument of '{e.name}' must be a sampler{kind}")
+            raise _Fail()
+        st = args[0].ty
+        if st.kind not in (kind, ""):
+            self.error(args[0].span, f"'{e.name}' needs a sampler{kind}, not {st}")
+            raise _Fail()
+        dims = itab.TEXTURE_DIMS[kind]
+        coords = args[1:]
+        if not coords:
+            self.error(e.name_span, f"'{e.name}' needs texture coordinates")
+            raise _Fail()
+        c0 = coords[0]
+        ct = c0.ty
+        if not isinstance(ct, Numeric) or ct.is_matrix:
+            self.error(c0.span, f"texture coordinates of '{e.name}' must be a vector, not {ct}")
+            raise _Fail()
+        n = ct.size
+        shadow = False
+        if form == "plain":
+            if len(coords) == 3:
+                form = "grad"
+                self.features.add("texture_grad")
+            elif len(coords) != 1:
+                self.error(e.name_span, f"'{e.name}' takes 2 or 4 arguments")
+                raise _Fail()
+            if n == dims + 1 and kind in ("1D", "2D", "RECT"):
+                shadow = True
+            elif n != dims:
+                if n > dims:
+                    self.warn(c0.span, f"'{e.name}' uses {dims} coordinate{'s' if dims > 1 else ''}; "
+                              f"the rest of {ct} is ignored")
+                else:
+                    self.error(c0.span, f"'{e.name}' needs a float{dims if dims > 1 else ''} coordinate, got {ct}")
+                    raise _Fail()
+                n = dims
+        elif form == "proj":
+            if n not in (dims + 1, dims + 2) or kind == "CUBE":
+                if not (kind == "1D" and n in (2, 4)):
+                    self.error(c0.span, f"'{e.name}' needs a float{dims + 1} (or float{dims + 2} with a "
+                               f"comparison value), got {ct}")
+                    raise _Fail()
+            if n == 4 and kind in ("2D", "RECT"):
+                shadow = False    # see docs: projective lookup, not a depth comparison
+            elif n == dims + 2:
+                shadow = True
+        elif form in ("lod", "bias"):
+            if n != 4:
+                self.error(c0.span, f"'{e.name}' needs a float4 coordinate (w holds the "
+                           f"{'level' if form == 'lod' else 'bias'}), got {ct}")
+                raise _Fail()
+            self.features.add("texture_lod" if form == "lod" else "texture_bias")
+            if form == "bias" and self.stage != "fragment":
+                self.error(e.name_span, f"'{e.name}' is only available in fragment programs")
+                raise _Fail()
+        elif form == "size":
+            e.ty = Numeric("int", 3)
+            self.features.add("texture_size")
+            for i, x in enumerate(coords):
+                coords[i] = self.coerce(x, T.INT, x.span)
+            e.args = [args[0]] + coords
+            e.target = ("texture", kind, form, False, n)
+            return e
+        elif form == "fetch":
+            e.ty = Numeric("float", 4)
+            self.features.add("texel_fetch")
+            e.args[1] = self.convert(c0, Numeric("int", n))
+            e.target = ("texture", kind, form, False, n)
+            return e
+        if shadow:
+            root = args[0]
+            if isinstance(root, ast.Name):
+                self.shadow_samplers.add(root.symbol)
+        # coordinates as float vectors
+        e.args[1] = self.convert(c0, Numeric("float", ct.size)) if not ct.is_float else c0
+        for i in range(2, len(e.args)):
+            x = e.args[i]
+            if isinstance(x.ty, Numeric):
+                e.args[i] = self.convert(x, Numeric("float", x.ty.rows))
+        e.ty = Numeric("float", 4)
+        e.target = ("texture", kind, form, shadow, n)
+        return e

@@ -1,0 +1,196 @@
+"""Cg types.
+
+`Numeric(base, rows, cols)` covers scalars (0, 0), vectors (n, 0) and
+matrices (r, c): Cg's float, float3 and float4x3 all share one shape
+algebra. Matrices are r rows of c columns, as Cg writes them.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+# Scalar bases. half/fixed are floats with a precision hint (ES precision
+# qualifiers); int/uint/bool keep their own meaning.
+FLOAT_BASES = ("float", "half", "fixed", "double")
+BASES = FLOAT_BASES + ("int", "uint", "bool")
+
+
+@dataclass(frozen=True, slots=True)
+class Type:
+    def cg(self) -> str:
+        raise NotImplementedError
+
+    def __str__(self):
+        return self.cg()
+
+
+@dataclass(frozen=True, slots=True)
+class Void(Type):
+    def cg(self):
+        return "void"
+
+
+@dataclass(frozen=True, slots=True)
+class Numeric(Type):
+    base: str          # one of BASES
+    rows: int = 0      # 0 = scalar; vector size; or matrix rows
+    cols: int = 0      # 0 unless a matrix
+
+    @property
+    def is_scalar(self):
+        return self.rows == 0
+
+    @property
+    def is_vector(self):
+        return self.rows > 0 and self.cols == 0
+
+    @property
+    def is_matrix(self):
+        return self.cols > 0
+
+    @property
+    def size(self) -> int:
+        """Component count of a vector (1 for a scalar)."""
+        return 1 if self.rows == 0 else self.rows
+
+    @property
+    def components(self) -> int:
+        if self.is_matrix:
+            return self.rows * self.cols
+        return self.size
+
+    @property
+    def is_float(self):
+        return self.base in FLOAT_BASES
+
+    @property
+    def is_bool(self):
+        return self.base == "bool"
+
+    @property
+    def is_int(self):
+        return self.base in ("int", "uint")
+
+    def with_base(self, base: str) -> "Numeric":
+        return Numeric(base, self.rows, self.cols)
+
+    def scalar(self) -> "Numeric":
+        return Numeric(self.base)
+
+    def row(self) -> "Numeric":
+        """The type of M[i]: a Cg matrix row."""
+        return Numeric(self.base, self.cols) if self.is_matrix else Numeric(self.base)
+
+    def cg(self):
+        if self.is_matrix:
+            return f"{self.base}{self.rows}x{self.cols}"
+        if self.is_vector:
+            return f"{self.base}{self.rows}"
+        return self.base
+
+
+@dataclass(frozen=True, slots=True)
+class Sampler(Type):
+    kind: str          # "", "1D", "2D", "3D", "CUBE", "RECT", "2DARRAY", ...
+
+    def cg(self):
+        return f"sampler{self.kind}"
+
+
+@dataclass(frozen=True, slots=True)
+class StructType(Type):
+    name: str
+    fields: tuple            # tuple[Field, ...]
+    uid: int = 0             # two structs of one name (local redefinition) stay distinct
+
+    def field(self, name: str):
+        for f in self.fields:
+            if f.name == name:
+                return f
+        return None
+
+    def cg(self):
+        return self.name
+
+
+@dataclass(frozen=True, slots=True)
+class Field:
+    name: str
+    type: Type
+    semantic: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Array(Type):
+    elem: Type
+    size: int | None          # None: unsized (`float4 a[]`)
+
+    def cg(self):
+        inner, dims = self.elem, [self.size]
+        while isinstance(inner, Array):
+            dims.append(inner.size)
+            inner = inner.elem
+        return inner.cg() + "".join(f"[{'' if d is None else d}]" for d in dims)
+
+
+@dataclass(frozen=True, slots=True)
+class StringType(Type):
+    def cg(self):
+        return "string"
+
+
+VOID = Void()
+FLOAT = Numeric("float")
+HALF = Numeric("half")
+INT = Numeric("int")
+BOOL = Numeric("bool")
+
+_NUMERIC_NAME = re.compile(r"^(float|half|fixed|int|uint|bool|double|cint|cfloat)([1-4])?(?:x([1-4]))?$")
+_SAMPLER_NAME = re.compile(r"^sampler(|1D|2D|3D|CUBE|RECT|1DARRAY|2DARRAY|CUBEARRAY|BUF)$")
+
+
+def builtin_type(name: str) -> Type | None:
+    """The Cg type a built-in type name denotes, or None."""
+    m = _NUMERIC_NAME.match(name)
+    if m:
+        base = {"cint": "int", "cfloat": "float"}.get(m.group(1), m.group(1))
+        rows = int(m.group(2)) if m.group(2) else 0
+        cols = int(m.group(3)) if m.group(3) else 0
+        if cols == 0 and rows == 1:
+            rows = 0      # float1 behaves as float (GLSL has no 1-vectors)
+        return Numeric(base, rows, cols)
+    m = _SAMPLER_NAME.match(name)
+    if m:
+        return Sampler(m.group(1))
+    if name == "void":
+        return VOID
+    if name == "string":
+        return StringType()
+    if name == "unsigned":
+        return Numeric("uint")
+    return None
+
+
+def is_numeric(t) -> bool:
+    return isinstance(t, Numeric)
+
+
+def shape_key(t: Numeric) -> tuple[int, int]:
+    return (t.rows, t.cols)
+
+
+def float_of(t: Numeric) -> Numeric:
+    """Same shape, float base (half and fixed stay what they are)."""
+    return t if t.is_float else t.with_base("float")
+
+
+def leaves(t: Type, prefix: str):
+    """Yield (path, type) for every leaf of a struct/array-of-struct type."""
+    if isinstance(t, StructType):
+        for f in t.fields:
+            yield from leaves(f.type, f"{prefix}.{f.name}")
+    elif isinstance(t, Array) and isinstance(t.elem, StructType) and t.size is not None:
+        for i in range(t.size):
+            yield from leaves(t.elem, f"{prefix}[{i}]")
+    else:
+        yield prefix, t

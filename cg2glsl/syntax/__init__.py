@@ -1,0 +1,1 @@
+"""Cg syntax: lexer, LALR grammar, and the AST it builds."""

@@ -1,0 +1,294 @@
+"""The Cg abstract syntax tree.
+
+Every node carries a `span` (offsets into the preprocessed text). Expression
+nodes also have a `ty` slot that semantic analysis fills with the node's Cg
+type; sema also wraps children in `Convert` nodes wherever Cg converts
+implicitly, so the GLSL writer only prints what it is given.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..source import Span
+
+
+# ---- types as written -----------------------------------------------------
+
+@dataclass(slots=True)
+class TypeRef:
+    """A type as written: a name (`float4`, `Light`) or an inline struct."""
+    name: str
+    span: Span
+    struct: "StructDef | None" = None
+
+
+@dataclass(slots=True)
+class Semantic:
+    name: str                   # POSITION, TEXCOORD0, register, C0, TEXUNIT0 ...
+    span: Span
+    argument: str | None = None  # register(c0) -> "c0"; ATTR[3] -> "3"
+
+
+@dataclass(slots=True)
+class Annotation:
+    items: list[tuple[str, str, Any]]   # (type, name, value)
+    span: Span
+
+
+# ---- expressions ----------------------------------------------------------
+
+@dataclass(slots=True)
+class Expr:
+    span: Span
+
+
+@dataclass(slots=True)
+class Name(Expr):
+    name: str
+    ty: Any = None
+    symbol: Any = None          # sema: the Symbol this name refers to
+
+
+@dataclass(slots=True)
+class Literal(Expr):
+    kind: str                   # "float" | "int" | "bool"
+    value: Any
+    text: str
+    ty: Any = None
+
+
+@dataclass(slots=True)
+class Binary(Expr):
+    op: str
+    left: Expr
+    right: Expr
+    ty: Any = None
+
+
+@dataclass(slots=True)
+class Unary(Expr):
+    op: str                     # "-", "+", "!", "~", "++pre", "--pre", "++post", "--post"
+    operand: Expr
+    ty: Any = None
+
+
+@dataclass(slots=True)
+class Assign(Expr):
+    op: str                     # "=", "+=", ...
+    target: Expr
+    value: Expr
+    ty: Any = None
+
+
+@dataclass(slots=True)
+class Ternary(Expr):
+    cond: Expr
+    then: Expr
+    other: Expr
+    ty: Any = None
+
+
+@dataclass(slots=True)
+class Call(Expr):
+    name: str
+    args: list[Expr]
+    name_span: Span
+    ty: Any = None
+    target: Any = None          # sema: a FunctionSymbol (user) or an Intrinsic overload
+    method_of: Expr | None = None  # `obj.method(args)` (rare in Cg: sampler objects)
+
+
+@dataclass(slots=True)
+class Construct(Expr):
+    type: TypeRef
+    args: list[Expr]
+    ty: Any = None
+
+
+@dataclass(slots=True)
+class Cast(Expr):
+    type: TypeRef
+    dims: list[Expr | None]
+    operand: Expr
+    ty: Any = None
+
+
+@dataclass(slots=True)
+class Index(Expr):
+    base: Expr
+    index: Expr
+    ty: Any = None
+
+
+@dataclass(slots=True)
+class Member(Expr):
+    base: Expr
+    name: str
+    name_span: Span
+    ty: Any = None
+    swizzle: tuple[int, ...] | None = None           # sema: vector swizzle components
+    matrix_swizzle: tuple[tuple[int, int], ...] | None = None  # sema: ._m01_m10
+
+
+@dataclass(slots=True)
+class Comma(Expr):
+    items: list[Expr]
+    ty: Any = None
+
+
+@dataclass(slots=True)
+class InitList(Expr):
+    items: list[Expr]
+    ty: Any = None
+
+
+@dataclass(slots=True)
+class Convert(Expr):
+    """Inserted by sema: an implicit Cg conversion made explicit."""
+    operand: Expr
+    ty: Any = None
+
+
+# ---- statements -----------------------------------------------------------
+
+@dataclass(slots=True)
+class Stmt:
+    span: Span
+
+
+@dataclass(slots=True)
+class VarDecl(Stmt):
+    qualifiers: list[str]
+    type: TypeRef
+    name: str
+    name_span: Span
+    dims: list[Expr | None]
+    semantic: Semantic | None = None
+    annotation: Annotation | None = None
+    init: Expr | None = None
+    symbol: Any = None          # sema
+
+
+@dataclass(slots=True)
+class DeclStmt(Stmt):
+    decls: list[VarDecl]
+    struct: "StructDef | None" = None
+
+
+@dataclass(slots=True)
+class ExprStmt(Stmt):
+    expr: Expr
+
+
+@dataclass(slots=True)
+class Block(Stmt):
+    body: list[Stmt]
+
+
+@dataclass(slots=True)
+class If(Stmt):
+    cond: Expr
+    then: Stmt
+    other: Stmt | None
+
+
+@dataclass(slots=True)
+class For(Stmt):
+    init: Stmt | None
+    cond: Expr | None
+    step: Expr | None
+    body: Stmt
+
+
+@dataclass(slots=True)
+class While(Stmt):
+    cond: Expr
+    body: Stmt
+
+
+@dataclass(slots=True)
+class DoWhile(Stmt):
+    body: Stmt
+    cond: Expr
+
+
+@dataclass(slots=True)
+class Jump(Stmt):
+    kind: str                   # "break" | "continue" | "discard"
+
+
+@dataclass(slots=True)
+class Return(Stmt):
+    value: Expr | None
+
+
+@dataclass(slots=True)
+class Empty(Stmt):
+    pass
+
+
+# ---- top level ------------------------------------------------------------
+
+@dataclass(slots=True)
+class Field:
+    type: TypeRef
+    name: str
+    span: Span
+    dims: list[Expr | None]
+    semantic: Semantic | None
+
+
+@dataclass(slots=True)
+class StructDef:
+    name: str | None
+    fields: list[Field]
+    span: Span
+    symbol: Any = None
+    end: int = 0                 # offset just past the closing brace
+
+
+@dataclass(slots=True)
+class Typedef:
+    type: TypeRef
+    name: str
+    dims: list[Expr | None]
+    span: Span
+
+
+@dataclass(slots=True)
+class Param:
+    qualifiers: list[str]
+    type: TypeRef
+    name: str
+    span: Span
+    dims: list[Expr | None]
+    semantic: Semantic | None
+    default: Expr | None
+    symbol: Any = None
+
+
+@dataclass(slots=True)
+class Function:
+    qualifiers: list[str]
+    ret: TypeRef
+    name: str
+    name_span: Span
+    params: list[Param]
+    semantic: Semantic | None
+    body: Block | None           # None for a prototype
+    span: Span
+    symbol: Any = None
+
+
+@dataclass(slots=True)
+class GlobalDecl:
+    decls: list[VarDecl]
+    span: Span
+    struct: StructDef | None = None
+
+
+@dataclass(slots=True)
+class Module:
+    items: list[Any] = field(default_factory=list)   # StructDef | Typedef | Function | GlobalDecl
+    comments: list[tuple[int, str]] = field(default_factory=list)

@@ -1,0 +1,148 @@
+"""Hand-written lexer for lark: one master regex, keywords from a table.
+
+Why not lark's own lexer: Cg needs identifiers reclassified as type names
+(`float4`, struct and typedef names) as they are declared, and keywords such as
+`in`/`out` must not split identifiers like `input`. One compiled regex with
+named groups is also faster than lark's per-terminal matching.
+"""
+from __future__ import annotations
+
+import re
+
+from lark import Token
+from lark.lexer import Lexer
+
+# Built-in type names: scalars with vector (float4) and matrix (float4x3) forms.
+_NUMERIC_BASES = ("float", "half", "fixed", "int", "uint", "bool", "double", "cint", "cfloat")
+BUILTIN_TYPES = {"void", "string", "sampler", "sampler1D", "sampler2D", "sampler3D", "samplerCUBE",
+                 "samplerRECT", "texture", "unsigned", "AttribArray",
+                 "sampler1DARRAY", "sampler2DARRAY", "samplerCUBEARRAY", "samplerBUF"}
+for _b in _NUMERIC_BASES:
+    BUILTIN_TYPES.add(_b)
+    for _n in "1234":
+        BUILTIN_TYPES.add(f"{_b}{_n}")
+        for _m in "1234":
+            BUILTIN_TYPES.add(f"{_b}{_n}x{_m}")
+
+KEYWORDS = {
+    "typedef": "TYPEDEF", "struct": "STRUCT", "if": "IF", "else": "ELSE", "for": "FOR",
+    "while": "WHILE", "do": "DO", "break": "BREAK", "continue": "CONTINUE", "return": "RETURN",
+    "discard": "DISCARD", "true": "TRUE", "false": "FALSE",
+}
+QUALIFIERS = {"const", "static", "uniform", "extern", "in", "out", "inout", "varying",
+              "inline", "volatile", "shared", "packed", "noinline",
+              # geometry-program primitive qualifiers: parsed so files that also
+              # hold vertex/fragment entries can be read; geometry entries are not translated
+              "POINT", "LINE", "LINE_ADJ", "TRIANGLE", "TRIANGLE_ADJ",
+              "POINT_OUT", "LINE_OUT", "TRIANGLE_OUT"}
+
+# Longest operators first: the regex alternation takes the first that matches.
+_OPERATORS = [
+    ("<<=", "ASSIGN_OP"), (">>=", "ASSIGN_OP"),
+    ("+=", "ASSIGN_OP"), ("-=", "ASSIGN_OP"), ("*=", "ASSIGN_OP"), ("/=", "ASSIGN_OP"),
+    ("%=", "ASSIGN_OP"), ("&=", "ASSIGN_OP"), ("|=", "ASSIGN_OP"), ("^=", "ASSIGN_OP"),
+    ("==", "EQ_OP"), ("!=", "EQ_OP"), ("<=", "REL_OP"), (">=", "REL_OP"),
+    ("<<", "SHIFT_OP"), (">>", "SHIFT_OP"), ("&&", "ANDAND"), ("||", "OROR"),
+    ("++", "INCDEC"), ("--", "INCDEC"),
+    ("<", "LANGLE"), (">", "RANGLE"), ("=", "EQUALS"), ("+", "ADD_OP"), ("-", "ADD_OP"),
+    ("*", "MUL_OP"), ("/", "MUL_OP"), ("%", "MUL_OP"), ("!", "BANG"), ("~", "TILDE"),
+    ("&", "AMP"), ("|", "BAR"), ("^", "CARET"), ("?", "QUESTION"),
+    (";", "_SEMI"), (",", "_COMMA"), (":", "_COLON"), (".", "_DOT"),
+    ("[", "_LBRACKET"), ("]", "_RBRACKET"), ("(", "_LPAREN"), (")", "_RPAREN"),
+    ("{", "LBRACE"), ("}", "RBRACE"),
+]
+OPERATOR_TYPES = dict(_OPERATORS)
+
+_MASTER = re.compile(r"""
+  (?P<ws>[ \t\r\n\f\v]+)
+| (?P<comment>//[^\n]*|/\*(?:[^*]|\*(?!/))*\*/)
+| (?P<unclosed>/\*)
+| (?P<float>(?:(?:\d+\.\d*|\.\d+)(?:[eE][+-]?\d+)?|\d+[eE][+-]?\d+)[fFhHxX]?|\d+[fFhHxX](?![A-Za-z0-9_]))
+| (?P<int>0[xX][0-9a-fA-F]+[uU]?|\d+[uU]?)
+| (?P<ident>[A-Za-z_][A-Za-z0-9_]*)
+| (?P<string>"(?:\\.|[^"\\\n])*")
+| (?P<op>""" + "|".join(re.escape(op) for op, _ in _OPERATORS) + r""")
+""", re.VERBOSE)
+
+
+class LexError(Exception):
+    def __init__(self, message: str, pos: int, length: int = 1):
+        super().__init__(message)
+        self.pos = pos
+        self.length = length
+
+
+class CgLexer(Lexer):
+    """Feeds lark's LALR parser. Tracks struct/typedef names so later uses lex as TYPE_NAME."""
+
+    def __init__(self, lexer_conf):  # lark passes its config; nothing in it is needed
+        pass
+
+    def lex(self, lexer_state, parser_state):
+        return tokenize(lexer_state.text if hasattr(lexer_state, "text") else lexer_state)
+
+
+def tokenize(text, type_names: set[str] | None = None, comments: list | None = None):
+    text = getattr(text, "text", text)  # lark >= 1.2 wraps the text in a TextSlice
+    user_types = set() if type_names is None else type_names
+    pos = 0
+    n = len(text)
+    match = _MASTER.match
+    prev_type = None           # the previous significant token type, to spot `struct NAME`
+    typedef_depth = None       # brace depth at which a `typedef` is open
+    depth = 0
+    last_ident = None
+    while pos < n:
+        m = match(text, pos)
+        if m is None:
+            ch = text[pos]
+            shown = repr(ch) if ch.isprintable() else f"\\x{ord(ch):02x}"
+            raise LexError(f"invalid character {shown} in program text", pos)
+        kind = m.lastgroup
+        end = m.end()
+        if kind == "ws":
+            pos = end
+            continue
+        if kind == "comment":
+            if comments is not None:
+                comments.append((pos, m.group()))
+            pos = end
+            continue
+        value = m.group()
+        if kind == "ident":
+            if value in KEYWORDS:
+                ttype = KEYWORDS[value]
+            elif value in QUALIFIERS:
+                ttype = "QUALIFIER"
+            elif value in BUILTIN_TYPES or value in user_types:
+                ttype = "TYPE_NAME"
+            else:
+                ttype = "IDENT"
+            if prev_type == "STRUCT" and ttype == "IDENT":
+                user_types.add(value)      # `struct Light {` declares a type for what follows
+            if ttype == "IDENT":
+                last_ident = (value, pos)
+        elif kind == "op":
+            ttype = OPERATOR_TYPES[value]
+            if ttype == "LBRACE":
+                depth += 1
+            elif ttype == "RBRACE":
+                depth -= 1
+            elif ttype == "_SEMI" and typedef_depth is not None and depth == typedef_depth:
+                if last_ident is not None:
+                    user_types.add(last_ident[0])
+                typedef_depth = None
+        elif kind == "float":
+            ttype = "FLOAT_LIT"
+        elif kind == "int":
+            ttype = "INT_LIT"
+        elif kind == "string":
+            ttype = "STRING"
+        else:  # unclosed comment
+            raise LexError("unterminated /* comment", pos, 2)
+        if ttype == "TYPEDEF":
+            typedef_depth = depth
+        tok = Token(ttype, value, pos, None, None, None, None, end)
+        yield tok
+        prev_type = ttype
+        pos = end

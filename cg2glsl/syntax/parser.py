@@ -1,0 +1,498 @@
+"""Cg source text -> `ast.Module`.
+
+lark LALR(1) with the hand-written lexer (syntax/lexer.py) and the AST built
+during the parse (`transformer=`), so no lark.Tree is ever materialised. The
+grammar tables are cached on disk (lark `cache=`), which keeps a cold start
+fast. Syntax errors become diagnostics that say what was expected; the parser
+resumes at the next `;` or `}` so one run reports several errors.
+"""
+from __future__ import annotations
+
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+from lark import Lark, Token, Transformer
+from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken, UnexpectedEOF
+
+from ..diagnostics import Sink
+from ..source import Span
+from . import ast
+from .lexer import CgLexer, LexError, tokenize
+
+GRAMMAR = Path(__file__).with_name("cg.lark")
+
+
+def _span(tok: Token) -> Span:
+    return Span(tok.start_pos, tok.end_pos)
+
+
+def _span_of(node) -> Span | None:
+    if isinstance(node, Token):
+        return _span(node)
+    return getattr(node, "span", None)
+
+
+def _join(*nodes) -> Span:
+    spans = [s for s in (_span_of(n) for n in nodes) if s is not None]
+    if not spans:
+        return Span(0, 0)
+    return Span(min(s.start for s in spans), max(s.end for s in spans))
+
+
+_FLOAT_SUFFIX = "fFhHxX"
+
+
+class _Build(Transformer):
+    """One method per grammar rule or alias: children in, AST node out."""
+
+    # ---- top level
+    def start(self, items):
+        return ast.Module([i for i in items if i is not None])
+
+    def empty_external(self, _):
+        return None
+
+    def struct_only(self, c):
+        return c[0]
+
+    def qualifiers(self, toks):
+        return _Quals(str(t) for t in toks)
+
+    def named_type(self, c):
+        tok = c[0]
+        return ast.TypeRef(str(tok), _span(tok))
+
+    def template_type(self, c):
+        outer, _lt, inner, _gt = c
+        return ast.TypeRef(f"{outer}<{inner.name}>", _join(outer, _gt))
+
+    def struct_def(self, c):
+        close = c[-1]
+        c = [x for x in c if not (isinstance(x, Token) and x.type in ("LBRACE", "RBRACE"))]
+        kw = c[0]
+        name_tok = c[1] if len(c) > 1 and isinstance(c[1], Token) else None
+        fields = [f for group in c[2 if name_tok else 1:] for f in group]
+        sd = ast.StructDef(str(name_tok) if name_tok else None, fields, _join(kw, name_tok or kw))
+        sd.end = close.end_pos if isinstance(close, Token) else sd.span.end
+        return ast.TypeRef(sd.name or "<anonymous>", sd.span, struct=sd)
+
+    struct_redef = struct_def
+
+    def struct_ref(self, c):
+        return ast.TypeRef(str(c[1]), _span(c[1]))
+
+    def field(self, c):
+        _quals, (tref, *decls) = _split_quals(c)
+        return [ast.Field(tref, name, span, dims, sem) for (name, span, dims, sem) in decls]
+
+    def field_declarator(self, c):
+        name = c[0]
+        dims = [d for d in c[1:] if isinstance(d, _Dim)]
+        sem = next((d for d in c[1:] if isinstance(d, ast.Semantic)), None)
+        return (str(name), _span(name), [d.expr for d in dims], sem)
+
+    def array_suffix(self, c):
+        return _Dim(c[0] if c else None)
+
+    def semantic(self, c):
+        return ast.Semantic(str(c[0]).upper(), _span(c[0]))
+
+    def semantic_call(self, c):
+        return ast.Semantic(str(c[0]).upper(), _join(c[0], c[1]), str(c[1]))
+
+    def semantic_dotted(self, c):
+        return ast.Semantic(f"{c[0]}.{c[1]}".upper(), _join(c[0], c[1]))
+
+    def semantic_indexed(self, c):
+        return ast.Semantic(str(c[0]).upper(), _join(c[0], c[1]), str(c[1]))
+
+    def initializer(self, c):
+        return _Init(c[1])
+
+    def init_list(self, c):
+        items = [i for i in c if i is not None and not isinstance(i, Token)]
+        return ast.InitList(_join(*items) if items else Span(0, 0), items)
+
+    def annotation(self, c):
+        return ast.Annotation([i for i in c[1:-1]], _join(c[0], c[-1]))
+
+    def annotation_item(self, c):
+        return (str(c[0]), str(c[1]), c[3])
+
+    def string_value(self, c):
+        return "".join(str(t)[1:-1] for t in c)
+
+    def signed_value(self, c):
+        lit = c[1]
+        return -lit.value if str(c[0]) == "-" else lit.value
+
+    def annotation_list(self, c):
+        return [v.value if isinstance(v, ast.Literal) else v for v in c
+                if v is not None and not (isinstance(v, Token) and v.type in ("LBRACE", "RBRACE"))]
+
+    annotation_ctor = annotation_list
+
+    def declarator(self, c):
+        name = c[0]
+        dims = [d.expr for d in c[1:] if isinstance(d, _Dim)]
+        sem = next((d for d in c[1:] if isinstance(d, ast.Semantic)), None)
+        ann = next((d for d in c[1:] if isinstance(d, ast.Annotation)), None)
+        init = next((d.value for d in c[1:] if isinstance(d, _Init)), None)
+        return ast.VarDecl(span=_span(name), qualifiers=[], type=None, name=str(name), name_span=_span(name),
+                           dims=dims, semantic=sem, annotation=ann, init=init)
+
+    def _decls(self, c):
+        quals, (tref, *decls) = _split_quals(c)
+        for d in decls:
+            d.qualifiers = quals
+            d.type = tref
+            d.span = _join(tref, d.name_span, d.init)
+        return quals, tref, decls
+
+    def global_decl(self, c):
+        _q, tref, decls = self._decls(c)
+        return ast.GlobalDecl(decls, _join(tref, *decls), tref.struct)
+
+    def local_decl(self, c):
+        _q, tref, decls = self._decls(c)
+        return ast.DeclStmt(_join(tref, *decls), decls, tref.struct)
+
+    def local_struct(self, c):
+        tref = c[0]
+        return ast.DeclStmt(tref.span, [], tref.struct)
+
+    def typedef(self, c):
+        kw = c[0]
+        _quals, (tref, name, *dims) = _split_quals(c[1:])
+        return ast.Typedef(tref, str(name), [d.expr for d in dims], _join(kw, name))
+
+    def function(self, c):
+        quals, (ret, name, params, *rest) = _split_quals(c)
+        sem = next((d for d in rest if isinstance(d, ast.Semantic)), None)
+        body = rest[-1] if rest and isinstance(rest[-1], ast.Block) else None
+        return ast.Function(quals, ret, str(name), _span(name), params, sem, body, _join(ret, name))
+
+    prototype = function
+
+    def params(self, c):
+        return [p for p in c if p is not None and not isinstance(p, _VoidParam)]
+
+    def param(self, c):
+        quals, (tref, name, *rest) = _split_quals(c)
+        dims = [d.expr for d in rest if isinstance(d, _Dim)]
+        sem = next((d for d in rest if isinstance(d, ast.Semantic)), None)
+        default = next((d.value for d in rest if isinstance(d, _Init)), None)
+        return ast.Param(quals, tref, str(name), _span(name), dims, sem, default)
+
+    def void_param(self, c):
+        return _VoidParam()
+
+    # ---- statements
+    def block(self, c):
+        open_, *body, close = c
+        body = [s for s in body if s is not None]
+        return ast.Block(_join(open_, close), body)
+
+    def expr_stmt(self, c):
+        return ast.ExprStmt(c[0].span, c[0])
+
+    def if_stmt(self, c):
+        return ast.If(_join(c[0], c[1]), c[1], c[2], None)
+
+    def if_else_stmt(self, c):
+        return ast.If(_join(c[0], c[1]), c[1], c[2], c[4])
+
+    def for_stmt(self, c):
+        return ast.For(_span(c[0]), c[1], c[2], c[3], c[4])
+
+    def for_init_expr(self, c):
+        return ast.ExprStmt(c[0].span, c[0])
+
+    def for_init_empty(self, c):
+        return None
+
+    def for_init(self, c):
+        return c[0]
+
+    def for_cond(self, c):
+        return c[0] if c else None
+
+    for_step = for_cond
+
+    def while_stmt(self, c):
+        return ast.While(_span(c[0]), c[1], c[2])
+
+    def do_stmt(self, c):
+        return ast.DoWhile(_span(c[0]), c[1], c[3])
+
+    def break_stmt(self, c):
+        return ast.Jump(_span(c[0]), "break")
+
+    def continue_stmt(self, c):
+        return ast.Jump(_span(c[0]), "continue")
+
+    def discard_stmt(self, c):
+        return ast.Jump(_span(c[0]), "discard")
+
+    def return_stmt(self, c):
+        value = c[1] if len(c) > 1 else None
+        return ast.Return(_join(c[0], value), value)
+
+    def empty_stmt(self, c):
+        return None
+
+    # ---- expressions
+    def comma(self, c):
+        left, right = c
+        items = (left.items if isinstance(left, ast.Comma) else [left]) + [right]
+        return ast.Comma(_join(left, right), items)
+
+    def assign(self, c):
+        target, op, value = c
+        return ast.Assign(_join(target, value), str(op), target, value)
+
+    def ternary(self, c):
+        cond, _q, a, b = c
+        return ast.Ternary(_join(cond, b), cond, a, b)
+
+    def binary(self, c):
+        left, op, right = c
+        return ast.Binary(_join(left, right), str(op), left, right)
+
+    def unary(self, c):
+        op, operand = c
+        return ast.Unary(_join(op, operand), str(op), operand)
+
+    def pre_incdec(self, c):
+        op, operand = c
+        return ast.Unary(_join(op, operand), str(op) + "pre", operand)
+
+    def post_incdec(self, c):
+        operand, op = c
+        return ast.Unary(_join(operand, op), str(op) + "post", operand)
+
+    def cast(self, c):
+        tref, *dims, operand = c
+        return ast.Cast(_join(tref, operand), tref, [d.expr for d in dims], operand)
+
+    def index(self, c):
+        return ast.Index(_join(c[0], c[1]), c[0], c[1])
+
+    def member(self, c):
+        base, name = c
+        return ast.Member(_join(base, name), base, str(name), _span(name))
+
+    def call(self, c):
+        name, args = c
+        return ast.Call(_join(name, *args), str(name), args, _span(name))
+
+    def method_call(self, c):
+        base, name, args = c
+        return ast.Call(_join(base, name, *args), str(name), args, _span(name), method_of=base)
+
+    def construct(self, c):
+        name, args = c
+        tref = ast.TypeRef(str(name), _span(name))
+        return ast.Construct(_join(name, *args), tref, args)
+
+    def bound_arg(self, c):
+        return c[0]
+
+    def args(self, c):
+        return [a for a in c if a is not None]
+
+    def name(self, c):
+        return ast.Name(_span(c[0]), str(c[0]))
+
+    def paren(self, c):
+        return c[0]
+
+    def float_lit(self, c):
+        text = str(c[0])
+        body = text.rstrip(_FLOAT_SUFFIX)
+        return ast.Literal(_span(c[0]), "float", float(body), text)
+
+    def int_lit(self, c):
+        text = str(c[0])
+        body = text.rstrip("uU")
+        if body.lower().startswith("0x"):
+            value = int(body, 16)
+        elif len(body) > 1 and body.startswith("0") and body.isdigit() and all(ch in "01234567" for ch in body):
+            value = int(body, 8)
+        else:
+            value = int(body)
+        return ast.Literal(_span(c[0]), "int", value, text)
+
+    def bool_lit(self, c):
+        return ast.Literal(_span(c[0]), "bool", str(c[0]) == "true", str(c[0]))
+
+
+class _Quals(list):
+    pass
+
+
+def _split_quals(children):
+    if children and isinstance(children[0], _Quals):
+        return list(children[0]), children[1:]
+    return [], children
+
+
+class _Dim:
+    __slots__ = ("expr",)
+
+    def __init__(self, expr):
+        self.expr = expr
+
+
+class _Init:
+    __slots__ = ("value",)
+
+    def __init__(self, value):
+        self.value = value
+
+
+class _VoidParam:
+    __slots__ = ()
+
+
+def _cache_path() -> str:
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    folder = os.path.join(base, "cg2glsl")
+    try:
+        os.makedirs(folder, exist_ok=True)
+        if os.access(folder, os.W_OK):
+            return os.path.join(folder, f"grammar-{_grammar_stamp()}.lark-cache")
+    except OSError:
+        pass
+    return os.path.join(tempfile.gettempdir(), f"cg2glsl-grammar-{_grammar_stamp()}.lark-cache")
+
+
+def _grammar_stamp() -> str:
+    import hashlib
+    import lark
+    h = hashlib.sha1(GRAMMAR.read_bytes())
+    h.update(lark.__version__.encode())
+    h.update(sys.version.encode())
+    return h.hexdigest()[:12]
+
+
+_PARSER: Lark | None = None
+
+
+def get_parser() -> Lark:
+    global _PARSER
+    if _PARSER is None:
+        _PARSER = Lark(
+            GRAMMAR.read_text(), parser="lalr", lexer=CgLexer, transformer=_Build(),
+            cache=_cache_path(), maybe_placeholders=False,
+        )
+    return _PARSER
+
+
+# What a human calls the terminals the parser expected.
+_TERMINAL_NAMES = {
+    "_SEMI": "';'", "_COMMA": "','", "_COLON": "':'", "_DOT": "'.'", "_LBRACKET": "'['",
+    "_RBRACKET": "']'", "_LPAREN": "'('", "_RPAREN": "')'", "LBRACE": "'{'", "RBRACE": "'}'",
+    "IDENT": "identifier", "TYPE_NAME": "type name", "FLOAT_LIT": "number", "INT_LIT": "number",
+    "EQUALS": "'='", "ASSIGN_OP": "assignment operator", "STRING": "string",
+    "QUALIFIER": "qualifier", "$END": "end of input",
+}
+
+
+def _describe_expected(expected) -> str:
+    names = sorted({_TERMINAL_NAMES.get(e, e.lower() if e.isupper() else e) for e in expected})
+    # Keep the message short: the few tokens people actually forget come first.
+    preferred = [n for n in ("';'", "')'", "'}'", "']'", "identifier", "type name") if n in names]
+    rest = [n for n in names if n not in preferred]
+    shown = preferred + rest
+    if len(shown) > 6:
+        shown = shown[:6] + ["..."]
+    return ", ".join(shown)
+
+
+def _describe_token(tok: Token) -> str:
+    if tok.type == "$END":
+        return "end of input"
+    return f"'{tok}'"
+
+
+def parse(text: str, sink: Sink) -> ast.Module | None:
+    """Parse preprocessed Cg text. Reports syntax errors into `sink`; None if any."""
+    parser = get_parser()
+    # Lex up front: lexical errors get their own message, and the parser then
+    # only sees well-formed tokens (interactive recovery needs that).
+    comments: list[tuple[int, str]] = []
+    try:
+        tokens = list(tokenize(text, comments=comments))
+    except LexError as e:
+        sink.error(Span(e.pos, e.pos + e.length), str(e), code="syntax")
+        return None
+    module = _parse_tokens(parser, tokens, text, sink)
+    if module is not None:
+        module.comments = comments
+    return module
+
+
+def _parse_tokens(parser: Lark, tokens: list[Token], text: str, sink: Sink) -> ast.Module | None:
+    errors = 0
+    interactive = parser.parse_interactive("")
+    i = 0
+    n = len(tokens)
+    while True:
+        tok = tokens[i] if i < n else None
+        try:
+            if tok is None:
+                result = interactive.feed_eof()
+                return None if errors else result
+            interactive.feed_token(tok)
+            i += 1
+        except UnexpectedToken as e:
+            errors += 1
+            expected = _describe_expected(e.accepts or e.expected)
+            if tok is None or tok.type == "$END":
+                end = len(text.rstrip())
+                sink.error(Span(max(0, end - 1), end), f"unexpected end of input; expected {expected}", code="syntax")
+                return None
+            sink.error(_span(tok), f"syntax error: unexpected {_describe_token(tok)}; expected {expected}", code="syntax")
+            # Recover: skip to the end of the current statement or declaration,
+            # then restart from a clean parser state at the top level.
+            i = _resync(tokens, i)
+            if i >= n:
+                return None
+            interactive = parser.parse_interactive("")
+        except UnexpectedInput as e:  # pragma: no cover - the lexer catches characters first
+            sink.error(Span(0, 0), f"syntax error: {e}", code="syntax")
+            return None
+
+
+def _resync(tokens: list[Token], i: int) -> int:
+    """Index of the first token after the declaration that contains tokens[i]."""
+    # Walk back to the start of this top-level item: brace depth 0.
+    depth = 0
+    for j in range(i):
+        t = tokens[j].type
+        if t == "LBRACE":
+            depth += 1
+        elif t == "RBRACE":
+            depth = max(0, depth - 1)
+    # Skip forward until we are back at depth 0 after a ';' or '}'.
+    n = len(tokens)
+    j = i
+    while j < n:
+        t = tokens[j].type
+        if t == "LBRACE":
+            depth += 1
+        elif t == "RBRACE":
+            depth -= 1
+            if depth <= 0:
+                j += 1
+                # a struct's closing brace is followed by ';'
+                if j < n and tokens[j].type == "_SEMI":
+                    j += 1
+                return j
+        elif t == "_SEMI" and depth == 0:
+            return j + 1
+        j += 1
+    return n

@@ -1,0 +1,1 @@
+"""Data tables: the Cg standard library, binding semantics, GLSL reserved words."""

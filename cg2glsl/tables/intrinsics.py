@@ -1,0 +1,153 @@
+"""The Cg standard library as a table.
+
+Each row is one overload family, written with shape patterns the way
+glslang's hlslParseables writes HLSL's intrinsics:
+
+    gF   float scalar or vector; every gF of a row has the same size N
+    gI   int scalar or vector (size N)     gB  bool scalar or vector (size N)
+    gN   any numeric scalar or vector (size N; float, int or bool)
+    F    float scalar                       I   int scalar
+    F2 F3 F4 (I2 ...)  fixed-size vectors
+    Mq   square float matrix (size bound across the row)
+    S1 S2 S3 SC SR SA1 SA2  samplers 1D, 2D, 3D, CUBE, RECT, 1DARRAY, 2DARRAY
+    V    void (results only)
+    &x   an `out` parameter of pattern x
+
+`emit` says how the call prints in GLSL: a template over the arguments
+({0}, {1}, ...; {T} is the result's GLSL type, {T0} argument 0's), keyed by
+target family where targets differ, or the name of a helper function in
+HELPERS that the writer emits once per type that uses it. `mul` and the
+texture functions have dedicated rows below; the writer reads them too.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+
+@dataclass(frozen=True)
+class Intrinsic:
+    name: str
+    params: tuple[str, ...]
+    result: str
+    emit: object                        # str template, or {target_family: template}
+    stages: str = "vf"                  # "f": fragment only (ddx/ddy, clip, discard-like)
+    helper: str | None = None           # key into HELPERS, emitted on use
+    min_version: dict = field(default_factory=dict)   # target family -> note when unavailable
+    note: str = ""
+
+
+def _rows():
+    R = []
+
+    def add(name, params, result, emit, **kw):
+        R.append(Intrinsic(name, tuple(params.split()) if params else (), result, emit, **kw))
+
+    # ---- same name, same meaning in GLSL
+    for fn in ("sin", "cos", "tan", "asin", "acos", "exp", "exp2", "log", "log2", "sqrt",
+               "floor", "ceil", "radians", "degrees", "normalize"):
+        add(fn, "gF", "gF", f"{fn}({{0}})")
+    add("atan", "gF", "gF", "atan({0})")
+    add("abs", "gF", "gF", "abs({0})")
+    add("abs", "gI", "gI", {"110": "int(abs(float({0})))", "*": "abs({0})"})
+    add("sign", "gF", "gF", "sign({0})")
+    add("sign", "gI", "gI", {"110": "{T}(sign({T0f}({0})))", "*": "sign({0})"})
+    add("pow", "gF gF", "gF", "pow({0}, {1})")
+    add("min", "gF gF", "gF", "min({0}, {1})")
+    add("max", "gF gF", "gF", "max({0}, {1})")
+    add("min", "gI gI", "gI", {"110": "{T}(min({T0f}({0}), {T0f}({1})))", "*": "min({0}, {1})"})
+    add("max", "gI gI", "gI", {"110": "{T}(max({T0f}({0}), {T0f}({1})))", "*": "max({0}, {1})"})
+    add("clamp", "gF gF gF", "gF", "clamp({0}, {1}, {2})")
+    add("clamp", "gI gI gI", "gI", {"110": "{T}(clamp({T0f}({0}), {T0f}({1}), {T0f}({2})))",
+                                   "*": "clamp({0}, {1}, {2})"})
+    add("step", "gF gF", "gF", "step({0}, {1})")
+    add("smoothstep", "gF gF gF", "gF", "smoothstep({0}, {1}, {2})")
+    add("length", "gF", "F", "length({0})")
+    add("distance", "gF gF", "F", "distance({0}, {1})")
+    add("dot", "gF gF", "F", "dot({0}, {1})")
+    add("dot", "gI gI", "I", "int(dot({T0f}({0}), {T0f}({1})))")
+    add("cross", "F3 F3", "F3", "cross({0}, {1})")
+    add("reflect", "gF gF", "gF", "reflect({0}, {1})")
+    add("refract", "gF gF F", "gF", "refract({0}, {1}, {2})")
+    add("faceforward", "gF gF gF", "gF", "faceforward({0}, {1}, {2})")
+    add("fwidth", "gF", "gF", "fwidth({0})", stages="f")
+    add("ddx", "gF", "gF", "dFdx({0})", stages="f")
+    add("ddy", "gF", "gF", "dFdy({0})", stages="f")
+
+    # ---- renamed
+    add("lerp", "gF gF gF", "gF", "mix({0}, {1}, {2})")
+    add("frac", "gF", "gF", "fract({0})")
+    add("rsqrt", "gF", "gF", "inversesqrt({0})")
+    add("atan2", "gF gF", "gF", "atan({0}, {1})")
+    add("saturate", "gF", "gF", "clamp({0}, 0.0, 1.0)")
+
+    # ---- Cg meaning differs from GLSL's nearest function: helpers
+    add("fmod", "gF gF", "gF", "cg_fmod({0}, {1})", helper="fmod",
+        note="sign of x, like C's fmod; GLSL's mod() takes the sign of y")
+    add("log10", "gF", "gF", "(log2({0}) * 0.30102999566398120)")
+    add("round", "gF", "gF", {"110": "floor({0} + 0.5)", "*": "roundEven({0})"},
+        note="round-to-nearest-even on profiles newer than fp40, as the Cg manual says; 110: halves round up")
+    add("trunc", "gF", "gF", {"110": "cg_trunc({0})", "*": "trunc({0})"}, helper="trunc")
+    add("lit", "F F F", "F4", "cg_lit({0}, {1}, {2})", helper="lit")
+    add("sincos", "gF &gF &gF", "V", "cg_sincos({0}, {1}, {2})", helper="sincos")
+    add("modf", "gF &gF", "gF", "cg_modf({0}, {1})", helper="modf")
+    add("frexp", "gF &gF", "gF", "cg_frexp({0}, {1})", helper="frexp")
+    add("ldexp", "gF gF", "gF", "({0} * exp2({1}))")
+    add("isnan", "gF", "gB", {"110": "cg_isnan({0})", "*": "isnan({0})"}, helper="isnan")
+    add("isinf", "gF", "gB", {"110": "cg_isinf({0})", "*": "isinf({0})"}, helper="isinf")
+    add("isfinite", "gF", "gB", "cg_isfinite({0})", helper="isfinite")
+    add("sinh", "gF", "gF", {"110": "cg_sinh({0})", "*": "sinh({0})"}, helper="sinh")
+    add("cosh", "gF", "gF", {"110": "cg_cosh({0})", "*": "cosh({0})"}, helper="cosh")
+    add("tanh", "gF", "gF", {"110": "cg_tanh({0})", "*": "tanh({0})"}, helper="tanh")
+    add("any", "gN", "B", "cg_any")        # writer: scalar -> bool(x); vector -> any(bvecN(x))
+    add("all", "gN", "B", "cg_all")
+    add("clip", "gF", "V", "cg_clip", stages="f")   # writer: if (any(lessThan(x, 0))) discard;
+
+    # ---- matrices (Cg row-major meaning; GLSL matrix columns hold Cg rows)
+    add("determinant", "Mq", "F", {"110": "cg_determinant({0})", "*": "determinant({0})"}, helper="determinant")
+    add("transpose", "M", "Mt", {"110": "cg_transpose({0})", "*": "transpose({0})"}, helper="transpose")
+    return R
+
+
+INTRINSICS: list[Intrinsic] = _rows()
+
+# mul(): every vector/matrix form. GLSL sees the transposes of Cg's matrices,
+# so each Cg product reverses its operands.
+MUL_FORMS = {
+    ("matrix", "vector"): "({1} * {0})",     # mul(M, v): v as a column, M's rows dotted with v
+    ("vector", "matrix"): "({1} * {0})",     # mul(v, M): v as a row
+    ("matrix", "matrix"): "({1} * {0})",     # mul(A, B) = A.B  ->  B^T.A^T in GLSL's view
+    ("vector", "vector"): "dot({0}, {1})",
+    ("scalar", "any"): "({0} * {1})",
+}
+
+# ---- textures ----------------------------------------------------------------
+# (Cg name, sampler kind, coordinate size, form) -> GLSL
+#   form: plain | proj | lod | bias | grad | shadow | shadow_proj | size | fetch
+# Cg rule (Reference Manual, tex2D): one coordinate more than the texture has
+# dimensions is a shadow comparison; tex*proj divides by the last component.
+TEXTURE_DIMS = {"1D": 1, "2D": 2, "3D": 3, "CUBE": 3, "RECT": 2, "1DARRAY": 2, "2DARRAY": 3}
+
+TEXTURE_FUNCS = {}
+for _kind in ("1D", "2D", "3D", "CUBE", "RECT", "1DARRAY", "2DARRAY"):
+    _suffix = _kind
+    TEXTURE_FUNCS[f"tex{_suffix}"] = (_kind, "plain")
+    TEXTURE_FUNCS[f"tex{_suffix}proj"] = (_kind, "proj")
+    TEXTURE_FUNCS[f"tex{_suffix}lod"] = (_kind, "lod")
+    TEXTURE_FUNCS[f"tex{_suffix}bias"] = (_kind, "bias")
+    TEXTURE_FUNCS[f"tex{_suffix}size"] = (_kind, "size")
+    TEXTURE_FUNCS[f"tex{_suffix}fetch"] = (_kind, "fetch")
+
+# Legacy (GLSL 1.10) names per sampler kind.
+LEGACY_TEXTURE = {"1D": "texture1D", "2D": "texture2D", "3D": "texture3D", "CUBE": "textureCube",
+                  "RECT": "texture2DRect"}
+LEGACY_SHADOW = {"1D": "shadow1D", "2D": "shadow2D", "RECT": "shadow2DRect"}
+
+def by_name() -> dict[str, list[Intrinsic]]:
+    table: dict[str, list[Intrinsic]] = {}
+    for row in INTRINSICS:
+        table.setdefault(row.name, []).append(row)
+    return table
+
+
+INTRINSICS_BY_NAME = by_name()
+ALL_NAMES = set(INTRINSICS_BY_NAME) | {"mul"} | set(TEXTURE_FUNCS)

@@ -1,0 +1,1 @@
+"""External tools: glslangValidator (and, for tests and comparisons only, cgc)."""

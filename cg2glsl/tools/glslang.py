@@ -1,0 +1,121 @@
+"""Run glslangValidator on generated GLSL and parse its messages.
+
+Many shaders go through one process: starting glslangValidator costs more
+than validating a shader, so batch translation validates everything in one
+call. Messages come back as (line, severity, text) for the writer's line map
+to turn into Cg source positions.
+"""
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+from dataclasses import dataclass, field
+
+DEFAULT_TIMEOUT = 30.0
+STAGE_EXT = {"vertex": "vert", "fragment": "frag"}
+_MSG = re.compile(r"^(ERROR|WARNING): (?:(\d+):(\d+): )?(.*)$")
+
+
+class ValidatorMissing(Exception):
+    pass
+
+
+@dataclass
+class Message:
+    severity: str            # "error" | "warning"
+    line: int | None         # 1-based line in the GLSL text
+    text: str
+
+
+@dataclass
+class Validation:
+    ok: bool
+    messages: list[Message] = field(default_factory=list)
+    failure: str | None = None     # the tool itself failed (timeout, crash)
+
+
+def find_validator() -> str | None:
+    return os.environ.get("CG2GLSL_GLSLANG") or shutil.which("glslangValidator")
+
+
+def validate(stage: str, text: str, *, timeout: float = DEFAULT_TIMEOUT) -> Validation:
+    return validate_many([(stage, text)], timeout=timeout)[0]
+
+
+def validate_many(items: list[tuple[str, str]], *, timeout: float = DEFAULT_TIMEOUT) -> list[Validation]:
+    """Validate several (stage, GLSL text) pairs with one glslangValidator process."""
+    tool = find_validator()
+    if tool is None:
+        raise ValidatorMissing("glslangValidator not found: install it (Debian/Ubuntu: apt-get install "
+                               "glslang-tools) or pass --no-validate")
+    if not items:
+        return []
+    with tempfile.TemporaryDirectory(prefix="cg2glsl-") as tmp:
+        names = []
+        for i, (stage, text) in enumerate(items):
+            name = os.path.join(tmp, f"s{i}.{STAGE_EXT[stage]}")
+            with open(name, "w", encoding="utf-8") as fh:
+                fh.write(text)
+            names.append(name)
+        try:
+            proc = subprocess.run([tool, *names], capture_output=True, text=True, timeout=timeout)
+        except subprocess.TimeoutExpired:
+            return [Validation(False, failure=f"glslangValidator timed out after {timeout:g} s") for _ in items]
+        except OSError as e:
+            return [Validation(False, failure=f"glslangValidator could not run: {e}") for _ in items]
+        return _split(proc.stdout + proc.stderr, names, proc.returncode)
+
+
+def _split(output: str, names: list[str], returncode: int) -> list[Validation]:
+    results = {n: Validation(True) for n in names}
+    current = None
+    for raw in output.splitlines():
+        line = raw.strip()
+        if line in results:
+            current = results[line]
+            continue
+        if current is None:
+            continue
+        m = _MSG.match(line)
+        if m:
+            sev = m.group(1).lower()
+            text = m.group(4).strip()
+            if sev == "error" and ("compilation terminated" in text or "compilation errors" in text):
+                current.ok = False
+                continue
+            ln = int(m.group(3)) if m.group(3) else None
+            current.messages.append(Message(sev, ln, text))
+            if sev == "error":
+                current.ok = False
+    if returncode not in (0, 2) and all(r.ok for r in results.values()):
+        for r in results.values():
+            r.ok = False
+            r.failure = f"glslangValidator exited with status {returncode}"
+    return [results[n] for n in names]
+
+
+def link(vertex: str, fragment: str, *, timeout: float = DEFAULT_TIMEOUT) -> Validation:
+    """Compile and link a vertex and a fragment shader together (`glslangValidator -l`)."""
+    tool = find_validator()
+    if tool is None:
+        raise ValidatorMissing("glslangValidator not found")
+    with tempfile.TemporaryDirectory(prefix="cg2glsl-") as tmp:
+        v = os.path.join(tmp, "s.vert")
+        f = os.path.join(tmp, "s.frag")
+        with open(v, "w") as fh:
+            fh.write(vertex)
+        with open(f, "w") as fh:
+            fh.write(fragment)
+        try:
+            proc = subprocess.run([tool, "-l", v, f], capture_output=True, text=True, timeout=timeout)
+        except subprocess.TimeoutExpired:
+            return Validation(False, failure=f"glslangValidator timed out after {timeout:g} s")
+        msgs = []
+        for raw in (proc.stdout + proc.stderr).splitlines():
+            m = _MSG.match(raw.strip())
+            if m and "compilation terminated" not in m.group(4):
+                msgs.append(Message(m.group(1).lower(), int(m.group(3)) if m.group(3) else None, m.group(4).strip()))
+        return Validation(proc.returncode == 0, msgs)

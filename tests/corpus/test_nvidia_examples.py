@@ -1,0 +1,70 @@
+"""Corpus: every vertex and fragment program of NVIDIA's OpenGL examples.
+
+Read from the installed Debian package nvidia-cg-doc (never copied into this
+repository); the manifest nvidia_examples.toml lists file, entry and stage
+of each program. Each translates for 110, 330 and 300es and the output
+passes glslangValidator. Known, diagnosed exceptions are listed in
+EXPECTED_UNSUPPORTED with their reason: they must fail with exactly a clear
+"unsupported" diagnostic, never silently.
+"""
+from __future__ import annotations
+
+import os
+import tomllib
+from pathlib import Path
+
+import pytest
+
+from cg2glsl.compiler import Source, attach_validation
+from cg2glsl.diagnostics import render
+from cg2glsl.tools import glslang
+
+from conftest import needs_glslang
+
+EXAMPLES = Path(os.environ.get("CG2GLSL_CG_EXAMPLES", "/usr/share/doc/nvidia-cg-doc/examples/OpenGL"))
+MANIFEST = tomllib.loads((Path(__file__).parent / "nvidia_examples.toml").read_text())
+TARGETS = ["110", "330", "300es"]
+
+# (file, entry, target): why GLSL of that target cannot express the program
+EXPECTED_UNSUPPORTED = {
+    ("advanced/texture_array/texture_array.cg", "choose_decal", "110"):
+        "texture arrays need GLSL 1.30 (EXT_texture_array is unknown to glslang)",
+}
+
+
+def programs():
+    for p in MANIFEST["program"]:
+        if p["kind"] == "cg" and p["stage"] in ("vertex", "fragment"):
+            yield pytest.param(p, id=f"{p['file']}:{p['entry']}")
+
+
+pytestmark = [pytest.mark.corpus,
+              pytest.mark.skipif(not EXAMPLES.is_dir(), reason=f"NVIDIA examples not installed at {EXAMPLES} "
+                                 "(Debian non-free: nvidia-cg-doc)")]
+
+
+@needs_glslang
+@pytest.mark.parametrize("program", list(programs()))
+def test_translates_and_validates(program):
+    path = EXAMPLES / program["file"]
+    src = Source(path.read_text(errors="replace"), str(path))
+    results = src.translate_targets(program["entry"], TARGETS, stage=program["stage"])
+    ok = [r for r in results if r.ok]
+    for r, v in zip(ok, glslang.validate_many([(r.stage, r.glsl) for r in ok])):
+        attach_validation(r, v)
+    for r in results:
+        key = (program["file"], program["entry"], r.target)
+        text = "\n".join(render(d, r.line_map) for d in r.diagnostics)
+        if key in EXPECTED_UNSUPPORTED:
+            assert not r.ok and any(d.code == "unsupported" for d in r.diagnostics), text
+            continue
+        assert r.ok, f"GLSL {r.target}:\n{text}"
+        assert r.stage == program["stage"]
+
+
+def test_manifest_covers_every_cg_file():
+    if not EXAMPLES.is_dir():
+        pytest.skip("examples not installed")
+    listed = {p["file"] for p in MANIFEST["program"]}
+    on_disk = {str(f.relative_to(EXAMPLES)) for sub in ("basic", "advanced") for f in (EXAMPLES / sub).rglob("*.cg")}
+    assert on_disk <= listed, sorted(on_disk - listed)

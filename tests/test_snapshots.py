@@ -1,0 +1,59 @@
+"""Snapshot tests: tests/in/<name>.cg -> tests/out/<target>/<name>.<entry>.<vert|frag>.
+
+Each input may have a <name>.toml beside it:
+    entries = [["main", "fragment"], ["vmain", "vertex"]]   # default: [["main", <inferred>]]
+    targets = ["110", "330", "300es"]                        # default: these three
+    defines = {NAME = "1"}
+Every snapshot is also run through glslangValidator. `pytest --update-snapshots`
+rewrites them; CG2GLSL_SNAPSHOT=<substring> runs only matching inputs.
+"""
+from __future__ import annotations
+
+import os
+import tomllib
+from pathlib import Path
+
+import pytest
+
+from cg2glsl.compiler import Source
+from cg2glsl.diagnostics import render
+from cg2glsl.tools import glslang
+
+from conftest import needs_glslang
+
+HERE = Path(__file__).parent
+IN = HERE / "in"
+OUT = HERE / "out"
+DEFAULT_TARGETS = ["110", "330", "300es"]
+EXT = {"vertex": "vert", "fragment": "frag"}
+
+
+def cases():
+    filt = os.environ.get("CG2GLSL_SNAPSHOT", "")
+    for cg in sorted(IN.glob("*.cg")):
+        if filt not in cg.stem:
+            continue
+        cfg_path = cg.with_suffix(".toml")
+        cfg = tomllib.loads(cfg_path.read_text()) if cfg_path.exists() else {}
+        for entry, stage in cfg.get("entries", [["main", None]]):
+            for target in cfg.get("targets", DEFAULT_TARGETS):
+                yield pytest.param(cg, entry, stage, target, cfg.get("defines", {}),
+                                   id=f"{cg.stem}.{entry}.{target}")
+
+
+@needs_glslang
+@pytest.mark.parametrize("cg,entry,stage,target,defines", list(cases()))
+def test_snapshot(cg, entry, stage, target, defines, update_snapshots):
+    src = Source(cg.read_text(), str(cg.relative_to(HERE.parent)), defines=defines)
+    r = src.translate(entry, stage=stage, target=target)
+    messages = "\n".join(render(d, r.line_map) for d in r.diagnostics)
+    assert r.ok, messages
+    v = glslang.validate(r.stage, r.glsl)
+    assert v.ok, "\n".join(f"{m.line}: {m.text}" for m in v.messages) + "\n" + r.glsl
+    out = OUT / target / f"{cg.stem}.{entry}.{EXT[r.stage]}"
+    if update_snapshots or not out.exists():
+        if not update_snapshots and os.environ.get("CI"):
+            pytest.fail(f"missing snapshot {out}; run `make update-snapshots` and commit it")
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(r.glsl)
+    assert r.glsl == out.read_text(), f"{out} differs; run `make update-snapshots` if the change is intended"

@@ -24,6 +24,18 @@ demo: setup
 bench: setup
 	$(PY) -m benchmarks
 
+update-goldens: setup
+	$(PY) -m pytest -q tests/render --update-goldens
+
+compare-report: setup
+	$(PY) -m cg2glsl.compare.report
+
+fuzz: setup
+	$(PY) -m tests.fuzz.run --minutes 10
+
+bench-gpu: setup
+	$(PY) -m benchmarks.gpu
+
 update-snapshots: setup
 	$(PY) -m pytest -q tests/test_snapshots.py --update-snapshots
 

@@ -733,8 +733,6 @@ class Writer:
             self.need_helper(row.helper, e.args[0].ty)
         if row.name in ("ddx", "ddy", "fwidth") and self.prog.stage != "fragment":
             self.unsupported(e.span, f"{row.name}() is only available in fragment programs")
-        call_like = bool(_CALL_TEMPLATE.match(template))
-        args = [self.expr(a, PREC["="] if call_like else PREC["postfix"]) for a in e.args]
         t0 = e.args[0].ty if e.args else None
         fmt = {
             "T": self.type_name(e.ty, False) if isinstance(e.ty, Numeric) else "",
@@ -743,8 +741,15 @@ class Writer:
         text = template
         for k, v in fmt.items():
             text = text.replace("{" + k + "}", v)
-        text = re.sub(r"\{(\d)\}", lambda m: args[int(m.group(1))], text)
+        text = re.sub(r"\{(\d)\}", lambda m: self.template_arg(e.args[int(m.group(1))], text, m), text)
         return text, PREC["primary"]
+
+    def template_arg(self, arg, template, m):
+        """An argument at a call position of a template needs no parentheses; elsewhere it might."""
+        before = template[:m.start()].rstrip()
+        after = template[m.end():].lstrip()
+        in_call = before.endswith(("(", ",")) and after.startswith((")", ","))
+        return self.expr(arg, PREC["="] if in_call else PREC["postfix"])
 
     def mul(self, e, form):
         a, b = e.args
@@ -792,10 +797,10 @@ class Writer:
                 text = f"textureGrad({s}, {coord}, {dx}, {dy})"
             elif form == "proj":
                 text = f"textureProj({s}, {coord})"
-            elif form == "lod":
-                text = f"textureLod({s}, {cpost}.{sw}, {cpost}.w)"
-            elif form == "bias":
-                text = f"texture({s}, {cpost}.{sw}, {cpost}.w)"
+            elif form in ("lod", "bias"):
+                coords, last = self.split_coord(c, dims)
+                fn = "textureLod" if form == "lod" else "texture"
+                text = f"{fn}({s}, {coords}, {last})"
             if shadow:
                 text = f"vec4({text})"
             return text, PREC["primary"]
@@ -811,13 +816,32 @@ class Writer:
             return f"{base}GradARB({s}, {coord}, {dx}, {dy})", PREC["primary"]
         if form == "proj":
             return f"{base}Proj({s}, {coord})", PREC["primary"]
-        if form == "lod":
-            if stage_frag:
+        if form in ("lod", "bias"):
+            if form == "lod" and stage_frag:
                 self.require_extension("texture_lod_fragment", e)
-            return f"{base}Lod({s}, {cpost}.{sw}, {cpost}.w)", PREC["primary"]
-        if form == "bias":
-            return f"{base}({s}, {cpost}.{sw}, {cpost}.w)", PREC["primary"]
+            coords, last = self.split_coord(c, dims)
+            return f"{base}{'Lod' if form == 'lod' else ''}({s}, {coords}, {last})", PREC["primary"]
         raise AssertionError(form)
+
+    def split_coord(self, c, dims) -> tuple[str, str]:
+        """(the first `dims` components, the w component) of a float4 texture coordinate.
+
+        `tex2Dlod(s, float4(uv, 0, lod))` is the idiom: take its pieces rather
+        than swizzling the constructor twice."""
+        if isinstance(c, ast.Construct) and isinstance(c.ty, Numeric):
+            pieces, at = [], 0
+            for a in c.args:
+                pieces.append((at, a.ty.components, a))
+                at += a.ty.components
+            head = [a for start, n, a in pieces if start + n <= dims]
+            if sum(a.ty.components for a in head) == dims and pieces[-1][0] == 3 and pieces[-1][1] == 1:
+                if len(head) == 1:
+                    coords = self.expr(head[0], PREC["="])
+                else:
+                    coords = f"{glsl_vec(dims)}({', '.join(self.expr(a, PREC['=']) for a in head)})"
+                return coords, self.expr(pieces[-1][2], PREC["="])
+        cpost = self.expr(c, PREC["postfix"])
+        return f"{cpost}.{'xyzw'[:dims]}", f"{cpost}.w"
 
     def texture_1d_as_2d(self, e, form, shadow):
         """OpenGL ES has no 1D textures: the sampler is a 2D texture one texel high."""

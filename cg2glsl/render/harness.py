@@ -34,7 +34,10 @@ Conventions (the contract with the NumPy reference renderer):
   ``round(rgba_float * 255)``.
 * Blending ``'alpha'`` is glBlendFunc(SRC_ALPHA, ONE_MINUS_SRC_ALPHA) with FUNC_ADD on all
   four channels (so alpha' = a_s * a_s + a_d * (1 - a_s)), done on the float attachment,
-  i.e. on unclamped values.
+  i.e. on unclamped values.  Other modes: ``'alpha-separate'``, ``'premultiplied'``,
+  ``'additive'`` (see ``BLEND_MODES``), or an explicit ``(src_rgb, dst_rgb, src_alpha,
+  dst_alpha)`` tuple of GL factor names, e.g. ``scene.BLEND_ALPHA``
+  (glBlendFuncSeparate).
 """
 
 from __future__ import annotations
@@ -52,7 +55,7 @@ import numpy as np
 __all__ = [
     "RenderError", "RenderUnavailable", "ShaderError", "BindingError",
     "create_context", "get_context", "supported_targets",
-    "Program", "Mesh", "Texture", "RenderState", "RenderResult",
+    "Program", "Mesh", "Texture", "RenderState", "RenderResult", "BLEND_MODES", "blend_factors",
     "render", "render_fullscreen", "capture_vertex", "fullscreen_vertex_glsl",
 ]
 
@@ -238,10 +241,52 @@ class Texture:
     mipmaps: bool = False
 
 
+# Named blend modes -> (src_rgb, dst_rgb, src_alpha, dst_alpha) GL factor names.
+BLEND_MODES = {
+    # glBlendFunc(SRC_ALPHA, ONE_MINUS_SRC_ALPHA) on all four channels
+    "alpha": ("SRC_ALPHA", "ONE_MINUS_SRC_ALPHA", "SRC_ALPHA", "ONE_MINUS_SRC_ALPHA"),
+    # glBlendFuncSeparate(SRC_ALPHA, ONE_MINUS_SRC_ALPHA, ONE, ONE_MINUS_SRC_ALPHA)
+    "alpha-separate": ("SRC_ALPHA", "ONE_MINUS_SRC_ALPHA", "ONE", "ONE_MINUS_SRC_ALPHA"),
+    # premultiplied colour: glBlendFunc(ONE, ONE_MINUS_SRC_ALPHA)
+    "premultiplied": ("ONE", "ONE_MINUS_SRC_ALPHA", "ONE", "ONE_MINUS_SRC_ALPHA"),
+    "additive": ("ONE", "ONE", "ONE", "ONE"),
+}
+_BLEND_FACTOR_NAMES = frozenset({
+    "ZERO", "ONE", "SRC_COLOR", "ONE_MINUS_SRC_COLOR", "DST_COLOR", "ONE_MINUS_DST_COLOR",
+    "SRC_ALPHA", "ONE_MINUS_SRC_ALPHA", "DST_ALPHA", "ONE_MINUS_DST_ALPHA"})
+
+
+def blend_factors(blend) -> tuple | None:
+    """``RenderState.blend`` -> (src_rgb, dst_rgb, src_alpha, dst_alpha) factor names, or None.
+
+    Accepts None (blending off), a name of :data:`BLEND_MODES`, or an explicit tuple of 2
+    (same factors for colour and alpha) or 4 GL factor names (``"SRC_ALPHA"``, ...,
+    case-insensitive, optional ``GL_`` prefix).  Equation: FUNC_ADD.
+    """
+    if blend is None:
+        return None
+    if isinstance(blend, str):
+        try:
+            return BLEND_MODES[blend]
+        except KeyError:
+            raise BindingError(f"unknown blend mode {blend!r} (None, one of {sorted(BLEND_MODES)} "
+                               f"or a tuple of 2 or 4 GL factor names)") from None
+    try:
+        names = [str(f).upper().removeprefix("GL_") for f in blend]
+    except TypeError:
+        raise BindingError(f"blend must be None, a mode name or a factor tuple, got {blend!r}") from None
+    if len(names) == 2:
+        names = names * 2
+    bad = [n for n in names if n not in _BLEND_FACTOR_NAMES]
+    if len(names) != 4 or bad:
+        raise BindingError(f"blend factors {blend!r}: need 2 or 4 of {sorted(_BLEND_FACTOR_NAMES)}")
+    return tuple(names)
+
+
 @dataclass
 class RenderState:
     clear_color: Sequence[float] = (0.0, 0.0, 0.0, 1.0)
-    blend: str | None = None              # None | 'alpha'
+    blend: Any = None                     # None | mode name (BLEND_MODES) | 2/4 factor names
     depth_test: bool = False              # depth func LESS, cleared to clear_depth
     clear_depth: float = 1.0
     cull: str | None = None               # None | 'back' | 'front' (front face = CCW)
@@ -581,6 +626,11 @@ def _build_vao(ctx, prog, program: Program, mesh: Mesh, allow_missing: bool, res
         if attr is None:
             continue                   # inactive attribute
         loc = inp.get("location")
+        # GLSL 110 has no layout(location): the reflected number is the one a host would
+        # pass to glBindAttribLocation before linking; moderngl binds attributes by name,
+        # so only targets that state locations in the source are checked.
+        if program.target == "110" and "layout" not in program.glsl:
+            loc = None
         if loc is not None and int(attr.location) != int(loc):
             raise BindingError(f"vertex input {inp.get('name')!r} ({sem}): reflection says "
                                f"location {loc}, the linked program has {glsl!r} at "
@@ -676,12 +726,11 @@ def render(ctx, vertex: Program, fragment: Program, *, size=(64, 64), mesh: Mesh
         fbo.clear(*cc[:4], depth=state.clear_depth)
 
         ctx.disable(ctx.BLEND | ctx.DEPTH_TEST | ctx.CULL_FACE)
-        if state.blend == "alpha":
+        factors = blend_factors(state.blend)
+        if factors is not None:
             ctx.enable(ctx.BLEND)
-            ctx.blend_func = ctx.SRC_ALPHA, ctx.ONE_MINUS_SRC_ALPHA
+            ctx.blend_func = tuple(getattr(ctx, f) for f in factors)
             ctx.blend_equation = ctx.FUNC_ADD
-        elif state.blend is not None:
-            raise BindingError(f"unknown blend mode {state.blend!r} (None or 'alpha')")
         if state.depth_test:
             ctx.enable(ctx.DEPTH_TEST)
             ctx.depth_func = "<"

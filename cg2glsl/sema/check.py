@@ -119,6 +119,7 @@ class _Checker:
         self._order = 0
         self._struct_uid = 0
         self.struct_uses: set = set()        # types named inside checked function bodies
+        self.calls: dict = {}                 # FuncSym -> [(callee, call span)]
 
     # ---- diagnostics
     def error(self, span, msg, notes=None):
@@ -157,12 +158,37 @@ class _Checker:
                 self.check_function(f)
         if self.sink.has_errors:
             return None
-        used_funcs = sorted((f for fs in self.functions.values() for f in fs if f.checked),
-                            key=lambda f: f.order)
+        used_funcs = self.call_order(entry)
+        if used_funcs is None:
+            return None
         used_globals = [g for g in self.global_list if g.used]
         used_structs = self.used_structs(used_funcs, used_globals)
         return Program(self.module, entry, self.stage, used_funcs, used_structs, used_globals,
                        self.helpers, self.features, self.shadow_samplers, self.uses_discard)
+
+    def call_order(self, entry: FuncSym):
+        """Callees before callers (GLSL needs a function declared before its use), else source
+        order; None after reporting recursion, which neither Cg profiles nor GLSL allow."""
+        order: list[FuncSym] = []
+        state: dict = {}
+
+        def visit(f, path):
+            state[f] = "active"
+            for callee, span in sorted(self.calls.get(f, []), key=lambda c: c[0].order):
+                st = state.get(callee)
+                if st == "active":
+                    chain = " -> ".join(x.name for x in path + [callee])
+                    self.error(span, f"recursive call of '{callee.name}' ({chain}): Cg and GLSL have no recursion")
+                    return False
+                if st is None and not visit(callee, path + [callee]):
+                    return False
+            state[f] = "done"
+            order.append(f)
+            return True
+
+        if not visit(entry, [entry]):
+            return None
+        return order
 
     def infer_stage(self, entry: FuncSym) -> str:
         """vertex if the entry outputs POSITION; fragment if COLOR/DEPTH (or nothing)."""
@@ -573,6 +599,13 @@ class _Checker:
     # ---- conversions
     def convert(self, e, t):
         if e.ty == t:
+            return e
+        if isinstance(e, ast.Ternary) and isinstance(t, Numeric) and isinstance(e.ty, Numeric) \
+                and e.cond.ty.is_scalar and (e.ty.rows, e.ty.cols) == (t.rows, t.cols):
+            # `c ? 1 : 0` used as a float: convert the branches, not the result
+            e.then = self.convert(e.then, t)
+            e.other = self.convert(e.other, t)
+            e.ty = t
             return e
         if isinstance(e, ast.Literal) and isinstance(t, Numeric) and t.is_scalar:
             # fold literal conversions: 1 -> 1.0 in a float context
@@ -1037,6 +1070,12 @@ class _Checker:
         return ", ".join(str(a.ty) for a in e.args)
 
     def no_overload(self, e, candidates):
+        arities = {c.count(",") + 1 if "()" not in c else 0 for c in candidates}
+        if candidates and len(e.args) not in arities:
+            want = " or ".join(str(a) for a in sorted(arities))
+            self.error(e.name_span, f"'{e.name}' takes {want} argument{'s' if arities != {1} else ''}, "
+                       f"got {len(e.args)}", notes=[f"candidates: {', '.join(candidates)}"])
+            raise _Fail()
         self.error(e.name_span, f"no matching overload for '{e.name}({self.arg_list(e)})'",
                    notes=[f"candidates: {', '.join(candidates)}"] if candidates else None)
         raise _Fail()
@@ -1094,6 +1133,7 @@ class _Checker:
                 e.args[i] = self.coerce(a, p.type, a.span)
         e.target = f
         e.ty = f.ret
+        self.calls.setdefault(self.current, []).append((f, e.name_span))
         if not f.checked:
             self.worklist.append(f)
         return e

@@ -398,13 +398,23 @@ _TERMINAL_NAMES = {
     "IDENT": "identifier", "TYPE_NAME": "type name", "FLOAT_LIT": "number", "INT_LIT": "number",
     "EQUALS": "'='", "ASSIGN_OP": "assignment operator", "STRING": "string",
     "QUALIFIER": "qualifier", "$END": "end of input",
+    "ADD_OP": "'+'", "MUL_OP": "'*'", "BANG": "'!'", "TILDE": "'~'", "INCDEC": "'++'", "QUESTION": "'?'",
+    "OROR": "'||'", "ANDAND": "'&&'", "BAR": "'|'", "CARET": "'^'", "AMP": "'&'", "EQ_OP": "'=='",
+    "REL_OP": "'<='", "LANGLE": "'<'", "RANGLE": "'>'", "SHIFT_OP": "'<<'", "TRUE": "'true'",
+    "FALSE": "'false'", "IF": "'if'", "ELSE": "'else'", "FOR": "'for'", "WHILE": "'while'", "DO": "'do'",
+    "BREAK": "'break'", "CONTINUE": "'continue'", "RETURN": "'return'", "DISCARD": "'discard'",
+    "STRUCT": "'struct'", "TYPEDEF": "'typedef'",
 }
+# Tokens that say the most about what is missing, in the order people forget them.
+_PREFERRED = ("')'", "';'", "']'", "'}'", "identifier", "type name", "number", "','", "':'", "'{'", "'('")
 
 
 def _describe_expected(expected) -> str:
-    names = sorted({_TERMINAL_NAMES.get(e, e.lower() if e.isupper() else e) for e in expected})
+    names = sorted({_TERMINAL_NAMES.get(e, e.lower()) for e in expected})
     # Keep the message short: the few tokens people actually forget come first.
-    preferred = [n for n in ("';'", "')'", "'}'", "']'", "identifier", "type name") if n in names]
+    if "')'" in names and "';'" in names:
+        names = [n for n in names if n != "';'"]   # inside parentheses: ';' would be wrong anyway
+    preferred = [n for n in _PREFERRED if n in names]
     rest = [n for n in names if n not in preferred]
     shown = preferred + rest
     if len(shown) > 6:
@@ -435,64 +445,97 @@ def parse(text: str, sink: Sink) -> ast.Module | None:
     return module
 
 
+MAX_SYNTAX_ERRORS = 10
+
+
 def _parse_tokens(parser: Lark, tokens: list[Token], text: str, sink: Sink) -> ast.Module | None:
+    """Parse; on a syntax error, report it, drop the statement around it and parse again.
+
+    Re-parsing from the start after each error (at most MAX_SYNTAX_ERRORS
+    times) keeps recovery simple and exact: the parser never sees a state
+    that the grammar could not produce.
+    """
+    dropped = [False] * len(tokens)
     errors = 0
-    interactive = parser.parse_interactive("")
-    i = 0
-    n = len(tokens)
     while True:
-        tok = tokens[i] if i < n else None
+        live = [i for i, d in enumerate(dropped) if not d]
+        interactive = parser.parse_interactive("")
+        failed_at = None
         try:
-            if tok is None:
-                result = interactive.feed_eof()
-                return None if errors else result
-            interactive.feed_token(tok)
-            i += 1
+            for k, i in enumerate(live):
+                interactive.feed_token(tokens[i])
+            result = interactive.feed_eof()
+            return None if errors else result
         except UnexpectedToken as e:
+            tok = e.token
+            at_end = tok is None or tok.type == "$END"
+            if not at_end:
+                failed_at = live[k]
+            expected = e.accepts or e.expected
+            prev = tokens[live[k - 1]] if not at_end and k > 0 else (tokens[live[-1]] if live and at_end else None)
             errors += 1
-            expected = _describe_expected(e.accepts or e.expected)
-            if tok is None or tok.type == "$END":
-                end = len(text.rstrip())
-                sink.error(Span(max(0, end - 1), end), f"unexpected end of input; expected {expected}", code="syntax")
+            _report(sink, tok, prev, expected, text, at_end)
+            if at_end or errors >= MAX_SYNTAX_ERRORS:
+                if errors >= MAX_SYNTAX_ERRORS and not at_end:
+                    sink.error(_span(tok), f"too many syntax errors ({errors}); giving up", code="syntax")
                 return None
-            sink.error(_span(tok), f"syntax error: unexpected {_describe_token(tok)}; expected {expected}", code="syntax")
-            # Recover: skip to the end of the current statement or declaration,
-            # then restart from a clean parser state at the top level.
-            i = _resync(tokens, i)
-            if i >= n:
-                return None
-            interactive = parser.parse_interactive("")
         except UnexpectedInput as e:  # pragma: no cover - the lexer catches characters first
             sink.error(Span(0, 0), f"syntax error: {e}", code="syntax")
             return None
+        start, end = _statement_around(tokens, dropped, failed_at)
+        for j in range(start, end + 1):
+            dropped[j] = True
 
 
-def _resync(tokens: list[Token], i: int) -> int:
-    """Index of the first token after the declaration that contains tokens[i]."""
-    # Walk back to the start of this top-level item: brace depth 0.
+def _report(sink, tok, prev, expected, text, at_end):
+    if at_end:
+        end = len(text.rstrip())
+        exp = _describe_expected(expected)
+        sink.error(Span(max(0, end - 1), end), f"unexpected end of input; expected {exp}", code="syntax")
+        return
+    # The classic: a missing ';' at the end of a line. Point after the previous token.
+    if "_SEMI" in expected and prev is not None and "\n" in text[prev.end_pos:tok.start_pos]:
+        sink.error(Span(prev.end_pos, prev.end_pos + 1), f"expected ';' after {_describe_token(prev)}",
+                   code="syntax")
+        return
+    sink.error(_span(tok), f"syntax error: unexpected {_describe_token(tok)}; expected "
+               f"{_describe_expected(expected)}", code="syntax")
+
+
+def _statement_around(tokens, dropped, i):
+    """[start, end] token indexes of the statement or declaration holding tokens[i]."""
+    live = [j for j in range(len(tokens)) if not dropped[j]]
+    pos = live.index(i)
+    # start: just after the previous ';', '{' or '}'
+    k = pos - 1
+    while k >= 0 and tokens[live[k]].type not in ("_SEMI", "LBRACE", "RBRACE"):
+        k -= 1
+    start_k = k + 1
+    # end: the ';' that closes it at the same depth, a '}' that closes a block it
+    # opened, or just before a '}' that closes the enclosing block
     depth = 0
-    for j in range(i):
-        t = tokens[j].type
-        if t == "LBRACE":
-            depth += 1
-        elif t == "RBRACE":
-            depth = max(0, depth - 1)
-    # Skip forward until we are back at depth 0 after a ';' or '}'.
-    n = len(tokens)
-    j = i
-    while j < n:
-        t = tokens[j].type
+    end_k = None
+    for k in range(start_k, len(live)):
+        t = tokens[live[k]].type
         if t == "LBRACE":
             depth += 1
         elif t == "RBRACE":
             depth -= 1
-            if depth <= 0:
-                j += 1
-                # a struct's closing brace is followed by ';'
-                if j < n and tokens[j].type == "_SEMI":
-                    j += 1
-                return j
+            if depth == 0:
+                end_k = k
+                break
+            if depth < 0:
+                end_k = k - 1
+                break
         elif t == "_SEMI" and depth == 0:
-            return j + 1
-        j += 1
-    return n
+            end_k = k
+            break
+    if end_k is None:
+        end_k = len(live) - 1
+    if end_k < start_k or live[end_k] < i and start_k > pos:
+        return i, i
+    if end_k < pos and start_k <= end_k:
+        return live[start_k], live[end_k]
+    if end_k < start_k:
+        return i, i
+    return live[start_k], live[end_k]

@@ -75,6 +75,12 @@ def _rows():
 
     # ---- renamed
     add("lerp", "gF gF gF", "gF", "mix({0}, {1}, {2})")
+    add("lerp", "gF gF F", "gF", "mix({0}, {1}, {2})")
+    add("clamp", "gF F F", "gF", "clamp({0}, {1}, {2})")
+    add("min", "gF F", "gF", "min({0}, {1})")
+    add("max", "gF F", "gF", "max({0}, {1})")
+    add("step", "F gF", "gF", "step({0}, {1})")
+    add("smoothstep", "F F gF", "gF", "smoothstep({0}, {1}, {2})")
     add("frac", "gF", "gF", "fract({0})")
     add("rsqrt", "gF", "gF", "inversesqrt({0})")
     add("atan2", "gF gF", "gF", "atan({0}, {1})")

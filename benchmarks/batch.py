@@ -1,0 +1,31 @@
+"""One cg2glsl process translating many programs: `python -m benchmarks.batch [--validate] [--target T]`.
+
+Reads (path, entry, stage) lines from stdin (tab-separated) so the benchmark
+measures exactly one process start plus the translations.
+"""
+from __future__ import annotations
+
+import sys
+
+
+def main(argv):
+    validate = "--validate" in argv
+    target = argv[argv.index("--target") + 1] if "--target" in argv else "330"
+    from cg2glsl.compiler import Source, attach_validation
+    jobs = [line.rstrip("\n").split("\t") for line in sys.stdin if line.strip()]
+    results = []
+    for path, entry, stage in jobs:
+        with open(path, encoding="utf-8", errors="replace") as fh:
+            results.append(Source(fh.read(), path).translate(entry, stage=stage, target=target))
+    if validate:
+        from cg2glsl.tools import glslang
+        ok = [r for r in results if r.ok]
+        for r, v in zip(ok, glslang.validate_many([(r.stage, r.glsl) for r in ok])):
+            attach_validation(r, v)
+    bad = sum(not r.ok for r in results)
+    print(f"{len(results) - bad} ok, {bad} failed")
+    return 0 if bad == 0 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -118,6 +118,16 @@ class Interface:
                 s.glsl = s.path.replace(".", "_").replace("[", "_").replace("]", "")
                 s.glsl_type = self.w.type_name(s.type.with_base("float"), False)
             else:
+                if s.semantic == "POSITION":
+                    # A vertex-output struct reused as fragment input: cgc drops its
+                    # POSITION member when unread and rejects reading it (C5119).
+                    read = (s.field_of in self.prog.member_reads) if s.field_of else s.sym.used
+                    if read:
+                        self.w.sink.error(s.span, f"'{s.path}' has semantic POSITION, which fragment programs "
+                                          "cannot read (use WPOS for the window position)", code="semantic")
+                        raise Unsupported()
+                    s.kind = "unbound"
+                    continue
                 if s.semantic in S.FRAGMENT_IN_BUILTINS:
                     b = S.FRAGMENT_IN_BUILTINS[s.semantic]
                     s.kind, s.glsl, s.glsl_type = "builtin", b.glsl, b.glsl_type
@@ -186,24 +196,30 @@ class Interface:
         for u in self.uniforms:
             if u.glsl is None or u.kind == "uniform" and u in self.prog.entry.params:
                 u.glsl = self.w._global_unique(u.name, taken) if u.glsl is None else u.glsl
-        # textures: TEXUNITn honoured, the rest numbered in declaration order
-        self.bindings = {}
+        # textures: TEXUNITn honoured (on parameters and struct members), the rest
+        # numbered in declaration order, per leaf (`IN.texture`, `lights[1].shadow`)
+        self.bindings: dict[str, int] = {}
+        leaves = []
+        for u in self.uniforms:
+            sem = u.semantic.name if u.semantic is not None else None
+            if sem and u.semantic.argument and S.is_texunit(sem) is None:
+                sem = u.semantic.argument
+            leaves += [(path, sem_) for path, t, sem_ in _sampler_leaves(u.type, u.name, sem)]
         fixed = set()
-        for u in self.uniforms:
-            if isinstance(u.type, Sampler) and u.semantic is not None:
-                unit = S.is_texunit(u.semantic.name)
-                if unit is None and u.semantic.argument:
-                    unit = S.is_texunit(u.semantic.argument) or _register_unit(u.semantic.argument)
-                if unit is not None:
-                    self.bindings[u] = unit
-                    fixed.add(unit)
+        for path, sem in leaves:
+            unit = S.is_texunit(sem) if sem else None
+            if unit is None and sem:
+                unit = _register_unit(sem)
+            if unit is not None:
+                self.bindings[path] = unit
+                fixed.add(unit)
         nxt = 0
-        for u in self.uniforms:
-            if _has_sampler(u.type) and u not in self.bindings:
+        for path, _sem in leaves:
+            if path not in self.bindings:
                 while nxt in fixed:
                     nxt += 1
-                self.bindings[u] = nxt
-                nxt += 1 if not isinstance(u.type, Array) else (u.type.size or 1)
+                self.bindings[path] = nxt
+                nxt += 1
 
     # ---- emission
     def write_declarations(self):
@@ -253,14 +269,15 @@ class Interface:
             name = w.local_name(p)
             if p.semantic is not None and p.direction == "in":
                 slot = next(s for s in self.inputs if s.sym is p)
-                args.append(self.read_slot(slot))
+                args.append(self.read_slot(slot) if slot.kind != "unbound" else
+                            f"{w.type_name(p.type, False)}(0.0)")
                 continue
             # a local in main(): structs, out and inout parameters
             w.emit(f"{w.decl(p.type, name, p)};")
             declared_locals.add(name)
             if p.direction in ("in", "inout"):
                 for s in self.inputs:
-                    if s.sym is p:
+                    if s.sym is p and s.kind != "unbound":
                         w.emit(f"{self.access(s)} = {self.read_slot(s)};")
             args.append(name)
         call = f"{entry.glsl}({', '.join(args)})"
@@ -342,30 +359,32 @@ class Interface:
         for u in self.uniforms:
             for path, t, gpath in _uniform_leaves(w, u.type, u.name, u.glsl):
                 uniforms.append({"name": path, "type": t.cg(), "glsl": gpath,
-                                 "binding": self.sampler_binding(u, path) if _has_sampler(t) else None})
+                                 "binding": self.bindings.get(path) if isinstance(t, Sampler) else None})
         return {
             "stage": prog.stage,
             "entry": prog.entry.name,
             "target": w.target.name,
-            "inputs": [slot_json(s) for s in self.inputs],
+            "inputs": [slot_json(s) for s in self.inputs if s.kind != "unbound"],
             "outputs": [slot_json(s) for s in self.outputs],
             "uniforms": uniforms,
         }
-
-    def sampler_binding(self, u, path):
-        base = self.bindings.get(u)
-        if base is None:
-            return None
-        if isinstance(u.type, Array) and "[" in path:
-            idx = int(path[path.index("[") + 1:path.index("]")])
-            return base + idx
-        return base
-
 
 def _has_sampler(t) -> bool:
     while isinstance(t, Array):
         t = t.elem
     return isinstance(t, Sampler)
+
+
+def _sampler_leaves(t, path, sem):
+    """(path, sampler type, semantic) of every sampler inside a uniform's type."""
+    if isinstance(t, Sampler):
+        yield path, t, sem
+    elif isinstance(t, StructType):
+        for f in t.fields:
+            yield from _sampler_leaves(f.type, f"{path}.{f.name}", f.semantic)
+    elif isinstance(t, Array) and t.size is not None:
+        for i in range(t.size):
+            yield from _sampler_leaves(t.elem, f"{path}[{i}]", None)
 
 
 def _register_unit(arg: str):

@@ -64,6 +64,7 @@ class Program:
     features: set = field(default_factory=set)     # e.g. "derivatives", "texture_lod", "bitwise"
     shadow_samplers: set = field(default_factory=set)   # VarSym ids used with shadow lookups
     uses_discard: bool = False
+    member_reads: set = field(default_factory=set)  # (StructType, field name) the code reads
 
 
 class _Scope:
@@ -120,6 +121,7 @@ class _Checker:
         self._struct_uid = 0
         self.struct_uses: set = set()        # types named inside checked function bodies
         self.calls: dict = {}                 # FuncSym -> [(callee, call span)]
+        self.member_reads: set = set()        # (StructType, field) accessed in checked code
 
     # ---- diagnostics
     def error(self, span, msg, notes=None):
@@ -164,7 +166,8 @@ class _Checker:
         used_globals = [g for g in self.global_list if g.used]
         used_structs = self.used_structs(used_funcs, used_globals)
         return Program(self.module, entry, self.stage, used_funcs, used_structs, used_globals,
-                       self.helpers, self.features, self.shadow_samplers, self.uses_discard)
+                       self.helpers, self.features, self.shadow_samplers, self.uses_discard,
+                       self.member_reads)
 
     def call_order(self, entry: FuncSym):
         """Callees before callers (GLSL needs a function declared before its use), else source
@@ -713,6 +716,7 @@ class _Checker:
         e.base = self.check_expr(e.base, scope)
         bt = e.base.ty
         if isinstance(bt, StructType):
+            self.member_reads.add((bt, e.name))
             f = bt.field(e.name)
             if f is None:
                 names = ", ".join(x.name for x in bt.fields)

@@ -15,7 +15,7 @@ from lark.lexer import Lexer
 # Built-in type names: scalars with vector (float4) and matrix (float4x3) forms.
 _NUMERIC_BASES = ("float", "half", "fixed", "int", "uint", "bool", "double", "cint", "cfloat")
 BUILTIN_TYPES = {"void", "string", "sampler", "sampler1D", "sampler2D", "sampler3D", "samplerCUBE",
-                 "samplerRECT", "texture", "unsigned", "AttribArray",
+                 "samplerRECT", "unsigned", "AttribArray",
                  "sampler1DARRAY", "sampler2DARRAY", "samplerCUBEARRAY", "samplerBUF"}
 for _b in _NUMERIC_BASES:
     BUILTIN_TYPES.add(_b)

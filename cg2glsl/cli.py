@@ -115,8 +115,10 @@ def main():
 @click.option("--no-validate", is_flag=True, help="Do not run glslangValidator.")
 @click.option("--max-errors", default=20, show_default=True, type=click.IntRange(1, 1000))
 @click.option("--quiet", "-q", is_flag=True, help="Print errors only, no warnings.")
+@click.option("--jobs", "-j", default=1, show_default=True, type=click.IntRange(1, 256),
+              help="Translate files in N processes (output order stays the input order).")
 def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_all, defines, include_dirs,
-              no_validate, max_errors, quiet):
+              no_validate, max_errors, quiet, jobs):
     """Translate Cg FILES to GLSL.
 
     On any error nothing is written for that program; with --out-dir the
@@ -136,11 +138,16 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
     if reflect_all and not out_dir:
         raise click.UsageError("--reflect-all needs --out-dir")
 
-    results = []
-    for path in files:
-        text = _read_source(path)
-        src = Source(text, path if path != "-" else "<stdin>", defines=defs, include_dirs=list(include_dirs))
-        results.extend(src.translate_targets(entry, tlist, stage=stage, max_errors=max_errors))
+    work = [(path, entry, stage, tlist, defs, list(include_dirs), max_errors) for path in files]
+    if jobs > 1 and len(files) > 1:
+        from concurrent.futures import ProcessPoolExecutor
+        from .syntax.parser import get_parser
+        get_parser()          # load the grammar once; forked workers inherit it
+        with ProcessPoolExecutor(max_workers=min(jobs, len(files))) as pool:
+            chunks = list(pool.map(_translate_one, work, chunksize=max(1, len(work) // (4 * jobs))))
+    else:
+        chunks = [_translate_one(w) for w in work]
+    results = [r for chunk in chunks for r in chunk]
 
     if not no_validate:
         ok = [r for r in results if r.ok]
@@ -181,6 +188,20 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
     if failed:
         click.echo(f"{failed} of {len(results)} translations failed", err=True)
         sys.exit(1)
+
+
+def _translate_one(job):
+    """Translate one file for every target (a process-pool work item: plain data in and out)."""
+    from .compiler import Result, Source
+    from .diagnostics import Diagnostic, Severity
+    path, entry, stage, tlist, defs, include_dirs, max_errors = job
+    try:
+        text = _read_source(path)
+    except click.ClickException as e:
+        return [Result(path, entry, t, diagnostics=[Diagnostic(Severity.ERROR, e.message, code="io", file=path)])
+                for t in tlist]
+    src = Source(text, path if path != "-" else "<stdin>", defines=defs, include_dirs=include_dirs)
+    return src.translate_targets(entry, tlist, stage=stage, max_errors=max_errors)
 
 
 @main.command()

@@ -1,0 +1,79 @@
+"""`make bench-gpu`: what the emitted GLSL costs on a GPU, and the paper's claim.
+
+Runs on whatever EGL gives: Mesa llvmpipe on a CPU machine, the NVIDIA
+driver on the device machine. Prints one table per section and writes the
+plots under build/bench/.
+
+  1. frame time of cg2glsl's GLSL vs cgc's GLSL (-po version=330), full screen at 1024x1024:
+     every demo variant and NVIDIA's example fragment programs
+  2. the paper's claim: 100,000 quads of geometry vs one shaded quad, as coverage grows
+"""
+from __future__ import annotations
+
+import os
+import shutil
+import sys
+from pathlib import Path
+
+from .corpus import ROOT, programs
+
+OUT = ROOT / "build" / "bench"
+
+
+def table(title, header, rows):
+    print(f"\n== {title}")
+    widths = [max(len(str(x)) for x in col) for col in zip(header, *rows)]
+    fmt = "  ".join(f"{{:<{w}}}" for w in widths)
+    print(fmt.format(*header))
+    print(fmt.format(*("-" * w for w in widths)))
+    for r in rows:
+        print(fmt.format(*r))
+
+
+def emitted_code_cost(ctx, frames: int, size: int):
+    from . import shader_cost
+    rows = shader_cost.run(ctx, frames=frames, size=size)
+    if rows is None:
+        print("\n== emitted code cost: skipped (cgc not installed)")
+        return
+    table(f"frame time, cg2glsl GLSL vs cgc GLSL (330), full screen {size}x{size}, {frames} frames",
+          ["program", "cg2glsl ms", "cgc ms", "ratio", "note"], rows)
+
+
+def paper_claim(ctx, frames: int):
+    from . import grate
+    renderer = ctx.info.get("GL_RENDERER", "?")
+    print(f"\n== the paper's claim: {grate.CELLS}x{grate.CELLS} cells x 10 quads of geometry vs one shaded quad "
+          f"(1024x1024, {frames} frames)")
+    rows, nquads = grate.run(ctx, frames=frames)
+    table(f"{nquads:,} quads vs 1 quad on {renderer}", ["coverage", "geometry ms", "shaded quad ms", "faster"],
+          [[f"{c:.2%}", f"{g:.3f}", f"{q:.3f}", f"{'quad' if q < g else 'geometry'} x{max(g, q) / min(g, q):.1f}"]
+           for c, g, q in rows])
+    OUT.mkdir(parents=True, exist_ok=True)
+    tag = "nvidia" if "NVIDIA" in ctx.info.get("GL_VENDOR", "") else "llvmpipe" if "llvmpipe" in renderer else "gpu"
+    path = OUT / f"grate_claim_{tag}.png"
+    try:
+        grate.plot(rows, path, f"Shading Shades: geometry vs shaded quad ({renderer})")
+        print(f"plot: {path}")
+    except ImportError:
+        print("matplotlib not installed: no plot")
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    frames = int(os.environ.get("CG2GLSL_BENCH_FRAMES", "30"))
+    from cg2glsl.render.harness import RenderUnavailable, get_context
+    try:
+        ctx = get_context()
+    except RenderUnavailable as e:
+        print(f"no OpenGL context: {e}")
+        return 1
+    print(f"GL_RENDERER: {ctx.info.get('GL_RENDERER')}  GL_VERSION: {ctx.info.get('GL_VERSION')}")
+    if "--claim-only" not in argv:
+        emitted_code_cost(ctx, frames, 1024)
+    paper_claim(ctx, frames)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -84,6 +84,12 @@ class _Group(click.Group):
         except KeyboardInterrupt:  # pragma: no cover
             click.echo("interrupted", err=True)
             sys.exit(130)
+        except BrokenPipeError:  # `cg2glsl translate x.cg | head`: not an error of ours
+            try:
+                sys.stdout = open(os.devnull, "w")
+            except OSError:
+                pass
+            sys.exit(1)
 
 
 @click.group(cls=_Group, context_settings={"help_option_names": ["-h", "--help"]})
@@ -295,7 +301,8 @@ def _parse_uniform(text: str):
 @click.option("--uniform", "-u", "uniforms", multiple=True, metavar="NAME=V[,V...]",
               help="Uniform value by Cg name; matrices as 16 row-major numbers.")
 @click.option("--texture", "textures", multiple=True, metavar="SAMPLER=IMAGE.png", help="Bind an image.")
-@click.option("--blend", type=click.Choice(["none", "alpha"]), default="none", show_default=True)
+@click.option("--blend", type=click.Choice(["none", "alpha", "alpha-separate", "premultiplied", "additive"]),
+              default="none", show_default=True, help="Blend state over a black clear color.")
 @click.option("-D", "defines", multiple=True, metavar="NAME[=VALUE]")
 @click.option("-I", "include_dirs", multiple=True, type=click.Path(file_okay=False))
 @click.option("-o", "--output", required=True, type=click.Path(dir_okay=False), help="PNG to write.")

@@ -80,6 +80,8 @@ def render(diag: Diagnostic, line_map: LineMap | None, *, default_file: str = "<
         text = loc.text
         if not text.strip():
             text = line_map.preprocessed_line(diag.span.start)
+        # binary input: never echo control characters to a terminal (keep columns)
+        text = "".join(c if c == "\t" or c.isprintable() else "?" for c in text)
         # The caret width follows the span on this line only.
         width = max(1, min(diag.span.end - diag.span.start, len(text) - loc.column + 1))
         gutter = f"{loc.line:5d} | "

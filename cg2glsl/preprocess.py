@@ -61,9 +61,24 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
     base_dir = os.path.dirname(os.path.abspath(path)) if path and not path.startswith("<") else os.getcwd()
     allowed = [os.path.realpath(base_dir)] + [os.path.realpath(d) for d in include_dirs]
 
+    def shown(file):
+        """pcpp names files relative to the working directory; show the user's spelling."""
+        if not file:
+            return path
+        real = os.path.realpath(file)
+        for p in sources:
+            if os.path.realpath(p) == real:
+                return p
+        return file
+
     class _Cpp(Preprocessor):
         def on_error(self, file, line, msg):
-            diags.append(Diagnostic(Severity.ERROR, msg, code="preprocess", file=_display(file, path), line=line or None))
+            m = re.match(r"Could not evaluate expression due to (\w+)\((.*)\) \(passed to evaluator: '(.*)'\)$", msg)
+            if m:
+                msg = f"malformed #if expression '{m.group(3).strip()}'"
+            elif msg.startswith("Unterminated "):
+                msg = f"unterminated {msg[len('Unterminated '):].strip()} (missing #endif)"
+            diags.append(Diagnostic(Severity.ERROR, msg, code="preprocess", file=shown(file), line=line or None))
             self.return_code += 1
 
         def on_file_open(self, is_system_include, includepath):
@@ -84,7 +99,7 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
 
         def on_include_not_found(self, is_malformed, is_system_include, curdir, includepath):
             d = self.lastdirective
-            where = dict(file=_display(d.source, path), line=d.lineno) if d is not None else {}
+            where = dict(file=shown(d.source), line=d.lineno) if d is not None else {}
             if getattr(self, "_too_deep", False):
                 msg = (f"#include \"{includepath}\" nested more than {MAX_INCLUDE_DEPTH} levels deep "
                        "(an include cycle?)")
@@ -101,11 +116,11 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
             words = "".join(t.value for t in toks).strip()
             if directive.value == "error":
                 diags.append(Diagnostic(Severity.ERROR, f"#error {words}", code="preprocess",
-                                        file=_display(directive.source, path), line=directive.lineno))
+                                        file=shown(directive.source), line=directive.lineno))
                 return True
             if directive.value == "warning":
                 diags.append(Diagnostic(Severity.WARNING, f"#warning {words}", code="preprocess",
-                                        file=_display(directive.source, path), line=directive.lineno))
+                                        file=shown(directive.source), line=directive.lineno))
                 return True
             return None   # #pragma, #line, anything else: pass through
 

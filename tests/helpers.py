@@ -25,3 +25,65 @@ def body_of(glsl: str, function: str) -> str:
                 out.append(l2.strip())
             return "\n".join(out)
     raise AssertionError(f"no function {function} in\n{glsl}")
+
+
+# ---- one-line expression checks, in sqlglot's validate_all manner -------------------------------
+
+# Uniforms every checked expression may use (Cg name -> Cg type).
+ENV = {
+    "x": "float", "y": "float", "z": "float", "t": "float",
+    "u2": "float2", "v2": "float2", "u3": "float3", "v3": "float3", "n3": "float3",
+    "a": "float4", "b": "float4", "c": "float4",
+    "h": "half", "h3": "half3", "fx": "fixed",
+    "i": "int", "j": "int", "i2": "int2", "i3": "int3", "k4": "int4",
+    "p": "bool", "q": "bool", "p3": "bool3",
+    "M": "float4x4", "N": "float3x3", "A": "float2x3", "B": "float3x2",
+    "s1": "sampler1D", "s2": "sampler2D", "s3": "sampler3D", "sc": "samplerCUBE", "sr": "samplerRECT",
+}
+
+
+class Error:
+    """Expected outcome: translation fails with a diagnostic containing `text`."""
+
+    def __init__(self, text: str = ""):
+        self.text = text
+
+    def __repr__(self):
+        return f"Error({self.text!r})"
+
+
+def expr_program(expr: str, rtype: str, env: dict | None = None) -> str:
+    env = {**ENV, **(env or {})}
+    uniforms = "\n".join(f"uniform {ty} {name};" for name, ty in env.items() if name in _words(expr))
+    return (f"{uniforms}\n\nfloat4 main(float4 cg_in : TEXCOORD0) : COLOR\n{{\n"
+            f"  {rtype} r = {expr};\n  return cg_in;\n}}\n")
+
+
+def _words(text: str) -> set[str]:
+    import re
+    return set(re.findall(r"[A-Za-z_]\w*", text))
+
+
+def glsl_expr(expr: str, target: str = "330", rtype: str = "float4", env: dict | None = None):
+    """The GLSL of `rtype r = expr;` in a fragment program, or the diagnostics when it fails."""
+    r = translate(expr_program(expr, rtype, env), target=target, stage="fragment")
+    if not r.ok:
+        return Error(errors_of(r))
+    body = body_of(r.glsl, "main_").split("\n")
+    line = next(l for l in body if " r = " in l)
+    return line.split(" r = ", 1)[1].rstrip(";")
+
+
+def check_expr(expr: str, expected: dict, rtype: str = "float4", env: dict | None = None):
+    """Assert the translation of `expr` per target: {target: "glsl text" or Error("message part")}."""
+    failures = []
+    for target, want in expected.items():
+        got = glsl_expr(expr, target, rtype, env)
+        if isinstance(want, Error):
+            if not isinstance(got, Error) or want.text not in got.text:
+                failures.append(f"[{target}] expected an error containing {want.text!r}, got {got!r}")
+        elif isinstance(got, Error):
+            failures.append(f"[{target}] expected {want!r}, got errors:\n{got.text}")
+        elif got != want:
+            failures.append(f"[{target}] expected {want!r}\n{' ' * (len(target) + 3)}got      {got!r}")
+    assert not failures, f"{expr}:\n" + "\n".join(failures)

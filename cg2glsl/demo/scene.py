@@ -10,8 +10,9 @@ Conventions
   (negative z), the eye is above it.
 * Matrices are NumPy float32 (4, 4) in Cg's row-major convention:
   ``mul(M, v) == M @ v``.  ``modelViewProj = projection @ view`` (the model
-  matrix is the identity).  When uploading to GLSL (column-major) pass
-  ``M.T`` bytes, or ``M`` bytes with ``transpose``.
+  matrix is the identity).  cg2glsl's GLSL keeps Cg's meaning (a GLSL matrix's
+  columns are the Cg rows, ``mul(M, v)`` becomes ``v * M``), so upload ``M``'s
+  C-order bytes with ``transpose = GL_FALSE`` -- what the harness does.
 * Images are float32 H x W x 4 RGBA with row 0 = the *top* row, i.e. the
   GL framebuffer read back (which starts with the bottom row) flipped
   vertically -- the orientation a PNG is written in.

@@ -35,7 +35,8 @@ def helper_source(name: str, t: Numeric, target) -> str:
         return f"{T} cg_trunc({T} x)\n{{\n    return sign(x) * floor(abs(x));\n}}"
     if name == "lit":
         return ("vec4 cg_lit(float NdotL, float NdotH, float m)\n{\n"
-                "    float specular = (NdotL < 0.0 || NdotH < 0.0) ? 0.0 : pow(NdotH, m);\n"
+                "    // as cgc computes it: no specular unless the light faces the surface\n"
+                "    float specular = NdotL > 0.0 ? pow(max(NdotH, 0.0), m) : 0.0;\n"
                 "    return vec4(1.0, max(NdotL, 0.0), specular, 1.0);\n}")
     if name == "sincos":
         return f"void cg_sincos({T} a, out {T} s, out {T} c)\n{{\n    s = sin(a);\n    c = cos(a);\n}}"
@@ -53,6 +54,14 @@ def helper_source(name: str, t: Numeric, target) -> str:
                 f"    {T} big = {('float(abs(m) >= 1.0)' if n <= 1 else f'{T}(greaterThanEqual(abs(m), {T}(1.0)))')};\n"
                 f"    e += big;\n"
                 f"    return nonzero * m * exp2(-big);\n}}")
+    if name == "frexpi":
+        I = glsl_vec(n, "int")
+        nz = _not_zero(T, n, "x")
+        return (f"{T} cg_frexpi({T} x, out {I} e)\n{{\n"
+                f"    // cgc's frexp: e = floor(log2(|x|)) + 1 (0 for x == 0), mantissa x / 2^e\n"
+                f"    {T} ef = {nz} * (floor(log2(max(abs(x), {T}(1.0e-37)))) + 1.0);\n"
+                f"    e = {I}(ef);\n"
+                f"    return x / exp2(ef);\n}}")
     if name == "isnan":
         body = "x != x" if n <= 1 else "notEqual(x, x)"
         return f"{B} cg_isnan({T} x)\n{{\n    return {body};\n}}"

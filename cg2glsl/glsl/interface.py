@@ -114,7 +114,8 @@ class Interface:
                                         f"{used_locations[loc]}; '{s.path}' moves to location {free}")
                     loc = free
                 used_locations[loc] = s.written_as
-                s.kind, s.location = "attribute", loc
+                # without layout(location) (GLSL 1.x) the host binds by name: no number to report
+                s.kind, s.location = "attribute", loc if self.w.target.layout_locations else None
                 s.glsl = s.path.replace(".", "_").replace("[", "_").replace("]", "")
                 s.glsl_type = self.w.type_name(s.type.with_base("float"), False)
             else:
@@ -226,6 +227,14 @@ class Interface:
         w = self.w
         tg = w.target
         for u in self.uniforms:
+            init = getattr(u.decl, "init", None) if u.kind == "uniform" else None
+            w.cur_span = u.span
+            if init is not None and tg.uniform_initializers and w.is_constant(init):
+                w.emit(f"uniform {w.decl(u.type, u.glsl, u)} = {w.init_expr(init, u.type)};", u.span)
+                continue
+            if init is not None:
+                w.sink.warning(init.span, f"initializer of uniform '{u.name}' dropped: GLSL {tg.name} has no "
+                               "uniform initializers, so the application must set it", code="dropped")
             w.emit(f"uniform {w.decl(u.type, u.glsl, u)};", u.span)
         if self.uniforms:
             w.emit("")
@@ -319,7 +328,12 @@ class Interface:
             return src if not (t.is_int or t.is_bool) else f"{gt}({src})"
         if s.glsl == "gl_FrontFacing":
             # Cg's FACE is +1 for front-facing fragments, -1 for back-facing
-            return f"(gl_FrontFacing ? {gt}(1.0) : {gt}(-1.0))" if not t.is_bool else "gl_FrontFacing"
+            if t.is_bool:
+                return "gl_FrontFacing"
+            one = "1.0" if t.is_float else "1"
+            if t.is_scalar:
+                return f"(gl_FrontFacing ? {one} : -{one})"
+            return f"(gl_FrontFacing ? {gt}({one}) : {gt}(-{one}))"
         n = 4 if s.glsl_type == "vec4" else 1
         src = s.glsl
         if t.size < n:

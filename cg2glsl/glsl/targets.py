@@ -30,6 +30,7 @@ class Target:
     texture_1d: bool = True
     const_global_arrays: bool = True  # `const float t[3] = float[3](...)` at global scope
     matrix_from_matrix: bool = True   # mat3(mat4) (1.20+)
+    uniform_initializers: bool = True  # `uniform float x = 1.0;` (desktop 1.20+, not ES)
     precision: bool = False        # precision qualifiers (ES)
     extensions: dict = field(default_factory=dict)   # feature -> extension line needed on this target
 
@@ -52,6 +53,7 @@ GLSL110 = Target(
     "110", 110, in_out=False, frag_out_variable=False, layout_locations=False, modern_texture=False,
     non_square_matrices=False, array_constructors=False, integer_ops=False, builtin_round=False,
     mix_bvec=False, determinant=False, transpose=False, const_global_arrays=False, matrix_from_matrix=False,
+    uniform_initializers=False,
     extensions={"texture_lod_fragment": "#extension GL_ARB_shader_texture_lod : require",
                 "texture_grad": "#extension GL_ARB_shader_texture_lod : require",
                 "texture_rect": "#extension GL_ARB_texture_rectangle : require"},
@@ -63,7 +65,8 @@ GLSL120 = Target(
 )
 GLSL330 = Target("330", 330, profile="core", determinant=True)
 GLSL450 = Target("450", 450, profile="core")
-GLSL300ES = Target("300es", 300, es=True, precision=True, texture_rect=False, texture_1d=False)
+GLSL300ES = Target("300es", 300, es=True, precision=True, texture_rect=False, texture_1d=False,
+                   uniform_initializers=False)
 
 TARGETS = {t.name: t for t in (GLSL110, GLSL120, GLSL330, GLSL450, GLSL300ES)}
 DEFAULT_TARGET = "330"

@@ -77,13 +77,15 @@ class Writer:
         self.namer = Namer()
         self.func_names: dict[int, str] = {}
         self.failed = False
+        self.cur_span: Span | None = None     # the construct being written, for errors without a span
+        self.raw_helpers: dict[str, str] = {}  # helpers written out whole (ES 1D lookups, texCUBEproj)
 
     # ---- output helpers
     def emit(self, text: str, span: Span | None = None):
         self.lines.append(("    " * self.indent + text if text else "", span))
 
     def unsupported(self, span, message):
-        self.sink.error(span, f"{message} (target {self.target.name})", code="unsupported")
+        self.sink.error(span or self.cur_span, f"{message} (target {self.target.name})", code="unsupported")
         raise Unsupported()
 
     # ---- comments carried over from the Cg source
@@ -263,6 +265,10 @@ class Writer:
                 for line in src.split("\n"):
                     self.emit(line)
                 self.emit("")
+        for key in sorted(self.raw_helpers):
+            for line in self.raw_helpers[key].split("\n"):
+                self.emit(line)
+            self.emit("")
         helper_lines = self.lines
 
         self.lines = []
@@ -314,6 +320,7 @@ class Writer:
 
     def write_global(self, g: VarSym, init_globals: list):
         d = g.decl
+        self.cur_span = d.span
         self.comments_before(d.span.start)
         init = d.init
         constant = init is not None and self.is_constant(init)
@@ -348,6 +355,7 @@ class Writer:
         self.comments_before(fn.span.start)
         params = []
         for p in f.params:
+            self.cur_span = p.span
             if self.is_entry_uniform(f, p):
                 continue
             q = "" if p.direction == "in" else p.direction + " "
@@ -386,6 +394,7 @@ class Writer:
     def write_stmt(self, s):
         if s is None:
             return
+        self.cur_span = s.span
         self.comments_before(s.span.start)
         if isinstance(s, ast.Block):
             self.write_block(s)
@@ -485,7 +494,7 @@ class Writer:
             if isinstance(t, StructType):
                 inner = ", ".join(self.init_expr(i, f.type) for i, f in zip(e.items, t.fields))
                 return f"{self.struct_names[t]}({inner})"
-        return self.expr(e)
+        return self.expr(e, PREC["="])
 
     def write_expr_stmt(self, e, span):
         # Statement-only built-ins: clip() becomes a conditional discard.
@@ -497,13 +506,27 @@ class Writer:
             else:
                 cond = f"any(lessThan({self.expr(x)}, {self.type_name(t, False)}(0.0)))"
             self.emit(f"if ({cond})", span)
+            self.emit("{")
             self.indent += 1
             self.emit("discard;")
             self.indent -= 1
+            self.emit("}")
             return
         if isinstance(e, ast.Comma):
             for item in e.items:
                 self.write_expr_stmt(item, span)
+            return
+        if isinstance(e, ast.Assign) and isinstance(e.target, ast.Member) and e.target.matrix_swizzle \
+                and len(e.target.matrix_swizzle) > 1:
+            # M._m30_m31 = v: GLSL has no matrix swizzles; one element at a time
+            m = self.expr(e.target.base, PREC["postfix"])
+            self.emit("{", span)
+            self.indent += 1
+            self.emit(f"{self.type_name(e.target.ty, False)} cg_swizzle = {self.expr(e.value, PREC['='])};")
+            for k, (r, c) in enumerate(e.target.matrix_swizzle):
+                self.emit(f"{m}[{r}][{c}] {e.op} cg_swizzle.{'xyzw'[k]};")
+            self.indent -= 1
+            self.emit("}")
             return
         self.emit(f"{self.expr(e)};", span)
 
@@ -528,6 +551,8 @@ class Writer:
         v = int(e.value)
         if isinstance(t, Numeric) and t.base == "uint" and self.target.integer_ops:
             return f"{v}u", PREC["primary"]
+        if e.kind == "int" and e.text[:2].lower() == "0x" and v >= 0:
+            return e.text.rstrip("uU"), PREC["primary"]
         return str(v), PREC["primary"] if v >= 0 else PREC["unary"]
 
     def x_Name(self, e):
@@ -622,6 +647,20 @@ class Writer:
                 return f"{COMPARE_FUNCS[op]}({self.expr(e.left)}, {self.expr(e.right)})", PREC["primary"]
             p = PREC[op]
             return f"{self.expr(e.left, p)} {op} {self.expr(e.right, p + 1)}", p
+        if op in ("||", "|", "^"):
+            # keep the parentheses a reader expects around && in ||, & in | and ^
+            p = PREC[op]
+            mixed = {"||": ("&&",), "|": ("&", "^"), "^": ("&",)}[op]
+            if not t.is_vector and not (op in ("|", "^") and t.is_bool):
+                parts = []
+                for side, need in ((e.left, p), (e.right, p + 1)):
+                    txt, sp = self.expr_p(side)
+                    if sp < need or (isinstance(side, ast.Binary) and side.op in mixed):
+                        txt = f"({txt})"
+                    parts.append(txt)
+                if op in ("|", "^") and not self.target.integer_ops:
+                    self.unsupported(e.op_span or e.span, f"operator '{op}' needs GLSL 1.30 or later")
+                return f"{parts[0]} {op} {parts[1]}", p
         if op in ("&&", "||"):
             if t.is_vector:
                 vt = glsl_vec(t.size)
@@ -636,17 +675,16 @@ class Writer:
             p = PREC[lop]
             return f"{self.expr(e.left, p)} {lop} {self.expr(e.right, p + 1)}", p
         if op in ("&", "|", "^", "<<", ">>") and not self.target.integer_ops:
-            self.unsupported(e.span, f"operator '{op}' needs GLSL 1.30 or later")
+            self.unsupported(e.op_span or e.span, f"operator '{op}' needs GLSL 1.30 or later")
         if op == "%":
             if t.is_float:
                 self.need_helper("fmod", t)
                 return f"cg_fmod({self.expr(e.left)}, {self.expr(e.right)})", PREC["primary"]
             if not self.target.integer_ops:
-                ft = t.with_base("float")
-                self.need_helper("fmod", ft)
-                g = self.type_name(ft, False)
-                return (f"{self.type_name(t, False)}(cg_fmod({g}({self.expr(e.left)}), {g}({self.expr(e.right)})))",
-                        PREC["primary"])
+                # GLSL 1.x has no '%': a - b * (a / b), in integers (truncating, as C's %)
+                a = self.expr(e.left, PREC["*"] + 1)
+                b = self.expr(e.right, PREC["*"] + 1)
+                return f"{a} - {b} * ({a} / {b})", PREC["-"]
         if op == "*" and lt.is_matrix and rt.is_matrix:
             return f"matrixCompMult({self.expr(e.left)}, {self.expr(e.right)})", PREC["primary"]
         if op == "/" and t.is_int and not self.target.integer_ops:
@@ -656,6 +694,9 @@ class Writer:
 
     def x_Assign(self, e):
         op = e.op
+        if isinstance(e.target, ast.Member) and e.target.matrix_swizzle and len(e.target.matrix_swizzle) > 1:
+            self.unsupported(e.span, f"assignment through matrix swizzle '.{e.target.name}' inside an expression "
+                             "(write it as a statement of its own)")
         target = self.expr(e.target, PREC["unary"])
         tt = e.target.ty
         if op == "=":
@@ -728,7 +769,13 @@ class Writer:
             self.unsupported(e.span, "transpose of a non-square matrix needs GLSL 1.20 or later")
         template = row.emit
         if isinstance(template, dict):
-            template = template.get(self.target.family, template.get("*"))
+            # "has:<flag>" rows win on targets with that capability (transpose on 1.20),
+            # then the target family ("110" for GLSL 1.x, "*" for the rest)
+            caps = [v for k, v in template.items() if k.startswith("has:") and getattr(self.target, k[4:], False)]
+            template = caps[0] if caps else template.get(self.target.family, template.get("*"))
+        if template is None:
+            self.unsupported(e.span, row.min_version.get(self.target.family)
+                             or f"{row.name}() has no GLSL {self.target.name} equivalent")
         if row.helper and "cg_" in template:
             self.need_helper(row.helper, e.args[0].ty)
         if row.name in ("ddx", "ddy", "fwidth") and self.prog.stage != "fragment":
@@ -768,6 +815,11 @@ class Writer:
         dims = itab.TEXTURE_DIMS[kind]
         if kind == "1D" and not tg.texture_1d:
             return self.texture_1d_as_2d(e, form, shadow)
+        if kind == "CUBE" and form == "proj":
+            return self.texture_cube_proj(e)
+        root = e.args[0]
+        if form == "proj" and isinstance(root, ast.Name) and root.symbol in self.prog.shadow_samplers:
+            shadow = shadow or (kind in ("1D", "2D", "RECT") and n == dims + 2)
         if kind == "RECT" and not tg.texture_rect:
             self.unsupported(e.span, f"{e.name}(): OpenGL ES has no rectangle textures")
         if kind in ("1DARRAY", "2DARRAY") and not tg.modern_texture:
@@ -780,13 +832,15 @@ class Writer:
             self.unsupported(e.span, f"{e.name}() needs GLSL 1.30 or later")
         if form == "size":
             lod = self.expr(e.args[1], PREC["="]) if len(e.args) > 1 else "0"
-            size = f"textureSize({s}, {lod})"
+            size = f"textureSize({s})" if kind == "RECT" else f"textureSize({s}, {lod})"
             if kind == "CUBE":
                 return f"ivec3({size}, 0)", PREC["primary"]
             pad = {1: f"ivec3({size}, 0, 0)", 2: f"ivec3({size}, 0)", 3: size}[dims if kind != "CUBE" else 2]
             return pad, PREC["primary"]
         if form == "fetch":
             n_c = {1: "x", 2: "xy", 3: "xyz"}[dims]
+            if kind == "RECT":
+                return f"texelFetch({s}, {cpost}.{n_c})", PREC["primary"]
             lod = f"{cpost}.w" if c.ty.size == 4 else "0"
             return f"texelFetch({s}, {cpost}.{n_c}, {lod})", PREC["primary"]
         if tg.modern_texture:
@@ -844,24 +898,47 @@ class Writer:
         return f"{cpost}.{'xyzw'[:dims]}", f"{cpost}.w"
 
     def texture_1d_as_2d(self, e, form, shadow):
-        """OpenGL ES has no 1D textures: the sampler is a 2D texture one texel high."""
+        """OpenGL ES has no 1D textures: the sampler is a 2D texture one texel high.
+
+        Each form is a small helper function, so the coordinate expression is
+        evaluated once however many of its components the lookup needs."""
         if not getattr(self, "_warned_1d", False):
             self._warned_1d = True
             self.sink.warning(e.span, f"{e.name}(): OpenGL ES has no 1D textures; the sampler becomes a "
                               "sampler2D that the application fills with a texture one texel high",
                               code="emulated")
-        if shadow or form not in ("plain", "proj", "lod", "bias"):
+        if shadow or form not in ("plain", "proj", "lod", "bias", "grad"):
             self.unsupported(e.span, f"{e.name}() on a 1D texture has no OpenGL ES equivalent")
-        s = self.expr(e.args[0], PREC["="])
         c = e.args[1]
-        if form == "plain":
+        n = c.ty.size
+        ct = glsl_vec(n)
+        s = self.expr(e.args[0], PREC["="])
+        if form == "plain":       # the coordinate is used once: no helper needed
             return f"texture({s}, vec2({self.expr(c, PREC['='])}, 0.5))", PREC["primary"]
-        cp = self.expr(c, PREC["postfix"])
-        if form == "proj":
-            q = f"{cp}.{'y' if c.ty.size == 2 else 'w'}"
-            return f"textureProj({s}, vec3({cp}.x, 0.5 * {q}, {q}))", PREC["primary"]
-        fn = "textureLod" if form == "lod" else "texture"
-        return f"{fn}({s}, vec2({cp}.x, 0.5), {cp}.w)", PREC["primary"]
+        if form == "grad":
+            x, dx, dy = (self.expr(a, PREC["="]) for a in e.args[1:4])
+            return f"textureGrad({s}, vec2({x}, 0.5), vec2({dx}, 0.0), vec2({dy}, 0.0))", PREC["primary"]
+        sources = {
+            "plain": f"vec4 cg_tex1D(sampler2D s, float x)\n{{\n    return texture(s, vec2(x, 0.5));\n}}",
+            "proj": f"vec4 cg_tex1Dproj(sampler2D s, {ct} c)\n{{\n"
+                    f"    return texture(s, vec2(c.x / c.{'y' if n == 2 else 'w'}, 0.5));\n}}",
+            "lod": "vec4 cg_tex1Dlod(sampler2D s, vec4 c)\n{\n    return textureLod(s, vec2(c.x, 0.5), c.w);\n}",
+            "bias": "vec4 cg_tex1Dbias(sampler2D s, vec4 c)\n{\n    return texture(s, vec2(c.x, 0.5), c.w);\n}",
+            "grad": "vec4 cg_tex1Dgrad(sampler2D s, float x, float dx, float dy)\n{\n"
+                    "    return textureGrad(s, vec2(x, 0.5), vec2(dx, 0.0), vec2(dy, 0.0));\n}",
+        }
+        name = {"plain": "cg_tex1D", "proj": "cg_tex1Dproj", "lod": "cg_tex1Dlod", "bias": "cg_tex1Dbias",
+                "grad": "cg_tex1Dgrad"}[form]
+        self.raw_helpers[f"{name}/{ct}"] = sources[form]
+        args = ", ".join(self.expr(a, PREC["="]) for a in e.args)
+        return f"{name}({args})", PREC["primary"]
+
+    def texture_cube_proj(self, e):
+        """texCUBEproj: GLSL has no projective cube lookup; divide the direction by w."""
+        fn = "texture" if self.target.modern_texture else "textureCube"
+        self.raw_helpers["cg_texCUBEproj"] = ("vec4 cg_texCUBEproj(samplerCube s, vec4 c)\n{\n"
+                                              f"    return {fn}(s, c.xyz / c.w);\n}}")
+        return f"cg_texCUBEproj({self.expr(e.args[0], PREC['='])}, {self.expr(e.args[1], PREC['='])})", PREC["primary"]
 
     def require_extension(self, feature, e):
         ext = self.target.extensions.get(feature)

@@ -254,6 +254,12 @@ class _Checker:
             self.resolve_type(item, [])
         elif isinstance(item, ast.Typedef):
             t = self.resolve_type(item.type, item.dims)
+            if isinstance(t, StructType) and item.type.struct is not None and item.type.struct.name is None:
+                # `typedef struct { ... } Layer;`: the struct is called Layer
+                named = StructType(item.name, t.fields, t.uid)
+                self.struct_order[self.struct_order.index(t)] = named
+                item.type.struct.symbol = named
+                t = named
             self.typedefs[item.name] = t
         elif isinstance(item, ast.GlobalDecl):
             for d in item.decls:
@@ -275,18 +281,20 @@ class _Checker:
         sym = VarSym(d.name, t, kind, d.name_span, semantic=d.semantic, is_const=kind in ("const", "uniform"),
                      decl=d, order=self.next_order())
         if d.init is not None:
-            if kind == "uniform":
-                self.warn(d.init.span, f"initializer of uniform '{d.name}' dropped: "
-                          "the application sets uniforms (GLSL uniforms take no default before 1.20)")
+            if kind == "uniform" and isinstance(t, Sampler):
+                self.warn(d.init.span, f"initializer of sampler '{d.name}' ignored (a sampler state block: "
+                          "the application sets texture state)")
                 d.init = None
             else:
                 scope = _Scope(self.globals)
                 try:
                     d.init = self.check_init(d.init, t, scope)
+                    if isinstance(t, Array) and t.size is None and isinstance(d.init.ty, Array):
+                        sym.type = t = d.init.ty        # `float2 offsets[] = {...}`
                     if kind == "const" and isinstance(t, Numeric) and t.is_scalar:
                         sym.const_value = self.fold(d.init)
                 except _Fail:
-                    pass
+                    d.init = None
         d.symbol = sym
         if d.name in self.globals.names:
             self.error(d.name_span, f"redefinition of '{d.name}'")
@@ -533,9 +541,12 @@ class _Checker:
             self.error(d.name_span, f"local variable '{d.name}' cannot be uniform")
         is_const = "const" in q
         if d.init is not None:
-            d.init = self.check_init(d.init, t, scope)
-            if isinstance(t, Array) and t.size is None and isinstance(d.init.ty, Array):
-                t = d.init.ty
+            try:
+                d.init = self.check_init(d.init, t, scope)
+                if isinstance(t, Array) and t.size is None and isinstance(d.init.ty, Array):
+                    t = d.init.ty
+            except _Fail:
+                d.init = None      # reported; still declare the name so later uses don't cascade
         elif is_const:
             self.error(d.name_span, f"const variable '{d.name}' needs an initializer")
         if isinstance(t, Array) and t.size is None:
@@ -822,6 +833,11 @@ class _Checker:
                 t = t.with_base("float")
                 e.operand = self.convert(e.operand, t)
             e.ty = t
+            if isinstance(e.operand, ast.Literal) and e.operand.kind != "bool":
+                # -1 is a literal, so that conversions fold it (-1 -> -1.0, not float(-1))
+                lit = e.operand
+                value = -lit.value if e.op == "-" else lit.value
+                return ast.Literal(e.span, lit.kind, value, ("-" if e.op == "-" else "") + lit.text, ty=lit.ty)
         return e
 
     def common_numeric(self, a: Numeric, b: Numeric, span, what):
@@ -942,8 +958,9 @@ class _Checker:
             if isinstance(root, ast.Member) and root.swizzle is not None and len(set(root.swizzle)) != len(root.swizzle):
                 self.error(root.name_span, f"{what}: swizzle '.{root.name}' repeats a component")
                 raise _Fail()
-            if isinstance(root, ast.Member) and root.matrix_swizzle is not None and len(root.matrix_swizzle) > 1:
-                self.error(root.name_span, f"{what}: cannot assign through matrix swizzle '.{root.name}'")
+            if isinstance(root, ast.Member) and root.matrix_swizzle is not None and \
+                    len(set(root.matrix_swizzle)) != len(root.matrix_swizzle):
+                self.error(root.name_span, f"{what}: matrix swizzle '.{root.name}' repeats an element")
                 raise _Fail()
             root = root.base
         if isinstance(root, ast.Name) and isinstance(root.symbol, VarSym):
@@ -1034,6 +1051,8 @@ class _Checker:
             return out
         if len(e.args) == 1 and isinstance(e.args[0].ty, Numeric) and e.args[0].ty.is_matrix and t.is_matrix:
             return self.coerce(e.args[0], t, e.span, explicit=True)
+        if len(e.args) == 1 and not t.is_matrix and total > need and not e.args[0].ty.is_matrix:
+            return self.coerce(e.args[0], t, e.span, explicit=True)    # float3(v4): cgc truncates too
         if total != need:
             self.error(e.span, f"{t} constructor needs {need} components, got {total}")
             raise _Fail()
@@ -1345,12 +1364,17 @@ class _Checker:
                     raise _Fail()
                 n = dims
         elif form == "proj":
-            if n not in (dims + 1, dims + 2) or kind == "CUBE":
-                if not (kind == "1D" and n in (2, 4)):
-                    self.error(c0.span, f"'{e.name}' needs a float{dims + 1} (or float{dims + 2} with a "
-                               f"comparison value), got {ct}")
+            if kind == "CUBE":
+                if n != 4:
+                    self.error(c0.span, f"'{e.name}' needs a float4 coordinate (xyz / w), got {ct}")
                     raise _Fail()
-            if n == 4 and kind in ("2D", "RECT"):
+            elif n not in (dims + 1, dims + 2) and not (kind == "1D" and n in (2, 4)):
+                self.error(c0.span, f"'{e.name}' needs a float{dims + 1} (or float{dims + 2} with a "
+                           f"comparison value), got {ct}")
+                raise _Fail()
+            if kind == "CUBE":
+                pass
+            elif n == 4 and kind in ("2D", "RECT"):
                 shadow = False    # see docs: projective lookup, not a depth comparison
             elif n == dims + 2:
                 shadow = True

@@ -64,6 +64,7 @@ class Binary(Expr):
     left: Expr
     right: Expr
     ty: Any = None
+    op_span: Span | None = None      # the operator token, for diagnostics
 
 
 @dataclass(slots=True)

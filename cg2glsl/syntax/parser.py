@@ -259,7 +259,7 @@ class _Build(Transformer):
 
     def binary(self, c):
         left, op, right = c
-        return ast.Binary(_join(left, right), str(op), left, right)
+        return ast.Binary(_join(left, right), str(op), left, right, op_span=_span(op))
 
     def unary(self, c):
         op, operand = c
@@ -475,6 +475,11 @@ def _parse_tokens(parser: Lark, tokens: list[Token], text: str, sink: Sink) -> a
             prev = tokens[live[k - 1]] if not at_end and k > 0 else (tokens[live[-1]] if live and at_end else None)
             errors += 1
             _report(sink, tok, prev, expected, text, at_end)
+            if at_end:
+                opened = _unclosed_braces([tokens[i] for i in live], text)
+                if opened:
+                    from ..diagnostics import Diagnostic, Severity
+                    sink.add(Diagnostic(Severity.NOTE, "this '{' is never closed", _span(opened[-1]), code="syntax"))
             if at_end or errors >= MAX_SYNTAX_ERRORS:
                 if errors >= MAX_SYNTAX_ERRORS and not at_end:
                     sink.error(_span(tok), f"too many syntax errors ({errors}); giving up", code="syntax")
@@ -539,3 +544,30 @@ def _statement_around(tokens, dropped, i):
     if end_k < start_k:
         return i, i
     return live[start_k], live[end_k]
+
+
+def _indent_of(text: str, pos: int) -> int:
+    start = text.rfind("\n", 0, pos) + 1
+    line = text[start:pos]
+    return len(line) - len(line.lstrip())
+
+
+def _unclosed_braces(toks: list[Token], text: str) -> list[Token]:
+    """The '{' left open, matching each '}' by indentation first (the brace people
+    forget is usually the inner one, and the final '}' lines up with the outer)."""
+    stack: list[Token] = []
+    lost: list[Token] = []
+    for t in toks:
+        if t.type == "LBRACE":
+            stack.append(t)
+        elif t.type == "RBRACE" and stack:
+            ind = _indent_of(text, t.start_pos)
+            k = len(stack) - 1
+            while k >= 0 and _indent_of(text, stack[k].start_pos) != ind:
+                k -= 1
+            if k < 0:
+                stack.pop()
+            else:
+                lost += stack[k + 1:]
+                del stack[k:]
+    return sorted(stack + lost, key=lambda t: t.start_pos)

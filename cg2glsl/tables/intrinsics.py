@@ -48,7 +48,7 @@ def _rows():
         add(fn, "gF", "gF", f"{fn}({{0}})")
     add("atan", "gF", "gF", "atan({0})")
     add("abs", "gF", "gF", "abs({0})")
-    add("abs", "gI", "gI", {"110": "int(abs(float({0})))", "*": "abs({0})"})
+    add("abs", "gI", "gI", {"110": "{T}(abs({T0f}({0})))", "*": "abs({0})"})
     add("sign", "gF", "gF", "sign({0})")
     add("sign", "gI", "gI", {"110": "{T}(sign({T0f}({0})))", "*": "sign({0})"})
     add("pow", "gF gF", "gF", "pow({0}, {1})")
@@ -90,14 +90,19 @@ def _rows():
     add("fmod", "gF gF", "gF", "cg_fmod({0}, {1})", helper="fmod",
         note="sign of x, like C's fmod; GLSL's mod() takes the sign of y")
     add("log10", "gF", "gF", "(log2({0}) * 0.30102999566398120)")
-    add("round", "gF", "gF", {"110": "floor({0} + 0.5)", "*": "roundEven({0})"},
-        note="round-to-nearest-even on profiles newer than fp40, as the Cg manual says; 110: halves round up")
+    add("round", "gF", "gF", "floor({0} + 0.5)",
+        note="halves round up (towards +inf), exactly as cgc's GLSL profiles compute it (floor(x + 0.5))")
     add("trunc", "gF", "gF", {"110": "cg_trunc({0})", "*": "trunc({0})"}, helper="trunc")
     add("lit", "F F F", "F4", "cg_lit({0}, {1}, {2})", helper="lit")
     add("sincos", "gF &gF &gF", "V", "cg_sincos({0}, {1}, {2})", helper="sincos")
-    add("modf", "gF &gF", "gF", "cg_modf({0}, {1})", helper="modf")
+    add("modf", "gF &gF", "gF", {"110": "cg_modf({0}, {1})", "*": "modf({0}, {1})"}, helper="modf")
     add("frexp", "gF &gF", "gF", "cg_frexp({0}, {1})", helper="frexp")
-    add("ldexp", "gF gF", "gF", "({0} * exp2({1}))")
+    add("frexp", "gF &gI", "gF", "cg_frexpi({0}, {1})", helper="frexpi",
+        note="cgc's own signature: the exponent is an int (cgc rejects the documented float one)")
+    # cgc converts the exponent to int (truncation towards zero) before scaling
+    add("ldexp", "gF gF", "gF", {"110": "({0} * exp2(cg_trunc({1})))", "*": "({0} * exp2(trunc({1})))"},
+        helper="trunc")
+    add("ldexp", "gF gI", "gF", "({0} * exp2({T0f}({1})))")
     add("isnan", "gF", "gB", {"110": "cg_isnan({0})", "*": "isnan({0})"}, helper="isnan")
     add("isinf", "gF", "gB", {"110": "cg_isinf({0})", "*": "isinf({0})"}, helper="isinf")
     add("isfinite", "gF", "gB", "cg_isfinite({0})", helper="isfinite")
@@ -110,7 +115,11 @@ def _rows():
 
     # ---- matrices (Cg row-major meaning; GLSL matrix columns hold Cg rows)
     add("determinant", "Mq", "F", {"110": "cg_determinant({0})", "*": "determinant({0})"}, helper="determinant")
-    add("transpose", "M", "Mt", {"110": "cg_transpose({0})", "*": "transpose({0})"}, helper="transpose")
+    add("transpose", "M", "Mt", {"has:transpose": "transpose({0})", "110": "cg_transpose({0})",
+                                 "*": "transpose({0})"}, helper="transpose")
+    # inverse(M^T) == inverse(M)^T, so GLSL's inverse of the column-stored Cg rows is the Cg inverse
+    add("inverse", "Mq", "Mq", {"110": None, "*": "inverse({0})"},
+        min_version={"110": "inverse() needs GLSL 1.40 or later"})
     return R
 
 

@@ -274,6 +274,43 @@ def test_alpha_blending(ctx, target):
     assert np.allclose(plain.rgba_float, src)
 
 
+def test_blend_factor_modes(ctx, target):
+    """Named modes and explicit (src_rgb, dst_rgb, src_alpha, dst_alpha) factor tuples."""
+    from cg2glsl.demo import scene as S
+    fs = make(fragment_program(target, [], decls="uniform vec4 tint;", body="    OUT0 = tint;"),
+              [U("tint", "float4")])
+    src = np.array([0.8, 0.1, 0.5, 0.25])
+    dst = np.array([0.2, 0.4, 0.6, 0.5])
+    a = src[3]
+    want = {
+        "alpha-separate": np.r_[src[:3] * a + dst[:3] * (1 - a), a + dst[3] * (1 - a)],
+        S.BLEND_ALPHA: np.r_[src[:3] * a + dst[:3] * (1 - a), a + dst[3] * (1 - a)],
+        "premultiplied": src + dst * (1 - a),
+        S.BLEND_PREMULTIPLIED: src + dst * (1 - a),
+        "additive": src + dst,
+        ("one", "zero"): src,
+        ("GL_ZERO", "GL_ONE", "ONE", "ZERO"): np.r_[dst[:3], a],
+    }
+    for mode, expected in want.items():
+        res = render_fullscreen(ctx, fs, size=(2, 2), uniforms={"tint": src},
+                                state=RenderState(clear_color=tuple(dst), blend=mode))
+        assert np.abs(res.raw - expected).max() < 1e-6, mode
+    for bad in ["nonsense", ("ONE",), ("ONE", "TWO"), ("ONE", "ZERO", "ONE"), 3]:
+        with pytest.raises(BindingError):
+            render_fullscreen(ctx, fs, size=(2, 2), uniforms={"tint": src},
+                              state=RenderState(blend=bad))
+
+
+def test_110_reflected_attribute_locations_are_advisory(ctx):
+    """GLSL 110 cannot state locations: the reflection's numbers (NVIDIA's conventional
+    ones, for glBindAttribLocation) are not checked against what the linker chose."""
+    vs = pass_through_vs("110")
+    vs.reflection["inputs"][1]["location"] = 8
+    fs = make(fragment_program("110", [("cg_TexCoord0", "TEXCOORD0")], body="    OUT0 = cg_TexCoord0;"))
+    res = render(ctx, vs, fs, size=(2, 2), mesh=Mesh.quad())
+    assert res.rgba_float[..., 3].min() == 1.0
+
+
 def test_depth_test(ctx):
     vs = make(vertex_program("330", [("position", "vec4", "POSITION", "float4"),
                                      ("color", "vec4", "COLOR0", "float4")],

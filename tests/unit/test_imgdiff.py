@@ -88,6 +88,17 @@ def test_save_and_load_roundtrip(tmp_path):
     assert [f.name for f in tmp_path.iterdir()] == ["x.png"]   # no temp files left
 
 
+def test_save_png_mode_follows_umask(tmp_path):
+    """The atomic write (mkstemp is 0600) must not leave images unreadable to others."""
+    import os
+    old = os.umask(0o022)
+    try:
+        save_png(tmp_path / "m.png", _img())
+    finally:
+        os.umask(old)
+    assert (tmp_path / "m.png").stat().st_mode & 0o777 == 0o644
+
+
 def test_load_errors(tmp_path):
     with pytest.raises(ImageError, match="no such file"):
         load_image(tmp_path / "missing.png")

@@ -1,0 +1,133 @@
+"""Which files to check, and which functions of a file are entry points.
+
+An entry point is a function whose parameters or return value carry binding
+semantics (`: POSITION`, `: TEXCOORD0`, or a struct whose fields do),
+ignoring `uniform` parameters, which no other function of the file calls
+and which is not a geometry program (TRIANGLE, POINT, ... qualifiers); or one named main, main_vertex or main_fragment. Helpers that take a
+semantic-carrying struct are called by an entry, so they drop out.
+"""
+from __future__ import annotations
+
+import dataclasses
+import os
+from fnmatch import fnmatchcase
+
+from ..syntax import ast
+
+CG_SUFFIXES = (".cg",)
+NAMED_ENTRIES = {"main": None, "main_vertex": "vertex", "main_fragment": "fragment"}
+# gp4 geometry programs (`TRIANGLE void gs(AttribArray<float4> p : POSITION)`): no stage of ours
+GEOMETRY_QUALIFIERS = {"POINT", "LINE", "LINE_ADJ", "TRIANGLE", "TRIANGLE_ADJ"}
+SKIP_DIRS = {".git", ".hg", ".svn", ".venv", "venv", "node_modules", "__pycache__", "build", ".tox"}
+
+
+def find_files(paths, exclude=(), root: str = ".") -> list[str]:
+    """The .cg files named or found under `paths`, sorted, without duplicates.
+
+    A file named explicitly is kept whatever its suffix; folders are walked
+    (hidden folders, virtual environments and build/ are skipped).
+    """
+    out: dict[str, None] = {}
+    for p in paths:
+        if os.path.isdir(p):
+            for folder, dirs, files in os.walk(p):
+                dirs[:] = sorted(d for d in dirs if d not in SKIP_DIRS and not d.startswith("."))
+                for f in sorted(files):
+                    if f.lower().endswith(CG_SUFFIXES):
+                        out.setdefault(os.path.normpath(os.path.join(folder, f)), None)
+        else:
+            out.setdefault(os.path.normpath(p), None)
+    files = [f for f in out if not matches(f, exclude, root)]
+    return sorted(files)
+
+
+def matches(path: str, patterns, root: str = ".") -> bool:
+    """`path` matches one of the globs, taken relative to `root` ('*' also crosses '/').
+
+    A pattern without '/' is also tried against the file name alone.
+    """
+    rel = os.path.relpath(os.path.abspath(path), os.path.abspath(root)).replace(os.sep, "/")
+    name = rel.rsplit("/", 1)[-1]
+    for pat in patterns:
+        pat = pat.replace(os.sep, "/").removeprefix("./")
+        if fnmatchcase(rel, pat) or ("/" not in pat and fnmatchcase(name, pat)):
+            return True
+    return False
+
+
+def _walk(node):
+    """Every AST node under `node`, iteratively (deep programs must not recurse)."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if isinstance(n, list):
+            stack.extend(reversed(n))
+            continue
+        if not dataclasses.is_dataclass(n):
+            continue
+        yield n
+        for f in dataclasses.fields(n):
+            if f.name in ("symbol", "ty", "target", "span", "name_span", "comments"):
+                continue
+            v = getattr(n, f.name, None)
+            if isinstance(v, list) or dataclasses.is_dataclass(v):
+                stack.append(v)
+
+
+def entry_points(module: ast.Module) -> list[tuple[str, str | None]]:
+    """(name, stage or None) of each entry point of `module`, in source order."""
+    structs: dict[str, ast.StructDef] = {}
+    typedefs: dict[str, str] = {}
+    called: set[str] = set()
+    functions: list[ast.Function] = []
+    for n in _walk(module.items):
+        if isinstance(n, ast.StructDef) and n.name:
+            structs[n.name] = n
+        elif isinstance(n, ast.Typedef):
+            typedefs[n.name] = n.type.name
+            if n.type.struct is not None:
+                structs.setdefault(n.name, n.type.struct)
+        elif isinstance(n, ast.Call):
+            called.add(n.name)
+    for item in module.items:
+        if isinstance(item, ast.Function) and item.body is not None:
+            functions.append(item)
+
+    def has_semantics(tref: ast.TypeRef, seen=()) -> bool:
+        sd = tref.struct
+        name = tref.name
+        while sd is None and name in typedefs and name not in seen:
+            seen = (*seen, name)
+            name = typedefs[name]
+        sd = sd or structs.get(name)
+        if sd is None or sd.name in seen:
+            return False
+        return any(f.semantic is not None or has_semantics(f.type, (*seen, sd.name)) for f in sd.fields)
+
+    out: list[tuple[str, str | None]] = []
+    seen_names: set[str] = set()
+    for f in functions:
+        if f.name in seen_names:
+            continue
+        if f.name in NAMED_ENTRIES:
+            out.append((f.name, NAMED_ENTRIES[f.name]))
+            seen_names.add(f.name)
+            continue
+        if f.name in called or GEOMETRY_QUALIFIERS & set(f.qualifiers):
+            continue
+        binding = f.semantic is not None or has_semantics(f.ret)
+        for p in f.params:
+            if "uniform" in p.qualifiers:
+                continue
+            if p.semantic is not None or has_semantics(p.type):
+                binding = True
+        if binding:
+            out.append((f.name, None))
+            seen_names.add(f.name)
+    return out
+
+
+def geometry_programs(module: ast.Module) -> list[str]:
+    """Names of the gp4 geometry programs of `module` (not checked; they stop automatic --link pairing)."""
+    return [f.name for f in module.items
+            if isinstance(f, ast.Function) and f.body is not None and GEOMETRY_QUALIFIERS & set(f.qualifiers)]

@@ -1,0 +1,447 @@
+"""Checking files: one Job (a file and its settings) -> one FileReport.
+
+`check_file` never raises: a read error, a compiler bug or a failing tool
+becomes an Issue of that file and the others go on. `run_jobs` spreads Jobs
+over worker processes (fork where available) and gives each file a time
+limit: a file that exceeds it is reported as timed out and its worker is
+replaced, so one hostile input cannot stall a CI run. Results come back in
+the order of the Jobs whatever the number of workers.
+"""
+from __future__ import annotations
+
+import multiprocessing
+import os
+import signal
+import sys
+import time
+import traceback
+from dataclasses import dataclass, field
+
+from ..preprocess import MAX_SOURCE_BYTES
+
+
+@dataclass
+class Job:
+    path: str
+    targets: list[str]
+    entries: list[str] | None = None              # None: discover
+    stages: dict[str, str] = field(default_factory=dict)
+    defines: dict[str, str] = field(default_factory=dict)
+    include_dirs: list[str] = field(default_factory=list)
+    link_pairs: list[tuple[str, str]] | None = None  # None: pair one vertex with one fragment entry
+    validate: bool = True
+    link: bool = False
+    render: bool = False
+    max_errors: int = 20
+
+
+@dataclass
+class Issue:
+    severity: str            # "error" | "warning" | "note"
+    message: str
+    file: str
+    line: int | None = None
+    column: int | None = None
+    code: str = ""
+    rendered: str = ""       # the compiler's own formatting: file:line:col, source line, caret, notes
+
+    @property
+    def is_error(self) -> bool:
+        return self.severity == "error"
+
+    @property
+    def internal(self) -> bool:
+        return self.code == "internal"
+
+
+@dataclass
+class Case:
+    """One entry for one target ("translate"), one linked pair ("link") or one smoke frame ("render")."""
+    kind: str
+    entry: str
+    target: str
+    stage: str | None = None
+    ok: bool = False
+    issues: list[Issue] = field(default_factory=list)
+    seconds: float = 0.0
+
+    @property
+    def name(self) -> str:
+        stage = f"{self.stage}, " if self.stage else ""
+        what = {"translate": "", "link": "link ", "render": "render "}[self.kind]
+        return f"{what}{self.entry} ({stage}GLSL {self.target})"
+
+
+@dataclass
+class FileReport:
+    path: str
+    cases: list[Case] = field(default_factory=list)
+    issues: list[Issue] = field(default_factory=list)   # about the file itself (unreadable, no entry, timed out)
+    entries: list[tuple[str, str | None]] = field(default_factory=list)
+    geometry: list[str] = field(default_factory=list)    # geometry programs seen (not checked)
+    seconds: float = 0.0
+
+    @property
+    def ok(self) -> bool:
+        return not any(i.is_error for i in self.issues) and all(c.ok for c in self.cases)
+
+    def all_issues(self):
+        yield from self.issues
+        for c in self.cases:
+            yield from c.issues
+
+
+# ----------------------------------------------------------------------------- one file
+
+def _issue(d, line_map, path) -> Issue:
+    from ..diagnostics import render
+    line = col = None
+    file = d.file or path
+    if d.span is not None and line_map is not None:
+        loc = line_map.locate(d.span.start)
+        file, line, col = loc.file, loc.line, loc.column
+    elif d.line is not None:
+        line = d.line
+    return Issue(d.severity.value, d.message, file, line, col, d.code,
+                 render(d, line_map, default_file=path))
+
+
+def _plain(path, message, severity="error", code="check", notes=()) -> Issue:
+    text = f"{path}: {severity}: {message}" + "".join(f"\n{path}: note: {n}" for n in notes)
+    return Issue(severity, message, path, code=code, rendered=text)
+
+
+def read_source(path: str) -> str:
+    size = os.path.getsize(path)
+    if size > MAX_SOURCE_BYTES:
+        raise _Refused(f"file is larger than {MAX_SOURCE_BYTES} bytes ({size} bytes); not checked", "limit")
+    with open(path, "rb") as fh:
+        data = fh.read()
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError:
+        return data.decode("latin-1")
+
+
+class _Refused(Exception):
+    def __init__(self, message, code):
+        super().__init__(message)
+        self.code = code
+
+
+def check_file(job: Job) -> FileReport:
+    """Translate, validate, link and render one file as `job` says. Never raises."""
+    t0 = time.perf_counter()
+    rep = FileReport(job.path)
+    try:
+        _check(job, rep)
+    except _Refused as e:
+        rep.issues.append(_plain(job.path, str(e), code=e.code))
+    except OSError as e:
+        rep.issues.append(_plain(job.path, f"cannot read: {e.strerror or e}", code="io"))
+    except Exception as e:  # a bug in cg2glsl or in this command: say so, keep going
+        tb = traceback.extract_tb(e.__traceback__)
+        where = f" at {tb[-1].filename.rsplit('/', 1)[-1]}:{tb[-1].lineno}" if tb else ""
+        rep.issues.append(_plain(job.path, f"internal error: {type(e).__name__}: {e}{where}", code="internal",
+                                 notes=[f"this is a bug in cg2glsl; please report it with the input file {job.path}"]))
+    rep.seconds = time.perf_counter() - t0
+    return rep
+
+
+def _check(job: Job, rep: FileReport) -> None:
+    from ..compiler import Source, attach_validation
+    from ..diagnostics import Sink
+    from .discover import entry_points, geometry_programs
+
+    text = read_source(job.path)
+    src = Source(text, job.path, defines=job.defines, include_dirs=job.include_dirs)
+    if src.pre is None or any(d.is_error for d in src.pre_diags):
+        rep.issues.extend(_issue(d, src.line_map, job.path) for d in src.pre_diags)
+        return
+    if job.entries is not None:
+        entries = [(e, job.stages.get(e)) for e in job.entries]
+    else:
+        from ..syntax.parser import parse
+        sink = Sink(job.max_errors)
+        try:
+            module = parse(src.pre.text, sink)
+        except Exception:
+            module = None     # TooManyErrors and the like: the diagnostics say why
+        if module is None:
+            rep.issues.extend(_issue(d, src.line_map, job.path) for d in src.pre_diags + sink.items)
+            if not any(d.is_error for d in sink.items):
+                rep.issues.append(_plain(job.path, "cannot parse the file to find its entry points"))
+            return
+        entries = [(name, job.stages.get(name, stage)) for name, stage in entry_points(module)]
+        rep.geometry = geometry_programs(module)
+        if not entries:
+            rep.issues.append(_plain(job.path, "no entry points found (no function with binding semantics, "
+                                     "none named main): nothing checked", severity="note", code="no-entry"))
+            return
+    rep.entries = entries
+
+    results = []
+    for entry, stage in entries:
+        t = time.perf_counter()
+        rs = src.translate_targets(entry, job.targets, stage=stage, max_errors=job.max_errors)
+        dt = (time.perf_counter() - t) / max(1, len(rs))
+        results.extend((r, dt) for r in rs)
+
+    if job.validate:
+        from ..tools import glslang
+        ok = [r for r, _ in results if r.ok]
+        if ok:
+            for r, v in zip(ok, glslang.validate_many([(r.stage, r.glsl) for r in ok])):
+                attach_validation(r, v)
+
+    for r, dt in results:
+        case = Case("translate", r.entry, r.target, r.stage, r.ok, seconds=dt)
+        case.issues = [_issue(d, r.line_map, job.path) for d in r.diagnostics]
+        if not r.ok and not any(i.is_error for i in case.issues):
+            case.issues.append(_plain(job.path, f"{r.entry}: translation for GLSL {r.target} failed", code="internal"))
+        rep.cases.append(case)
+
+    if job.link:
+        _link(job, rep, results)
+    if job.render:
+        _render(job, rep, results)
+
+
+def _pairs(job: Job, rep: FileReport, results) -> list[tuple[str, str]]:
+    """Named pairs, else the file's one vertex and one fragment entry (none when a geometry program sits between)."""
+    if job.link_pairs is not None:
+        return list(job.link_pairs)
+    if rep.geometry:
+        return []
+    stages: dict[str, str] = {}
+    for r, _ in results:
+        if r.stage:
+            stages.setdefault(r.entry, r.stage)
+    vs = [e for e, s in stages.items() if s == "vertex"]
+    fs = [e for e, s in stages.items() if s == "fragment"]
+    return [(vs[0], fs[0])] if len(vs) == 1 and len(fs) == 1 else []
+
+
+def _gl_context():
+    """The shared GL context and the targets it runs, or (None, reason)."""
+    try:
+        from ..render import harness
+        ctx = harness.get_context()
+        return ctx, harness.supported_targets(ctx)
+    except Exception as e:
+        return None, f"{type(e).__name__}: {e}"
+
+
+def _link(job: Job, rep: FileReport, results) -> None:
+    from ..tools import glslang
+    by = {(r.entry, r.target): r for r, _ in results}
+    ctx = None
+    for vname, fname in _pairs(job, rep, results):
+        for target in job.targets:
+            v, f = by.get((vname, target)), by.get((fname, target))
+            case = Case("link", f"{vname}+{fname}", target, None)
+            t = time.perf_counter()
+            if v is None or f is None:
+                missing = vname if v is None else fname
+                case.issues.append(_plain(job.path, f"cannot link {vname} with {fname}: no entry '{missing}' checked",
+                                          code="link"))
+            elif not (v.ok and f.ok):
+                case.issues.append(_plain(job.path, f"not linked: {vname} or {fname} failed to translate for "
+                                          f"GLSL {target}", severity="note", code="link"))
+                case.ok = True     # the translation failure is already counted
+            elif v.stage != "vertex" or f.stage != "fragment":
+                case.issues.append(_plain(job.path, f"cannot link {vname} ({v.stage}) with {fname} ({f.stage}): "
+                                          "a pair is [vertex, fragment]", code="link"))
+            else:
+                problems = []
+                if job.validate:
+                    res = glslang.link(v.glsl, f.glsl)
+                    if res.failure or not res.ok:
+                        detail = res.failure or "; ".join(m.text for m in res.messages if m.severity == "error")
+                        problems.append(f"glslangValidator -l: {detail or 'link failed'}")
+                if ctx is None:
+                    ctx, supported = _gl_context()
+                if ctx is not None and target in supported:
+                    try:
+                        ctx.program(vertex_shader=v.glsl, fragment_shader=f.glsl).release()
+                    except Exception as e:
+                        problems.append(f"OpenGL link: {_gl_error(e)}")
+                for p in problems:
+                    case.issues.append(_plain(job.path, f"{vname} and {fname} (GLSL {target}) do not link: {p}",
+                                              code="link"))
+                case.ok = not problems
+            case.seconds = time.perf_counter() - t
+            rep.cases.append(case)
+
+
+def _gl_error(e: Exception) -> str:
+    """The driver's own error lines of a moderngl exception, once each."""
+    lines = [l.strip().rstrip(".") for l in str(e).splitlines() if "error" in l.lower()]
+    lines = list(dict.fromkeys(l for l in lines if l and l.lower() != "glsl linker failed"))
+    return "; ".join(lines[:3]) or (str(e).strip().splitlines() or [type(e).__name__])[0]
+
+
+def _render(job: Job, rep: FileReport, results) -> None:
+    from ..render import harness
+    ctx, supported = _gl_context()
+    for r, _ in results:
+        if not r.ok or r.stage != "fragment":
+            continue
+        case = Case("render", r.entry, r.target, r.stage)
+        t = time.perf_counter()
+        if ctx is None:
+            case.ok = True
+            case.issues.append(_plain(job.path, f"render skipped: no OpenGL context ({supported})",
+                                      severity="note", code="render"))
+        elif r.target not in supported:
+            case.ok = True
+            case.issues.append(_plain(job.path, f"render skipped: this OpenGL context does not run GLSL {r.target}",
+                                      severity="note", code="render"))
+        else:
+            try:
+                import numpy as np
+                res = harness.render_fullscreen(ctx, harness.Program(r.glsl, r.reflection), size=(8, 8),
+                                                allow_missing=True)
+                case.ok = True
+                if not np.isfinite(res.raw).all():
+                    case.issues.append(_plain(job.path, f"{r.entry} (GLSL {r.target}): the smoke frame has NaN or "
+                                              "infinite pixels (uniforms are zero)", severity="warning",
+                                              code="render"))
+            except Exception as e:
+                case.issues.append(_plain(job.path, f"{r.entry} (GLSL {r.target}) does not render: {_gl_error(e)}",
+                                          code="render"))
+        case.seconds = time.perf_counter() - t
+        rep.cases.append(case)
+
+
+# ----------------------------------------------------------------------------- many files
+
+def _worker(conn) -> None:
+    # SIGTERM unwinds like an exception, so temporary folders are removed and
+    # a running glslangValidator is killed by subprocess on the way out.
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        while True:
+            item = conn.recv()
+            if item is None:
+                return
+            idx, job = item
+            conn.send((idx, check_file(job)))
+    except (EOFError, KeyboardInterrupt, BrokenPipeError):
+        return
+
+
+class _Slot:
+    def __init__(self, mp):
+        self.conn, child = mp.Pipe()
+        self.proc = mp.Process(target=_worker, args=(child,), daemon=True)
+        self.proc.start()
+        child.close()
+        self.idx: int | None = None
+        self.started = 0.0
+
+    def stop(self, graceful: bool = True) -> None:
+        try:
+            if graceful:
+                self.conn.send(None)
+                self.proc.join(2)
+        except OSError:
+            pass
+        if self.proc.is_alive():
+            self.proc.terminate()
+            self.proc.join(3)
+        if self.proc.is_alive():
+            self.proc.kill()
+            self.proc.join()
+        self.conn.close()
+
+
+def _context(gl: bool):
+    """fork (fast, shares the loaded parser); but a process holding a GL context must not fork
+    (EGL drivers deadlock in the child), so jobs that render or link start from a clean forkserver."""
+    methods = multiprocessing.get_all_start_methods()
+    if gl and "forkserver" in methods:
+        ctx = multiprocessing.get_context("forkserver")
+        ctx.set_forkserver_preload(["cg2glsl.check.runner", "cg2glsl.compiler", "cg2glsl.syntax.parser"])
+        return ctx
+    return multiprocessing.get_context("fork" if "fork" in methods else "spawn")
+
+
+def run_jobs(jobs: list[Job], *, workers: int = 1, timeout: float | None = 60.0, on_done=None) -> list[FileReport]:
+    """Check every Job; `timeout` seconds per file (None or 0: no limit, and with one worker, in-process)."""
+    if not jobs:
+        return []
+    if workers <= 1 and not timeout:
+        out = []
+        for job in jobs:
+            out.append(check_file(job))
+            if on_done:
+                on_done(out[-1])
+        return out
+    # Warm the parser once so forked workers share its tables.
+    try:
+        from ..syntax.parser import get_parser
+        get_parser()
+    except Exception:
+        pass
+    mp = _context(any(j.render or j.link for j in jobs))
+    results: list[FileReport | None] = [None] * len(jobs)
+    pending = list(range(len(jobs)))[::-1]
+    slots = [_Slot(mp) for _ in range(min(workers, len(jobs)))]
+    from multiprocessing.connection import wait
+
+    def give(slot):
+        if pending:
+            slot.idx = pending.pop()
+            slot.started = time.monotonic()
+            slot.conn.send((slot.idx, jobs[slot.idx]))
+        else:
+            slot.idx = None
+
+    def finish(idx, rep):
+        results[idx] = rep
+        if on_done:
+            on_done(rep)
+
+    try:
+        for s in slots:
+            give(s)
+        while any(s.idx is not None for s in slots):
+            busy = [s for s in slots if s.idx is not None]
+            wait_for = None
+            if timeout:
+                wait_for = max(0.0, min(s.started + timeout for s in busy) - time.monotonic())
+            ready = wait([s.conn for s in busy], timeout=wait_for)
+            for i, s in enumerate(slots):
+                if s.idx is None:
+                    continue
+                if s.conn in ready:
+                    try:
+                        idx, rep = s.conn.recv()
+                        finish(idx, rep)
+                        give(s)
+                        continue
+                    except (EOFError, OSError):
+                        code = s.proc.exitcode
+                        s.proc.join(1)
+                        code = s.proc.exitcode if code is None else code
+                        msg = (f"internal error: the worker checking this file died (exit status {code})"
+                               if code != -signal.SIGKILL else
+                               "the worker checking this file was killed (out of memory?)")
+                        finish(s.idx, FileReport(jobs[s.idx].path, issues=[_plain(
+                            jobs[s.idx].path, msg, code="internal",
+                            notes=[f"please report it with the input file {jobs[s.idx].path}"])]))
+                elif timeout and time.monotonic() - s.started >= timeout:
+                    finish(s.idx, FileReport(jobs[s.idx].path, seconds=timeout, issues=[_plain(
+                        jobs[s.idx].path, f"checking this file took longer than {timeout:g} s; stopped "
+                        "(a macro that expands without end? raise --timeout if it is just large)", code="timeout")]))
+                else:
+                    continue
+                s.stop(graceful=False)
+                slots[i] = _Slot(mp)
+                give(slots[i])
+    finally:
+        for s in slots:
+            s.stop()
+    return [r for r in results if r is not None]

@@ -1,0 +1,66 @@
+"""``cg2glsl compare FILE.cg --entry E [--stage S] [--target T] [-D ...] [-I ...] [--heatmap PNG]``
+as a function; the CLI wires it.
+
+Exit codes: 0 the two compilers agree, 1 they disagree or the program cannot be compared
+(the text says precisely why), 2 usage errors and cgc not installed.
+"""
+from __future__ import annotations
+
+import os
+
+from .cgc import cgc_path
+from .diff import AGREE, CANNOT, compare_source
+
+SUPPORTED_TARGETS = ("330", "450")
+
+
+def _defines(defines) -> dict:
+    if isinstance(defines, dict):
+        return dict(defines)
+    out = {}
+    for d in defines or ():
+        k, _, v = str(d).partition("=")
+        out[k] = v
+    return out
+
+
+def compare_command(path, entry, stage=None, target="330", defines=(), include_dirs=(),
+                    heatmap_path=None) -> tuple[int, str]:
+    if cgc_path() is None:
+        return 2, ("error: cgc (NVIDIA Cg Toolkit) is not installed, so there is nothing to compare with; "
+                   "install nvidia-cg-toolkit (Debian non-free) and make sure `cgc` is on PATH")
+    if not os.path.isfile(path):
+        return 2, f"error: {path}: no such file"
+    if stage not in (None, "vertex", "fragment"):
+        return 2, f"error: --stage must be vertex or fragment, not {stage!r}"
+    target = str(target or "330")
+    if target not in SUPPORTED_TARGETS:
+        return 2, (f"error: compare runs cgc with -po version=330 and renders both on a desktop GL 3.3 core "
+                   f"context; --target must be one of {', '.join(SUPPORTED_TARGETS)}, not {target!r}")
+    with open(path, encoding="utf-8", errors="replace") as f:
+        text = f.read()
+    try:
+        c = compare_source(text, path, entry, stage, target, _defines(defines), tuple(include_dirs or ()))
+    except Exception as e:  # no GL context, driver trouble
+        from ..render.harness import RenderUnavailable
+        if isinstance(e, RenderUnavailable):
+            return 1, f"{path}: {entry}: cannot compare: no OpenGL context: {e}"
+        raise
+    head = f"{path}: {entry} ({c.stage or 'unknown stage'}, target {target}): "
+    if c.status == AGREE:
+        lines = [head + "agrees with cgc: " + c.reason]
+    elif c.status == CANNOT:
+        lines = [head + "cannot compare: " + c.reason]
+    else:
+        lines = [head + "DISAGREES with cgc: " + c.reason]
+    if heatmap_path and c.heatmap is not None:
+        from PIL import Image
+        d = os.path.dirname(os.path.abspath(heatmap_path))
+        os.makedirs(d, exist_ok=True)
+        tmp = heatmap_path + ".tmp.png"
+        Image.fromarray(c.heatmap).save(tmp)
+        os.replace(tmp, heatmap_path)
+        lines.append(f"heat map (cgc | cg2glsl | difference): {heatmap_path}")
+    elif heatmap_path:
+        lines.append("no heat map: only fragment comparisons that ran produce one")
+    return (0 if c.status == AGREE else 1), "\n".join(lines)

@@ -1,0 +1,203 @@
+"""One interface description for a GLSL program from either compiler.
+
+cg2glsl's side comes from its reflection dict; cgc's from its ``//var`` lines and the
+GLSL declarations (cgc names varyings after the semantic exactly as cg2glsl does with
+``-po version=330``: cg_TexCoordN, cg_FrontColor, ...; attributes are ``cg_Vertex``
+(POSITION), ``COLOR`` (COLOR0), ``SPECULAR`` (COLOR1), else the semantic).
+Everything is keyed by a canonical semantic so both programs get the same data.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from .cgc import CgcResult
+
+_NV_ATTR = {0: "POSITION", 1: "BLENDWEIGHT", 2: "NORMAL", 3: "COLOR0", 4: "COLOR1", 5: "FOG",
+            6: "PSIZE", 7: "BLENDINDICES"}
+_NV_ATTR.update({8 + i: f"TEXCOORD{i}" for i in range(8)})
+_ALIAS = {"COLOR": "COLOR0", "DIFFUSE": "COLOR0", "SPECULAR": "COLOR1", "TEXCOORD": "TEXCOORD0",
+          "FOGCOORD": "FOG", "FOG0": "FOG", "NORMAL0": "NORMAL", "POSITION0": "POSITION",
+          "HPOS": "POSITION", "PSIZ": "PSIZE", "PSIZE0": "PSIZE", "TANGENT0": "TANGENT",
+          "BINORMAL0": "BINORMAL", "BLENDWEIGHT0": "BLENDWEIGHT", "BLENDINDICES0": "BLENDINDICES",
+          "COL0": "COLOR0", "COL1": "COLOR1", "DEPR": "DEPTH", "DEPTH0": "DEPTH", "WPOS": "WPOS",
+          "VPOS": "WPOS", "TEX0": "TEXCOORD0", "BCOL0": "BCOL0", "FACE": "FACE"}
+
+
+def canon(sem: str) -> str:
+    s = (sem or "").strip().upper()
+    m = re.fullmatch(r"ATTR(\d+)", s)
+    if m and int(m.group(1)) in _NV_ATTR:
+        return _NV_ATTR[int(m.group(1))]
+    m = re.fullmatch(r"TEX(\d)", s)
+    if m:
+        return f"TEXCOORD{m.group(1)}"
+    return _ALIAS.get(s, s)
+
+
+_VARYING_NAMES = {"COLOR0": "cg_FrontColor", "COLOR1": "cg_FrontSecondaryColor", "FOG": "cg_FogFragCoord",
+                  "POSITION": "gl_Position", "PSIZE": "gl_PointSize", "BCOL0": "cg_BackColor",
+                  "BCOL1": "cg_BackSecondaryColor"}
+_VARYING_NAMES.update({f"TEXCOORD{i}": f"cg_TexCoord{i}" for i in range(8)})
+_NAME_TO_SEM = {v: k for k, v in _VARYING_NAMES.items()}
+_CGC_ATTR = {"cg_Vertex": "POSITION", "COLOR": "COLOR0", "SPECULAR": "COLOR1"}
+
+
+def varying_semantic(glsl_name: str) -> str | None:
+    return _NAME_TO_SEM.get(glsl_name)
+
+
+_DECL_RE = re.compile(
+    r"^\s*(?:layout\s*\([^)]*\)\s*)?((?:(?:flat|noperspective|smooth|centroid|invariant)\s+)*)"
+    r"(in|out|uniform|attribute|varying)\s+(?:(?:highp|mediump|lowp)\s+)?(\w+)\s+(\w+)\s*(\[\s*\d+\s*\])?\s*;",
+    re.M)
+
+
+@dataclass
+class Decl:
+    storage: str
+    qualifiers: str
+    type: str
+    name: str
+    array: str
+
+
+def declarations(glsl: str) -> list[Decl]:
+    return [Decl(m.group(2), m.group(1).strip(), m.group(3), m.group(4), m.group(5) or "")
+            for m in _DECL_RE.finditer(glsl)]
+
+
+_GLSL_WIDTH = {"float": 1, "vec2": 2, "vec3": 3, "vec4": 4, "int": 1, "ivec2": 2, "ivec3": 3,
+               "ivec4": 4, "uint": 1, "uvec2": 2, "uvec3": 3, "uvec4": 4, "bool": 1}
+
+
+def cg_width(cgtype: str) -> int:
+    m = re.match(r"^[a-z]+?(\d)?(?:x(\d))?$", (cgtype or "").strip())
+    if not m:
+        return 4
+    return int(m.group(1) or 1) * int(m.group(2) or 1)
+
+
+@dataclass
+class Attribute:
+    semantic: str          # canonical
+    glsl: str
+    gltype: str            # vec3, ivec4 ...
+
+
+@dataclass
+class Varying:
+    semantic: str
+    glsl: str
+    gltype: str
+    qualifiers: str = ""
+
+
+@dataclass
+class Output:
+    semantic: str          # canonical: POSITION, COLOR0, TEXCOORD2, DEPTH ...
+    glsl: str
+    width: int             # components the Cg type has (compared); the GLSL may have more
+    cgtype: str = ""
+
+
+@dataclass
+class UniformLeaf:
+    cgname: str
+    cgtype: str
+    glsl: str              # GLSL reference: "_M1[3]" / "lights[0].position" / "M"
+
+
+@dataclass
+class SamplerUse:
+    cgname: str
+    cgtype: str            # sampler2D, samplerCUBE ...
+    glsl: str
+    gltype: str = ""       # sampler2DShadow, samplerCube ... from the GLSL declaration
+
+
+@dataclass
+class Interface:
+    compiler: str
+    stage: str
+    glsl: str
+    attributes: list = field(default_factory=list)
+    varyings: list = field(default_factory=list)
+    outputs: list = field(default_factory=list)
+    uniforms: list = field(default_factory=list)
+    samplers: list = field(default_factory=list)
+    notes: list = field(default_factory=list)
+
+
+def _sampler_gltypes(glsl: str) -> dict:
+    return {d.name: d.type for d in declarations(glsl) if d.storage == "uniform" and d.type.startswith(("sampler", "isampler", "usampler"))}
+
+
+def from_reflection(glsl: str, refl: dict) -> Interface:
+    stage = refl["stage"]
+    it = Interface("cg2glsl", stage, glsl)
+    decls = {d.name: d for d in declarations(glsl)}
+    for i in refl.get("inputs", []):
+        g = i.get("glsl") or ""
+        if g.startswith("gl_"):
+            continue
+        d = decls.get(g)
+        gltype = d.type if d else "vec4"
+        if stage == "vertex":
+            it.attributes.append(Attribute(canon(i["semantic"]), g, gltype))
+        else:
+            it.varyings.append(Varying(canon(i["semantic"]), g, gltype, d.qualifiers if d else ""))
+    for o in refl.get("outputs", []):
+        it.outputs.append(Output(canon(o["semantic"]), o["glsl"], cg_width(o["type"]), o["type"]))
+    st = _sampler_gltypes(glsl)
+    for u in refl.get("uniforms", []):
+        if u["type"].lower().startswith("sampler") or u["type"].lower().startswith("texture"):
+            it.samplers.append(SamplerUse(u["name"], u["type"], u["glsl"], st.get(u["glsl"], "")))
+        else:
+            it.uniforms.append(UniformLeaf(u["name"], u["type"], u["glsl"]))
+    return it
+
+
+def from_cgc(res: CgcResult, stage: str) -> Interface:
+    glsl = res.glsl
+    it = Interface("cgc", stage, glsl)
+    decls = declarations(glsl)
+    st = _sampler_gltypes(glsl)
+    for v in res.vars:
+        if v.direction != "uniform":
+            continue
+        if v.cgtype.lower().startswith("sampler"):
+            it.samplers.append(SamplerUse(v.name, v.cgtype, v.glsl, st.get(v.glsl, "")))
+        elif v.glsl:
+            it.uniforms.append(UniformLeaf(v.name, v.cgtype, v.glsl))
+    if stage == "vertex":
+        for d in decls:
+            if d.storage in ("in", "attribute"):
+                it.attributes.append(Attribute(canon(_CGC_ATTR.get(d.name, d.name)), d.name, d.type))
+    else:
+        for d in decls:
+            if d.storage in ("in", "varying"):
+                sem = varying_semantic(d.name)
+                if sem is None:
+                    it.notes.append(f"cgc reads varying {d.name!r} of unknown semantic")
+                    continue
+                it.varyings.append(Varying(sem, d.name, d.type, d.qualifiers))
+        if "gl_FragCoord" in glsl:
+            pass
+    outs = [v for v in res.vars if v.direction == "out"]
+    for v in outs:
+        sem = canon(v.semantic)
+        if stage == "vertex":
+            name = _VARYING_NAMES.get(sem)
+        else:
+            if sem == "DEPTH":
+                name = "gl_FragDepth"
+            elif re.fullmatch(r"COLOR\d", sem):
+                name = "cg_FragColor" if sem == "COLOR0" else f"cg_FragData{sem[5:]}"
+            else:
+                name = None
+        if name is None:
+            it.notes.append(f"cgc output {v.name} ({v.semantic}) has no known GLSL name")
+            continue
+        it.outputs.append(Output(sem, name, cg_width(v.cgtype), v.cgtype))
+    return it

@@ -1,0 +1,298 @@
+"""`cg2glsl check`: discovery, configuration, formats, exit codes, parallel runs, hostile files."""
+from __future__ import annotations
+
+import json
+import os
+import re
+import tempfile
+import xml.etree.ElementTree as ET
+
+import pytest
+from click.testing import CliRunner
+
+from cg2glsl.check import check
+from cg2glsl.check.discover import entry_points
+from cg2glsl.compiler import Source
+from cg2glsl.diagnostics import Sink
+from cg2glsl.syntax.parser import parse
+
+from conftest import needs_glslang
+
+VERT_FRAG = """\
+struct V2F { float4 pos : POSITION; float4 color : COLOR0; float2 uv : TEXCOORD0; };
+struct App { float4 pos : POSITION; float2 uv : TEXCOORD0; };
+
+float4 shade(V2F IN) { return IN.color * 0.5; }
+
+V2F vs(App IN, uniform float4x4 mvp) {
+    V2F OUT;
+    OUT.pos = mul(mvp, IN.pos);
+    OUT.color = float4(IN.uv, 0, 1);
+    OUT.uv = IN.uv;
+    return OUT;
+}
+
+float4 fs(V2F IN, uniform sampler2D tex : TEXUNIT0) : COLOR {
+    return tex2D(tex, IN.uv) * shade(IN);
+}
+"""
+GOOD = "float4 main(float4 c : COLOR) : COLOR { return c; }\n"
+BAD = "float4 main(float4 c : COLOR) : COLOR {\n    return c +;\n}\n"
+BOMB = "\n".join(["#define A0 x"] + [f"#define A{i + 1} A{i} A{i}" for i in range(30)]
+                 + ["float4 main() : COLOR { return A30; }", ""])
+
+
+def entries(text):
+    return entry_points(parse(Source(text, "t.cg").pre.text, Sink()))
+
+
+def run(args, cwd):
+    old = os.getcwd()
+    os.chdir(cwd)
+    try:
+        return CliRunner().invoke(check, [str(a) for a in args], catch_exceptions=False)
+    finally:
+        os.chdir(old)
+
+
+@pytest.fixture
+def project(tmp_path):
+    (tmp_path / "shaders").mkdir()
+    (tmp_path / "shaders" / "pair.cg").write_text(VERT_FRAG)
+    (tmp_path / "shaders" / "good.cg").write_text(GOOD)
+    return tmp_path
+
+
+# ---------------------------------------------------------------- discovery
+
+def test_discovery_finds_entries_not_helpers():
+    assert entries(VERT_FRAG) == [("vs", None), ("fs", None)]
+
+
+def test_discovery_named_entries_and_uniform_only_functions():
+    text = ("float4 lighting(uniform float4 k) { return k; }\n"
+            "float4 main_fragment(float4 c) : COLOR { return c; }\n"
+            "void main_vertex(float4 p : POSITION, out float4 o : POSITION) { o = p; }\n")
+    assert entries(text) == [("main_fragment", "fragment"), ("main_vertex", "vertex")]
+
+
+def test_discovery_skips_geometry_programs():
+    text = ("TRIANGLE void gs(AttribArray<float4> p : POSITION) { }\n" + GOOD)
+    assert entries(text) == [("main", None)]
+
+
+def test_discovery_through_typedef():
+    text = "struct A { float4 p : POSITION; }; typedef A B;\nvoid v(B IN, out float4 o : COLOR0) { o = IN.p; }\n"
+    assert [e for e, _ in entries(text)] == ["v"]
+
+
+# ---------------------------------------------------------------- runs, exit codes
+
+@needs_glslang
+def test_clean_project_passes(project):
+    r = run([], project)
+    assert r.exit_code == 0, r.output
+    assert re.search(r"cg2glsl check passed: 2 files, 9 checks: 9 ok, 0 failed", r.output), r.output
+
+
+@needs_glslang
+def test_one_bad_file_does_not_stop_the_others(project):
+    (project / "shaders" / "a_bad.cg").write_text(BAD)
+    r = run(["--format", "json"], project)
+    assert r.exit_code == 1
+    doc = json.loads(r.output)
+    by = {os.path.basename(f["path"]): f for f in doc["files"]}
+    assert not by["a_bad.cg"]["ok"] and by["good.cg"]["ok"] and by["pair.cg"]["ok"]
+    (issue,) = by["a_bad.cg"]["issues"]
+    assert issue["line"] == 2 and issue["column"] == 15 and "expected" in issue["message"]
+
+
+@needs_glslang
+def test_text_format_prints_compiler_diagnostics_once(project):
+    (project / "shaders" / "a_bad.cg").write_text(BAD)
+    r = run(["shaders/a_bad.cg"], project)
+    assert r.exit_code == 1
+    lines = r.output.splitlines()
+    assert lines[0].startswith("shaders/a_bad.cg:2:15: error: syntax error: unexpected ';'; expected ")
+    assert lines[1].endswith("|     return c +;") and lines[2].strip().endswith("^")
+    assert r.output.count("error: syntax error") == 1
+    assert "FAILED" in lines[-1]
+
+
+@needs_glslang
+def test_semantic_error_in_all_targets_prints_once(project):
+    (project / "t.cg").write_text("float4 main(float4 c : COLOR) : COLOR { return d; }\n")
+    r = run(["t.cg"], project)
+    assert r.exit_code == 1 and r.output.count("undeclared") == 1, r.output
+
+
+def test_usage_errors_exit_2(project, tmp_path):
+    assert run(["--target", "999"], project).exit_code == 2
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    r = run([], empty)
+    assert r.exit_code == 2 and "no .cg files" in r.output
+
+
+def test_missing_validator_exits_2(project, monkeypatch):
+    monkeypatch.setenv("CG2GLSL_GLSLANG", "/nonexistent/glslangValidator")
+    r = run([], project)
+    assert r.exit_code == 2 and "does not exist or is not executable" in r.output
+    monkeypatch.delenv("CG2GLSL_GLSLANG")
+    monkeypatch.setenv("PATH", "/nonexistent")
+    r = run([], project)
+    assert r.exit_code == 2 and "glslangValidator not found" in r.output
+    assert run(["--no-validate"], project).exit_code == 0
+
+
+# ---------------------------------------------------------------- configuration
+
+@needs_glslang
+def test_cg2glsl_toml_per_file_rules(project):
+    (project / "shaders" / "defs.cg").write_text(
+        "float4 shade(float4 c : COLOR) : COLOR { return c * SCALE; }\n"
+        "float4 other(float4 c : COLOR) : COLOR { return c; }\n")
+    (project / "cg2glsl.toml").write_text(
+        'targets = ["330"]\n'
+        '[[file]]\nmatch = "shaders/defs.cg"\nentries = ["shade"]\ntargets = ["300es"]\n'
+        'defines = { SCALE = "2.0" }\n'
+        '[[file]]\nmatch = "good.cg"\nskip = true\n')
+    doc = json.loads(run(["--format", "json"], project).output)
+    by = {os.path.basename(f["path"]): f for f in doc["files"]}
+    assert "good.cg" not in by
+    assert [(c["entry"], c["target"]) for c in by["defs.cg"]["cases"]] == [("shade", "300es")]
+    assert {c["target"] for c in by["pair.cg"]["cases"]} == {"330"}
+    assert doc["ok"]
+
+
+@needs_glslang
+def test_pyproject_table_and_entry_override(project):
+    (project / "pyproject.toml").write_text('[project]\nname = "x"\n[tool.cg2glsl]\ntargets = "110"\n'
+                                            'paths = ["shaders"]\n')
+    doc = json.loads(run(["--format", "json", "--entry", "fs"], project).output)
+    cases = [(os.path.basename(f["path"]), c["entry"], c["target"]) for f in doc["files"] for c in f["cases"]]
+    assert ("pair.cg", "fs", "110") in cases and all(e == "fs" for _, e, _ in cases)
+
+
+def test_bad_config_is_a_usage_error(project):
+    (project / "cg2glsl.toml").write_text('targets = ["330"]\ntargetz = 1\n')
+    r = run([], project)
+    assert r.exit_code == 2 and "unknown key 'targetz'" in r.output
+
+
+# ---------------------------------------------------------------- formats
+
+@needs_glslang
+def test_junit_format(project):
+    (project / "shaders" / "a_bad.cg").write_text(BAD)
+    out = project / "report.xml"
+    r = run(["--format", "junit", "-o", out], project)
+    assert r.exit_code == 1
+    suite = ET.parse(out).getroot().find("testsuite")
+    cases = suite.findall("testcase")
+    assert int(suite.get("tests")) == len(cases) == 10
+    assert int(suite.get("failures")) == 1 and int(suite.get("errors")) == 0
+    failed = [c for c in cases if c.find("failure") is not None]
+    assert failed[0].get("classname").endswith("a_bad.cg") and "2:15" in failed[0].find("failure").text
+    assert any(c.get("name") == "fs (fragment, GLSL 300es)" for c in cases)
+
+
+@needs_glslang
+def test_github_format(project):
+    (project / "shaders" / "a_bad.cg").write_text(BAD)
+    r = run(["--format", "github"], project)
+    assert r.exit_code == 1
+    first = r.output.splitlines()[0]
+    assert first.startswith("::error file=shaders/a_bad.cg,line=2,col=15,title=cg2glsl syntax::syntax error")
+    assert r.output.count("::error") == 1
+
+
+def test_github_escaping():
+    from cg2glsl.check.report import _gh_data, _gh_prop
+    assert _gh_data("a%b\nc") == "a%25b%0Ac"
+    assert _gh_prop("x:y,z") == "x%3Ay%2Cz"
+
+
+# ---------------------------------------------------------------- parallel, time limit, link, render
+
+def _stable(output):
+    doc = json.loads(output)
+    doc["summary"].pop("seconds")
+    for f in doc["files"]:
+        f.pop("seconds")
+        for c in f["cases"]:
+            c.pop("seconds")
+    return doc
+
+
+@needs_glslang
+def test_jobs_give_the_same_report_in_the_same_order(project):
+    for i in range(5):
+        (project / "shaders" / f"g{i}.cg").write_text(GOOD if i % 2 else BAD)
+    one = run(["--format", "json", "--jobs", "1"], project)
+    three = run(["--format", "json", "--jobs", "3"], project)
+    assert one.exit_code == three.exit_code == 1
+    assert _stable(one.output) == _stable(three.output)
+
+
+@needs_glslang
+def test_a_hanging_file_times_out_and_the_rest_is_checked(project, tmp_path, monkeypatch):
+    private = tmp_path / "tmp"
+    private.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(private))
+    (project / "shaders" / "bomb.cg").write_text(BOMB)
+    r = run(["--format", "json", "--timeout", "3", "--jobs", "2"], project)
+    assert r.exit_code == 1
+    doc = json.loads(r.output)
+    by = {os.path.basename(f["path"]): f for f in doc["files"]}
+    (issue,) = by["bomb.cg"]["issues"]
+    assert issue["code"] == "timeout" and "longer than 3 s" in issue["message"]
+    assert by["good.cg"]["ok"] and by["pair.cg"]["ok"]
+    assert doc["summary"]["timeouts"] == 1
+    assert list(private.iterdir()) == []
+
+
+@needs_glslang
+def test_link_pairs_the_files_vertex_and_fragment(project):
+    doc = json.loads(run(["--format", "json", "--link", "shaders/pair.cg"], project).output)
+    links = [c for c in doc["files"][0]["cases"] if c["kind"] == "link"]
+    assert [(c["entry"], c["target"], c["ok"]) for c in links] == [
+        ("vs+fs", "110", True), ("vs+fs", "330", True), ("vs+fs", "300es", True)]
+
+
+@pytest.fixture
+def gl():
+    from cg2glsl.render import harness
+    try:
+        harness.get_context()
+    except harness.RenderUnavailable as e:
+        pytest.skip(str(e))
+
+
+@needs_glslang
+@pytest.mark.render
+def test_link_reports_a_mismatch(project, gl):
+    (project / "m.cg").write_text(
+        "void vs(float4 p : POSITION, out float4 o : POSITION) { o = p; }\n"
+        "float4 fs(float4 c : COLOR0) : COLOR { return c; }\n")
+    r = run(["--format", "json", "--link", "-t", "110", "m.cg"], project)
+    doc = json.loads(r.output)
+    (link,) = [c for c in doc["files"][0]["cases"] if c["kind"] == "link"]
+    assert not link["ok"] and r.exit_code == 1
+    assert "do not link" in link["issues"][0]["message"]
+
+
+@needs_glslang
+@pytest.mark.render
+def test_render_smoke_frame(project, gl):
+    doc = json.loads(run(["--format", "json", "--render", "shaders/good.cg"], project).output)
+    renders = [c for c in doc["files"][0]["cases"] if c["kind"] == "render"]
+    assert len(renders) == 3 and all(c["ok"] for c in renders)
+
+
+def test_unreadable_and_oversized_files(project, monkeypatch):
+    from cg2glsl.check import runner
+    monkeypatch.setattr(runner, "MAX_SOURCE_BYTES", 10)
+    doc = json.loads(run(["--format", "json", "--no-validate", "--timeout", "0"], project).output)
+    assert all(f["issues"][0]["code"] == "limit" and "larger than 10 bytes" in f["issues"][0]["message"]
+               for f in doc["files"])

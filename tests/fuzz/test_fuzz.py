@@ -1,0 +1,64 @@
+"""Bounded fuzzing inside `make test`: a few seconds, derandomized, same cases every run.
+
+`make fuzz` (tests/fuzz/run.py) is the long run.
+"""
+from __future__ import annotations
+
+import random
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from conftest import needs_glslang
+
+from .gen import HypothesisChooser, RandomChooser, program
+from .mutate import mutate, seeds
+from .oracle import run_case
+
+FAST = settings(max_examples=12, derandomize=True, deadline=None, database=None,
+                suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+
+
+def _explain(text, v):
+    return f"verdict {v.kind}\n--- program ---\n{text}\n--- diagnostics ---\n" + "\n".join(v.messages[:6])
+
+
+@needs_glslang
+@pytest.mark.parametrize("stage", ["fragment", "vertex"])
+@FAST
+@given(data=st.data())
+def test_generated_programs_translate_and_validate(stage, data):
+    """A well-typed program translates for 110, 330 and 300es and passes glslangValidator (or is cleanly unsupported)."""
+    text = program(HypothesisChooser(data), stage)
+    v = run_case(text, "main", stage, budget=20)
+    assert v.kind in ("ok", "unsupported"), _explain(text, v)
+
+
+@needs_glslang
+@pytest.mark.parametrize("seed", range(8))
+def test_generated_programs_fixed_seeds(seed):
+    for stage in ("fragment", "vertex"):
+        text = program(RandomChooser(f"test:{seed}"), stage)
+        v = run_case(text, "main", stage, budget=20)
+        assert v.kind in ("ok", "unsupported"), _explain(text, v)
+
+
+CORPUS = seeds()
+
+
+@needs_glslang
+@pytest.mark.parametrize("seed", range(60))
+def test_mutated_shaders_never_crash_or_hang(seed):
+    """Mutated real shaders: errors are fine, an internal error, a traceback or a hang is not."""
+    rng = random.Random(f"mutation:{seed}")
+    path, entry, stage, base = CORPUS[rng.randrange(len(CORPUS))]
+    text = mutate(base, rng)
+    v = run_case(text, entry, stage, path=path, budget=10)
+    assert not v.bad, _explain(text, v)
+
+
+def test_mutation_is_deterministic():
+    base = CORPUS[0][3]
+    assert mutate(base, random.Random(7)) == mutate(base, random.Random(7))
+    assert program(RandomChooser(3), "fragment") == program(RandomChooser(3), "fragment")

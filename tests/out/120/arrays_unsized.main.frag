@@ -1,0 +1,27 @@
+#version 120
+
+// Translated from Cg by cg2glsl: fragment program 'main'
+
+uniform sampler2D image;
+
+varying vec4 cg_TexCoord0;  // TEXCOORD0
+
+// Unsized arrays take their size from the initializer.
+const vec2 offsets[3] = vec2[3](vec2(1.0, 0.0), vec2(0.0, 1.0), vec2(0.5, 0.5));
+
+vec4 main_(vec2 uv)
+{
+    vec4 sum = vec4(0.0);
+    for (int i = 0; i < 3; i++)
+    {
+        sum += texture2D(image, uv + offsets[i]);
+    }
+    float w[2] = float[2](0.5, 0.25);
+    return sum * w[0] + w[1];
+}
+
+void main()
+{
+    vec4 cg_result = main_(cg_TexCoord0.xy);
+    gl_FragColor = cg_result;
+}

@@ -1,0 +1,42 @@
+#version 120
+
+// Translated from Cg by cg2glsl: fragment program 'main'
+
+uniform mat4 M;
+uniform mat3 N;
+uniform mat2x4 A;
+uniform mat4x2 B;
+
+varying vec4 cg_TexCoord0;  // TEXCOORD0
+varying vec4 cg_TexCoord1;  // TEXCOORD1
+
+float cg_determinant(mat3 m)
+{
+    return dot(m[0], cross(m[1], m[2]));
+}
+
+// mul in all forms, matrix indexing, determinant and transpose.
+vec4 main_(vec4 v, vec3 n)
+{
+    // M * v  (Cg: v as a column)
+    vec4 a = v * M;
+    // v * M  (v as a row)
+    vec4 b = M * v;
+    mat4 mm = M * M;
+    // 2x4 * 4x2 -> 2x2
+    mat2 ab = B * A;
+    // vector . vector
+    float d = dot(v, v);
+    vec3 s = n * N * 2.0;
+    mat4 t = transpose(M);
+    float det = cg_determinant(N);
+    vec4 row = M[1];
+    float e = M[2][3];
+    return a + b + mm[0] + t[3] + vec4(ab[0], ab[1]) + d + vec4(s, det) + row + e;
+}
+
+void main()
+{
+    vec4 cg_result = main_(cg_TexCoord0, cg_TexCoord1.xyz);
+    gl_FragColor = cg_result;
+}

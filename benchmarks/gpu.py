@@ -36,8 +36,14 @@ def emitted_code_cost(ctx, frames: int, size: int):
     if rows is None:
         print("\n== emitted code cost: skipped (cgc not installed)")
         return
-    table(f"frame time, cg2glsl GLSL vs cgc GLSL (330), full screen {size}x{size}, {frames} frames",
+    table(f"frame time, cg2glsl GLSL vs cgc GLSL (330), full screen {size}x{size}, {frames} frames x "
+          f"{shader_cost.default_rounds()} rounds, median; {shader_cost.clock_name(ctx)}; "
+          f"{ctx.info.get('GL_RENDERER', '?')}",
           ["program", "cg2glsl ms", "cgc ms", "ratio", "note"], rows)
+
+
+def _ms(x):
+    return "-" if x is None else f"{x:.3f}"
 
 
 def paper_claim(ctx, frames: int):
@@ -46,9 +52,14 @@ def paper_claim(ctx, frames: int):
     print(f"\n== the paper's claim: {grate.CELLS}x{grate.CELLS} cells x 10 quads of geometry vs one shaded quad "
           f"(1024x1024, {frames} frames)")
     rows, nquads = grate.run(ctx, frames=frames)
-    table(f"{nquads:,} quads vs 1 quad on {renderer}", ["coverage", "geometry ms", "shaded quad ms", "faster"],
-          [[f"{c:.2%}", f"{g:.3f}", f"{q:.3f}", f"{'quad' if q < g else 'geometry'} x{max(g, q) / min(g, q):.1f}"]
-           for c, g, q in rows])
+    clock = rows[0].clock if rows else "?"
+    table(f"{nquads:,} quads vs 1 quad on {renderer} (geometry/quad ms: {clock})",
+          ["coverage", "quad drawn", "geometry ms", "shaded quad ms", "faster",
+           "geometry wall", "quad wall", "geometry GPU", "quad GPU"],
+          [[f"{r.coverage:.3%}", f"{r.drawn:.3%}", f"{r.geometry:.3f}", f"{r.quad:.3f}",
+            f"{'quad' if r.quad < r.geometry else 'geometry'} x{max(r.geometry, r.quad) / min(r.geometry, r.quad):.1f}",
+            _ms(r.geometry_wall), _ms(r.quad_wall), _ms(r.geometry_gpu), _ms(r.quad_gpu)]
+           for r in rows])
     OUT.mkdir(parents=True, exist_ok=True)
     tag = "nvidia" if "NVIDIA" in ctx.info.get("GL_VENDOR", "") else "llvmpipe" if "llvmpipe" in renderer else "gpu"
     path = OUT / f"grate_claim_{tag}.png"

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 import time
+from typing import NamedTuple
 
 import numpy as np
 
@@ -115,7 +116,22 @@ def use_gpu_timer(ctx) -> bool:
     return "llvmpipe" not in ctx.info.get("GL_RENDERER", "") and "softpipe" not in ctx.info.get("GL_RENDERER", "")
 
 
-def run(ctx, *, size=1024, coverages=(0.0001, 0.001, 0.01, 0.05, 0.2, 0.5, 1.0), frames=20, log=print):
+COVERAGES = (0.00001, 0.0001, 0.0003, 0.001, 0.003, 0.01, 0.03, 0.1, 0.2, 0.5, 1.0)
+
+
+class Row(NamedTuple):
+    coverage: float            # the share of the frame the camera makes the grate span
+    drawn: float               # the share of the shaded quad's image that is not background
+    geometry: float            # ms per frame on the clock that counts (GPU timer on a GPU, else wall)
+    quad: float
+    geometry_wall: float
+    quad_wall: float
+    geometry_gpu: float | None
+    quad_gpu: float | None
+    clock: str                 # "GPU timer" | "wall clock"
+
+
+def run(ctx, *, size=1024, coverages=COVERAGES, frames=20, log=print):
     from cg2glsl.compiler import Source
     from cg2glsl.demo import scene
     from cg2glsl.demo.scene import CG_DIR
@@ -179,8 +195,9 @@ def run(ctx, *, size=1024, coverages=(0.0001, 0.001, 0.01, 0.05, 0.2, 0.5, 1.0),
         gpu = use_gpu_timer(ctx) and gg is not None and qg is not None
         g, q = (gg, qg) if gpu else (gw, qw)
         img = np.frombuffer(fbo.read(components=4), dtype=np.uint8).reshape(size, size, 4)
-        covered = float(np.mean(np.any(img[..., :3] != img[0, 0, :3], axis=-1)))
-        rows.append((cov, g, q))
+        background = np.array([0.2, 0.25, 0.3]) * 255
+        covered = float(np.mean(np.any(np.abs(img[..., :3] - background) > 1.0, axis=-1)))
+        rows.append(Row(cov, covered, g, q, gw, qw, gg, qg, "GPU timer" if gpu else "wall clock"))
         log(f"  coverage {cov:>7.2%} (quad image {covered:6.2%} drawn): geometry {g:8.3f} ms   "
             f"shaded quad {q:8.3f} ms   [{'GPU timer' if gpu else 'wall clock'}]")
     ctx.disable(ctx.DEPTH_TEST)
@@ -191,17 +208,24 @@ def plot(rows, path, title):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    cov = [r[0] * 100 for r in rows]
-    fig, ax = plt.subplots(figsize=(6, 4))
-    ax.plot(cov, [r[1] for r in rows], "o-", label="100,000 quads of geometry")
-    ax.plot(cov, [r[2] for r in rows], "s-", label="one quad, GrateShader (cg2glsl GLSL 330)")
+    cov = [r.coverage * 100 for r in rows]
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    clock = rows[0].clock if rows else ""
+    ax.plot(cov, [r.geometry for r in rows], "o-", color="C0", label=f"100,000 quads of geometry ({clock})")
+    ax.plot(cov, [r.quad for r in rows], "s-", color="C1",
+            label=f"one quad, GrateShader (cg2glsl GLSL 330) ({clock})")
+    if clock == "GPU timer":
+        ax.plot(cov, [r.geometry_wall for r in rows], "o--", color="C0", alpha=0.45, lw=1, ms=3,
+                label="geometry, wall clock")
+        ax.plot(cov, [r.quad_wall for r in rows], "s--", color="C1", alpha=0.45, lw=1, ms=3,
+                label="shaded quad, wall clock")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("screen coverage of the grate (% of 1024x1024)")
     ax.set_ylabel("frame time (ms)")
     ax.set_title(title, fontsize=9)
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -78,6 +78,19 @@ def _read_source(path: str) -> str:
 
 
 class _Group(click.Group):
+    # Commands imported only when used, so `translate` does not pay for `check`'s imports.
+    LAZY = {"check": ("cg2glsl.check", "check")}
+
+    def list_commands(self, ctx):
+        return sorted(set(super().list_commands(ctx)) | set(self.LAZY))
+
+    def get_command(self, ctx, name):
+        if name in self.LAZY and name not in self.commands:
+            import importlib
+            module, attr = self.LAZY[name]
+            self.add_command(getattr(importlib.import_module(module), attr), name)
+        return super().get_command(ctx, name)
+
     def main(self, *args, **kwargs):
         try:
             return super().main(*args, **kwargs)
@@ -323,6 +336,30 @@ def render(file, entry, vertex_file, vertex_entry, target, size, uniforms, textu
         _defines(defines), list(include_dirs), output)
     for m in messages:
         click.echo(m, err=True)
+    sys.exit(code)
+
+
+@main.command()
+@click.argument("file", type=click.Path(dir_okay=False))
+@click.option("--entry", "-e", required=True, help="Entry function.")
+@click.option("--stage", "-s", type=click.Choice(["vertex", "fragment"]), help="Stage (inferred when omitted).")
+@click.option("--target", "-t", default="330", type=click.Choice(["330", "450"]), show_default=True,
+              help="cg2glsl's target; cgc runs with -po version=330.")
+@click.option("-D", "defines", multiple=True, metavar="NAME[=VALUE]")
+@click.option("-I", "include_dirs", multiple=True, type=click.Path(file_okay=False))
+@click.option("--heatmap", type=click.Path(dir_okay=False), help="Fragments: write cgc | cg2glsl | difference.")
+def compare(file, entry, stage, target, defines, include_dirs, heatmap):
+    """Render cgc's and cg2glsl's translations on identical inputs and compare them.
+
+    Fragment programs: a 64x64 full-screen quad, every varying fed by semantic,
+    uniforms and textures derived from their names; agree when >= 99% of pixels
+    are within 2/255. Vertex programs: every output captured by transform
+    feedback; agree within 1e-4 relative. Exit 0 agree, 1 disagree or cannot
+    compare (the reason is printed), 2 usage error or cgc not installed.
+    """
+    from .compare.command import compare_command
+    code, text = compare_command(file, entry, stage, target, list(defines), list(include_dirs), heatmap)
+    click.echo(text, err=code == 2)
     sys.exit(code)
 
 

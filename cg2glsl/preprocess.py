@@ -13,13 +13,16 @@ from __future__ import annotations
 import io
 import os
 import re
+import time
 from dataclasses import dataclass, field
 
 from .diagnostics import Diagnostic, Severity
 from .source import LineMap
 
 MAX_INCLUDE_DEPTH = 32
-MAX_EXPANDED_CHARS = 8_000_000        # a macro bomb stops here, not in swap
+MAX_EXPANDED_CHARS = 2_000_000        # a macro bomb stops here, not in swap
+MAX_EXPANSION_TOKENS = 200_000        # tokens pcpp may push through macro expansion, beyond the source's own
+MAX_PREPROCESS_SECONDS = 10.0
 MAX_SOURCE_BYTES = 4_000_000
 
 _LINE_MARKER = re.compile(r'^\s*#\s*line\s+(\d+)(?:\s+"((?:\\.|[^"\\])*)")?\s*$')
@@ -112,6 +115,16 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
             self.return_code += 1
             raise OutputDirective(Action.IgnoreAndRemove)
 
+        expanded_tokens = 0
+
+        def expand_macros(self, tokens, expanding_from=[]):
+            # pcpp builds each expansion in memory before anything is written, so an
+            # exponential macro (#define A1 A0 A0 ... 30 levels) must be stopped here
+            self.expanded_tokens += len(tokens)
+            if self.expanded_tokens > self.token_budget or time.monotonic() > self.deadline:
+                raise _TooLarge()
+            return super().expand_macros(tokens, expanding_from)
+
         def on_directive_unknown(self, directive, toks, ifpassthru, precedingtoks):
             words = "".join(t.value for t in toks).strip()
             if directive.value == "error":
@@ -125,6 +138,9 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
             return None   # #pragma, #line, anything else: pass through
 
     cpp = _Cpp()
+    # every line's tokens pass through expand_macros once: the budget is the source's share plus a margin
+    cpp.token_budget = MAX_EXPANSION_TOKENS + 2 * len(text)
+    cpp.deadline = time.monotonic() + MAX_PREPROCESS_SECONDS
     cpp.line_directive = "#line"
     cpp.compress = 0
     for d in include_dirs:
@@ -138,7 +154,8 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
         cpp.write(out)
     except _TooLarge:
         diags.append(Diagnostic(Severity.ERROR, f"macro expansion exceeds {MAX_EXPANDED_CHARS} characters "
-                                "(a recursive or exponential macro?)", code="limit", file=path))
+                                f"or {cpp.token_budget} tokens or {MAX_PREPROCESS_SECONDS:g} s (a recursive or exponential macro?)",
+                                code="limit", file=path))
     except RecursionError:
         diags.append(Diagnostic(Severity.ERROR, "macro expansion nested too deeply", code="limit", file=path))
     except Exception as e:  # pcpp raises plain exceptions on some malformed input

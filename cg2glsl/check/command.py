@@ -48,7 +48,10 @@ def _defines(values) -> dict[str, str]:
 
 def _validator_problem() -> str | None:
     from ..tools import glslang
-    tool = glslang.find_validator()
+    try:
+        tool = glslang.find_validator()
+    except glslang.ValidatorMissing as e:
+        return str(e)
     if tool is None:
         return ("glslangValidator not found: install it (Debian/Ubuntu: apt-get install glslang-tools), "
                 "point CG2GLSL_GLSLANG at it, or pass --no-validate")

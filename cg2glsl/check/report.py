@@ -159,6 +159,16 @@ def _gh_prop(s: str) -> str:
     return _gh_data(s).replace(":", "%3A").replace(",", "%2C")
 
 
+def _relative(path: str) -> str:
+    """GitHub resolves annotation paths against the checkout: report paths below it relatively."""
+    import os
+    if path and os.path.isabs(path):
+        rel = os.path.relpath(path)
+        if not rel.startswith(".."):
+            return rel
+    return path
+
+
 def github(reports: list[FileReport], s: Summary, *, warnings: bool = True) -> str:
     out = []
     seen = set()
@@ -166,7 +176,7 @@ def github(reports: list[FileReport], s: Summary, *, warnings: bool = True) -> s
         for i in rep.all_issues():
             if i.severity == "note" or not _shown(i, warnings):
                 continue
-            props = [f"file={_gh_prop(i.file)}"]
+            props = [f"file={_gh_prop(_relative(i.file))}"]
             if i.line:
                 props.append(f"line={i.line}")
             if i.column:

@@ -364,11 +364,26 @@ class Writer:
         if ret is None:
             self.unsupported(fn.name_span, "a function returning an array")
         self.emit(f"{ret} {f.glsl}({', '.join(params)})", fn.name_span)
-        self.write_block(fn.body)
+        # Cg lets a function end without `return` (the value is undefined); GLSL
+        # compilers reject or warn, so such a path returns zeros
+        tail = [f"return {self.zero_value(f.ret)};"] if f.falls_off else []
+        self.write_block(fn.body, extra_last=tail)
         self.emit("")
 
+    def zero_value(self, t) -> str:
+        if isinstance(t, Numeric):
+            if t.is_bool:
+                return "false" if t.is_scalar else f"{self.type_name(t, False)}(false)"
+            z = "0.0" if t.is_float or t.is_matrix else "0"
+            return z if t.is_scalar else f"{self.type_name(t, False)}({z})"
+        if isinstance(t, StructType):
+            return f"{self.struct_names[t]}({', '.join(self.zero_value(f.type) for f in t.fields)})"
+        if isinstance(t, Array):
+            return f"{self.type_name(t.elem, False)}[{t.size}]({', '.join([self.zero_value(t.elem)] * (t.size or 0))})"
+        self.unsupported(None, f"a function returning {t} that may end without a return")
+
     # ---- statements
-    def write_block(self, b: ast.Block, extra_first: list | None = None):
+    def write_block(self, b: ast.Block, extra_first: list | None = None, extra_last: list | None = None):
         self.emit("{", b.span and Span(b.span.start, b.span.start + 1))
         self.indent += 1
         for line in extra_first or []:
@@ -376,6 +391,8 @@ class Writer:
         for s in b.body:
             self.write_stmt(s)
         self.comments_before(b.span.end)
+        for line in extra_last or []:
+            self.emit(line)
         self.indent -= 1
         self.emit("}")
 
@@ -948,6 +965,8 @@ class Writer:
 
 
 def _comment_lines(text: str) -> list[str]:
+    # GLSL's character set is ASCII (before 4.20 even in comments): keep the text, not the bytes
+    text = "".join(c if (32 <= ord(c) < 127 or c in "\n\t") else "?" for c in text.replace("\r\n", "\n"))
     if text.startswith("//"):
         return [text.rstrip()]
     # keep block comments as written, re-indented by the writer

@@ -49,6 +49,7 @@ class FuncSym:
     glsl: str | None = None
     checked: bool = False
     order: int = 0
+    falls_off: bool = False         # non-void, and some path ends without `return`
 
 
 @dataclass
@@ -88,6 +89,10 @@ class _Fail(Exception):
     """An expression could not be typed; already reported."""
 
 
+class TooDeep(_Fail):
+    """Nesting beyond MAX_DEPTH: reported once, and the whole function is abandoned."""
+
+
 ERROR = T.Numeric("float")    # stand-in type after an error, to keep going
 
 
@@ -116,7 +121,8 @@ class _Checker:
         self.uses_discard = False
         self.worklist: list[FuncSym] = []
         self.loop_depth = 0
-        self.depth = 0
+        self.depth = 0          # expression nesting
+        self.stmt_depth = 0     # statement nesting
         self._order = 0
         self._struct_uid = 0
         self.struct_uses: set = set()        # types named inside checked function bodies
@@ -444,39 +450,51 @@ class _Checker:
                 except _Fail:
                     pass
         body = f.decl.body
-        self.check_block_items(body.body, _Scope(scope))
+        try:
+            # parameters and the body's outer block share one scope, as in C:
+            # `float4 p` in the body redefines the parameter p
+            self.check_block_items(body.body, scope)
+        except TooDeep:
+            self.current = None
+            return
         if f.ret != T.VOID and not self.always_returns(body):
-            if f.decl.body.body:
-                self.warn(f.decl.name_span, f"function '{f.name}' may end without returning a value")
+            f.falls_off = True
+            self.warn(f.decl.name_span, f"function '{f.name}' may end without returning a value "
+                      "(the GLSL returns zeros there)")
         self.current = None
 
-    def always_returns(self, s) -> bool:
+    def always_returns(self, s, depth=0) -> bool:
+        if depth > self.MAX_DEPTH:        # checked code is never deeper; stay bounded anyway
+            return True
         if isinstance(s, ast.Return):
             return True
         if isinstance(s, ast.Jump) and s.kind == "discard":
             return True
         if isinstance(s, ast.Block):
-            return any(self.always_returns(x) for x in s.body)
+            return any(self.always_returns(x, depth + 1) for x in s.body)
         if isinstance(s, ast.If):
-            return s.other is not None and self.always_returns(s.then) and self.always_returns(s.other)
+            return s.other is not None and self.always_returns(s.then, depth + 1) and \
+                self.always_returns(s.other, depth + 1)
         return False
 
     def check_block_items(self, items, scope):
         for i, s in enumerate(items):
             try:
                 items[i] = self.check_stmt(s, scope)
+            except TooDeep:
+                raise
             except _Fail:
                 pass
 
     def check_stmt(self, s, scope):
-        self.depth += 1
+        self.stmt_depth += 1
         try:
-            if self.depth > self.MAX_DEPTH:
+            if self.stmt_depth > self.MAX_DEPTH:
                 self.sink.error(s.span, f"statements nested more than {self.MAX_DEPTH} deep", code="limit")
-                raise _Fail()
+                raise TooDeep()
             return self._check_stmt(s, scope)
         finally:
-            self.depth -= 1
+            self.stmt_depth -= 1
 
     def _check_stmt(self, s, scope):
         if isinstance(s, ast.Block):
@@ -539,6 +557,11 @@ class _Checker:
         q = set(d.qualifiers)
         if "uniform" in q:
             self.error(d.name_span, f"local variable '{d.name}' cannot be uniform")
+        for bad in ("in", "out", "inout"):
+            if bad in q:
+                self.error(d.name_span, f"'{bad}' is only valid on parameters, not on local variable '{d.name}'")
+        if d.semantic is not None:
+            self.warn(d.semantic.span, f"semantic '{d.semantic.name}' on local variable '{d.name}' is ignored")
         is_const = "const" in q
         if d.init is not None:
             try:

@@ -38,7 +38,13 @@ class Validation:
 
 
 def find_validator() -> str | None:
-    return os.environ.get("CG2GLSL_GLSLANG") or shutil.which("glslangValidator")
+    """The validator to run: $CG2GLSL_GLSLANG if set (it must be an executable), else PATH's."""
+    env = os.environ.get("CG2GLSL_GLSLANG")
+    if env:
+        if not (os.path.isfile(env) and os.access(env, os.X_OK)):
+            raise ValidatorMissing(f"CG2GLSL_GLSLANG={env} does not exist or is not executable")
+        return env
+    return shutil.which("glslangValidator")
 
 
 def validate(stage: str, text: str, *, timeout: float = DEFAULT_TIMEOUT) -> Validation:
@@ -61,12 +67,28 @@ def validate_many(items: list[tuple[str, str]], *, timeout: float = DEFAULT_TIME
                 fh.write(text)
             names.append(name)
         try:
-            proc = subprocess.run([tool, *names], capture_output=True, text=True, timeout=timeout)
+            code, out = _run([tool, *names], timeout)
         except subprocess.TimeoutExpired:
             return [Validation(False, failure=f"glslangValidator timed out after {timeout:g} s") for _ in items]
         except OSError as e:
             return [Validation(False, failure=f"glslangValidator could not run: {e}") for _ in items]
-        return _split(proc.stdout + proc.stderr, names, proc.returncode)
+        return _split(out, names, code)
+
+
+def _run(cmd: list[str], timeout: float) -> tuple[int, str]:
+    """Run with a timeout that kills the whole process group (a wrapper script's children too)."""
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, start_new_session=True)
+    try:
+        out, _ = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        try:
+            os.killpg(proc.pid, 9)
+        except OSError:
+            pass
+        proc.communicate()
+        raise
+    # glslang echoes source lines back: never trust them to be UTF-8
+    return proc.returncode, out.decode("utf-8", errors="replace")
 
 
 def _split(output: str, names: list[str], returncode: int) -> list[Validation]:
@@ -110,12 +132,14 @@ def link(vertex: str, fragment: str, *, timeout: float = DEFAULT_TIMEOUT) -> Val
         with open(f, "w") as fh:
             fh.write(fragment)
         try:
-            proc = subprocess.run([tool, "-l", v, f], capture_output=True, text=True, timeout=timeout)
+            code, out = _run([tool, "-l", v, f], timeout)
         except subprocess.TimeoutExpired:
             return Validation(False, failure=f"glslangValidator timed out after {timeout:g} s")
+        except OSError as e:
+            return Validation(False, failure=f"glslangValidator could not run: {e}")
         msgs = []
-        for raw in (proc.stdout + proc.stderr).splitlines():
+        for raw in out.splitlines():
             m = _MSG.match(raw.strip())
             if m and "compilation terminated" not in m.group(4):
                 msgs.append(Message(m.group(1).lower(), int(m.group(3)) if m.group(3) else None, m.group(4).strip()))
-        return Validation(proc.returncode == 0, msgs)
+        return Validation(code == 0, msgs)

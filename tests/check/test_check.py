@@ -241,12 +241,13 @@ def test_a_hanging_file_times_out_and_the_rest_is_checked(project, tmp_path, mon
     private.mkdir()
     monkeypatch.setattr(tempfile, "tempdir", str(private))
     (project / "shaders" / "bomb.cg").write_text(BOMB)
-    r = run(["--format", "json", "--timeout", "3", "--jobs", "2"], project)
+    # the bomb now stops on its expansion budget after ~2 s: a shorter limit still catches it first
+    r = run(["--format", "json", "--timeout", "0.5", "--jobs", "2"], project)
     assert r.exit_code == 1
     doc = json.loads(r.output)
     by = {os.path.basename(f["path"]): f for f in doc["files"]}
     (issue,) = by["bomb.cg"]["issues"]
-    assert issue["code"] == "timeout" and "longer than 3 s" in issue["message"]
+    assert issue["code"] == "timeout" and "longer than 0.5 s" in issue["message"]
     assert by["good.cg"]["ok"] and by["pair.cg"]["ok"]
     assert doc["summary"]["timeouts"] == 1
     assert list(private.iterdir()) == []

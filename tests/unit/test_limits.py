@@ -125,8 +125,6 @@ BOMB = "\n".join(["#define A0 x"] + [f"#define A{i + 1} A{i} A{i}" for i in rang
                  + ["float4 main() : COLOR { return A30; }"])
 
 
-@pytest.mark.xfail(strict=True, reason="pcpp expands the whole 2^30-token macro in memory before the output "
-                   "budget sees it (exponential time; reported to the lead, /tmp/fuzzbugs/02.cg)")
 def test_macro_bomb_terminates_quickly_with_a_clear_message():
     code = ("import sys; from cg2glsl.compiler import Source; "
             "s = Source(sys.stdin.read(), 'bomb.cg'); "
@@ -176,16 +174,12 @@ def test_deep_nesting_is_a_limit_diagnostic(name, body):
     assert any("nested more than 200 deep" in d.message for d in errs)
 
 
-@pytest.mark.xfail(strict=True, reason="statement nesting is counted with expression depth: 3000 nested ifs "
-                   "report 'expression nested more than 200 deep' (reported to the lead, /tmp/fuzzbugs/03.cg)")
 def test_deep_statements_say_statements():
     r = _translate(FRAG.format(body="float4 r = c; " + "if (c.x > 0) { " * 3000 + "r = r * 2;" + " }" * 3000
                                + " return r;"))
     assert any("statements nested more than" in d.message for d in _errors(r))
 
 
-@pytest.mark.xfail(strict=True, reason="sema's always_returns() recurses without a bound: 5000 nested blocks "
-                   "raise RecursionError (caught as 'program nested too deeply'; /tmp/fuzzbugs/04.cg)")
 def test_5000_nested_blocks_no_recursion_error():
     from cg2glsl.sema.check import analyze
     from cg2glsl.syntax.parser import parse
@@ -243,18 +237,10 @@ def test_missing_validator_on_path(monkeypatch):
         glslang.validate_many([("fragment", "void main() {}\n")])
 
 
-@pytest.mark.xfail(strict=True, reason="find_validator() returns CG2GLSL_GLSLANG unchecked: a wrong path gives "
-                   "'could not run' per shader instead of ValidatorMissing (reported to the lead)")
 def test_validator_env_pointing_nowhere_is_missing(monkeypatch):
     monkeypatch.setenv("CG2GLSL_GLSLANG", "/nonexistent/glslangValidator")
     with pytest.raises(glslang.ValidatorMissing):
         glslang.validate_many([("fragment", "void main() {}\n")])
-
-
-def test_validator_env_pointing_nowhere_still_fails_clearly(monkeypatch):
-    monkeypatch.setenv("CG2GLSL_GLSLANG", "/nonexistent/glslangValidator")
-    (v,) = glslang.validate_many([("fragment", "void main() {}\n")])
-    assert not v.ok and "could not run" in v.failure and "/nonexistent/glslangValidator" in v.failure
 
 
 # ---------------------------------------------------------------- the invariant
@@ -285,8 +271,6 @@ def test_glsl_that_fails_validation_is_an_internal_error():
 
 
 @needs_glslang
-@pytest.mark.xfail(strict=True, reason="a non-void function without a return statement (a Cg warning) becomes "
-                   "GLSL glslang rejects (struct return): fuzz finding /tmp/fuzzbugs/01.cg")
 def test_missing_return_of_struct_still_validates():
     src = ("struct Out { float4 color : COLOR; };\n"
            "Out main(float4 color : COLOR) { Out OUT; OUT.color = color; }\n")

@@ -70,8 +70,28 @@ def batch(progs, cgc):
     n = len(progs)
     ours_nv = timed(CG2GLSL[:1] + ["-m", "benchmarks.batch"], stdin=lines, repeat=3)
     ours = timed(CG2GLSL[:1] + ["-m", "benchmarks.batch", "--validate"], stdin=lines, repeat=3)
-    rows = [["cg2glsl, one process, --no-validate", f"{ours_nv:.2f} s", f"{ours_nv / n * 1000:.1f} ms"],
-            ["cg2glsl, one process, validated", f"{ours:.2f} s", f"{ours / n * 1000:.1f} ms"]]
+    rows = [["cg2glsl API, one process, --no-validate", f"{ours_nv:.2f} s", f"{ours_nv / n * 1000:.1f} ms"],
+            ["cg2glsl API, one process, validated", f"{ours:.2f} s", f"{ours / n * 1000:.1f} ms"]]
+    # the command line over a folder: every entry point found (--entry auto), and `check`
+    folder = tempfile.mkdtemp(prefix="cg2glsl-bench-")
+    files = []
+    for i, (p, _e, _s) in enumerate(sorted({p for p, _, _ in progs})):
+        dst = os.path.join(folder, f"{i:02d}_{os.path.basename(p)}")
+        shutil.copy(p, dst)
+        files.append(dst)
+    out = os.path.join(folder, "out")
+    for jobs in (1, 2):
+        t = timed(CG2GLSL + ["translate", *files, "--entry", "auto", "--out-dir", out, "--jobs", str(jobs),
+                             "-q"], repeat=3)
+        count = len(os.listdir(out))
+        shutil.rmtree(out, ignore_errors=True)
+        rows.append([f"cg2glsl translate --entry auto --out-dir, --jobs {jobs} ({count} programs)",
+                     f"{t:.2f} s", f"{t / count * 1000:.1f} ms"])
+        t = timed(CG2GLSL + ["check", folder, "--no-config", "--target", "330", "--jobs", str(jobs),
+                             "--format", "json"], repeat=3)
+        rows.append([f"cg2glsl check --target 330, --jobs {jobs}", f"{t:.2f} s", f"{t / count * 1000:.1f} ms"])
+    shutil.rmtree(folder, ignore_errors=True)
+    times = [ours_nv, ours] + [float(r[1].split()[0]) for r in rows[2:]]
     if cgc:
         out = tempfile.mkdtemp(prefix="cg2glsl-bench-")
         t = time.perf_counter()
@@ -80,10 +100,11 @@ def batch(progs, cgc):
                             f"{out}/c.glsl"], capture_output=True)
         theirs = time.perf_counter() - t
         shutil.rmtree(out, ignore_errors=True)
-        rows.append(["cgc, one process per program", f"{theirs:.2f} s", f"{theirs / n * 1000:.1f} ms"])
-        for r, t_ in zip(rows[:2], (ours_nv, ours)):
-            r.append(f"{theirs / t_:.2f}x cgc's throughput")
-        rows[-1].append("")
+        per_cgc = theirs / n
+        for r in rows:
+            per = float(r[2].split()[0]) / 1000
+            r.append(f"{per_cgc / per:.2f}x cgc's throughput")
+        rows.append(["cgc, one process per program", f"{theirs:.2f} s", f"{per_cgc * 1000:.1f} ms", ""])
     table(f"batch throughput over {n} NVIDIA example programs (target 330)",
           ["run", "total", "per program", "vs cgc"], rows)
 
@@ -106,6 +127,26 @@ def scaling():
         rows.append([f"{k}x", f"{len(text.splitlines())}", f"{dt * 1000:.1f} ms", f"{dt / base / k:.2f}"])
     table("scaling: generated shader (grate_kill.cg with k copies of its helper functions)",
           ["size", "lines", "translate", "time / (k * time at 1x)  (1.0 = linear)"], rows)
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        out = ROOT / "build" / "bench"
+        out.mkdir(parents=True, exist_ok=True)
+        xs = [int(r[1]) for r in rows]
+        ys = [float(r[2].split()[0]) for r in rows]
+        fig, ax = plt.subplots(figsize=(5, 3.5))
+        ax.plot(xs, ys, "o-", label="cg2glsl translate (330, no validation)")
+        ax.plot(xs, [ys[0] * x / xs[0] for x in xs], "--", alpha=0.6, label="linear from 1x")
+        ax.set_xlabel("source lines")
+        ax.set_ylabel("ms")
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(out / "scaling.png", dpi=110)
+        print(f"plot: {out / 'scaling.png'}")
+    except ImportError:
+        pass
 
 
 def _replicate(text: str, k: int) -> str:

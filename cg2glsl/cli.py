@@ -118,7 +118,8 @@ def main():
 
 @main.command()
 @click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False, allow_dash=True))
-@click.option("--entry", "-e", default="main", show_default=True, help="Entry function.")
+@click.option("--entry", "-e", default="main", show_default=True,
+              help="Entry function; 'auto' translates every entry point found in each file (as `check` does).")
 @click.option("--stage", "-s", type=click.Choice(["vertex", "fragment"]),
               help="Program stage (inferred from the entry's output semantics when omitted).")
 @click.option("--target", "-t", "targets", multiple=True, metavar="TARGET",
@@ -150,8 +151,8 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
     defs = _defines(defines)
     if output and out_dir:
         raise click.UsageError("use either -o or --out-dir, not both")
-    if not out_dir and (len(files) > 1 or len(tlist) > 1):
-        raise click.UsageError("several files or targets need --out-dir")
+    if not out_dir and (len(files) > 1 or len(tlist) > 1 or entry == "auto"):
+        raise click.UsageError("several files, targets or --entry auto need --out-dir")
     if reflect and out_dir:
         raise click.UsageError("--reflect names one file; with --out-dir use --reflect-all")
     if reflect_all and not out_dir:
@@ -220,7 +221,28 @@ def _translate_one(job):
         return [Result(path, entry, t, diagnostics=[Diagnostic(Severity.ERROR, e.message, code="io", file=path)])
                 for t in tlist]
     src = Source(text, path if path != "-" else "<stdin>", defines=defs, include_dirs=include_dirs)
-    return src.translate_targets(entry, tlist, stage=stage, max_errors=max_errors)
+    if entry != "auto":
+        return src.translate_targets(entry, tlist, stage=stage, max_errors=max_errors)
+    entries = _discover_entries(src)
+    if isinstance(entries, list) and not entries:
+        return [Result(path, "auto", t, line_map=src.line_map, diagnostics=[Diagnostic(
+            Severity.ERROR, "no entry point found (a function whose parameters or result carry binding "
+            "semantics, or main / main_vertex / main_fragment)", code="entry", file=path)]) for t in tlist]
+    if not isinstance(entries, list):        # the file does not even parse: report that once
+        return src.translate_targets("main", tlist[:1], stage=stage, max_errors=max_errors)
+    return [r for e, st in entries for r in src.translate_targets(e, tlist, stage=stage or st,
+                                                                  max_errors=max_errors)]
+
+
+def _discover_entries(src):
+    """Entry points of a preprocessed source, or None if it does not parse."""
+    from .check.discover import entry_points
+    from .diagnostics import Sink
+    from .syntax.parser import parse
+    if src.pre is None or not src.pre.ok:
+        return None
+    module = parse(src.pre.text, Sink())
+    return None if module is None else entry_points(module)
 
 
 @main.command()

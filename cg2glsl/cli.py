@@ -20,7 +20,7 @@ import click
 
 from . import __version__
 
-TARGET_NAMES = ("110", "120", "330", "450", "300es")
+TARGET_NAMES = ("110", "120", "330", "450", "300es", "100es")
 EXT = {"vertex": "vert", "fragment": "frag"}
 
 
@@ -110,8 +110,8 @@ class _Group(click.Group):
 def main():
     """Translate NVIDIA Cg vertex and fragment programs to readable, validated GLSL.
 
-    Targets: 110 (compatibility), 120, 330 (core, the default), 450 and 300es
-    (OpenGL ES 3.0). Every output is checked with glslangValidator unless
+    Targets: 110 (compatibility), 120, 330 (core, the default), 450, 300es
+    (OpenGL ES 3.0) and 100es (OpenGL ES 2.0 / WebGL 1). Every output is checked with glslangValidator unless
     --no-validate is given.
     """
 
@@ -123,7 +123,7 @@ def main():
 @click.option("--stage", "-s", type=click.Choice(["vertex", "fragment"]),
               help="Program stage (inferred from the entry's output semantics when omitted).")
 @click.option("--target", "-t", "targets", multiple=True, metavar="TARGET",
-              help="110, 120, 330, 450 or 300es; repeat or comma-separate for several [default: 330].")
+              help="110, 120, 330, 450, 300es or 100es; repeat or comma-separate for several [default: 330].")
 @click.option("-o", "--output", type=click.Path(dir_okay=False, allow_dash=True),
               help="Output file ('-' for stdout; the default for one file and one target).")
 @click.option("--out-dir", type=click.Path(file_okay=False),

@@ -31,6 +31,10 @@ class Target:
     const_global_arrays: bool = True  # `const float t[3] = float[3](...)` at global scope
     matrix_from_matrix: bool = True   # mat3(mat4) (1.20+)
     uniform_initializers: bool = True  # `uniform float x = 1.0;` (desktop 1.20+, not ES)
+    frag_lod_suffix: str = ""         # texture2DLod in fragments: "" (ARB extension), "EXT" (ES 2.0)
+    texture_3d: bool = True
+    shadow_samplers: bool = True
+    grad_suffix: str = "ARB"          # texture2DGradARB / texture2DGradEXT
     precision: bool = False        # precision qualifiers (ES)
     extensions: dict = field(default_factory=dict)   # feature -> extension line needed on this target
 
@@ -40,6 +44,8 @@ class Target:
         return "110" if self.version < 130 and not self.es else "*"
 
     def version_line(self) -> str:
+        if self.es and self.version == 100:
+            return "#version 100"
         if self.es:
             return f"#version {self.version} es"
         return f"#version {self.version}" + (f" {self.profile}" if self.profile and self.version >= 150 else "")
@@ -68,7 +74,19 @@ GLSL450 = Target("450", 450, profile="core")
 GLSL300ES = Target("300es", 300, es=True, precision=True, texture_rect=False, texture_1d=False,
                    uniform_initializers=False)
 
-TARGETS = {t.name: t for t in (GLSL110, GLSL120, GLSL330, GLSL450, GLSL300ES)}
+# OpenGL ES 2.0 / WebGL 1: GLSL 1.10's feature set, ES precision, no 1D/3D/RECT textures in core.
+GLSL100ES = Target(
+    "100es", 100, es=True, precision=True, in_out=False, frag_out_variable=False, layout_locations=False,
+    modern_texture=False, non_square_matrices=False, array_constructors=False, integer_ops=False,
+    builtin_round=False, mix_bvec=False, determinant=False, transpose=False, const_global_arrays=False,
+    matrix_from_matrix=False, uniform_initializers=False, texture_rect=False, texture_1d=False,
+    frag_lod_suffix="EXT", grad_suffix="EXT", texture_3d=False, shadow_samplers=False,
+    extensions={"texture_lod_fragment": "#extension GL_EXT_shader_texture_lod : require",
+                "texture_grad": "#extension GL_EXT_shader_texture_lod : require",
+                "derivatives": "#extension GL_OES_standard_derivatives : enable"},
+)
+
+TARGETS = {t.name: t for t in (GLSL110, GLSL120, GLSL330, GLSL450, GLSL300ES, GLSL100ES)}
 DEFAULT_TARGET = "330"
 
 # ES precision for Cg's float bases: half -> mediump, fixed -> lowp.

@@ -141,6 +141,10 @@ class Writer:
             kind = "2D"       # emulated: a 2D texture one texel high (see texture())
         if kind == "RECT" and not self.target.texture_rect:
             self.unsupported(None, "samplerRECT: OpenGL ES has no rectangle textures")
+        if kind == "3D" and not self.target.texture_3d:
+            self.unsupported(None, "sampler3D: OpenGL ES 2.0 has no 3D textures (OES_texture_3D is not core)")
+        if shadow and not self.target.shadow_samplers:
+            self.unsupported(None, f"a shadow lookup on sampler{kind}: OpenGL ES 2.0 has no shadow samplers")
         if kind == "RECT" and "texture_rect" in self.target.extensions:
             self.extensions.add(self.target.extensions["texture_rect"])
         name = {"1D": "sampler1D", "2D": "sampler2D", "3D": "sampler3D", "CUBE": "samplerCube",
@@ -275,7 +279,16 @@ class Writer:
         self.emit(self.target.version_line())
         for ext in sorted(self.extensions):
             self.emit(ext)
-        if self.target.precision:
+        if self.target.precision and self.target.version == 100 and prog.stage == "fragment":
+            # highp is optional in ES 2.0 fragment shaders
+            self.emit("#ifdef GL_FRAGMENT_PRECISION_HIGH")
+            self.emit("precision highp float;")
+            self.emit("precision highp int;")
+            self.emit("#else")
+            self.emit("precision mediump float;")
+            self.emit("precision mediump int;")
+            self.emit("#endif")
+        elif self.target.precision:
             self.emit("precision highp float;")
             self.emit("precision highp int;")
             for s in sorted(self.precision_samplers):
@@ -795,6 +808,8 @@ class Writer:
                              or f"{row.name}() has no GLSL {self.target.name} equivalent")
         if row.helper and "cg_" in template:
             self.need_helper(row.helper, e.args[0].ty)
+        if row.name in ("ddx", "ddy", "fwidth") and "derivatives" in self.target.extensions:
+            self.extensions.add(self.target.extensions["derivatives"])
         if row.name in ("ddx", "ddy", "fwidth") and self.prog.stage != "fragment":
             self.unsupported(e.span, f"{row.name}() is only available in fragment programs")
         t0 = e.args[0].ty if e.args else None
@@ -884,14 +899,16 @@ class Writer:
         if form == "grad":
             self.require_extension("texture_grad", e)
             dx, dy = (self.expr(x, PREC["="]) for x in e.args[2:4])
-            return f"{base}GradARB({s}, {coord}, {dx}, {dy})", PREC["primary"]
+            return f"{base}Grad{tg.grad_suffix}({s}, {coord}, {dx}, {dy})", PREC["primary"]
         if form == "proj":
             return f"{base}Proj({s}, {coord})", PREC["primary"]
         if form in ("lod", "bias"):
+            suffix = ""
             if form == "lod" and stage_frag:
                 self.require_extension("texture_lod_fragment", e)
+                suffix = tg.frag_lod_suffix
             coords, last = self.split_coord(c, dims)
-            return f"{base}{'Lod' if form == 'lod' else ''}({s}, {coords}, {last})", PREC["primary"]
+            return f"{base}{'Lod' + suffix if form == 'lod' else ''}({s}, {coords}, {last})", PREC["primary"]
         raise AssertionError(form)
 
     def split_coord(self, c, dims) -> tuple[str, str]:
@@ -931,18 +948,26 @@ class Writer:
         ct = glsl_vec(n)
         s = self.expr(e.args[0], PREC["="])
         if form == "plain":       # the coordinate is used once: no helper needed
-            return f"texture({s}, vec2({self.expr(c, PREC['='])}, 0.5))", PREC["primary"]
+            fn = "texture" if self.target.modern_texture else "texture2D"
+            return f"{fn}({s}, vec2({self.expr(c, PREC['='])}, 0.5))", PREC["primary"]
         if form == "grad":
+            if self.target.modern_texture:
+                fn = "textureGrad"
+            else:
+                self.require_extension("texture_grad", e)
+                fn = f"texture2DGrad{self.target.grad_suffix}"
             x, dx, dy = (self.expr(a, PREC["="]) for a in e.args[1:4])
-            return f"textureGrad({s}, vec2({x}, 0.5), vec2({dx}, 0.0), vec2({dy}, 0.0))", PREC["primary"]
+            return f"{fn}({s}, vec2({x}, 0.5), vec2({dx}, 0.0), vec2({dy}, 0.0))", PREC["primary"]
+        tex = "texture" if self.target.modern_texture else "texture2D"
+        lod = "textureLod" if self.target.modern_texture else "texture2DLod" + (
+            self.target.frag_lod_suffix if self.prog.stage == "fragment" else "")
+        if form == "lod" and not self.target.modern_texture and self.prog.stage == "fragment":
+            self.require_extension("texture_lod_fragment", e)
         sources = {
-            "plain": f"vec4 cg_tex1D(sampler2D s, float x)\n{{\n    return texture(s, vec2(x, 0.5));\n}}",
             "proj": f"vec4 cg_tex1Dproj(sampler2D s, {ct} c)\n{{\n"
-                    f"    return texture(s, vec2(c.x / c.{'y' if n == 2 else 'w'}, 0.5));\n}}",
-            "lod": "vec4 cg_tex1Dlod(sampler2D s, vec4 c)\n{\n    return textureLod(s, vec2(c.x, 0.5), c.w);\n}",
-            "bias": "vec4 cg_tex1Dbias(sampler2D s, vec4 c)\n{\n    return texture(s, vec2(c.x, 0.5), c.w);\n}",
-            "grad": "vec4 cg_tex1Dgrad(sampler2D s, float x, float dx, float dy)\n{\n"
-                    "    return textureGrad(s, vec2(x, 0.5), vec2(dx, 0.0), vec2(dy, 0.0));\n}",
+                    f"    return {tex}(s, vec2(c.x / c.{'y' if n == 2 else 'w'}, 0.5));\n}}",
+            "lod": f"vec4 cg_tex1Dlod(sampler2D s, vec4 c)\n{{\n    return {lod}(s, vec2(c.x, 0.5), c.w);\n}}",
+            "bias": f"vec4 cg_tex1Dbias(sampler2D s, vec4 c)\n{{\n    return {tex}(s, vec2(c.x, 0.5), c.w);\n}}",
         }
         name = {"plain": "cg_tex1D", "proj": "cg_tex1Dproj", "lod": "cg_tex1Dlod", "bias": "cg_tex1Dbias",
                 "grad": "cg_tex1Dgrad"}[form]

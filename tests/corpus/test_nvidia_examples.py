@@ -23,12 +23,13 @@ from conftest import needs_glslang
 
 EXAMPLES = Path(os.environ.get("CG2GLSL_CG_EXAMPLES", "/usr/share/doc/nvidia-cg-doc/examples/OpenGL"))
 MANIFEST = tomllib.loads((Path(__file__).parent / "nvidia_examples.toml").read_text())
-TARGETS = ["110", "330", "300es"]
+TARGETS = ["110", "120", "330", "450", "300es", "100es"]
 
 # (file, entry, target): why GLSL of that target cannot express the program
 EXPECTED_UNSUPPORTED = {
-    ("advanced/texture_array/texture_array.cg", "choose_decal", "110"):
-        "texture arrays need GLSL 1.30 (EXT_texture_array is unknown to glslang)",
+    **{("advanced/texture_array/texture_array.cg", "choose_decal", t):
+       "texture arrays need GLSL 1.30 / ES 3.00 (EXT_texture_array is unknown to glslang)"
+       for t in ("110", "120", "100es")},
 }
 
 

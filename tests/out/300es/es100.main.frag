@@ -1,0 +1,29 @@
+#version 300 es
+precision highp float;
+precision highp int;
+
+// Translated from Cg by cg2glsl: fragment program 'main'
+
+uniform sampler2D decal;
+
+in vec4 cg_TexCoord0;  // TEXCOORD0
+in vec4 cg_FrontColor;  // COLOR0
+layout(location = 0) out vec4 cg_FragColor;  // COLOR
+
+// OpenGL ES 2.0 / WebGL 1 (GLSL ES 1.00): attribute/varying, gl_FragColor, the
+// GL_FRAGMENT_PRECISION_HIGH guard, and the extensions derivatives and LOD lookups need.
+vec4 main_(vec2 uv, mediump vec4 tint)
+{
+    // GL_OES_standard_derivatives
+    vec2 footprint = fwidth(uv);
+    float lod = log2(max(footprint.x, footprint.y) * 256.0);
+    // GL_EXT_shader_texture_lod
+    mediump vec4 c = textureLod(decal, uv, lod);
+    return c * tint;
+}
+
+void main()
+{
+    vec4 cg_result = main_(cg_TexCoord0.xy, cg_FrontColor);
+    cg_FragColor = cg_result;
+}

@@ -40,7 +40,15 @@ CELLS = 16                     # the comparison package's full-screen grid (vary
 
 # Why a program's cg2glsl GLSL is slower than cgc's (ratio > 1.05), from reading both GLSL
 # texts; shown in the note column only where the measured ratio is above 1.05.
-EXPLAIN: dict[str, str] = {}
+EXPLAIN: dict[str, str] = {
+    # docs/performance.md has the details
+    "C5E7_attenuateLighting:oneLight":
+        "llvmpipe: distance(P, L) and normalize(L - P) share no subtraction (cgc writes both L - P)",
+    "C5E10_spotAttenLighting:oneLight":
+        "llvmpipe: distance(P, L) and normalize(L - P) share no subtraction (cgc writes both L - P)",
+    "C3E6f_twoTextures":
+        "llvmpipe: lerp -> mix(a, b, 0.5) (Mesa's flrp lowering) vs cgc's a + 0.5 * (b - a)",
+}
 
 
 # ------------------------------------------------------------------ the programs
@@ -320,15 +328,22 @@ def run(ctx, *, frames: int = 30, size: int = 1024, rounds: int | None = None, l
         spread = max((max(v) - min(v)) / statistics.median(v) for v in t.values() if statistics.median(v) > 0)
         if frac < 0.99 and not notes:
             notes.append(f"IMAGES DIFFER: {100 * frac:.1f}% of pixels within 2/255")
+        fastest = min(t["ours"]) / min(t["cgc"]) if min(t["cgc"]) > 0 else float("nan")
         if ratio > 1.05 and not notes:
-            notes.append(EXPLAIN.get(case.name, f"unexplained; round-to-round spread {100 * spread:.0f}%"))
+            if case.name in EXPLAIN:
+                notes.append(EXPLAIN[case.name])
+            elif fastest <= 1.05:
+                notes.append(f"noise: fastest rounds' ratio {fastest:.3f}, round-to-round spread {100 * spread:.0f}%")
+            else:
+                notes.append(f"unexplained: fastest rounds' ratio {fastest:.3f}, spread {100 * spread:.0f}%")
         if results is not None:
             results.append({"program": case.name, "copies": case.copies, "ours_ms": t["ours"],
                             "cgc_ms": t["cgc"], "agree_fraction": frac, "max_diff_255": maxd,
                             "spread": spread, "clock": "gpu" if gpu else "wall"})
         rows.append([name, f"{mo:.3f}", f"{mc:.3f}", f"{ratio:.3f}", "; ".join(notes)])
-        log(f"  {name:<60} cg2glsl {mo:8.3f} ms  cgc {mc:8.3f} ms  ratio {ratio:.3f}  "
-            f"(agree {100 * frac:.2f}%, spread {100 * spread:.0f}%)")
+        log(f"  {name:<40} cg2glsl {mo:8.3f} ms  cgc {mc:8.3f} ms  ratio {ratio:.3f}  "
+            f"(fastest rounds {fastest:.3f}; agree {100 * frac:.2f}%, max diff {maxd:.0f}/255; "
+            f"spread {100 * spread:.0f}%)")
     return rows
 
 

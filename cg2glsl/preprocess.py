@@ -39,6 +39,9 @@ class Preprocessed:
     # Comments of the original files, at the preprocessed offset of their line
     # (comments in directives and inactive #if branches have none and drop out).
     comments: list[tuple[int, str]] = field(default_factory=list)
+    # The file's opening comment block (a licence, a description), when a blank line
+    # separates it from what follows: it heads the GLSL output rather than the first function.
+    header_comments: list[str] = field(default_factory=list)
 
     @property
     def ok(self) -> bool:
@@ -51,7 +54,7 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
     # Fast path: nothing for a preprocessor to do (no directive, no macro to expand).
     if "#" not in text and not defines:
         lm = LineMap.identity(text, path)
-        return Preprocessed(text, lm, comments=_comments(lm))
+        return Preprocessed(text, lm, comments=_comments(lm), header_comments=_header(text))
     try:
         from pcpp import Preprocessor, OutputDirective, Action
     except ImportError as e:  # pragma: no cover - a dependency of the package
@@ -165,7 +168,7 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
     names = {os.path.realpath(p): p for p in sources}
     expanded, origins, pragmas = _strip_markers(out.getvalue(), path, names)
     lm = LineMap(expanded, origins, sources)
-    return Preprocessed(expanded, lm, pragmas, diags, includes, _comments(lm))
+    return Preprocessed(expanded, lm, pragmas, diags, includes, _comments(lm), _header(text))
 
 
 class _TooLarge(Exception):
@@ -251,3 +254,29 @@ def _comments(lm: LineMap) -> list[tuple[int, str]]:
             out.append((lm.line_start(idx), tok))
     out.sort(key=lambda c: c[0])
     return out
+
+
+def _header(text: str) -> list[str]:
+    """Comments that open the file and are followed by a blank line."""
+    out = []
+    pos = 0
+    n = len(text)
+    while True:
+        ws = pos
+        while pos < n and text[pos] in " \t\r\n":
+            pos += 1
+        gap = text[ws:pos]
+        if out and gap.count("\n") >= 2:
+            return out          # a blank line after the block: it is the file's header
+        if text.startswith("//", pos):
+            end = text.find("\n", pos)
+            end = n if end < 0 else end
+        elif text.startswith("/*", pos):
+            end = text.find("*/", pos)
+            if end < 0:
+                return []
+            end += 2
+        else:
+            return out if out and gap.count("\n") >= 2 else []
+        out.append(text[pos:end])
+        pos = end

@@ -63,7 +63,8 @@ def _fmt_float(v: float) -> str:
 
 
 class Writer:
-    def __init__(self, prog: Program, target: Target, sink: Sink, comments: list | None = None):
+    def __init__(self, prog: Program, target: Target, sink: Sink, comments: list | None = None,
+                 header_comments: list | None = None):
         self.prog = prog
         self.target = target
         self.sink = sink
@@ -72,7 +73,17 @@ class Writer:
         self.precision_samplers: set[str] = set()
         self.lines: list[tuple[str, Span | None]] = []
         self.indent = 0
-        self.comments = sorted(comments or [], key=lambda c: c[0])
+        header = list(header_comments or [])
+        self.header_comments = header
+        # the header block is printed once, at the top: drop it from the positioned comments
+        remaining = list(header)
+        kept = []
+        for c in sorted(comments or [], key=lambda c: c[0]):
+            if remaining and c[1] == remaining[0]:
+                remaining.pop(0)
+                continue
+            kept.append(c)
+        self.comments = kept
         self.comment_done = [False] * len(self.comments)
         self.namer = Namer()
         self.func_names: dict[int, str] = {}
@@ -296,6 +307,11 @@ class Writer:
         self.emit("")
         self.emit(f"// Translated from Cg by cg2glsl: {prog.stage} program '{prog.entry.name}'")
         self.emit("")
+        if self.header_comments:
+            for text in self.header_comments:
+                for line in _comment_lines(text):
+                    self.emit(line)
+            self.emit("")
         header = self.lines
 
         sections = [header, struct_lines, interface_lines, global_lines, helper_lines, function_lines, main_lines]

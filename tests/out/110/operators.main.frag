@@ -2,10 +2,11 @@
 
 // Translated from Cg by cg2glsl: fragment program 'main'
 
+// C operators: arithmetic, comparison, logical, ?:, compound assignment, ++ and --.
+
 varying vec4 cg_TexCoord0;  // TEXCOORD0
 varying vec4 cg_TexCoord1;  // TEXCOORD1
 
-// C operators: arithmetic, comparison, logical, ?:, compound assignment, ++ and --.
 vec4 main_(vec4 a, vec4 b)
 {
     float x = a.x + a.y - a.z * a.w / b.x;

@@ -4,11 +4,12 @@ precision highp int;
 
 // Translated from Cg by cg2glsl: fragment program 'main'
 
+// C operators: arithmetic, comparison, logical, ?:, compound assignment, ++ and --.
+
 in vec4 cg_TexCoord0;  // TEXCOORD0
 in vec4 cg_TexCoord1;  // TEXCOORD1
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
-// C operators: arithmetic, comparison, logical, ?:, compound assignment, ++ and --.
 vec4 main_(vec4 a, vec4 b)
 {
     float x = a.x + a.y - a.z * a.w / b.x;

@@ -33,19 +33,3 @@ class Namer:
         self.renamed[name] = candidate
         self.taken.add(candidate)
         return candidate
-
-    def unique(self, name: str) -> str:
-        """A globally unique GLSL name based on `name`."""
-        candidate = self.safe(name)
-        base = candidate
-        n = 1
-        while candidate in self.taken_global:
-            candidate = f"{base}_{n}"
-            n += 1
-        self.taken_global.add(candidate)
-        return candidate
-
-    taken_global: set
-
-    def reset_globals(self, names):
-        self.taken_global = set(names)

@@ -45,7 +45,6 @@ PREC = {
 }
 COMPARE_FUNCS = {"<": "lessThan", ">": "greaterThan", "<=": "lessThanEqual", ">=": "greaterThanEqual",
                  "==": "equal", "!=": "notEqual"}
-_CALL_TEMPLATE = re.compile(r"^[A-Za-z_]\w*\((\{\d\})(, \{\d\})*\)$")
 
 
 def _fmt_float(v: float) -> str:
@@ -86,8 +85,6 @@ class Writer:
         self.comments = kept
         self.comment_done = [False] * len(self.comments)
         self.namer = Namer()
-        self.func_names: dict[int, str] = {}
-        self.failed = False
         self.cur_span: Span | None = None     # the construct being written, for errors without a span
         self.raw_helpers: dict[str, str] = {}  # helpers written out whole (ES 1D lookups, texCUBEproj)
 
@@ -847,14 +844,16 @@ class Writer:
         return self.expr(arg, PREC["="] if in_call else PREC["postfix"])
 
     def mul(self, e, form):
-        a, b = e.args
-        if form == ("vector", "vector"):
-            return f"dot({self.expr(a)}, {self.expr(b)})", PREC["primary"]
-        if form == ("scalar", "any"):
-            return f"{self.expr(a, PREC['*'])} * {self.expr(b, PREC['*'] + 1)}", PREC["*"]
-        # GLSL sees the transpose of every Cg matrix (its columns are Cg's rows),
-        # so each Cg product is written with its operands swapped.
-        return f"{self.expr(b, PREC['*'])} * {self.expr(a, PREC['*'] + 1)}", PREC["*"]
+        # The forms are a table (intrinsics.MUL_FORMS): GLSL sees the transpose of every
+        # Cg matrix (its columns are Cg's rows), so each Cg product swaps its operands.
+        template = itab.MUL_FORMS[form]
+        if template.startswith("dot"):
+            text = re.sub(r"\{(\d)\}", lambda m: self.template_arg(e.args[int(m.group(1))], template, m), template)
+            return text, PREC["primary"]
+        # `{1} * {0}`: the left operand binds as * does, the right one tighter
+        first, second = (int(x) for x in re.findall(r"\{(\d)\}", template))
+        return (f"{self.expr(e.args[first], PREC['*'])} * {self.expr(e.args[second], PREC['*'] + 1)}",
+                PREC["*"])
 
     def texture(self, e, kind, form, shadow, n):
         tg = self.target

@@ -61,8 +61,6 @@ class Program:
     functions: list[FuncSym]                       # reachable, in source order (entry last-ish)
     structs: list[StructType]                      # in declaration order, all that are used
     globals: list[VarSym]                          # used globals (uniform, static, const), in order
-    helpers: dict[str, set] = field(default_factory=dict)   # helper name -> set of GLSL types
-    features: set = field(default_factory=set)     # e.g. "derivatives", "texture_lod", "bitwise"
     shadow_samplers: set = field(default_factory=set)   # VarSym ids used with shadow lookups
     uses_discard: bool = False
     member_reads: set = field(default_factory=set)  # (StructType, field name) the code reads
@@ -96,8 +94,7 @@ class TooDeep(_Fail):
 ERROR = T.Numeric("float")    # stand-in type after an error, to keep going
 
 
-def analyze(module: ast.Module, entry_name: str, stage: str | None, sink: Sink,
-            entry_span_hint: Span | None = None) -> Program | None:
+def analyze(module: ast.Module, entry_name: str, stage: str | None, sink: Sink) -> Program | None:
     return _Checker(module, sink).run(entry_name, stage)
 
 
@@ -115,8 +112,6 @@ class _Checker:
         self.functions: dict[str, list[FuncSym]] = {}
         self.current: FuncSym | None = None
         self.stage = "fragment"
-        self.helpers: dict[str, set] = {}
-        self.features: set = set()
         self.shadow_samplers: set = set()
         self.uses_discard = False
         self.worklist: list[FuncSym] = []
@@ -172,7 +167,7 @@ class _Checker:
         used_globals = [g for g in self.global_list if g.used]
         used_structs = self.used_structs(used_funcs, used_globals)
         return Program(self.module, entry, self.stage, used_funcs, used_structs, used_globals,
-                       self.helpers, self.features, self.shadow_samplers, self.uses_discard,
+                       self.shadow_samplers, self.uses_discard,
                        self.member_reads)
 
     def call_order(self, entry: FuncSym):
@@ -849,7 +844,6 @@ class _Checker:
             if not t.is_int:
                 self.error(e.span, f"operator '~' needs an integer operand, not {t}")
                 raise _Fail()
-            self.features.add("bitwise")
             e.ty = t
         else:
             if t.is_bool:
@@ -924,10 +918,6 @@ class _Checker:
                 self.error(e.span, f"operands of '{op}' must be integers, not {a} and {b}")
                 raise _Fail()
             rt = self.common_numeric(a, b, e.span, f"'{op}'")
-            if op in ("&", "|", "^") and rt.is_bool:
-                pass
-            else:
-                self.features.add("bitwise")
             e.left = self.coerce(e.left, rt, e.left.span, explicit=True)
             e.right = self.coerce(e.right, rt, e.right.span, explicit=True)
             e.ty = rt
@@ -938,12 +928,9 @@ class _Checker:
         if b.is_bool:
             b = b.with_base("float")
         rt = self.common_numeric(a, b, e.span, f"'{op}'")
-        if op == "%":
-            if rt.is_float:
-                self.helpers.setdefault("fmod", set()).add(rt.with_base("float"))
-            elif not rt.is_int:
-                self.error(e.span, f"operands of '%' must be numbers, not {a} and {b}")
-                raise _Fail()
+        if op == "%" and not (rt.is_float or rt.is_int):
+            self.error(e.span, f"operands of '%' must be numbers, not {a} and {b}")
+            raise _Fail()
         e.left = self.coerce(e.left, Numeric(rt.base, e.left.ty.rows, e.left.ty.cols) if e.left.ty.is_scalar
                              else rt, e.left.span, explicit=True)
         e.right = self.coerce(e.right, Numeric(rt.base, e.right.ty.rows, e.right.ty.cols) if e.right.ty.is_scalar
@@ -963,10 +950,6 @@ class _Checker:
             if not isinstance(tt, Numeric) or not isinstance(v.ty, Numeric):
                 self.error(e.span, f"operator '{e.op}' cannot be applied to {tt} and {v.ty}")
                 raise _Fail()
-            if op in ("&", "|", "^", "<<", ">>"):
-                self.features.add("bitwise")
-            if op == "%" and tt.is_float:
-                self.helpers.setdefault("fmod", set()).add(tt.with_base("float"))
             vt = v.ty
             if vt.is_scalar:
                 e.value = self.convert(v, Numeric(tt.base))
@@ -1205,11 +1188,6 @@ class _Checker:
                     raise _Fail()
             else:
                 e.args[i] = self.coerce(a, pt, a.span, explicit=False)
-        if row.helper:
-            key = param_types[0] if param_types else result
-            self.helpers.setdefault(row.helper, set()).add(key.with_base("float") if isinstance(key, Numeric) else key)
-        if row.name in ("ddx", "ddy", "fwidth"):
-            self.features.add("derivatives")
         if row.name == "clip":
             self.uses_discard = True
         e.target = row
@@ -1372,7 +1350,6 @@ class _Checker:
         if form == "plain":
             if len(coords) == 3:
                 form = "grad"
-                self.features.add("texture_grad")
             elif len(coords) != 1:
                 self.error(e.name_span, f"'{e.name}' takes 2 or 4 arguments")
                 raise _Fail()
@@ -1406,13 +1383,11 @@ class _Checker:
                 self.error(c0.span, f"'{e.name}' needs a float4 coordinate (w holds the "
                            f"{'level' if form == 'lod' else 'bias'}), got {ct}")
                 raise _Fail()
-            self.features.add("texture_lod" if form == "lod" else "texture_bias")
             if form == "bias" and self.stage != "fragment":
                 self.error(e.name_span, f"'{e.name}' is only available in fragment programs")
                 raise _Fail()
         elif form == "size":
             e.ty = Numeric("int", 3)
-            self.features.add("texture_size")
             for i, x in enumerate(coords):
                 coords[i] = self.coerce(x, T.INT, x.span)
             e.args = [args[0]] + coords
@@ -1420,7 +1395,6 @@ class _Checker:
             return e
         elif form == "fetch":
             e.ty = Numeric("float", 4)
-            self.features.add("texel_fetch")
             e.args[1] = self.convert(c0, Numeric("int", n))
             e.target = ("texture", kind, form, False, n)
             return e

@@ -175,15 +175,6 @@ def is_numeric(t) -> bool:
     return isinstance(t, Numeric)
 
 
-def shape_key(t: Numeric) -> tuple[int, int]:
-    return (t.rows, t.cols)
-
-
-def float_of(t: Numeric) -> Numeric:
-    """Same shape, float base (half and fixed stay what they are)."""
-    return t if t.is_float else t.with_base("float")
-
-
 def leaves(t: Type, prefix: str):
     """Yield (path, type) for every leaf of a struct/array-of-struct type."""
     if isinstance(t, StructType):

@@ -128,11 +128,11 @@ INTRINSICS: list[Intrinsic] = _rows()
 # mul(): every vector/matrix form. GLSL sees the transposes of Cg's matrices,
 # so each Cg product reverses its operands.
 MUL_FORMS = {
-    ("matrix", "vector"): "({1} * {0})",     # mul(M, v): v as a column, M's rows dotted with v
-    ("vector", "matrix"): "({1} * {0})",     # mul(v, M): v as a row
-    ("matrix", "matrix"): "({1} * {0})",     # mul(A, B) = A.B  ->  B^T.A^T in GLSL's view
+    ("matrix", "vector"): "{1} * {0}",     # mul(M, v): v as a column, M's rows dotted with v
+    ("vector", "matrix"): "{1} * {0}",     # mul(v, M): v as a row
+    ("matrix", "matrix"): "{1} * {0}",     # mul(A, B) = A.B  ->  B^T.A^T in GLSL's view
     ("vector", "vector"): "dot({0}, {1})",
-    ("scalar", "any"): "({0} * {1})",
+    ("scalar", "any"): "{0} * {1}",
 }
 
 # ---- textures ----------------------------------------------------------------

@@ -15,7 +15,6 @@ import subprocess
 import sys
 import tempfile
 import time
-from pathlib import Path
 
 from .corpus import ROOT, programs
 
@@ -91,7 +90,6 @@ def batch(progs, cgc):
                              "--format", "json"], repeat=3)
         rows.append([f"cg2glsl check --target 330, --jobs {jobs}", f"{t:.2f} s", f"{t / count * 1000:.1f} ms"])
     shutil.rmtree(folder, ignore_errors=True)
-    times = [ours_nv, ours] + [float(r[1].split()[0]) for r in rows[2:]]
     if cgc:
         out = tempfile.mkdtemp(prefix="cg2glsl-bench-")
         t = time.perf_counter()

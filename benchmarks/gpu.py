@@ -11,11 +11,9 @@ plots under build/bench/.
 from __future__ import annotations
 
 import os
-import shutil
 import sys
-from pathlib import Path
 
-from .corpus import ROOT, programs
+from .corpus import ROOT
 
 OUT = ROOT / "build" / "bench"
 

@@ -144,7 +144,7 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
     On any error nothing is written for that program; with --out-dir the
     other files are still translated and the exit status is 1.
     """
-    from .compiler import Source, attach_validation
+    from .compiler import attach_validation
     from .fsutil import atomic_write
 
     tlist = _targets(targets)

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 from .diagnostics import Diagnostic, Severity, Sink, TooManyErrors
 from .preprocess import MAX_SOURCE_BYTES, Preprocessed, preprocess
-from .source import LineMap, Span
+from .source import LineMap
 
 STAGES = ("vertex", "fragment")
 

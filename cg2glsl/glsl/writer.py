@@ -234,7 +234,6 @@ class Writer:
         self.assign_names(iface.reserved_names())
         iface.name_uniforms()
 
-        body: list = []
         # structs
         self.lines = []
         for st in prog.structs:
@@ -874,7 +873,6 @@ class Writer:
         stage_frag = self.prog.stage == "fragment"
         coord = self.expr(c, PREC["="]) if c is not None else ""
         cpost = self.expr(c, PREC["postfix"]) if c is not None else ""
-        sw = "xyzw"[:dims]
         if form in ("size", "fetch") and not tg.modern_texture:
             self.unsupported(e.span, f"{e.name}() needs GLSL 1.30 or later")
         if form == "size":

@@ -42,13 +42,12 @@ Conventions (the contract with the NumPy reference renderer):
 
 from __future__ import annotations
 
-import math
 import os
 import re
 import weakref
 from collections import OrderedDict
 from dataclasses import dataclass, field
-from typing import Any, Callable, Mapping, Sequence
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 

@@ -14,7 +14,7 @@ import tempfile
 from pathlib import Path
 
 from lark import Lark, Token, Transformer
-from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken, UnexpectedEOF
+from lark.exceptions import UnexpectedInput, UnexpectedToken
 
 from ..diagnostics import Sink
 from ..source import Span

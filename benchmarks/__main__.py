@@ -22,8 +22,15 @@ PY = sys.executable
 CG2GLSL = [PY, "-m", "cg2glsl"]
 
 
+# As installed programs run: bytecode cached (some sandboxes set PYTHONDONTWRITEBYTECODE,
+# which would make every "cold" start recompile cg2glsl's sources).
+ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
+
 def timed(cmd, *, stdin=None, repeat=7, env=None) -> float:
-    """Median wall time of `cmd` in seconds."""
+    """Median wall time of `cmd` in seconds (after one untimed run that warms the bytecode cache)."""
+    env = env or ENV
+    subprocess.run(cmd, input=stdin, capture_output=True, text=True, env=env)
     times = []
     for _ in range(repeat):
         t = time.perf_counter()

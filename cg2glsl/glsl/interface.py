@@ -226,6 +226,11 @@ class Interface:
     def write_declarations(self):
         w = self.w
         tg = w.target
+        # an unused uniform parameter of a type the target lacks (samplerRECT on ES) is left out
+        # rather than failing the whole translation
+        for u in list(self.uniforms):
+            if not u.used and not self.expressible(u):
+                self.uniforms.remove(u)
         for u in self.uniforms:
             init = getattr(u.decl, "init", None) if u.kind == "uniform" else None
             w.cur_span = u.span
@@ -257,6 +262,19 @@ class Interface:
                 declared.add(s.glsl)
                 loc = f"layout(location = {s.location}) " if tg.layout_locations else ""
                 w.emit(f"{loc}out {w.type_name(Numeric('float', 4))} {s.glsl};  // {s.written_as}")
+
+    def expressible(self, u) -> bool:
+        from ..diagnostics import Sink
+        from .writer import Unsupported
+        w = self.w
+        saved, w.sink = w.sink, Sink()
+        try:
+            w.decl(u.type, u.glsl or u.name, u)
+            return True
+        except Unsupported:
+            return False
+        finally:
+            w.sink = saved
 
     def write_main(self, init_globals):
         w = self.w

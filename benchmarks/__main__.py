@@ -81,7 +81,7 @@ def batch(progs, cgc):
     # the command line over a folder: every entry point found (--entry auto), and `check`
     folder = tempfile.mkdtemp(prefix="cg2glsl-bench-")
     files = []
-    for i, (p, _e, _s) in enumerate(sorted({p for p, _, _ in progs})):
+    for i, p in enumerate(sorted({p for p, _, _ in progs})):
         dst = os.path.join(folder, f"{i:02d}_{os.path.basename(p)}")
         shutil.copy(p, dst)
         files.append(dst)

@@ -9,6 +9,7 @@ the order of the Jobs whatever the number of workers.
 """
 from __future__ import annotations
 
+import dataclasses
 import multiprocessing
 import os
 import signal
@@ -33,6 +34,9 @@ class Job:
     link: bool = False
     render: bool = False
     max_errors: int = 20
+    # Validation left to run_jobs, which validates the GLSL of many files in one
+    # glslangValidator process (starting one per file costs more than the check itself).
+    defer_validation: bool = False
 
 
 @dataclass
@@ -80,6 +84,7 @@ class FileReport:
     entries: list[tuple[str, str | None]] = field(default_factory=list)
     geometry: list[str] = field(default_factory=list)    # geometry programs seen (not checked)
     seconds: float = 0.0
+    unvalidated: list = field(default_factory=list, repr=False)   # (case index, Result) awaiting glslang
 
     @property
     def ok(self) -> bool:
@@ -187,7 +192,8 @@ def _check(job: Job, rep: FileReport) -> None:
         dt = (time.perf_counter() - t) / max(1, len(rs))
         results.extend((r, dt) for r in rs)
 
-    if job.validate:
+    deferred = job.validate and job.defer_validation and not (job.link or job.render)
+    if job.validate and not deferred:
         from ..tools import glslang
         ok = [r for r, _ in results if r.ok]
         if ok:
@@ -195,16 +201,41 @@ def _check(job: Job, rep: FileReport) -> None:
                 attach_validation(r, v)
 
     for r, dt in results:
-        case = Case("translate", r.entry, r.target, r.stage, r.ok, seconds=dt)
-        case.issues = [_issue(d, r.line_map, job.path) for d in r.diagnostics]
-        if not r.ok and not any(i.is_error for i in case.issues):
-            case.issues.append(_plain(job.path, f"{r.entry}: translation for GLSL {r.target} failed", code="internal"))
-        rep.cases.append(case)
+        if deferred and r.ok:
+            rep.unvalidated.append((len(rep.cases), r))
+        rep.cases.append(_case(job, r, dt))
 
     if job.link:
         _link(job, rep, results)
     if job.render:
         _render(job, rep, results)
+
+
+def _case(job: Job, r, seconds: float) -> Case:
+    case = Case("translate", r.entry, r.target, r.stage, r.ok, seconds=seconds)
+    case.issues = [_issue(d, r.line_map, job.path) for d in r.diagnostics]
+    if not r.ok and not any(i.is_error for i in case.issues):
+        case.issues.append(_plain(job.path, f"{r.entry}: translation for GLSL {r.target} failed", code="internal"))
+    return case
+
+
+VALIDATE_BATCH = 64
+
+
+def validate_deferred(jobs: list[Job], reports: list[FileReport]) -> None:
+    """Validate every deferred translation, VALIDATE_BATCH shaders per glslangValidator process."""
+    from ..compiler import attach_validation
+    from ..tools import glslang
+    by_path = {j.path: j for j in jobs}
+    todo = [(rep, idx, r) for rep in reports for idx, r in rep.unvalidated]
+    for start in range(0, len(todo), VALIDATE_BATCH):
+        chunk = todo[start:start + VALIDATE_BATCH]
+        for (rep, idx, r), v in zip(chunk, glslang.validate_many([(r.stage, r.glsl) for _, _, r in chunk])):
+            attach_validation(r, v)
+            seconds = rep.cases[idx].seconds
+            rep.cases[idx] = _case(by_path.get(rep.path) or Job(rep.path, []), r, seconds)
+    for rep in reports:
+        rep.unvalidated = []
 
 
 def _pairs(job: Job, rep: FileReport, results) -> list[tuple[str, str]]:
@@ -372,6 +403,14 @@ def run_jobs(jobs: list[Job], *, workers: int = 1, timeout: float | None = 60.0,
     """Check every Job; `timeout` seconds per file (None or 0: no limit, and with one worker, in-process)."""
     if not jobs:
         return []
+    jobs = [dataclasses.replace(j, defer_validation=True) if j.validate and not (j.link or j.render) else j
+            for j in jobs]
+    reports = _run_jobs(jobs, workers=workers, timeout=timeout, on_done=on_done)
+    validate_deferred(jobs, reports)
+    return reports
+
+
+def _run_jobs(jobs: list[Job], *, workers: int, timeout: float | None, on_done) -> list[FileReport]:
     if workers <= 1 and not timeout:
         out = []
         for job in jobs:

@@ -16,7 +16,7 @@ import sys
 import tempfile
 import time
 
-from .corpus import ROOT, programs
+from .corpus import ROOT, programs, table
 
 PY = sys.executable
 CG2GLSL = [PY, "-m", "cg2glsl"]
@@ -37,16 +37,6 @@ def timed(cmd, *, stdin=None, repeat=7, env=None) -> float:
         subprocess.run(cmd, input=stdin, capture_output=True, text=True, env=env)
         times.append(time.perf_counter() - t)
     return statistics.median(times)
-
-
-def table(title, header, rows):
-    print(f"\n== {title}")
-    widths = [max(len(str(x)) for x in col) for col in zip(header, *rows)]
-    fmt = "  ".join(f"{{:<{w}}}" for w in widths)
-    print(fmt.format(*header))
-    print(fmt.format(*("-" * w for w in widths)))
-    for r in rows:
-        print(fmt.format(*r))
 
 
 def cold_latency(sample, cgc):

@@ -1,4 +1,4 @@
-"""The benchmark corpus: NVIDIA's example programs (from the installed nvidia-cg-doc)."""
+"""The benchmark corpus (NVIDIA's example programs, from the installed nvidia-cg-doc) and table printing."""
 from __future__ import annotations
 
 import os
@@ -19,3 +19,13 @@ def programs():
             if path.exists():
                 out.append((str(path), p["entry"], p["stage"]))
     return out
+
+
+def table(title, header, rows):
+    print(f"\n== {title}")
+    widths = [max(len(str(x)) for x in col) for col in zip(header, *rows)]
+    fmt = "  ".join(f"{{:<{w}}}" for w in widths)
+    print(fmt.format(*header))
+    print(fmt.format(*("-" * w for w in widths)))
+    for r in rows:
+        print(fmt.format(*r))

@@ -13,19 +13,9 @@ from __future__ import annotations
 import os
 import sys
 
-from .corpus import ROOT
+from .corpus import ROOT, table
 
 OUT = ROOT / "build" / "bench"
-
-
-def table(title, header, rows):
-    print(f"\n== {title}")
-    widths = [max(len(str(x)) for x in col) for col in zip(header, *rows)]
-    fmt = "  ".join(f"{{:<{w}}}" for w in widths)
-    print(fmt.format(*header))
-    print(fmt.format(*("-" * w for w in widths)))
-    for r in rows:
-        print(fmt.format(*r))
 
 
 def emitted_code_cost(ctx, frames: int, size: int):

@@ -39,13 +39,11 @@ def _targets(values) -> list[str]:
 
 
 def _defines(values) -> dict[str, str]:
-    out = {}
-    for v in values:
-        name, _, value = v.partition("=")
-        if not name or not name.replace("_", "a").isalnum() or name[0].isdigit():
-            raise click.BadParameter(f"'{v}' is not NAME or NAME=VALUE", param_hint="-D")
-        out[name] = value if _ else "1"
-    return out
+    from .preprocess import parse_defines
+    try:
+        return parse_defines(values)
+    except ValueError as e:
+        raise click.BadParameter(str(e), param_hint="-D")
 
 
 def _print_diags(result, *, quiet_warnings=False) -> int:

@@ -29,6 +29,17 @@ _LINE_MARKER = re.compile(r'^\s*#\s*line\s+(\d+)(?:\s+"((?:\\.|[^"\\])*)")?\s*$'
 _PRAGMA = re.compile(r"^\s*#\s*pragma\b(.*)$")
 
 
+def parse_defines(values) -> dict[str, str]:
+    """`-D NAME[=VALUE]` options as a dict (`-D NAME` means 1, as in cc). ValueError names a bad one."""
+    out = {}
+    for v in values:
+        name, eq, value = str(v).partition("=")
+        if not name or not name.replace("_", "a").isalnum() or name[0].isdigit():
+            raise ValueError(f"'{v}' is not NAME or NAME=VALUE")
+        out[name] = value if eq else "1"
+    return out
+
+
 @dataclass
 class Preprocessed:
     text: str

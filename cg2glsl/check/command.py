@@ -37,13 +37,8 @@ def _split(values) -> list[str]:
 
 
 def _defines(values) -> dict[str, str]:
-    out = {}
-    for v in values:
-        name, eq, value = v.partition("=")
-        if not name or not name.replace("_", "a").isalnum() or name[0].isdigit():
-            raise click.BadParameter(f"'{v}' is not NAME or NAME=VALUE", param_hint="-D")
-        out[name] = value if eq else "1"
-    return out
+    from ..cli import _defines as parse
+    return parse(values)
 
 
 def _validator_problem() -> str | None:

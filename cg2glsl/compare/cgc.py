@@ -70,6 +70,10 @@ def parse_var_line(line: str) -> Var | None:
     mc = re.match(r"^(.*?),\s*(\d+)$", ref)
     if mc:
         ref, count = mc.group(1).strip(), int(mc.group(2))
+    # a sampler bound to a unit (`: TEXUNIT3`) reads `_base 3`: the GLSL name, then the unit
+    mu = re.match(r"^(\S+)\s+(\d+)$", ref.strip())
+    if mu and cgtype.lower().startswith("sampler"):
+        ref = mu.group(1)
     return Var(cgtype, name.strip(), binding.strip(), ref.strip(), count, int(index), used == "1")
 
 

@@ -129,6 +129,16 @@ class Interface:
     notes: list = field(default_factory=list)
 
 
+# A sampler inside a uniform struct (`IN.texture`) has no declaration of its own to read the GLSL
+# type from: the Cg type says it (the shadow forms are declared, so they are found above).
+_CG_SAMPLER_GLSL = {"sampler1d": "sampler1D", "sampler2d": "sampler2D", "sampler3d": "sampler3D",
+                    "samplercube": "samplerCube", "samplerrect": "sampler2DRect"}
+
+
+def _sampler_type(st: dict, glsl_name: str, cgtype: str) -> str:
+    return st.get(glsl_name) or ("" if "." not in glsl_name else _CG_SAMPLER_GLSL.get(cgtype.lower(), ""))
+
+
 def _sampler_gltypes(glsl: str) -> dict:
     return {d.name: d.type for d in declarations(glsl) if d.storage == "uniform" and d.type.startswith(("sampler", "isampler", "usampler"))}
 
@@ -152,7 +162,7 @@ def from_reflection(glsl: str, refl: dict) -> Interface:
     st = _sampler_gltypes(glsl)
     for u in refl.get("uniforms", []):
         if u["type"].lower().startswith("sampler") or u["type"].lower().startswith("texture"):
-            it.samplers.append(SamplerUse(u["name"], u["type"], u["glsl"], st.get(u["glsl"], "")))
+            it.samplers.append(SamplerUse(u["name"], u["type"], u["glsl"], _sampler_type(st, u["glsl"], u["type"])))
         else:
             it.uniforms.append(UniformLeaf(u["name"], u["type"], u["glsl"]))
     return it
@@ -167,7 +177,7 @@ def from_cgc(res: CgcResult, stage: str) -> Interface:
         if v.direction != "uniform":
             continue
         if v.cgtype.lower().startswith("sampler"):
-            it.samplers.append(SamplerUse(v.name, v.cgtype, v.glsl, st.get(v.glsl, "")))
+            it.samplers.append(SamplerUse(v.name, v.cgtype, v.glsl, _sampler_type(st, v.glsl, v.cgtype)))
         elif v.glsl:
             it.uniforms.append(UniformLeaf(v.name, v.cgtype, v.glsl))
     if stage == "vertex":

@@ -1,0 +1,47 @@
+"""Every snapshot input (tests/in) renders the same through cgc's GLSL and ours.
+
+The snapshots pin what the GLSL looks like; this pins what it does. A program
+that cannot be compared must be listed here with its reason.
+"""
+from __future__ import annotations
+
+import os
+import shutil
+import tomllib
+from pathlib import Path
+
+import pytest
+
+IN = Path(__file__).resolve().parents[1] / "in"
+
+CANNOT_COMPARE = {
+    # cgc makes tex2Dproj(sampler2D, float4) a shadow lookup; we make it projective (README)
+    ("textures_shadow", "main"): "sampler2DShadow",
+    # cgc's own GLSL declares `struct input`, a GLSL reserved word, and fails to compile
+    ("libretro_scanlines", "main_fragment"): "reserved word",
+    # a sampler inside a struct that the vertex program never reads: cgc leaves it out
+    ("libretro_scanlines", "main_vertex"): "IN.texture",
+}
+
+
+def cases():
+    for cg in sorted(IN.glob("*.cg")):
+        toml = cg.with_suffix(".toml")
+        cfg = tomllib.loads(toml.read_text()) if toml.exists() else {}
+        if "330" not in cfg.get("targets", ["330"]):
+            continue
+        for entry, stage in cfg.get("entries", [["main", None]]):
+            yield pytest.param(cg, entry, stage, cfg.get("defines", {}), id=f"{cg.stem}:{entry}")
+
+
+@pytest.mark.skipif(shutil.which("cgc") is None, reason="cgc (nvidia-cg-toolkit) is not installed")
+@pytest.mark.render
+@pytest.mark.parametrize("cg,entry,stage,defines", list(cases()))
+def test_snapshot_input_agrees_with_cgc(cg, entry, stage, defines):
+    from cg2glsl.compare.diff import compare_source
+    c = compare_source(cg.read_text(), str(cg), entry, stage, defines=defines, include_dirs=[str(IN)])
+    expected = CANNOT_COMPARE.get((cg.stem, entry))
+    if expected is not None:
+        assert not c.agrees and expected in c.reason, c.reason
+        return
+    assert c.agrees, f"{c.status}: {c.reason}"

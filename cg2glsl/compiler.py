@@ -113,7 +113,8 @@ class Source:
         from .glsl.writer import Unsupported, Writer
         sink = Sink(max_errors)
         try:
-            out = Writer(prog, tg.get(r.target), sink, self.pre.comments, self.pre.header_comments).write()
+            out = Writer(prog, tg.get(r.target), sink, self.pre.comments, self.pre.header_comments,
+                         self.pre.line_map).write()
         except (Unsupported, TooManyErrors):
             out = None
         except RecursionError:

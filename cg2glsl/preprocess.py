@@ -47,9 +47,9 @@ class Preprocessed:
     pragmas: list[tuple[str, int, str]] = field(default_factory=list)   # (file, line, text)
     diagnostics: list[Diagnostic] = field(default_factory=list)
     includes: list[str] = field(default_factory=list)
-    # Comments of the original files, at the preprocessed offset of their line
-    # (comments in directives and inactive #if branches have none and drop out).
-    comments: list[tuple[int, str]] = field(default_factory=list)
+    # Comments of the original files, at the preprocessed offset of their line, and whether
+    # code precedes them on it (comments in directives and inactive #if branches drop out).
+    comments: list[tuple[int, str, bool]] = field(default_factory=list)
     # The file's opening comment block (a licence, a description), when a blank line
     # separates it from what follows: it heads the GLSL output rather than the first function.
     header_comments: list[str] = field(default_factory=list)
@@ -231,8 +231,8 @@ def _strip_markers(text: str, path: str, names: dict[str, str]):
 _COMMENT_SCAN = re.compile(r'"(?:\\.|[^"\\\n])*"|//[^\n]*|/\*(?:[^*]|\*(?!/))*\*/')
 
 
-def _comments(lm: LineMap) -> list[tuple[int, str]]:
-    """Comments of every source file, placed at the start of their line in the output."""
+def _comments(lm: LineMap) -> list[tuple[int, str, bool]]:
+    """Comments of every source file: (offset of their line's start in the output, text, trailing?)."""
     import bisect
     where: dict[tuple[str, int], int] = {}
     per_file: dict[str, list[int]] = {}
@@ -253,6 +253,9 @@ def _comments(lm: LineMap) -> list[tuple[int, str]]:
             if tok.startswith('"'):
                 continue
             idx = where.get((file, line))
+            line_start = text.rfind("\n", 0, m.start()) + 1
+            # a comment after code on its line stays at the end of that line in the output
+            trailing = idx is not None and text[line_start:m.start()].strip() != ""
             if idx is None:
                 # a comment-only line the preprocessor dropped: it belongs to the
                 # next line that survived (not to a directive, which takes its comment along)
@@ -262,7 +265,7 @@ def _comments(lm: LineMap) -> list[tuple[int, str]]:
                 if k == len(mapped):
                     continue
                 idx = where[(file, mapped[k])]
-            out.append((lm.line_start(idx), tok))
+            out.append((lm.line_start(idx), tok, trailing))
     out.sort(key=lambda c: c[0])
     return out
 

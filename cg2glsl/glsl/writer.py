@@ -63,7 +63,7 @@ def _fmt_float(v: float) -> str:
 
 class Writer:
     def __init__(self, prog: Program, target: Target, sink: Sink, comments: list | None = None,
-                 header_comments: list | None = None):
+                 header_comments: list | None = None, line_map=None):
         self.prog = prog
         self.target = target
         self.sink = sink
@@ -83,6 +83,7 @@ class Writer:
                 continue
             kept.append(c)
         self.comments = kept
+        self.line_map = line_map
         self.comment_done = [False] * len(self.comments)
         self.namer = Namer()
         self.cur_span: Span | None = None     # the construct being written, for errors without a span
@@ -90,7 +91,25 @@ class Writer:
 
     # ---- output helpers
     def emit(self, text: str, span: Span | None = None):
-        self.lines.append(("    " * self.indent + text if text else "", span))
+        line = "    " * self.indent + text if text else ""
+        if span is not None and text and self.comments:
+            line += self.trailing_comment(span.start)
+        self.lines.append((line, span))
+
+    def line_start(self, offset: int) -> int:
+        lm = self.line_map
+        return lm.line_start(lm.line_of(offset)) if lm is not None else -1
+
+    def trailing_comment(self, offset: int) -> str:
+        """`  // ...` for a one-line comment that followed this statement's code in the source."""
+        start = self.line_start(offset)
+        for i, c in enumerate(self.comments):
+            if c[0] > start:
+                break
+            if c[0] == start and len(c) > 2 and c[2] and not self.comment_done[i] and "\n" not in c[1]:
+                self.comment_done[i] = True
+                return "  " + _comment_lines(c[1])[0]
+        return ""
 
     def unsupported(self, span, message):
         self.sink.error(span or self.cur_span, f"{message} (target {self.target.name})", code="unsupported")
@@ -98,17 +117,21 @@ class Writer:
 
     # ---- comments carried over from the Cg source
     def comments_before(self, offset: int, lo: int = -1):
-        for i, (pos, text) in enumerate(self.comments):
+        own_line = self.line_start(offset)
+        for i, c in enumerate(self.comments):
+            pos, text = c[0], c[1]
             if pos > offset:
                 break
+            if pos == own_line and len(c) > 2 and c[2] and "\n" not in text:
+                continue              # it trails the code about to be written on this line
             if pos > lo and not self.comment_done[i]:
                 self.comment_done[i] = True
                 for line in _comment_lines(text):
                     self.emit(line)
 
     def skip_comments(self, lo: int, hi: int):
-        for i, (pos, _t) in enumerate(self.comments):
-            if lo <= pos < hi:
+        for i, c in enumerate(self.comments):
+            if lo <= c[0] < hi:
                 self.comment_done[i] = True
 
     # ---- types
@@ -240,6 +263,12 @@ class Writer:
             self.write_struct(st)
         struct_lines = self.lines
 
+        # uniforms, attributes, varyings, outputs (before the functions, whose comments
+        # would otherwise take the ones written beside uniform parameters)
+        self.lines = []
+        iface.write_declarations()
+        interface_lines = self.lines
+
         # globals other than uniforms: static and const
         self.lines = []
         init_globals = []
@@ -249,7 +278,7 @@ class Writer:
             self.write_global(g, init_globals)
         global_lines = self.lines
 
-        # functions in source order
+        # functions, callees first
         self.lines = []
         for f in prog.functions:
             self.write_function(f)
@@ -259,10 +288,6 @@ class Writer:
         self.lines = []
         iface.write_main(init_globals)
         main_lines = self.lines
-
-        self.lines = []
-        iface.write_declarations()
-        interface_lines = self.lines
 
         # helpers last: writing the rest is what requests them
         self.lines = []
@@ -388,7 +413,17 @@ class Writer:
         ret = self.type_name(f.ret) if not isinstance(f.ret, Array) else None
         if ret is None:
             self.unsupported(fn.name_span, "a function returning an array")
-        self.emit(f"{ret} {f.glsl}({', '.join(params)})", fn.name_span)
+        head = f"{ret} {f.glsl}("
+        kept = [p for p in f.params if not self.is_entry_uniform(f, p)]
+        notes = [self.trailing_comment(p.span.start) for p in kept]
+        if any(notes):
+            # parameters commented in the source: one a line, each with its comment
+            pad = " " * len(head)
+            for k, (text, note) in enumerate(zip(params, notes)):
+                end = ")" if k == len(params) - 1 else ","
+                self.emit((head if k == 0 else pad) + text + end + note, fn.name_span if k == 0 else None)
+        else:
+            self.emit(f"{head}{', '.join(params)})", fn.name_span)
         # Cg lets a function end without `return` (the value is undefined); GLSL
         # compilers reject or warn, so such a path returns zeros
         tail = [f"return {self.zero_value(f.ret)};"] if f.falls_off else []

@@ -20,11 +20,9 @@ varying vec4 cg_FrontColor;  // COLOR0
 // GL_FRAGMENT_PRECISION_HIGH guard, and the extensions derivatives and LOD lookups need.
 vec4 main_(vec2 uv, mediump vec4 tint)
 {
-    // GL_OES_standard_derivatives
-    vec2 footprint = fwidth(uv);
+    vec2 footprint = fwidth(uv);  // GL_OES_standard_derivatives
     float lod = log2(max(footprint.x, footprint.y) * 256.0);
-    // GL_EXT_shader_texture_lod
-    mediump vec4 c = texture2DLodEXT(decal, uv, lod);
+    mediump vec4 c = texture2DLodEXT(decal, uv, lod);  // GL_EXT_shader_texture_lod
     return c * tint;
 }
 

@@ -9,15 +9,11 @@ varying vec4 cg_TexCoord1;  // TEXCOORD1
 vec4 main_(vec4 a, vec4 b)
 {
     vec4 c = a.wzyx;
-    // write two components
-    c.xz = b.yw;
-    // colour names
-    c.rgb = c.bgr * 0.5;
+    c.xz = b.yw;  // write two components
+    c.rgb = c.bgr * 0.5;  // colour names
     float s = a.x;
-    // swizzle on a scalar
-    vec3 splat = vec3(s);
-    // on a literal
-    vec2 t = vec2(2.0);
+    vec3 splat = vec3(s);  // swizzle on a scalar
+    vec2 t = vec2(2.0);  // on a literal
     c.w = b.a;
     return vec4(c.rg + t, splat.yz) + c;
 }

@@ -15,12 +15,9 @@ varying vec4 cg_TexCoord1;  // TEXCOORD1
 vec4 main_(vec4 uv, vec3 dir)
 {
     vec4 c = texture2D(image, uv.xy);
-    // divide by the last component
-    c += texture2DProj(image, uv.xyw);
-    // level in w
-    c += texture2DLod(image, uv.xy, 2.0);
-    // bias in w
-    c += texture2D(image, uv.xy, -1.0);
+    c += texture2DProj(image, uv.xyw);  // divide by the last component
+    c += texture2DLod(image, uv.xy, 2.0);  // level in w
+    c += texture2D(image, uv.xy, -1.0);  // bias in w
     c += texture2DGradARB(image, uv.xy, dFdx(uv.xy), dFdy(uv.xy));
     c += texture1D(ramp, uv.x) + texture1DProj(ramp, uv.xw) + texture1DLod(ramp, uv.x, 1.0);
     c += texture3D(volume, uv.xyz) + texture3DProj(volume, uv) + texture3DLod(volume, uv.xyz, 1.0);

@@ -16,15 +16,11 @@ layout(location = 0) out vec4 cg_FragColor;  // COLOR
 // mul in all forms, matrix indexing, determinant and transpose.
 vec4 main_(vec4 v, vec3 n)
 {
-    // M * v  (Cg: v as a column)
-    vec4 a = v * M;
-    // v * M  (v as a row)
-    vec4 b = M * v;
+    vec4 a = v * M;  // M * v  (Cg: v as a column)
+    vec4 b = M * v;  // v * M  (v as a row)
     mat4 mm = M * M;
-    // 2x4 * 4x2 -> 2x2
-    mat2 ab = B * A;
-    // vector . vector
-    float d = dot(v, v);
+    mat2 ab = B * A;  // 2x4 * 4x2 -> 2x2
+    float d = dot(v, v);  // vector . vector
     vec3 s = n * N * 2.0;
     mat4 t = transpose(M);
     float det = determinant(N);

@@ -15,10 +15,8 @@ layout(location = 0) out vec4 cg_FragColor;  // COLOR
 // Shadow lookups: one coordinate more than the texture has, and the projective form.
 vec4 main_(vec4 shadowCoord, vec4 projCoord)
 {
-    // compare with z
-    vec4 lit1 = vec4(texture(shadowMap, shadowCoord.xyz));
-    // projective lookup
-    vec4 lit2 = textureProj(projected, projCoord);
+    vec4 lit1 = vec4(texture(shadowMap, shadowCoord.xyz));  // compare with z
+    vec4 lit2 = textureProj(projected, projCoord);  // projective lookup
     return lit1 * lit2;
 }
 

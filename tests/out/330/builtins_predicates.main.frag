@@ -20,8 +20,7 @@ vec4 main_(vec4 a, float x)
     {
         r += 1.0;
     }
-    // all components non-zero
-    if (all(bvec4(a)))
+    if (all(bvec4(a)))  // all components non-zero
     {
         r += 2.0;
     }
@@ -37,8 +36,7 @@ vec4 main_(vec4 a, float x)
     {
         r += 16.0;
     }
-    // scalar: x != 0
-    if (x != 0.0)
+    if (x != 0.0)  // scalar: x != 0
     {
         r += 32.0;
     }

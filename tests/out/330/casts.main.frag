@@ -13,12 +13,9 @@ vec4 main_(vec4 v, vec2 uv)
 {
     int i = int(v.x);
     float f = float(i);
-    // truncation
-    vec3 t = v.xyz;
-    // promotion
-    vec4 p = vec4(f);
-    // upper-left 3x3
-    mat3 R = mat3(M);
+    vec3 t = v.xyz;  // truncation
+    vec4 p = vec4(f);  // promotion
+    mat3 R = mat3(M);  // upper-left 3x3
     bool b = bool(i);
     vec2 h = uv;
     return vec4(t * R + v.xyz, float(b)) + p + vec4(h, 0.0, 0.0);

@@ -28,10 +28,8 @@ vec4 main_(vec4 a, vec4 b)
     ++i;
     i--;
     --i;
-    // scalar condition
-    float s = l ? x : y;
-    // vector condition, per component
-    vec4 v = mix(b, a, greaterThan(a, b));
+    float s = l ? x : y;  // scalar condition
+    vec4 v = mix(b, a, greaterThan(a, b));  // vector condition, per component
     float c = x * 2.0;
     x *= 2.0;
     x /= 4.0;

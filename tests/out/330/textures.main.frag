@@ -15,12 +15,9 @@ layout(location = 0) out vec4 cg_FragColor;  // COLOR
 vec4 main_(vec4 uv, vec3 dir)
 {
     vec4 c = texture(image, uv.xy);
-    // divide by the last component
-    c += textureProj(image, uv.xyw);
-    // level in w
-    c += textureLod(image, uv.xy, 2.0);
-    // bias in w
-    c += texture(image, uv.xy, -1.0);
+    c += textureProj(image, uv.xyw);  // divide by the last component
+    c += textureLod(image, uv.xy, 2.0);  // level in w
+    c += texture(image, uv.xy, -1.0);  // bias in w
     c += textureGrad(image, uv.xy, dFdx(uv.xy), dFdy(uv.xy));
     c += texture(ramp, uv.x) + textureProj(ramp, uv.xw) + textureLod(ramp, uv.x, 1.0);
     c += texture(volume, uv.xyz) + textureProj(volume, uv) + textureLod(volume, uv.xyz, 1.0);

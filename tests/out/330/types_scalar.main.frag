@@ -20,8 +20,7 @@ vec4 main_(vec2 uv)
     ivec2 i2 = ivec2(count, 2);
     bool b = enabled && count > 1;
     float x = one + 1.0;
-    // float2x3 times float3 -> float2
-    vec2 r = vec3(h) * m23;
+    vec2 r = vec3(h) * m23;  // float2x3 times float3 -> float2
     float k = b ? float(i2.x) : float(i2.y);
     return vec4(r * hScale + fBias + x, k, 1.0) * f;
 }

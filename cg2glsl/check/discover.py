@@ -14,7 +14,7 @@ from fnmatch import fnmatchcase
 
 from ..syntax import ast
 
-CG_SUFFIXES = (".cg",)
+CG_SUFFIXES = (".cg", ".cgfx")
 NAMED_ENTRIES = {"main": None, "main_vertex": "vertex", "main_fragment": "fragment"}
 # gp4 geometry programs (`TRIANGLE void gs(AttribArray<float4> p : POSITION)`): no stage of ours
 GEOMETRY_QUALIFIERS = {"POINT", "LINE", "LINE_ADJ", "TRIANGLE", "TRIANGLE_ADJ"}

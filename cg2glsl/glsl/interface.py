@@ -27,6 +27,7 @@ class Slot:
     glsl_type: str = ""
     location: int | None = None
     kind: str = ""            # attribute | varying | builtin | fragout
+    interpolation: str = ""   # FLAT | NOPERSPECTIVE | CENTROID (Cg's `: TEXCOORD0.FLAT`)
 
 
 class Interface:
@@ -89,11 +90,23 @@ class Interface:
 
     def add_slot(self, slots, path, semantic, t, access, span, sym=None, field_of=None):
         from .writer import Unsupported
+        import re
+        m = re.match(r"^(TEXCOORD|TEX|ATTR)(\d+)$", semantic.upper())
+        if isinstance(t, Array) and t.size and isinstance(t.elem, Numeric) and not t.elem.is_matrix and m:
+            # `float3 v[4] : TEXCOORD0` takes TEXCOORD0..3, one element each (as cgc binds it)
+            for i in range(t.size):
+                self.add_slot(slots, f"{path}[{i}]", f"{m.group(1)}{int(m.group(2)) + i}", t.elem,
+                              f"{access}[{i}]", span, sym, field_of)
+            return
         if isinstance(t, Array) or not isinstance(t, Numeric) or t.is_matrix:
             self.w.sink.error(span, f"varying '{path}' of type {t}: only scalars and vectors can be bound "
                               f"to a semantic ({semantic})", code="semantic")
             raise Unsupported()
-        slot = Slot(path, S.canonical(semantic), semantic, t, access)
+        base, _, modifier = semantic.partition(".")
+        if modifier and modifier.upper() not in INTERPOLATION:
+            base, modifier = semantic, ""
+        slot = Slot(path, S.canonical(base), semantic, t, access)
+        slot.interpolation = modifier.upper()
         slot.span = span
         slot.sym = sym
         slot.field_of = field_of
@@ -252,12 +265,12 @@ class Interface:
             elif s.kind == "varying" and s.glsl not in declared:
                 declared.add(s.glsl)
                 qual = "in" if tg.in_out else "varying"
-                w.emit(f"{qual} {s.glsl_type} {s.glsl};  // {s.semantic}")
+                w.emit(f"{_interpolation(w, s)}{qual} {s.glsl_type} {s.glsl};  // {s.written_as}")
         for s in self.outputs:
             if s.kind == "varying" and s.glsl not in declared:
                 declared.add(s.glsl)
                 qual = "out" if tg.in_out else "varying"
-                w.emit(f"{qual} {s.glsl_type} {s.glsl};  // {s.semantic}")
+                w.emit(f"{_interpolation(w, s)}{qual} {s.glsl_type} {s.glsl};  // {s.written_as}")
             elif s.kind == "fragout" and tg.frag_out_variable and s.glsl not in declared:
                 declared.add(s.glsl)
                 loc = f"layout(location = {s.location}) " if tg.layout_locations else ""
@@ -294,7 +307,7 @@ class Interface:
             if p.kind == "uniform":
                 continue
             name = w.local_name(p)
-            if p.semantic is not None and p.direction == "in":
+            if p.semantic is not None and p.direction == "in" and not isinstance(p.type, Array):
                 slot = next(s for s in self.inputs if s.sym is p)
                 args.append(self.read_slot(slot) if slot.kind != "unbound" else
                             f"{w.type_name(p.type, False)}(0.0)")
@@ -323,17 +336,23 @@ class Interface:
     def access(self, s: Slot) -> str:
         """The GLSL spelling of a slot's Cg path inside main()."""
         parts = s.access.split(".")
-        if parts[0] == "cg_result":
+        first, _, index = parts[0].partition("[")
+        if first == "cg_result":
             head = "cg_result"
             t = self.prog.entry.ret
         else:
             sym = s.sym
             head = self.w.local_name(sym)
             t = sym.type
-        out = head
-        for name in parts[1:]:
-            out += "." + self.w.field_names[(t, name)]
+        out = head + (f"[{index}" if index else "")
+        if index and isinstance(t, Array):
+            t = t.elem
+        for part in parts[1:]:
+            name, _, index = part.partition("[")
+            out += "." + self.w.field_names[(t, name)] + (f"[{index}" if index else "")
             t = t.field(name).type
+            if index and isinstance(t, Array):
+                t = t.elem
         return out
 
     def read_slot(self, s: Slot) -> str:
@@ -400,6 +419,25 @@ class Interface:
             "outputs": [slot_json(s) for s in self.outputs],
             "uniforms": uniforms,
         }
+
+# Cg interpolation modifiers -> GLSL qualifier, and the first versions that have it
+INTERPOLATION = {"FLAT": "flat", "NOPERSPECTIVE": "noperspective", "CENTROID": "centroid"}
+
+
+def _interpolation(w, s) -> str:
+    """`flat ` etc. for a varying declaration; an error where the target lacks the qualifier."""
+    if not s.interpolation:
+        return ""
+    from .writer import Unsupported
+    q = INTERPOLATION[s.interpolation]
+    tg = w.target
+    ok = {"flat": tg.in_out, "noperspective": tg.in_out and not tg.es,
+          "centroid": tg.in_out or tg.version >= 120 and not tg.es}[q]
+    if not ok:
+        w.sink.error(s.span, f"'{s.written_as}': {q} interpolation has no GLSL {tg.name} equivalent", code="unsupported")
+        raise Unsupported()
+    return q + " "
+
 
 def _has_sampler(t) -> bool:
     while isinstance(t, Array):

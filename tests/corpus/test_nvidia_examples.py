@@ -69,3 +69,47 @@ def test_manifest_covers_every_cg_file():
     listed = {p["file"] for p in MANIFEST["program"]}
     on_disk = {str(f.relative_to(EXAMPLES)) for sub in ("basic", "advanced") for f in (EXAMPLES / sub).rglob("*.cg")}
     assert on_disk <= listed, sorted(on_disk - listed)
+
+
+# ---- CgFX effects: the programs inside .cgfx files (techniques, passes, sampler_state
+# blocks and texture declarations are render state and are set aside before parsing)
+
+CGFX_TARGETS = ["110", "330", "300es"]
+
+
+def cgfx_programs():
+    for p in MANIFEST["program"]:
+        if p["kind"] == "cgfx" and p["stage"] in ("vertex", "fragment"):
+            yield pytest.param(p, id=f"{p['file']}:{p['entry']}")
+
+
+@needs_glslang
+@pytest.mark.parametrize("program", list(cgfx_programs()))
+def test_cgfx_program_translates_or_is_clearly_unsupported(program):
+    path = EXAMPLES / program["file"]
+    src = Source(path.read_text(errors="replace"), str(path))
+    results = src.translate_targets(program["entry"], CGFX_TARGETS, stage=program["stage"])
+    ok = [r for r in results if r.ok]
+    for r, v in zip(ok, glslang.validate_many([(r.stage, r.glsl) for r in ok])):
+        attach_validation(r, v)
+    for r in results:
+        text = "\n".join(render(d, r.line_map) for d in r.diagnostics)
+        # what GLSL cannot say (Cg interfaces, texture arrays or interpolation modifiers on
+        # old targets) is an "unsupported" diagnostic; anything else is a bug
+        assert r.ok or [d.code for d in r.diagnostics if d.is_error] == ["unsupported"], text
+
+
+def test_most_cgfx_programs_translate():
+    if not EXAMPLES.is_dir():
+        pytest.skip("examples not installed")
+    total = ok = 0
+    for p in MANIFEST["program"]:
+        if p["kind"] != "cgfx" or p["stage"] not in ("vertex", "fragment"):
+            continue
+        src = Source((EXAMPLES / p["file"]).read_text(errors="replace"), str(EXAMPLES / p["file"]))
+        for r in src.translate_targets(p["entry"], CGFX_TARGETS, stage=p["stage"]):
+            total += 1
+            ok += r.ok
+    # measured: 157 of 171 (57 programs x 3 targets); the rest are Cg interfaces (cgfx_interfaces),
+    # texture arrays on 110 and interpolation modifiers on targets without them
+    assert ok / total >= 0.85, f"{ok}/{total}"

@@ -14,7 +14,7 @@ uniform Light lights[2];
 
 attribute vec4 position;  // POSITION
 attribute vec3 normal;  // NORMAL
-varying vec4 cg_FrontColor;  // COLOR0
+varying vec4 cg_FrontColor;  // COLOR
 
 void lightContribution(Light light, vec3 P, vec3 N, out vec3 diffuse)
 {

@@ -172,6 +172,10 @@ class Writer:
             kind = "2D"       # emulated: a 2D texture one texel high (see texture())
         if kind == "RECT" and not self.target.texture_rect:
             self.unsupported(None, "samplerRECT: OpenGL ES has no rectangle textures")
+        if kind in ("1DARRAY", "2DARRAY", "CUBEARRAY", "BUF") and not self.target.modern_texture:
+            self.unsupported(None, f"sampler{kind}: texture arrays and buffers need GLSL 1.30 / ES 3.00")
+        if kind == "CUBEARRAY" and (self.target.es or self.target.version < 400):
+            self.unsupported(None, "samplerCUBEARRAY needs GLSL 4.00")
         if kind == "3D" and not self.target.texture_3d:
             self.unsupported(None, "sampler3D: OpenGL ES 2.0 has no 3D textures (OES_texture_3D is not core)")
         if shadow and not self.target.shadow_samplers:

@@ -113,7 +113,7 @@ def build_jobs(files, cfg: cfgmod.Config, *, targets, entries, defines, include_
 @click.option("--verbose", "-v", is_flag=True, help="Also list every check that passed (text format).")
 def check(paths, targets, entries, defines, include_dirs, config_path, no_config, link, render, no_validate,
           fmt, output, jobs, timeout, max_errors, quiet, verbose):
-    """Translate and validate every Cg program under PATHS (default: .), for CI and pre-commit.
+    """Translate and validate every Cg program (.cg, .cgfx) under PATHS (default: .), for CI and pre-commit.
 
     Entry points come from the configuration ([tool.cg2glsl] in pyproject.toml,
     or cg2glsl.toml) or are discovered: functions with binding semantics that

@@ -46,14 +46,20 @@ def _defines(values) -> dict[str, str]:
         raise click.BadParameter(str(e), param_hint="-D")
 
 
-def _print_diags(result, *, quiet_warnings=False) -> int:
+def _print_diags(result, *, quiet_warnings=False, seen: set | None = None) -> int:
+    """Print a result's diagnostics; `seen` drops repeats (one Cg warning, several targets)."""
     from .diagnostics import render
     n = 0
     for d in result.diagnostics:
+        n += d.is_error
         if quiet_warnings and not d.is_error:
             continue
-        click.echo(render(d, result.line_map, default_file=result.path), err=True)
-        n += d.is_error
+        text = render(d, result.line_map, default_file=result.path)
+        if seen is not None:
+            if text in seen:
+                continue
+            seen.add(text)
+        click.echo(text, err=True)
     return n
 
 
@@ -179,8 +185,9 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
                 attach_validation(r, v)
 
     failed = 0
+    seen: set = set()
     for r in results:
-        failed += _print_diags(r, quiet_warnings=quiet) > 0 or not r.ok
+        failed += _print_diags(r, quiet_warnings=quiet, seen=seen) > 0 or not r.ok
 
     if not out_dir:
         r = results[0]
@@ -270,9 +277,10 @@ def validate(files, entry, stage, targets, defines, include_dirs):
                     attach_validation(r, v)
             except glslang.ValidatorMissing as e:
                 raise click.ClickException(str(e))
+            seen: set = set()
             for r in rs:
                 total += 1
-                bad = _print_diags(r) > 0 or not r.ok
+                bad = _print_diags(r, seen=seen) > 0 or not r.ok
                 failed += bad
                 if not bad:
                     click.echo(f"{path}: {r.entry} ({r.stage}, GLSL {r.target}): ok")

@@ -296,3 +296,14 @@ def test_stdin(tmp_path):
     p = subprocess.run([sys.executable, "-m", "cg2glsl", "translate", "-", "--no-validate"], input=FRAG,
                        capture_output=True, text=True, timeout=60, cwd=tmp_path)
     assert p.returncode == 0 and p.stdout.startswith("#version 330 core")
+
+
+def test_a_warning_shared_by_several_targets_prints_once(tmp_path):
+    src = tmp_path / "w.cg"
+    src.write_text("float4 main(float4 a : TEXCOORD0) : COLOR { float3 b = a; return float4(b, 1); }\n")
+    from click.testing import CliRunner
+    from cg2glsl.cli import main
+    r = CliRunner().invoke(main, ["translate", str(src), "-t", "110,330,300es", "--out-dir", str(tmp_path / "o")])
+    assert r.exit_code == 0, r.output
+    assert r.output.count("implicit truncation from float4 to float3") == 1
+    assert len(list((tmp_path / "o").rglob("*.frag"))) == 3

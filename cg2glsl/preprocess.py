@@ -195,10 +195,6 @@ class _BudgetedOutput(io.StringIO):
         return super().write(s)
 
 
-def _display(file, default):
-    return file if file else default
-
-
 def _strip_markers(text: str, path: str, names: dict[str, str]):
     """Remove #line markers and #pragma lines; return (text, origins, pragmas)."""
     origins: list[tuple[str, int]] = []

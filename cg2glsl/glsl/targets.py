@@ -50,10 +50,6 @@ class Target:
             return f"#version {self.version} es"
         return f"#version {self.version}" + (f" {self.profile}" if self.profile and self.version >= 150 else "")
 
-    @property
-    def glslang_suffix(self) -> str:
-        return ""
-
 
 GLSL110 = Target(
     "110", 110, in_out=False, frag_out_variable=False, layout_locations=False, modern_texture=False,

@@ -129,11 +129,6 @@ class Writer:
                 for line in _comment_lines(text):
                     self.emit(line)
 
-    def skip_comments(self, lo: int, hi: int):
-        for i, c in enumerate(self.comments):
-            if lo <= c[0] < hi:
-                self.comment_done[i] = True
-
     # ---- types
     def type_name(self, t, precision=True) -> str:
         if isinstance(t, Numeric):

@@ -173,15 +173,3 @@ def builtin_type(name: str) -> Type | None:
 
 def is_numeric(t) -> bool:
     return isinstance(t, Numeric)
-
-
-def leaves(t: Type, prefix: str):
-    """Yield (path, type) for every leaf of a struct/array-of-struct type."""
-    if isinstance(t, StructType):
-        for f in t.fields:
-            yield from leaves(f.type, f"{prefix}.{f.name}")
-    elif isinstance(t, Array) and isinstance(t.elem, StructType) and t.size is not None:
-        for i in range(t.size):
-            yield from leaves(t.elem, f"{prefix}[{i}]")
-    else:
-        yield prefix, t

@@ -73,7 +73,6 @@ FRAGMENT_IN_BUILTINS = {
     "WPOS": Builtin("gl_FragCoord", 4, "vec4"),
     "FACE": Builtin("gl_FrontFacing", 1, "bool", "Cg's FACE is +1 front-facing, -1 back-facing"),
 }
-FRAGMENT_OUT_DEPTH = Builtin("gl_FragDepth", 1, "float")
 
 
 def color_output_index(semantic: str) -> int | None:

@@ -143,23 +143,11 @@ class BuiltinCalls:
             e.ty = Numeric(base, at.rows, bt.cols)
             form = ("matrix", "matrix")
         elif at.is_matrix and not bt.is_matrix:
-            if bt.is_scalar or bt.rows != at.cols:
-                if bt.is_vector and bt.rows > at.cols:
-                    self.warn(b.span, f"mul({at}, {bt}): vector truncated to {at.cols} components")
-                    e.args[1] = b = self.convert(b, Numeric(bt.base, at.cols))
-                else:
-                    self.error(e.span, f"mul({at}, {bt}): a {at.rows}x{at.cols} matrix needs a {at.cols}-vector")
-                    raise _Fail()
+            self.fit_mul_vector(e, 1, at.cols, at, bt)       # M's rows dotted with v: |v| = columns
             e.ty = Numeric(base, at.rows)
             form = ("matrix", "vector")
         elif bt.is_matrix and not at.is_matrix:
-            if at.is_scalar or at.rows != bt.rows:
-                if at.is_vector and at.rows > bt.rows:
-                    self.warn(a.span, f"mul({at}, {bt}): vector truncated to {bt.rows} components")
-                    e.args[0] = a = self.convert(a, Numeric(at.base, bt.rows))
-                else:
-                    self.error(e.span, f"mul({at}, {bt}): a {bt.rows}x{bt.cols} matrix needs a {bt.rows}-vector")
-                    raise _Fail()
+            self.fit_mul_vector(e, 0, bt.rows, at, bt)       # v as a row: |v| = rows
             e.ty = Numeric(base, bt.cols)
             form = ("vector", "matrix")
         elif at.is_vector and bt.is_vector:
@@ -178,6 +166,20 @@ class BuiltinCalls:
                 e.args[i] = self.convert(x, x.ty.with_base("float"))
         e.target = ("mul", form)
         return e
+
+    def fit_mul_vector(self, e, i, need, at, bt):
+        """mul()'s vector operand must have `need` components; a longer one is truncated, as cgc does."""
+        v = e.args[i]
+        vt = v.ty
+        if vt.is_vector and vt.rows == need:
+            return
+        if vt.is_vector and vt.rows > need:
+            self.warn(v.span, f"mul({at}, {bt}): vector truncated to {need} components")
+            e.args[i] = self.convert(v, Numeric(vt.base, need))
+            return
+        m = at if i == 1 else bt
+        self.error(e.span, f"mul({at}, {bt}): a {m.rows}x{m.cols} matrix needs a {need}-vector")
+        raise _Fail()
 
     # -- textures
     def call_texture(self, e):

@@ -59,7 +59,7 @@ class Program:
     module: ast.Module
     entry: FuncSym
     stage: str                                     # vertex | fragment
-    functions: list[FuncSym]                       # reachable, in source order (entry last-ish)
+    functions: list[FuncSym]                       # reachable, callees before callers (entry last)
     structs: list[StructType]                      # in declaration order, all that are used
     globals: list[VarSym]                          # used globals (uniform, static, const), in order
     shadow_samplers: set = field(default_factory=set)   # VarSym ids used with shadow lookups

@@ -4,7 +4,9 @@ lark LALR(1) with the hand-written lexer (syntax/lexer.py) and the AST built
 during the parse (`transformer=`), so no lark.Tree is ever materialised. The
 grammar tables are cached on disk (lark `cache=`), which keeps a cold start
 fast. Syntax errors become diagnostics that say what was expected; the parser
-resumes at the next `;` or `}` so one run reports several errors.
+drops the statement around an error and parses again, so one run reports
+several errors. CgFX render state (techniques, passes, `sampler_state`,
+`texture` declarations) is set aside before parsing: see drop_effect_state.
 """
 from __future__ import annotations
 

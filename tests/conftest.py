@@ -22,3 +22,13 @@ def update_goldens(request):
 
 needs_glslang = pytest.mark.skipif(shutil.which("glslangValidator") is None,
                                    reason="glslangValidator not installed (apt-get install glslang-tools)")
+
+
+@pytest.fixture(scope="module")
+def ctx():
+    """The shared EGL context of the render tests (test_harness.py makes and releases its own)."""
+    from cg2glsl.render import harness
+    try:
+        return harness.get_context()
+    except harness.RenderUnavailable as exc:
+        pytest.skip(f"no OpenGL context: {exc}")

@@ -142,17 +142,23 @@ def heatmap_image(ca: np.ndarray, cb: np.ndarray, diff: np.ndarray, scale: int =
     return np.repeat(np.repeat(img, scale, 0), scale, 1)
 
 
+def _run_both(run, ctx, a, b, values, textures):
+    """cgc's program, then ours, on the same inputs; a failure of ours is labelled as ours."""
+    ra = run(ctx, a, values=values, textures=textures)
+    try:
+        rb = run(ctx, b, values=values, textures=textures)
+    except drv.CannotRun as e:
+        raise drv.CannotRun("cg2glsl" + str(e)[7:]) from e
+    return ra, rb
+
+
 def _compare_fragment(ctx, a, b, values, textures, base):
     oa = {o.semantic for o in a.outputs}
     ob = {o.semantic for o in b.outputs}
     if oa != ob:
         return Comparison(DISAGREE, f"outputs differ: cgc writes {sorted(oa)}, cg2glsl {sorted(ob)}",
                           "fragment", **base)
-    ra = drv.render_fragment(ctx, a, values=values, textures=textures)
-    try:
-        rb = drv.render_fragment(ctx, b, values=values, textures=textures)
-    except drv.CannotRun as e:
-        raise drv.CannotRun("cg2glsl" + str(e)[7:]) from e
+    ra, rb = _run_both(drv.render_fragment, ctx, a, b, values, textures)
     metrics = {}
     worst = None
     heat = None
@@ -187,11 +193,7 @@ def _compare_vertex(ctx, a, b, values, textures, base):
     if set(wa) != set(wb):
         return Comparison(DISAGREE, f"outputs differ: cgc writes {sorted(wa)}, cg2glsl {sorted(wb)}",
                           "vertex", **base)
-    ca = drv.capture_vertex(ctx, a, values=values, textures=textures)
-    try:
-        cb = drv.capture_vertex(ctx, b, values=values, textures=textures)
-    except drv.CannotRun as e:
-        raise drv.CannotRun("cg2glsl" + str(e)[7:]) from e
+    ca, cb = _run_both(drv.capture_vertex, ctx, a, b, values, textures)
     metrics = {}
     bad = []
     for sem in sorted(wa):

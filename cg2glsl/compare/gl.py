@@ -287,13 +287,14 @@ def render_fragment(ctx, it: Interface, *, size=64, cells: int = 16, values=None
         ctx.disable(ctx.DEPTH_TEST)
         return FragmentResult(out, dimg)
     finally:
-        for r in reversed(res):
-            try:
-                r.release()
-            except Exception:
-                pass
-        delete_textures(made)
-        prog.release()
+        _cleanup(res, made, prog)
+
+
+def _cleanup(res: list, made: list, prog) -> None:
+    from ..render.harness import release_all
+    release_all(res)
+    delete_textures(made)
+    prog.release()
 
 
 def _out_width(glsl: str, name: str) -> int:
@@ -346,13 +347,7 @@ def capture_vertex(ctx, it: Interface, *, n: int = 96, values=None, textures=Non
         vao.transform(out, mode=ctx.POINTS, vertices=n)
         data = np.frombuffer(out.read(), dtype=np.float32).reshape(n, stride)
     finally:
-        for r in reversed(res):
-            try:
-                r.release()
-            except Exception:
-                pass
-        delete_textures(made)
-        prog.release()
+        _cleanup(res, made, prog)
     result = {}
     off = 0
     for g, k in zip(names, widths):

@@ -678,7 +678,8 @@ def _mode(ctx, name: str):
         raise BindingError(f"unknown primitive mode {name!r}") from None
 
 
-def _release(resources: list):
+def release_all(resources: list):
+    """Release moderngl objects, newest first; a failure to release one does not stop the rest."""
     for r in reversed(resources):
         try:
             r.release()
@@ -758,7 +759,7 @@ def render(ctx, vertex: Program, fragment: Program, *, size=(64, 64), mesh: Mesh
             depth_img = np.frombuffer(data, dtype=np.float32).reshape(h, w)[::-1].copy()
         ctx.disable(ctx.BLEND | ctx.DEPTH_TEST | ctx.CULL_FACE)
     finally:
-        _release(resources)
+        release_all(resources)
 
     raw = targets[0]
     rgba = np.clip(raw, 0.0, 1.0)
@@ -946,7 +947,7 @@ def capture_vertex(ctx, vertex: Program, mesh: Mesh, uniforms: Mapping[str, Any]
         vao.transform(out, mode=ctx.POINTS, vertices=n)
         data = np.frombuffer(out.read(), dtype=np.float32).reshape(n, stride)
     finally:
-        _release(resources)
+        release_all(resources)
     result = {}
     off = 0
     for g, k in zip(names, widths):

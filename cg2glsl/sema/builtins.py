@@ -43,8 +43,6 @@ class BuiltinCalls:
                     raise _Fail()
             else:
                 e.args[i] = self.coerce(a, pt, a.span, explicit=False)
-        if row.name == "clip":
-            self.uses_discard = True
         e.target = row
         e.ty = result
         return e

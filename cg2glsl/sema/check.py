@@ -63,7 +63,6 @@ class Program:
     structs: list[StructType]                      # in declaration order, all that are used
     globals: list[VarSym]                          # used globals (uniform, static, const), in order
     shadow_samplers: set = field(default_factory=set)   # VarSym ids used with shadow lookups
-    uses_discard: bool = False
     member_reads: set = field(default_factory=set)  # (StructType, field name) the code reads
 
 
@@ -110,7 +109,6 @@ class _Checker(BuiltinCalls):
         self.current: FuncSym | None = None
         self.stage = "fragment"
         self.shadow_samplers: set = set()
-        self.uses_discard = False
         self.worklist: list[FuncSym] = []
         self.loop_depth = 0
         self.depth = 0          # expression nesting
@@ -164,7 +162,7 @@ class _Checker(BuiltinCalls):
         used_globals = [g for g in self.global_list if g.used]
         used_structs = self.used_structs(used_funcs, used_globals)
         return Program(self.module, entry, self.stage, used_funcs, used_structs, used_globals,
-                       self.shadow_samplers, self.uses_discard,
+                       self.shadow_samplers,
                        self.member_reads)
 
     def call_order(self, entry: FuncSym):
@@ -530,7 +528,6 @@ class _Checker(BuiltinCalls):
             if s.kind == "discard":
                 if self.stage != "fragment":
                     self.error(s.span, "'discard' is only allowed in fragment programs")
-                self.uses_discard = True
         elif isinstance(s, ast.Return):
             ret = self.current.ret
             if s.value is None:

@@ -39,6 +39,17 @@ def programs():
             yield pytest.param(p, id=f"{p['file']}:{p['entry']}")
 
 
+def translate_validated(program, targets):
+    """One manifest program for each target, every success checked by glslangValidator."""
+    path = EXAMPLES / program["file"]
+    src = Source(path.read_text(errors="replace"), str(path))
+    results = src.translate_targets(program["entry"], targets, stage=program["stage"])
+    ok = [r for r in results if r.ok]
+    for r, v in zip(ok, glslang.validate_many([(r.stage, r.glsl) for r in ok])):
+        attach_validation(r, v)
+    return results
+
+
 pytestmark = [pytest.mark.corpus,
               pytest.mark.skipif(not EXAMPLES.is_dir(), reason=f"NVIDIA examples not installed at {EXAMPLES} "
                                  "(Debian non-free: nvidia-cg-doc)")]
@@ -47,12 +58,7 @@ pytestmark = [pytest.mark.corpus,
 @needs_glslang
 @pytest.mark.parametrize("program", list(programs()))
 def test_translates_and_validates(program):
-    path = EXAMPLES / program["file"]
-    src = Source(path.read_text(errors="replace"), str(path))
-    results = src.translate_targets(program["entry"], TARGETS, stage=program["stage"])
-    ok = [r for r in results if r.ok]
-    for r, v in zip(ok, glslang.validate_many([(r.stage, r.glsl) for r in ok])):
-        attach_validation(r, v)
+    results = translate_validated(program, TARGETS)
     for r in results:
         key = (program["file"], program["entry"], r.target)
         text = "\n".join(render(d, r.line_map) for d in r.diagnostics)
@@ -86,12 +92,7 @@ def cgfx_programs():
 @needs_glslang
 @pytest.mark.parametrize("program", list(cgfx_programs()))
 def test_cgfx_program_translates_or_is_clearly_unsupported(program):
-    path = EXAMPLES / program["file"]
-    src = Source(path.read_text(errors="replace"), str(path))
-    results = src.translate_targets(program["entry"], CGFX_TARGETS, stage=program["stage"])
-    ok = [r for r in results if r.ok]
-    for r, v in zip(ok, glslang.validate_many([(r.stage, r.glsl) for r in ok])):
-        attach_validation(r, v)
+    results = translate_validated(program, CGFX_TARGETS)
     for r in results:
         text = "\n".join(render(d, r.line_map) for d in r.diagnostics)
         # what GLSL cannot say (Cg interfaces, texture arrays or interpolation modifiers on

@@ -18,17 +18,8 @@ LIGHT = ["-u", "s=0.6", "-u", "h=0.5", "-u", "lightDirection=0,0,1", "-u", "ligh
          "-u", "slatColor=0.8,0.6,0.4", "-u", "ambientColor=0.1,0.1,0.1"]
 
 
-def _gl_or_skip():
-    from cg2glsl.render.harness import RenderUnavailable, get_context
-    try:
-        get_context()
-    except RenderUnavailable as e:
-        pytest.skip(f"no OpenGL context: {e}")
-
-
 @pytest.mark.render
-def test_render_writes_a_png_of_the_requested_size(tmp_path):
-    _gl_or_skip()
+def test_render_writes_a_png_of_the_requested_size(ctx, tmp_path):
     out = tmp_path / "kill.png"
     r = CliRunner().invoke(main, ["render", KILL, "--size", "64x48", *LIGHT, "-o", str(out)])
     assert r.exit_code == 0, r.output
@@ -43,8 +34,7 @@ def test_render_writes_a_png_of_the_requested_size(tmp_path):
 
 
 @pytest.mark.render
-def test_render_with_a_vertex_program(tmp_path):
-    _gl_or_skip()
+def test_render_with_a_vertex_program(ctx, tmp_path):
     out = tmp_path / "pair.png"
     mvp = ",".join(str(x) for x in np.eye(4).reshape(-1))
     r = CliRunner().invoke(main, ["render", KILL, "--vertex", VERTEX, "--size", "32x32", *LIGHT,
@@ -80,8 +70,7 @@ def test_diff_exit_codes_and_heatmap(tmp_path):
 
 
 @pytest.mark.skipif(shutil.which("cgc") is None, reason="cgc (nvidia-cg-toolkit) not installed")
-def test_compare_command_agrees_on_the_demo(tmp_path):
-    _gl_or_skip()
+def test_compare_command_agrees_on_the_demo(ctx, tmp_path):
     r = CliRunner().invoke(main, ["compare", KILL, "--entry", "main", "--heatmap", str(tmp_path / "h.png")])
     assert r.exit_code == 0, r.output
     assert "agrees with cgc" in r.output and (tmp_path / "h.png").exists()

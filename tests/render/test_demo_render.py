@@ -33,14 +33,6 @@ CASE_IDS = [c.key for c in CASES]
 
 
 @pytest.fixture(scope="module")
-def ctx():
-    try:
-        return H.get_context()
-    except H.RenderUnavailable as exc:
-        pytest.skip(f"no OpenGL context: {exc}")
-
-
-@pytest.fixture(scope="module")
 def translations():
     """Every demo program translated (and validated when glslangValidator is there)."""
     return run.translate_all()

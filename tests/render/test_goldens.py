@@ -76,14 +76,6 @@ def check_golden(path: Path, image: np.ndarray, *, update: bool, ci: bool, mask=
     return "compared", D.diff_images(image, golden, tolerance, max_fraction, mask=mask)
 
 
-@pytest.fixture(scope="module")
-def ctx():
-    try:
-        return H.get_context()
-    except H.RenderUnavailable as exc:
-        pytest.skip(f"no OpenGL context: {exc}")
-
-
 _golden_renders: dict = {}
 
 

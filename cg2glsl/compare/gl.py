@@ -277,13 +277,8 @@ def render_fragment(ctx, it: Interface, *, size=64, cells: int = 16, values=None
             ctx.depth_func = "1"
         bind_textures(units)
         vao.render(ctx.TRIANGLES, vertices=len(idx))
-        out = {}
-        for i in range(n_color):
-            data = fbo.read(components=4, attachment=i, dtype="f4")
-            out[i] = np.frombuffer(data, dtype=np.float32).reshape(h, w, 4)[::-1].copy()
-        dimg = None
-        if depth is not None:
-            dimg = np.frombuffer(depth.read(alignment=4), dtype=np.float32).reshape(h, w)[::-1].copy()
+        from ..render.harness import read_back
+        out, dimg = read_back(fbo, n_color, depth, w, h)
         ctx.disable(ctx.DEPTH_TEST)
         return FragmentResult(out, dimg)
     finally:

@@ -678,6 +678,18 @@ def _mode(ctx, name: str):
         raise BindingError(f"unknown primitive mode {name!r}") from None
 
 
+def read_back(fbo, n_color: int, depth, w: int, h: int):
+    """({attachment: (H, W, 4) float32}, (H, W) depth or None), row 0 = the image's top."""
+    colors = {}
+    for i in range(n_color):
+        data = fbo.read(components=4, attachment=i, dtype="f4")
+        colors[i] = np.frombuffer(data, dtype=np.float32).reshape(h, w, 4)[::-1].copy()
+    depth_img = None
+    if depth is not None:
+        depth_img = np.frombuffer(depth.read(alignment=4), dtype=np.float32).reshape(h, w)[::-1].copy()
+    return colors, depth_img
+
+
 def release_all(resources: list):
     """Release moderngl objects, newest first; a failure to release one does not stop the rest."""
     for r in reversed(resources):
@@ -749,14 +761,7 @@ def render(ctx, vertex: Program, fragment: Program, *, size=(64, 64), mesh: Mesh
         count = len(np.asarray(mesh.indices)) if mesh.indices is not None else n
         vao.render(_mode(ctx, mesh.mode), vertices=count)
 
-        targets = {}
-        for i in range(n_color):
-            data = fbo.read(components=4, attachment=i, dtype="f4")
-            targets[i] = np.frombuffer(data, dtype=np.float32).reshape(h, w, 4)[::-1].copy()
-        depth_img = None
-        if depth is not None:
-            data = depth.read(alignment=4)
-            depth_img = np.frombuffer(data, dtype=np.float32).reshape(h, w)[::-1].copy()
+        targets, depth_img = read_back(fbo, n_color, depth, w, h)
         ctx.disable(ctx.BLEND | ctx.DEPTH_TEST | ctx.CULL_FACE)
     finally:
         release_all(resources)

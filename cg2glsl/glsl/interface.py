@@ -13,6 +13,7 @@ from ..sema.check import VarSym
 from ..sema.types import Array, Numeric, Sampler, StructType
 from ..tables import semantics as S
 from .helpers import glsl_vec
+from .printer import Unsupported
 
 
 @dataclass
@@ -61,7 +62,6 @@ class Interface:
                 if sem is None:
                     self.w.sink.error(entry.decl.name_span, f"entry '{entry.name}' returns a value without "
                                       "a binding semantic (add ': COLOR' or ': POSITION')", code="semantic")
-                    from .writer import Unsupported
                     raise Unsupported()
                 self.add_slot(self.outputs, entry.name, sem.name, entry.ret, "cg_result", entry.decl.name_span)
         self.uniforms += [g for g in self.prog.globals if g.kind == "uniform"]
@@ -89,7 +89,6 @@ class Interface:
         self.w.sink.error(span, f"'{path}' has no binding semantic", code="semantic")
 
     def add_slot(self, slots, path, semantic, t, access, span, sym=None, field_of=None):
-        from .writer import Unsupported
         import re
         m = re.match(r"^(TEXCOORD|TEX|ATTR)(\d+)$", semantic.upper())
         if isinstance(t, Array) and t.size and isinstance(t.elem, Numeric) and not t.elem.is_matrix and m:
@@ -113,7 +112,6 @@ class Interface:
         slots.append(slot)
 
     def bind_inputs(self):
-        from .writer import Unsupported
         used_locations = {}
         for s in self.inputs:
             if self.stage == "vertex":
@@ -153,7 +151,6 @@ class Interface:
                     raise Unsupported()
 
     def bind_outputs(self):
-        from .writer import Unsupported
         tg = self.w.target
         if self.stage == "vertex":
             for s in self.outputs:
@@ -278,7 +275,6 @@ class Interface:
 
     def expressible(self, u) -> bool:
         from ..diagnostics import Sink
-        from .writer import Unsupported
         w = self.w
         saved, w.sink = w.sink, Sink()
         try:
@@ -428,7 +424,6 @@ def _interpolation(w, s) -> str:
     """`flat ` etc. for a varying declaration; an error where the target lacks the qualifier."""
     if not s.interpolation:
         return ""
-    from .writer import Unsupported
     q = INTERPOLATION[s.interpolation]
     tg = w.target
     ok = {"flat": tg.in_out, "noperspective": tg.in_out and not tg.es,

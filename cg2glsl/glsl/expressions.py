@@ -1,0 +1,296 @@
+"""Expressions: operators with minimal parentheses, conversions, calls and built-ins."""
+from __future__ import annotations
+
+import re
+
+from ..sema import types as T
+from ..sema.check import FuncSym
+from ..sema.types import Numeric, StructType
+from ..syntax import ast
+from ..tables import intrinsics as itab
+from .helpers import glsl_vec
+from .printer import COMPARE_FUNCS, PREC, fmt_float
+
+
+class ExpressionWriter:
+    def expr(self, e, min_prec: int = 0) -> str:
+        text, prec = self.expr_p(e)
+        if prec < min_prec:
+            return f"({text})"
+        return text
+
+    def expr_p(self, e) -> tuple[str, int]:
+        m = getattr(self, "x_" + type(e).__name__)
+        return m(e)
+
+    def x_Literal(self, e):
+        t = e.ty
+        if e.kind == "bool" or (isinstance(t, Numeric) and t.is_bool):
+            return ("true" if e.value else "false"), PREC["primary"]
+        if isinstance(t, Numeric) and t.is_float:
+            text = fmt_float(float(e.value))
+            return text, PREC["primary"] if not text.startswith(("-", "(")) else PREC["unary"]
+        v = int(e.value)
+        if isinstance(t, Numeric) and t.base == "uint" and self.target.integer_ops:
+            return f"{v}u", PREC["primary"]
+        if e.kind == "int" and e.text[:2].lower() == "0x" and v >= 0:
+            return e.text.rstrip("uU"), PREC["primary"]
+        return str(v), PREC["primary"] if v >= 0 else PREC["unary"]
+
+    def x_Name(self, e):
+        sym = e.symbol
+        return self.local_name(sym) if sym.glsl is None else sym.glsl, PREC["primary"]
+
+    def x_Comma(self, e):
+        return ", ".join(self.expr(i, PREC["="]) for i in e.items), PREC[","]
+
+    def x_Member(self, e):
+        base = e.base
+        bt = base.ty
+        if isinstance(bt, StructType):
+            return f"{self.expr(base, PREC['postfix'])}.{self.field_names[(bt, e.name)]}", PREC["postfix"]
+        if e.matrix_swizzle is not None:
+            b = self.expr(base, PREC["postfix"])
+            parts = [f"{b}[{r}][{c}]" for r, c in e.matrix_swizzle]
+            if len(parts) == 1:
+                return parts[0], PREC["postfix"]
+            return f"{self.type_name(e.ty, False)}({', '.join(parts)})", PREC["primary"]
+        if bt.is_scalar:
+            # GLSL before 4.20 has no swizzles on scalars: smear instead
+            b = self.expr(base, PREC["="])
+            n = len(e.swizzle)
+            return (b if n == 1 else f"{self.type_name(e.ty, False)}({b})"), PREC["primary"] if n > 1 else self.expr_p(base)[1]
+        return f"{self.expr(base, PREC['postfix'])}.{e.name}", PREC["postfix"]
+
+    def x_Index(self, e):
+        return f"{self.expr(e.base, PREC['postfix'])}[{self.expr(e.index)}]", PREC["postfix"]
+
+    def x_Convert(self, e):
+        return self.conversion(e.operand, e.operand.ty, e.ty)
+
+    def conversion(self, x, s, t) -> tuple[str, int]:
+        if not (isinstance(s, Numeric) and isinstance(t, Numeric)):
+            return self.expr_p(x)
+        gs, gt = self.type_name(s, False), self.type_name(t, False)
+        if gs == gt:
+            return self.expr_p(x)
+        if s.is_scalar:
+            if t.is_matrix:
+                col = glsl_vec(t.cols)
+                v = self.expr(x, PREC["="])
+                inner = self.conversion(x, s, Numeric("float"))[0] if not s.is_float else v
+                return f"{gt}({', '.join([f'{col}({inner})'] * t.rows)})", PREC["primary"]
+            if isinstance(x, ast.Literal) and not t.is_bool:
+                lit = ast.Literal(x.span, x.kind, x.value, x.text, ty=t.scalar().with_base("float" if t.is_float else t.base))
+                return f"{gt}({self.expr(lit, PREC['='])})", PREC["primary"]
+            return f"{gt}({self.expr(x, PREC['='])})", PREC["primary"]
+        if s.is_vector and (t.is_vector or t.is_scalar) and t.size < s.size:
+            sw = "xyzw"[:t.size]
+            if s.base == t.base or (s.is_float and t.is_float):
+                return f"{self.expr(x, PREC['postfix'])}.{sw}", PREC["postfix"]
+            return f"{gt}({self.expr(x, PREC['postfix'])}.{sw})", PREC["primary"]
+        if s.is_matrix and t.is_matrix:
+            if not self.target.matrix_from_matrix:
+                # GLSL 1.10 cannot build a matrix from a matrix: take its rows one by one
+                m = self.expr(x, PREC["postfix"])
+                sw = "xyzw"[:t.cols]
+                rows = [f"{m}[{i}].{sw}" if t.cols < s.cols else f"{m}[{i}]" for i in range(t.rows)]
+                return f"{gt}({', '.join(rows)})", PREC["primary"]
+            return f"{gt}({self.expr(x, PREC['='])})", PREC["primary"]
+        return f"{gt}({self.expr(x, PREC['='])})", PREC["primary"]
+
+    def x_Unary(self, e):
+        op = e.op
+        t = e.ty
+        if op in ("++pre", "--pre"):
+            return f"{op[:2]}{self.expr(e.operand, PREC['unary'])}", PREC["unary"]
+        if op in ("++post", "--post"):
+            return f"{self.expr(e.operand, PREC['postfix'])}{op[:2]}", PREC["postfix"]
+        if op == "!":
+            if t.is_vector:
+                return f"not({self.expr(e.operand)})", PREC["primary"]
+            return f"!{self.expr(e.operand, PREC['unary'])}", PREC["unary"]
+        if op == "~":
+            if not self.target.integer_ops:
+                self.unsupported(e.span, "operator '~' needs GLSL 1.30 or later")
+            return f"~{self.expr(e.operand, PREC['unary'])}", PREC["unary"]
+        inner = self.expr(e.operand, PREC["unary"])
+        if op == "+":
+            return inner, self.expr_p(e.operand)[1]
+        if inner.startswith("-"):
+            inner = f"({inner})"
+        return f"-{inner}", PREC["unary"]
+
+    def x_Binary(self, e):
+        op = e.op
+        lt, rt, t = e.left.ty, e.right.ty, e.ty
+        if op in COMPARE_FUNCS:
+            if lt.is_vector or rt.is_vector:
+                return f"{COMPARE_FUNCS[op]}({self.expr(e.left)}, {self.expr(e.right)})", PREC["primary"]
+            p = PREC[op]
+            return f"{self.expr(e.left, p)} {op} {self.expr(e.right, p + 1)}", p
+        if op in ("||", "|", "^"):
+            # keep the parentheses a reader expects around && in ||, & in | and ^
+            p = PREC[op]
+            mixed = {"||": ("&&",), "|": ("&", "^"), "^": ("&",)}[op]
+            if not t.is_vector and not (op in ("|", "^") and t.is_bool):
+                parts = []
+                for side, need in ((e.left, p), (e.right, p + 1)):
+                    txt, sp = self.expr_p(side)
+                    if sp < need or (isinstance(side, ast.Binary) and side.op in mixed):
+                        txt = f"({txt})"
+                    parts.append(txt)
+                if op in ("|", "^") and not self.target.integer_ops:
+                    self.unsupported(e.op_span or e.span, f"operator '{op}' needs GLSL 1.30 or later")
+                return f"{parts[0]} {op} {parts[1]}", p
+        if op in ("&&", "||"):
+            if t.is_vector:
+                vt = glsl_vec(t.size)
+                fn = "min" if op == "&&" else "max"
+                return (f"{self.type_name(t, False)}({fn}({vt}({self.expr(e.left)}), {vt}({self.expr(e.right)})))",
+                        PREC["primary"])
+            p = PREC[op]
+            return f"{self.expr(e.left, p)} {op} {self.expr(e.right, p + 1)}", p
+        if op in ("&", "|", "^") and t.is_bool and not t.is_vector:
+            # bool & bool: logical in effect
+            lop = {"&": "&&", "|": "||", "^": "^^"}[op]
+            p = PREC[lop]
+            return f"{self.expr(e.left, p)} {lop} {self.expr(e.right, p + 1)}", p
+        if op in ("&", "|", "^", "<<", ">>") and not self.target.integer_ops:
+            self.unsupported(e.op_span or e.span, f"operator '{op}' needs GLSL 1.30 or later")
+        if op == "%":
+            if t.is_float:
+                self.need_helper("fmod", t)
+                return f"cg_fmod({self.expr(e.left)}, {self.expr(e.right)})", PREC["primary"]
+            if not self.target.integer_ops:
+                # GLSL 1.x has no '%': a - b * (a / b), in integers (truncating, as C's %)
+                a = self.expr(e.left, PREC["*"] + 1)
+                b = self.expr(e.right, PREC["*"] + 1)
+                return f"{a} - {b} * ({a} / {b})", PREC["-"]
+        if op == "*" and lt.is_matrix and rt.is_matrix:
+            return f"matrixCompMult({self.expr(e.left)}, {self.expr(e.right)})", PREC["primary"]
+        if op == "/" and t.is_int and not self.target.integer_ops:
+            pass  # GLSL 1.10 int division truncates as Cg's does
+        p = PREC[op]
+        return f"{self.expr(e.left, p)} {op} {self.expr(e.right, p + 1)}", p
+
+    def x_Assign(self, e):
+        op = e.op
+        if isinstance(e.target, ast.Member) and e.target.matrix_swizzle and len(e.target.matrix_swizzle) > 1:
+            self.unsupported(e.span, f"assignment through matrix swizzle '.{e.target.name}' inside an expression "
+                             "(write it as a statement of its own)")
+        target = self.expr(e.target, PREC["unary"])
+        tt = e.target.ty
+        if op == "=":
+            return f"{target} = {self.expr(e.value, PREC['='])}", PREC["="]
+        bop = op[:-1]
+        if bop == "*" and isinstance(tt, Numeric) and tt.is_matrix and e.value.ty.is_matrix:
+            return f"{target} = matrixCompMult({target}, {self.expr(e.value)})", PREC["="]
+        if bop == "%" and (tt.is_float or not self.target.integer_ops):
+            fake = ast.Binary(e.span, "%", e.target, e.value, ty=tt)
+            return f"{target} = {self.expr(fake, PREC['='])}", PREC["="]
+        if bop in ("&", "|", "^", "<<", ">>") and not self.target.integer_ops:
+            self.unsupported(e.span, f"operator '{op}' needs GLSL 1.30 or later")
+        return f"{target} {op} {self.expr(e.value, PREC['='])}", PREC["="]
+
+    def x_Ternary(self, e):
+        ct = e.cond.ty
+        if ct.is_vector:
+            t = e.ty
+            if self.target.mix_bvec:
+                return f"mix({self.expr(e.other)}, {self.expr(e.then)}, {self.expr(e.cond)})", PREC["primary"]
+            if t.is_float:
+                return (f"mix({self.expr(e.other)}, {self.expr(e.then)}, {glsl_vec(ct.size)}({self.expr(e.cond)}))",
+                        PREC["primary"])
+            c, a, b = (self.expr(x, PREC["postfix"]) for x in (e.cond, e.then, e.other))
+            parts = [f"{c}.{s} ? {a}.{s} : {b}.{s}" for s in "xyzw"[:ct.size]]
+            return f"{self.type_name(t, False)}({', '.join(parts)})", PREC["primary"]
+        p = PREC["?:"]
+        return (f"{self.expr(e.cond, p + 1)} ? {self.expr(e.then, PREC['='])} : {self.expr(e.other, p)}", p)
+
+    def x_Construct(self, e):
+        t = e.ty
+        args = ", ".join(self.expr(a, PREC["="]) for a in e.args)
+        if isinstance(t, StructType):
+            return f"{self.struct_names[t]}({args})", PREC["primary"]
+        return f"{self.type_name(t, False)}({args})", PREC["primary"]
+
+    def x_InitList(self, e):
+        return self.init_expr(e, e.ty), PREC["primary"]
+
+    def x_Call(self, e):
+        tgt = e.target
+        if isinstance(tgt, FuncSym):
+            args = ", ".join(self.expr(a, PREC["="]) for a in e.args)
+            return f"{tgt.glsl}({args})", PREC["primary"]
+        if isinstance(tgt, tuple) and tgt[0] == "mul":
+            return self.mul(e, tgt[1])
+        if isinstance(tgt, tuple) and tgt[0] == "texture":
+            return self.texture(e, *tgt[1:])
+        if isinstance(tgt, itab.Intrinsic):
+            return self.intrinsic(e, tgt)
+        raise AssertionError(f"unresolved call {e.name}")
+
+    def need_helper(self, name, t):
+        self.helpers_needed.setdefault(name, set()).add(t.with_base("float") if isinstance(t, Numeric) else t)
+
+    def intrinsic(self, e, row: itab.Intrinsic):
+        if row.name in ("any", "all"):
+            x = e.args[0]
+            t = x.ty
+            if t.is_scalar:
+                if t.is_bool:
+                    return self.expr_p(x)
+                zero = "0.0" if t.is_float else "0"
+                return f"{self.expr(x, PREC['!='] + 1)} != {zero}", PREC["!="]
+            inner = self.expr(x) if t.is_bool else f"{glsl_vec(t.size, 'bool')}({self.expr(x)})"
+            return f"{row.name}({inner})", PREC["primary"]
+        if row.name == "clip":
+            self.unsupported(e.span, "clip() is a statement; it cannot be used inside an expression")
+        if row.name == "transpose" and not self.target.transpose and e.args[0].ty.rows != e.args[0].ty.cols:
+            self.unsupported(e.span, "transpose of a non-square matrix needs GLSL 1.20 or later")
+        template = row.emit
+        if isinstance(template, dict):
+            # "has:<flag>" rows win on targets with that capability (transpose on 1.20),
+            # then the target family ("110" for GLSL 1.x, "*" for the rest)
+            caps = [v for k, v in template.items() if k.startswith("has:") and getattr(self.target, k[4:], False)]
+            template = caps[0] if caps else template.get(self.target.family, template.get("*"))
+        if template is None:
+            self.unsupported(e.span, row.min_version.get(self.target.family)
+                             or f"{row.name}() has no GLSL {self.target.name} equivalent")
+        if row.helper and "cg_" in template:
+            self.need_helper(row.helper, e.args[0].ty)
+        if row.name in ("ddx", "ddy", "fwidth") and "derivatives" in self.target.extensions:
+            self.extensions.add(self.target.extensions["derivatives"])
+        if row.name in ("ddx", "ddy", "fwidth") and self.prog.stage != "fragment":
+            self.unsupported(e.span, f"{row.name}() is only available in fragment programs")
+        t0 = e.args[0].ty if e.args else None
+        fmt = {
+            "T": self.type_name(e.ty, False) if isinstance(e.ty, Numeric) else "",
+            "T0f": self.type_name(t0.with_base("float"), False) if isinstance(t0, Numeric) else "",
+        }
+        text = template
+        for k, v in fmt.items():
+            text = text.replace("{" + k + "}", v)
+        text = re.sub(r"\{(\d)\}", lambda m: self.template_arg(e.args[int(m.group(1))], text, m), text)
+        return text, PREC["primary"]
+
+    def template_arg(self, arg, template, m):
+        """An argument at a call position of a template needs no parentheses; elsewhere it might."""
+        before = template[:m.start()].rstrip()
+        after = template[m.end():].lstrip()
+        in_call = before.endswith(("(", ",")) and after.startswith((")", ","))
+        return self.expr(arg, PREC["="] if in_call else PREC["postfix"])
+
+    def mul(self, e, form):
+        # The forms are a table (intrinsics.MUL_FORMS): GLSL sees the transpose of every
+        # Cg matrix (its columns are Cg's rows), so each Cg product swaps its operands.
+        template = itab.MUL_FORMS[form]
+        if template.startswith("dot"):
+            text = re.sub(r"\{(\d)\}", lambda m: self.template_arg(e.args[int(m.group(1))], template, m), template)
+            return text, PREC["primary"]
+        # `{1} * {0}`: the left operand binds as * does, the right one tighter
+        first, second = (int(x) for x in re.findall(r"\{(\d)\}", template))
+        return (f"{self.expr(e.args[first], PREC['*'])} * {self.expr(e.args[second], PREC['*'] + 1)}",
+                PREC["*"])
+

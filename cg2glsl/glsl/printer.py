@@ -1,0 +1,136 @@
+"""The writer's base: GLSL lines with their Cg spans, carried-over comments, errors.
+
+Shared by the writer's parts (declarations in writer.py, statements.py,
+expressions.py, textures.py): the output buffer and its indentation, the
+comments of the Cg source placed before or after the code they annotate,
+and `unsupported()`, which reports a construct the target cannot express.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..diagnostics import Sink
+from ..sema.check import Program
+from ..source import Span
+from .names import Namer
+from .targets import Target
+
+
+class Unsupported(Exception):
+    """The target cannot express a construct; already reported."""
+
+
+@dataclass
+class Output:
+    text: str
+    line_spans: list[Span | None]
+    reflection: dict
+    renamed: dict = field(default_factory=dict)
+
+
+# GLSL (= C) operator precedence, higher binds tighter.
+PREC = {
+    ",": 1, "=": 2, "?:": 3, "||": 4, "^^": 5, "&&": 6, "|": 7, "^": 8, "&": 9,
+    "==": 10, "!=": 10, "<": 11, ">": 11, "<=": 11, ">=": 11, "<<": 12, ">>": 12,
+    "+": 13, "-": 13, "*": 14, "/": 14, "%": 14, "unary": 15, "postfix": 16, "primary": 17,
+}
+COMPARE_FUNCS = {"<": "lessThan", ">": "greaterThan", "<=": "lessThanEqual", ">=": "greaterThanEqual",
+                 "==": "equal", "!=": "notEqual"}
+
+
+def fmt_float(v: float) -> str:
+    if v != v:
+        return "(0.0 / 0.0)"
+    if v in (float("inf"), float("-inf")):
+        return "(1.0 / 0.0)" if v > 0 else "(-1.0 / 0.0)"
+    r = repr(float(v))
+    if "e" in r or "E" in r:
+        mant, exp = r.split("e")
+        if "." not in mant:
+            mant += ".0"
+        return f"{mant}e{exp}"
+    return r
+
+
+
+class Printer:
+    def __init__(self, prog: Program, target: Target, sink: Sink, comments: list | None = None,
+                 header_comments: list | None = None, line_map=None):
+        self.prog = prog
+        self.target = target
+        self.sink = sink
+        self.helpers_needed: dict[str, set] = {}
+        self.extensions: set[str] = set()
+        self.precision_samplers: set[str] = set()
+        self.lines: list[tuple[str, Span | None]] = []
+        self.indent = 0
+        header = list(header_comments or [])
+        self.header_comments = header
+        # the header block is printed once, at the top: drop it from the positioned comments
+        remaining = list(header)
+        kept = []
+        for c in sorted(comments or [], key=lambda c: c[0]):
+            if remaining and c[1] == remaining[0]:
+                remaining.pop(0)
+                continue
+            kept.append(c)
+        self.comments = kept
+        self.line_map = line_map
+        self.comment_done = [False] * len(self.comments)
+        self.namer = Namer()
+        self.cur_span: Span | None = None     # the construct being written, for errors without a span
+        self.raw_helpers: dict[str, str] = {}  # helpers written out whole (ES 1D lookups, texCUBEproj)
+
+    # ---- output helpers
+    def emit(self, text: str, span: Span | None = None):
+        line = "    " * self.indent + text if text else ""
+        if span is not None and text and self.comments:
+            line += self.trailing_comment(span.start)
+        self.lines.append((line, span))
+
+    def line_start(self, offset: int) -> int:
+        lm = self.line_map
+        return lm.line_start(lm.line_of(offset)) if lm is not None else -1
+
+    def trailing_comment(self, offset: int) -> str:
+        """`  // ...` for a one-line comment that followed this statement's code in the source."""
+        start = self.line_start(offset)
+        for i, c in enumerate(self.comments):
+            if c[0] > start:
+                break
+            if c[0] == start and len(c) > 2 and c[2] and not self.comment_done[i] and "\n" not in c[1]:
+                self.comment_done[i] = True
+                return "  " + comment_lines(c[1])[0]
+        return ""
+
+    def unsupported(self, span, message):
+        self.sink.error(span or self.cur_span, f"{message} (target {self.target.name})", code="unsupported")
+        raise Unsupported()
+
+    # ---- comments carried over from the Cg source
+    def comments_before(self, offset: int, lo: int = -1):
+        own_line = self.line_start(offset)
+        for i, c in enumerate(self.comments):
+            pos, text = c[0], c[1]
+            if pos > offset:
+                break
+            if pos == own_line and len(c) > 2 and c[2] and "\n" not in text:
+                continue              # it trails the code about to be written on this line
+            if pos > lo and not self.comment_done[i]:
+                self.comment_done[i] = True
+                for line in comment_lines(text):
+                    self.emit(line)
+
+
+
+def comment_lines(text: str) -> list[str]:
+    # GLSL's character set is ASCII (before 4.20 even in comments): keep the text, not the bytes
+    text = "".join(c if (32 <= ord(c) < 127 or c in "\n\t") else "?" for c in text.replace("\r\n", "\n"))
+    if text.startswith("//"):
+        return [text.rstrip()]
+    # keep block comments as written, re-indented by the writer
+    lines = text.split("\n")
+    out = [lines[0].rstrip()]
+    for l in lines[1:]:
+        out.append(" " + l.strip() if l.strip().startswith("*") else l.rstrip())
+    return out

@@ -1,0 +1,175 @@
+"""Statements: blocks, locals and their initializers, control flow, expression statements."""
+from __future__ import annotations
+
+from ..sema.types import Array, StructType
+from ..source import Span
+from ..syntax import ast
+from ..tables import intrinsics as itab
+from .printer import PREC
+
+
+class StatementWriter:
+    def write_block(self, b: ast.Block, extra_first: list | None = None, extra_last: list | None = None):
+        self.emit("{", b.span and Span(b.span.start, b.span.start + 1))
+        self.indent += 1
+        for line in extra_first or []:
+            self.emit(line)
+        for s in b.body:
+            self.write_stmt(s)
+        self.comments_before(b.span.end)
+        for line in extra_last or []:
+            self.emit(line)
+        self.indent -= 1
+        self.emit("}")
+
+    def write_body(self, s):
+        """A statement used as a body (if/for/while): always braced."""
+        if isinstance(s, ast.Block):
+            self.write_block(s)
+        else:
+            self.emit("{")
+            self.indent += 1
+            if s is not None:
+                self.write_stmt(s)
+            self.indent -= 1
+            self.emit("}")
+
+    def write_stmt(self, s):
+        if s is None:
+            return
+        self.cur_span = s.span
+        self.comments_before(s.span.start)
+        if isinstance(s, ast.Block):
+            self.write_block(s)
+        elif isinstance(s, ast.DeclStmt):
+            if s.struct is not None and s.struct.symbol is not None and s.struct.symbol not in self.struct_names:
+                self.unsupported(s.span, "a struct declared inside a function")
+            for d in s.decls:
+                self.write_local(d)
+        elif isinstance(s, ast.ExprStmt):
+            self.write_expr_stmt(s.expr, s.span)
+        elif isinstance(s, ast.If):
+            self.emit(f"if ({self.expr(s.cond)})", s.span)
+            self.write_body(s.then)
+            other = s.other
+            while isinstance(other, ast.If):      # `else if` chains stay flat
+                self.comments_before(other.span.start)
+                self.emit(f"else if ({self.expr(other.cond)})", other.span)
+                self.write_body(other.then)
+                other = other.other
+            if other is not None:
+                self.emit("else")
+                self.write_body(other)
+        elif isinstance(s, ast.For):
+            init = self.for_init(s.init)
+            cond = self.expr(s.cond) if s.cond is not None else ""
+            step = self.expr(s.step) if s.step is not None else ""
+            self.emit(f"for ({init}; {cond}; {step})", s.span)
+            self.write_body(s.body)
+        elif isinstance(s, ast.While):
+            self.emit(f"while ({self.expr(s.cond)})", s.span)
+            self.write_body(s.body)
+        elif isinstance(s, ast.DoWhile):
+            self.emit("do", s.span)
+            self.write_body(s.body)
+            self.emit(f"while ({self.expr(s.cond)});")
+        elif isinstance(s, ast.Jump):
+            self.emit(f"{s.kind};", s.span)
+        elif isinstance(s, ast.Return):
+            if s.value is None:
+                self.emit("return;", s.span)
+            else:
+                self.emit(f"return {self.expr(s.value)};", s.span)
+        elif isinstance(s, ast.Empty):
+            pass
+
+    def for_init(self, init) -> str:
+        if init is None:
+            return ""
+        if isinstance(init, ast.ExprStmt):
+            return self.expr(init.expr)
+        if isinstance(init, ast.DeclStmt):
+            parts = []
+            for i, d in enumerate(init.decls):
+                sym = d.symbol
+                name = self.local_name(sym)
+                text = name + self.dims(sym.type)
+                if d.init is not None:
+                    text += f" = {self.init_expr(d.init, sym.type)}"
+                parts.append(text)
+            return f"{self.type_name(init.decls[0].symbol.type)} " + ", ".join(parts)
+        return ""
+
+    def write_local(self, d: ast.VarDecl):
+        sym = d.symbol
+        name = self.local_name(sym)
+        t = sym.type
+        const = "const " if sym.is_const and d.init is not None and self.is_constant(d.init) and \
+            (self.target.array_constructors or not isinstance(t, Array)) else ""
+        if d.init is None:
+            self.emit(f"{self.decl(t, name, sym)};", d.span)
+        elif isinstance(t, Array) and not self.target.array_constructors:
+            self.emit(f"{self.decl(t, name)};", d.span)
+            for line in self.array_assignments(name, d.init, t):
+                self.emit(line)
+        else:
+            self.emit(f"{const}{self.decl(t, name, sym)} = {self.init_expr(d.init, t)};", d.span)
+
+    def array_assignments(self, name: str, init, t: Array) -> list[str]:
+        out = []
+        items = init.items if isinstance(init, ast.InitList) else None
+        if items is None:
+            return [f"{name} = {self.expr(init)};"]
+        for i, item in enumerate(items):
+            if isinstance(t.elem, Array):
+                out += self.array_assignments(f"{name}[{i}]", item, t.elem)
+            else:
+                out.append(f"{name}[{i}] = {self.init_expr(item, t.elem)};")
+        return out
+
+    def init_expr(self, e, t) -> str:
+        if isinstance(e, ast.InitList):
+            if isinstance(t, Array):
+                if not self.target.array_constructors:
+                    self.unsupported(e.span, "an array initializer needs GLSL 1.20 or later")
+                inner = ", ".join(self.init_expr(i, t.elem) for i in e.items)
+                return f"{self.type_name(t.elem, False)}{self.dims(t.elem)}[{len(e.items)}]({inner})"
+            if isinstance(t, StructType):
+                inner = ", ".join(self.init_expr(i, f.type) for i, f in zip(e.items, t.fields))
+                return f"{self.struct_names[t]}({inner})"
+        return self.expr(e, PREC["="])
+
+    def write_expr_stmt(self, e, span):
+        # Statement-only built-ins: clip() becomes a conditional discard.
+        if isinstance(e, ast.Call) and isinstance(e.target, itab.Intrinsic) and e.target.name == "clip":
+            x = e.args[0]
+            t = x.ty
+            if t.is_scalar:
+                cond = f"{self.expr(x, PREC['<'] + 1)} < 0.0"
+            else:
+                cond = f"any(lessThan({self.expr(x)}, {self.type_name(t, False)}(0.0)))"
+            self.emit(f"if ({cond})", span)
+            self.emit("{")
+            self.indent += 1
+            self.emit("discard;")
+            self.indent -= 1
+            self.emit("}")
+            return
+        if isinstance(e, ast.Comma):
+            for item in e.items:
+                self.write_expr_stmt(item, span)
+            return
+        if isinstance(e, ast.Assign) and isinstance(e.target, ast.Member) and e.target.matrix_swizzle \
+                and len(e.target.matrix_swizzle) > 1:
+            # M._m30_m31 = v: GLSL has no matrix swizzles; one element at a time
+            m = self.expr(e.target.base, PREC["postfix"])
+            self.emit("{", span)
+            self.indent += 1
+            self.emit(f"{self.type_name(e.target.ty, False)} cg_swizzle = {self.expr(e.value, PREC['='])};")
+            for k, (r, c) in enumerate(e.target.matrix_swizzle):
+                self.emit(f"{m}[{r}][{c}] {e.op} cg_swizzle.{'xyzw'[k]};")
+            self.indent -= 1
+            self.emit("}")
+            return
+        self.emit(f"{self.expr(e)};", span)
+

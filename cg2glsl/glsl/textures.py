@@ -1,0 +1,158 @@
+"""Texture lookups: Cg's tex* family -> the target's texture functions, extensions and helpers."""
+from __future__ import annotations
+
+from ..sema.types import Numeric
+from ..syntax import ast
+from ..tables import intrinsics as itab
+from .helpers import glsl_vec
+from .printer import PREC
+
+
+class TextureWriter:
+    def texture(self, e, kind, form, shadow, n):
+        tg = self.target
+        s = self.expr(e.args[0], PREC["="])
+        c = e.args[1] if len(e.args) > 1 else None
+        dims = itab.TEXTURE_DIMS[kind]
+        if kind == "1D" and not tg.texture_1d:
+            return self.texture_1d_as_2d(e, form, shadow)
+        if kind == "CUBE" and form == "proj":
+            return self.texture_cube_proj(e)
+        root = e.args[0]
+        if form == "proj" and isinstance(root, ast.Name) and root.symbol in self.prog.shadow_samplers:
+            shadow = shadow or (kind in ("1D", "2D", "RECT") and n == dims + 2)
+        if kind == "RECT" and not tg.texture_rect:
+            self.unsupported(e.span, f"{e.name}(): OpenGL ES has no rectangle textures")
+        if kind in ("1DARRAY", "2DARRAY") and not tg.modern_texture:
+            self.unsupported(e.span, f"{e.name}(): texture arrays need GLSL 1.30 or later")
+        stage_frag = self.prog.stage == "fragment"
+        coord = self.expr(c, PREC["="]) if c is not None else ""
+        cpost = self.expr(c, PREC["postfix"]) if c is not None else ""
+        if form in ("size", "fetch") and not tg.modern_texture:
+            self.unsupported(e.span, f"{e.name}() needs GLSL 1.30 or later")
+        if form == "size":
+            lod = self.expr(e.args[1], PREC["="]) if len(e.args) > 1 else "0"
+            size = f"textureSize({s})" if kind == "RECT" else f"textureSize({s}, {lod})"
+            if kind == "CUBE":
+                return f"ivec3({size}, 0)", PREC["primary"]
+            pad = {1: f"ivec3({size}, 0, 0)", 2: f"ivec3({size}, 0)", 3: size}[dims if kind != "CUBE" else 2]
+            return pad, PREC["primary"]
+        if form == "fetch":
+            n_c = {1: "x", 2: "xy", 3: "xyz"}[dims]
+            if kind == "RECT":
+                return f"texelFetch({s}, {cpost}.{n_c})", PREC["primary"]
+            lod = f"{cpost}.w" if c.ty.size == 4 else "0"
+            return f"texelFetch({s}, {cpost}.{n_c}, {lod})", PREC["primary"]
+        if tg.modern_texture:
+            if form == "plain":
+                text = f"texture({s}, {coord})"
+            elif form == "grad":
+                dx, dy = (self.expr(x, PREC["="]) for x in e.args[2:4])
+                text = f"textureGrad({s}, {coord}, {dx}, {dy})"
+            elif form == "proj":
+                text = f"textureProj({s}, {coord})"
+            elif form in ("lod", "bias"):
+                coords, last = self.split_coord(c, dims)
+                fn = "textureLod" if form == "lod" else "texture"
+                text = f"{fn}({s}, {coords}, {last})"
+            if shadow:
+                text = f"vec4({text})"
+            return text, PREC["primary"]
+        # GLSL 1.10/1.20: one function name per sampler kind
+        base = (itab.LEGACY_SHADOW if shadow else itab.LEGACY_TEXTURE).get(kind)
+        if base is None:
+            self.unsupported(e.span, f"{e.name}() has no GLSL {tg.name} equivalent")
+        if form == "plain":
+            return f"{base}({s}, {coord})", PREC["primary"]
+        if form == "grad":
+            self.require_extension("texture_grad", e)
+            dx, dy = (self.expr(x, PREC["="]) for x in e.args[2:4])
+            return f"{base}Grad{tg.grad_suffix}({s}, {coord}, {dx}, {dy})", PREC["primary"]
+        if form == "proj":
+            return f"{base}Proj({s}, {coord})", PREC["primary"]
+        if form in ("lod", "bias"):
+            suffix = ""
+            if form == "lod" and stage_frag:
+                self.require_extension("texture_lod_fragment", e)
+                suffix = tg.frag_lod_suffix
+            coords, last = self.split_coord(c, dims)
+            return f"{base}{'Lod' + suffix if form == 'lod' else ''}({s}, {coords}, {last})", PREC["primary"]
+        raise AssertionError(form)
+
+    def split_coord(self, c, dims) -> tuple[str, str]:
+        """(the first `dims` components, the w component) of a float4 texture coordinate.
+
+        `tex2Dlod(s, float4(uv, 0, lod))` is the idiom: take its pieces rather
+        than swizzling the constructor twice."""
+        if isinstance(c, ast.Construct) and isinstance(c.ty, Numeric):
+            pieces, at = [], 0
+            for a in c.args:
+                pieces.append((at, a.ty.components, a))
+                at += a.ty.components
+            head = [a for start, n, a in pieces if start + n <= dims]
+            if sum(a.ty.components for a in head) == dims and pieces[-1][0] == 3 and pieces[-1][1] == 1:
+                if len(head) == 1:
+                    coords = self.expr(head[0], PREC["="])
+                else:
+                    coords = f"{glsl_vec(dims)}({', '.join(self.expr(a, PREC['=']) for a in head)})"
+                return coords, self.expr(pieces[-1][2], PREC["="])
+        cpost = self.expr(c, PREC["postfix"])
+        return f"{cpost}.{'xyzw'[:dims]}", f"{cpost}.w"
+
+    def texture_1d_as_2d(self, e, form, shadow):
+        """OpenGL ES has no 1D textures: the sampler is a 2D texture one texel high.
+
+        Each form is a small helper function, so the coordinate expression is
+        evaluated once however many of its components the lookup needs."""
+        if not getattr(self, "_warned_1d", False):
+            self._warned_1d = True
+            self.sink.warning(e.span, f"{e.name}(): OpenGL ES has no 1D textures; the sampler becomes a "
+                              "sampler2D that the application fills with a texture one texel high",
+                              code="emulated")
+        if shadow or form not in ("plain", "proj", "lod", "bias", "grad"):
+            self.unsupported(e.span, f"{e.name}() on a 1D texture has no OpenGL ES equivalent")
+        c = e.args[1]
+        n = c.ty.size
+        ct = glsl_vec(n)
+        s = self.expr(e.args[0], PREC["="])
+        if form == "plain":       # the coordinate is used once: no helper needed
+            fn = "texture" if self.target.modern_texture else "texture2D"
+            return f"{fn}({s}, vec2({self.expr(c, PREC['='])}, 0.5))", PREC["primary"]
+        if form == "grad":
+            if self.target.modern_texture:
+                fn = "textureGrad"
+            else:
+                self.require_extension("texture_grad", e)
+                fn = f"texture2DGrad{self.target.grad_suffix}"
+            x, dx, dy = (self.expr(a, PREC["="]) for a in e.args[1:4])
+            return f"{fn}({s}, vec2({x}, 0.5), vec2({dx}, 0.0), vec2({dy}, 0.0))", PREC["primary"]
+        tex = "texture" if self.target.modern_texture else "texture2D"
+        lod = "textureLod" if self.target.modern_texture else "texture2DLod" + (
+            self.target.frag_lod_suffix if self.prog.stage == "fragment" else "")
+        if form == "lod" and not self.target.modern_texture and self.prog.stage == "fragment":
+            self.require_extension("texture_lod_fragment", e)
+        sources = {
+            "proj": f"vec4 cg_tex1Dproj(sampler2D s, {ct} c)\n{{\n"
+                    f"    return {tex}(s, vec2(c.x / c.{'y' if n == 2 else 'w'}, 0.5));\n}}",
+            "lod": f"vec4 cg_tex1Dlod(sampler2D s, vec4 c)\n{{\n    return {lod}(s, vec2(c.x, 0.5), c.w);\n}}",
+            "bias": f"vec4 cg_tex1Dbias(sampler2D s, vec4 c)\n{{\n    return {tex}(s, vec2(c.x, 0.5), c.w);\n}}",
+        }
+        name = {"plain": "cg_tex1D", "proj": "cg_tex1Dproj", "lod": "cg_tex1Dlod", "bias": "cg_tex1Dbias",
+                "grad": "cg_tex1Dgrad"}[form]
+        self.raw_helpers[f"{name}/{ct}"] = sources[form]
+        args = ", ".join(self.expr(a, PREC["="]) for a in e.args)
+        return f"{name}({args})", PREC["primary"]
+
+    def texture_cube_proj(self, e):
+        """texCUBEproj: GLSL has no projective cube lookup; divide the direction by w."""
+        fn = "texture" if self.target.modern_texture else "textureCube"
+        self.raw_helpers["cg_texCUBEproj"] = ("vec4 cg_texCUBEproj(samplerCube s, vec4 c)\n{\n"
+                                              f"    return {fn}(s, c.xyz / c.w);\n}}")
+        return f"cg_texCUBEproj({self.expr(e.args[0], PREC['='])}, {self.expr(e.args[1], PREC['='])})", PREC["primary"]
+
+    def require_extension(self, feature, e):
+        ext = self.target.extensions.get(feature)
+        if ext is None:
+            self.unsupported(e.span, f"{e.name}() is not available")
+        self.extensions.add(ext)
+

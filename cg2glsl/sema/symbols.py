@@ -1,0 +1,79 @@
+"""What sema produces: symbols for variables and functions, scopes, the Program."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..source import Span
+from ..syntax import ast
+from . import types as T
+from .builtins import Fail
+from .types import StructType, Type
+
+SWIZZLE_SETS = ("xyzw", "rgba", "stpq")
+
+
+@dataclass(eq=False)
+class VarSym:
+    name: str
+    type: Type
+    kind: str                       # uniform | global | const | local | param
+    span: Span | None = None
+    direction: str = "in"           # in | out | inout (parameters)
+    semantic: ast.Semantic | None = None
+    is_const: bool = False
+    used: bool = False
+    decl: object = None             # ast.VarDecl | ast.Param
+    const_value: object = None      # folded value of a const scalar, for array sizes
+    glsl: str | None = None         # name in the output, set by the namer
+    order: int = 0
+
+
+@dataclass(eq=False)
+class FuncSym:
+    name: str
+    params: list[VarSym]
+    ret: Type
+    decl: ast.Function
+    semantic: ast.Semantic | None = None
+    glsl: str | None = None
+    checked: bool = False
+    order: int = 0
+    falls_off: bool = False         # non-void, and some path ends without `return`
+
+
+@dataclass
+class Program:
+    """What sema hands to the back end."""
+    module: ast.Module
+    entry: FuncSym
+    stage: str                                     # vertex | fragment
+    functions: list[FuncSym]                       # reachable, callees before callers (entry last)
+    structs: list[StructType]                      # in declaration order, all that are used
+    globals: list[VarSym]                          # used globals (uniform, static, const), in order
+    shadow_samplers: set = field(default_factory=set)   # VarSym ids used with shadow lookups
+    member_reads: set = field(default_factory=set)  # (StructType, field name) the code reads
+
+
+class Scope:
+    __slots__ = ("names", "parent")
+
+    def __init__(self, parent=None):
+        self.names: dict[str, VarSym] = {}
+        self.parent = parent
+
+    def lookup(self, name):
+        s = self
+        while s is not None:
+            v = s.names.get(name)
+            if v is not None:
+                return v
+            s = s.parent
+        return None
+
+
+class TooDeep(Fail):
+    """Nesting beyond MAX_DEPTH: reported once, and the whole function is abandoned."""
+
+
+ERROR = T.Numeric("float")    # stand-in type after an error, to keep going
+

@@ -10,7 +10,7 @@ input, never a traceback.
 from __future__ import annotations
 
 import traceback
-from dataclasses import dataclass, field
+from .records import dataclass, field
 
 from .diagnostics import Diagnostic, Severity, Sink, TooManyErrors
 from .preprocess import MAX_SOURCE_BYTES, Preprocessed, preprocess

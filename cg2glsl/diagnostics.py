@@ -10,7 +10,7 @@ the way C compilers do::
 from __future__ import annotations
 
 import enum
-from dataclasses import dataclass, field
+from .records import dataclass, field
 
 from .source import LineMap, Span
 

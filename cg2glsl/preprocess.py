@@ -14,7 +14,7 @@ import io
 import os
 import re
 import time
-from dataclasses import dataclass, field
+from .records import dataclass, field
 
 from .diagnostics import Diagnostic, Severity
 from .source import LineMap

@@ -7,7 +7,7 @@ sees. `LineMap` turns an offset back into the original ``file:line:col``
 from __future__ import annotations
 
 import bisect
-from dataclasses import dataclass
+from .records import dataclass
 
 
 @dataclass(frozen=True, slots=True)

@@ -8,10 +8,10 @@ semantic-carrying struct are called by an entry, so they drop out.
 """
 from __future__ import annotations
 
-import dataclasses
 import os
 from fnmatch import fnmatchcase
 
+from ..records import fields, is_record
 from ..syntax import ast
 
 CG_SUFFIXES = (".cg", ".cgfx")
@@ -63,14 +63,14 @@ def _walk(node):
         if isinstance(n, list):
             stack.extend(reversed(n))
             continue
-        if not dataclasses.is_dataclass(n):
+        if not is_record(n):
             continue
         yield n
-        for f in dataclasses.fields(n):
-            if f.name in ("symbol", "ty", "target", "span", "name_span", "comments"):
+        for name in fields(n):
+            if name in ("symbol", "ty", "target", "span", "name_span", "comments"):
                 continue
-            v = getattr(n, f.name, None)
-            if isinstance(v, list) or dataclasses.is_dataclass(v):
+            v = getattr(n, name, None)
+            if isinstance(v, list) or is_record(v):
                 stack.append(v)
 
 

@@ -7,7 +7,7 @@ their Cg names. The same facts become the `--reflect` JSON.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from ..records import dataclass
 
 from ..sema.check import VarSym
 from ..sema.types import Array, Numeric, Sampler, StructType

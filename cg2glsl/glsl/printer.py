@@ -7,7 +7,7 @@ and `unsupported()`, which reports a construct the target cannot express.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from ..records import dataclass, field
 
 from ..diagnostics import Sink
 from ..sema.check import Program

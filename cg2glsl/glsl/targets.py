@@ -6,7 +6,7 @@ How a version differs from the others is a row here, not an `if version <
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from ..records import dataclass, field
 
 
 @dataclass(frozen=True)

@@ -1,7 +1,7 @@
 """What sema produces: symbols for variables and functions, scopes, the Program."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from ..records import dataclass, field
 
 from ..source import Span
 from ..syntax import ast

@@ -7,7 +7,7 @@ algebra. Matrices are r rows of c columns, as Cg writes them.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from ..records import dataclass
 
 # Scalar bases. half/fixed are floats with a precision hint (ES precision
 # qualifiers); int/uint/bool keep their own meaning.

@@ -7,7 +7,7 @@ implicitly, so the GLSL writer only prints what it is given.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from ..records import dataclass, field
 from typing import Any
 
 from ..source import Span

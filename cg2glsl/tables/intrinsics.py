@@ -21,7 +21,7 @@ texture functions have dedicated rows below; the writer reads them too.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from ..records import dataclass, field
 
 
 @dataclass(frozen=True)

@@ -11,7 +11,7 @@ cgc's `-po version=330` output too.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from ..records import dataclass
 
 # Aliases Cg accepts, mapped to one canonical spelling.
 ALIASES = {

@@ -12,7 +12,7 @@ import re
 import shutil
 import subprocess
 import tempfile
-from dataclasses import dataclass, field
+from ..records import dataclass, field
 
 DEFAULT_TIMEOUT = 30.0
 STAGE_EXT = {"vertex": "vert", "fragment": "frag"}

@@ -1,0 +1,241 @@
+"""`dataclass` and `field` for cg2glsl's own classes, without the stdlib's start-up cost.
+
+`dataclasses` imports `inspect` (~10 ms) and generates each class's methods
+with several `exec` calls and an `inspect.signature` (~0.5 ms a class); the
+AST, type and diagnostic classes on the `translate` path made that ~30 ms of
+every cold start. This decorator keeps the same spelling and the behaviour
+the code base relies on (tests/unit/test_records.py holds it to the stdlib's):
+
+- `__init__` with the fields in order (base-class fields first), defaults and
+  `field(default_factory=...)`, `__post_init__` when defined;
+- `__repr__` like the stdlib's (recursion-safe), `__eq__` over the fields for
+  instances of the same class (`eq=False`: identity), `__match_args__`;
+- `__hash__`: None for mutable eq classes, a hash of the fields for
+  `frozen=True`, untouched with `eq=False` or an explicit `__hash__`;
+- `frozen=True`: assignment raises `FrozenInstanceError` (an AttributeError);
+- `slots=True`: the class is rebuilt with `__slots__` for its own fields.
+
+Methods a class defines itself are kept. Only `__init__` is generated code
+(one small `exec`); repr, eq and hash are shared functions that read the
+class's field names. `fields(obj)` and `is_record(obj)` stand in for
+`dataclasses.fields` / `is_dataclass` (they return field names).
+"""
+from __future__ import annotations
+
+import threading
+
+__all__ = ["dataclass", "field", "fields", "is_record", "FrozenInstanceError"]
+
+_MISSING = object()
+_FIELDS = "__record_fields__"      # tuple of field names, in __init__ order
+
+
+class FrozenInstanceError(AttributeError):
+    """Assignment to a field of a frozen record."""
+
+
+class Field:
+    __slots__ = ("default", "default_factory")
+
+    def __init__(self, default, default_factory):
+        self.default = default
+        self.default_factory = default_factory
+
+
+def field(*, default=_MISSING, default_factory=_MISSING) -> Field:
+    """A field's default, or a factory called for each new instance (`default_factory=list`)."""
+    if default is not _MISSING and default_factory is not _MISSING:
+        raise ValueError("cannot specify both default and default_factory")
+    return Field(default, default_factory)
+
+
+def fields(obj) -> tuple[str, ...]:
+    """Field names of a record class or instance, in order."""
+    return getattr(obj, _FIELDS)
+
+
+def is_record(obj) -> bool:
+    return hasattr(type(obj) if not isinstance(obj, type) else obj, _FIELDS)
+
+
+# ---- shared methods -------------------------------------------------------
+
+_repr_running = set()
+_repr_lock = threading.Lock()
+
+
+def _repr(self):
+    key = (id(self), threading.get_ident())
+    with _repr_lock:
+        if key in _repr_running:
+            return "..."
+        _repr_running.add(key)
+    try:
+        cls = type(self)
+        parts = ", ".join(f"{n}={getattr(self, n)!r}" for n in getattr(cls, _FIELDS))
+        return f"{cls.__qualname__}({parts})"
+    finally:
+        with _repr_lock:
+            _repr_running.discard(key)
+
+
+def _values(self):
+    return tuple(getattr(self, n) for n in getattr(type(self), _FIELDS))
+
+
+def _eq(self, other):
+    if other.__class__ is self.__class__:
+        return _values(self) == _values(other)
+    return NotImplemented
+
+
+def _hash(self):
+    return hash(_values(self))
+
+
+def _frozen_setattr(self, name, value):
+    raise FrozenInstanceError(f"cannot assign to field {name!r}")
+
+
+def _frozen_delattr(self, name):
+    raise FrozenInstanceError(f"cannot delete field {name!r}")
+
+
+def _getstate(self):
+    return _values(self)
+
+
+def _setstate(self, state):
+    for n, v in zip(getattr(type(self), _FIELDS), state):
+        object.__setattr__(self, n, v)
+
+
+# ---- the decorator --------------------------------------------------------
+
+def _is_classvar(annotation) -> bool:
+    text = annotation if isinstance(annotation, str) else getattr(annotation, "__name__", "")
+    return text.startswith(("ClassVar", "typing.ClassVar"))
+
+
+def _make_init(cls, names, defaults, factories, frozen):
+    params, body, env = [], [], {"_MISSING": _MISSING}
+    set_ = "object.__setattr__(self, {n!r}, {v})" if frozen else "self.{n} = {v}"
+    for n in names:
+        if n in factories:
+            env[f"_f_{n}"] = factories[n]
+            params.append(f"{n}=_MISSING")
+            body.append(set_.format(n=n, v=f"_f_{n}() if {n} is _MISSING else {n}"))
+        else:
+            if n in defaults:
+                env[f"_d_{n}"] = defaults[n]
+                params.append(f"{n}=_d_{n}")
+            else:
+                params.append(n)
+            body.append(set_.format(n=n, v=n))
+    if hasattr(cls, "__post_init__"):
+        body.append("self.__post_init__()")
+    src = f"def __init__(self, {', '.join(params)}):\n    " + "\n    ".join(body or ["pass"]) + "\n"
+    exec(src, env)
+    fn = env["__init__"]
+    fn.__qualname__ = f"{cls.__qualname__}.__init__"
+    return fn
+
+
+def _process(cls, eq, frozen, slots):
+    own = cls.__dict__.get("__annotations__", {})
+    names: list[str] = []
+    defaults: dict = {}
+    factories: dict = {}
+    for base in reversed(cls.__mro__[1:]):
+        base_names = base.__dict__.get(_FIELDS)
+        if base_names is None:
+            continue
+        for n in base_names:
+            if n not in names:
+                names.append(n)
+        defaults.update(base.__dict__.get("__record_defaults__", {}))
+        factories.update(base.__dict__.get("__record_factories__", {}))
+    for n, ann in own.items():
+        if _is_classvar(ann):
+            continue
+        if n not in names:
+            names.append(n)
+        value = cls.__dict__.get(n, _MISSING)
+        defaults.pop(n, None)
+        factories.pop(n, None)
+        if isinstance(value, Field):
+            if value.default_factory is not _MISSING:
+                factories[n] = value.default_factory
+            elif value.default is not _MISSING:
+                defaults[n] = value.default
+        elif value is not _MISSING and not isinstance(value, _member_descriptor):
+            defaults[n] = value
+    seen_default = False
+    for n in names:
+        if n in defaults or n in factories:
+            seen_default = True
+        elif seen_default:
+            raise TypeError(f"non-default argument {n!r} follows default argument")
+
+    body = dict(cls.__dict__)
+    for n in own:
+        if isinstance(body.get(n), Field):     # a Field is no class attribute
+            if n in defaults:
+                body[n] = defaults[n]
+            else:
+                del body[n]
+    if slots:
+        inherited = set()
+        for base in cls.__mro__[1:-1]:
+            s = base.__dict__.get("__slots__", ())
+            inherited.update((s,) if isinstance(s, str) else s)
+        body["__slots__"] = tuple(n for n in names if n not in inherited)
+        for n in names:
+            body.pop(n, None)
+        body.pop("__dict__", None)
+        body.pop("__weakref__", None)
+    body[_FIELDS] = tuple(names)
+    body["__record_defaults__"] = defaults
+    body["__record_factories__"] = factories
+    explicit_hash = "__hash__" in cls.__dict__ and not (cls.__dict__["__hash__"] is None
+                                                        and "__eq__" in cls.__dict__)
+    if slots:
+        qualname = cls.__qualname__
+        cls = type(cls)(cls.__name__, cls.__bases__, body)
+        cls.__qualname__ = qualname
+    else:
+        for k in (_FIELDS, "__record_defaults__", "__record_factories__"):
+            setattr(cls, k, body[k])
+        for n in own:
+            if n in body:
+                setattr(cls, n, body[n])
+            elif isinstance(cls.__dict__.get(n), Field):
+                delattr(cls, n)
+
+    d = cls.__dict__
+    if "__init__" not in d:
+        cls.__init__ = _make_init(cls, names, defaults, factories, frozen)
+    if "__repr__" not in d:
+        cls.__repr__ = _repr
+    if eq and "__eq__" not in d:
+        cls.__eq__ = _eq
+    if not explicit_hash and eq:
+        cls.__hash__ = _hash if frozen else None
+    if frozen:
+        cls.__setattr__ = _frozen_setattr
+        cls.__delattr__ = _frozen_delattr
+        if slots:
+            cls.__getstate__ = _getstate
+            cls.__setstate__ = _setstate
+    cls.__match_args__ = tuple(names)
+    return cls
+
+
+_member_descriptor = type(type("_S", (), {"__slots__": ("x",)}).x)
+
+
+def dataclass(cls=None, /, *, eq=True, frozen=False, slots=False):
+    """`@dataclass`, `@dataclass(slots=True)`, `@dataclass(frozen=True, slots=True)`, `@dataclass(eq=False)`."""
+    def wrap(c):
+        return _process(c, eq, frozen, slots)
+    return wrap if cls is None else wrap(cls)

@@ -4,7 +4,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: setup test demo bench bench-gpu fuzz compare-report update-goldens update-snapshots clean
+.PHONY: setup test demo bench bench-gpu fuzz compare-report update-goldens update-snapshots grammar clean
 
 setup: $(STAMP)
 
@@ -38,6 +38,10 @@ bench-gpu: setup
 
 update-snapshots: setup
 	$(PY) -m pytest -q tests/test_snapshots.py --update-snapshots
+
+# After editing cg2glsl/syntax/cg.lark: regenerate the parser tables (cg2glsl/syntax/cg_tables.py).
+grammar: setup
+	$(PY) -m cg2glsl.syntax.gen_tables
 
 clean:
 	rm -rf build .pytest_cache

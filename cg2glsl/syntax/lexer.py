@@ -1,4 +1,4 @@
-"""Hand-written lexer for lark: one master regex, keywords from a table.
+"""Hand-written lexer for the LALR parser: one master regex, keywords from a table.
 
 Why not lark's own lexer: Cg needs identifiers reclassified as type names
 (`float4`, struct and typedef names) as they are declared, and keywords such as
@@ -9,8 +9,6 @@ from __future__ import annotations
 
 import re
 
-from lark import Token
-from lark.lexer import Lexer
 
 # Built-in type names: scalars with vector (float4) and matrix (float4x3) forms.
 _NUMERIC_BASES = ("float", "half", "fixed", "int", "uint", "bool", "double", "cint", "cfloat")
@@ -72,18 +70,35 @@ class LexError(Exception):
         self.length = length
 
 
-class CgLexer(Lexer):
-    """Feeds lark's LALR parser. Tracks struct/typedef names so later uses lex as TYPE_NAME."""
+class Token(str):
+    """A token: its text (the str itself), `type` (a grammar terminal) and offsets.
 
-    def __init__(self, lexer_conf):  # lark passes its config; nothing in it is needed
-        pass
+    lark's Token interface, as far as the parser uses it (lark's own class
+    would import lark at every start).
+    """
+    __slots__ = ("type", "start_pos", "end_pos")
 
-    def lex(self, lexer_state, parser_state):
-        return tokenize(lexer_state.text if hasattr(lexer_state, "text") else lexer_state)
+    def __new__(cls, type, value, start_pos=None, line=None, column=None, end_line=None, end_column=None,
+                end_pos=None):
+        self = str.__new__(cls, value)
+        self.type = type
+        self.start_pos = start_pos
+        self.end_pos = end_pos
+        return self
+
+    @property
+    def value(self) -> str:
+        return str(self)
+
+    def __repr__(self):
+        return f"Token({self.type!r}, {str(self)!r})"
+
+    def __reduce__(self):
+        return (Token, (self.type, str(self), self.start_pos, None, None, None, None, self.end_pos))
 
 
 def tokenize(text, type_names: set[str] | None = None, comments: list | None = None):
-    text = getattr(text, "text", text)  # lark >= 1.2 wraps the text in a TextSlice
+    """Tokens of `text`; identifiers declared as struct/typedef names lex as TYPE_NAME after that."""
     user_types = set() if type_names is None else type_names
     pos = 0
     n = len(text)

@@ -1,0 +1,183 @@
+"""A small LALR(1) driver for the tables lark builds from cg.lark (syntax/gen_tables.py).
+
+Why not lark at run time: importing lark and loading its cached tables cost
+~35 ms of every cold start; this driver and the generated syntax/cg_tables.py
+load in a few. It calls the transformer's methods exactly as lark's
+`Lark(transformer=...)` would (children filtered and inlined per rule, `?rule`
+with one child passed through, a `Tree` for rules without a method), so
+syntax/parser.py's builder works unchanged with either.
+
+Tables are used only if they were built from the current cg.lark (the text is
+stored in them); otherwise they are rebuilt with lark and cached, so a grammar
+edit can never run against stale tables.
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+GRAMMAR = Path(__file__).with_name("cg.lark")
+
+
+class Tree:
+    """What a rule without a builder method yields (lark's `Tree`: `data`, `children`)."""
+    __slots__ = ("data", "children")
+
+    def __init__(self, data, children):
+        self.data = data
+        self.children = children
+
+    def __repr__(self):
+        return f"Tree({self.data!r}, {self.children!r})"
+
+
+class ParseError(Exception):
+    """The token at `index` (len(tokens) at the end of input) does not fit; `expected`: terminal names."""
+
+    def __init__(self, index: int, token, expected: set[str]):
+        super().__init__(f"unexpected {token!r}")
+        self.index = index
+        self.token = token
+        self.expected = expected
+
+
+class Parser:
+    def __init__(self, tables: dict, transformer):
+        self.states = tables["states"]
+        self.start = tables["start"]
+        self.end = tables["end"]
+        self.rules = [(origin, size, _callback(transformer, name, expand1, include))
+                      for origin, size, name, expand1, include in tables["rules"]]
+
+    def parse(self, tokens, eof):
+        """Feed `tokens` then `eof` (the `$END` token); the start rule's value, or ParseError."""
+        states = self.states
+        rules = self.rules
+        state_stack = [self.start]
+        value_stack = []
+        index = 0
+        for index, tok in enumerate(tokens):
+            ttype = tok.type
+            while True:
+                action = states[state_stack[-1]].get(ttype)
+                if action is None:
+                    raise ParseError(index, tok, _expected(states[state_stack[-1]]))
+                if action >= 0:
+                    state_stack.append(action)
+                    value_stack.append(tok)
+                    break
+                origin, size, callback = rules[~action]
+                if size:
+                    children = value_stack[-size:]
+                    del state_stack[-size:]
+                    del value_stack[-size:]
+                else:
+                    children = []
+                value_stack.append(callback(children))
+                state_stack.append(states[state_stack[-1]][origin])
+        end = self.end
+        while True:
+            action = states[state_stack[-1]].get("$END")
+            if action is None:
+                raise ParseError(len(tokens), eof, _expected(states[state_stack[-1]]))
+            if action >= 0:     # lark never shifts $END; the goto to the end state accepts
+                raise ParseError(len(tokens), eof, _expected(states[state_stack[-1]]))  # pragma: no cover
+            origin, size, callback = rules[~action]
+            if size:
+                children = value_stack[-size:]
+                del state_stack[-size:]
+                del value_stack[-size:]
+            else:
+                children = []
+            value = callback(children)
+            state_stack.append(states[state_stack[-1]][origin])
+            value_stack.append(value)
+            if state_stack[-1] == end:
+                return value
+
+
+def _expected(actions) -> set[str]:
+    return {s for s in actions if s.isupper()}
+
+
+def _callback(transformer, name, expand1, include):
+    """lark's wrapper chain for one rule: ChildFilter(ExpandSingleChild(method))."""
+    method = getattr(transformer, name, None)
+    if method is None:
+        def method(children, _name=name):
+            return Tree(_name, children)
+    if expand1:
+        inner = method
+
+        def method(children, _inner=inner):
+            return children[0] if len(children) == 1 else _inner(children)
+    if include is None:
+        return method
+    if len(include) == 1 and not include[0][1]:
+        i = include[0][0]
+        return lambda children, _m=method: _m([children[i]])
+    if not any(x for _, x in include):
+        picks = [i for i, _ in include]
+        return lambda children, _m=method: _m([children[i] for i in picks])
+
+    def filtered(children, _m=method):
+        out = []
+        for i, expand in include:
+            if expand:
+                if out:
+                    out += children[i].children
+                else:      # lark reuses the inlined rule's list (left recursion stays linear)
+                    out = children[i].children
+            else:
+                out.append(children[i])
+        return _m(out)
+    return filtered
+
+
+# ---- the tables -------------------------------------------------------------
+
+def load_tables() -> dict:
+    """The generated tables if they match cg.lark, else tables rebuilt from it (and cached)."""
+    grammar = GRAMMAR.read_text(encoding="utf-8")
+    try:
+        from . import cg_tables as t
+        if t.GRAMMAR == grammar:
+            return {"start": t.START, "end": t.END, "rules": t.RULES, "states": t.STATES}
+    except ImportError:          # pragma: no cover - only while the file is being regenerated
+        pass
+    return _rebuilt(grammar)
+
+
+def _rebuilt(grammar: str) -> dict:
+    """cg.lark changed since cg_tables.py was generated: build with lark, keep a cached copy."""
+    import marshal
+    import zlib
+    path = _cache_dir() / f"cg-tables-{zlib.crc32(grammar.encode()):08x}-{len(grammar)}.marshal"
+    try:
+        t = marshal.loads(path.read_bytes())
+        if t.get("grammar") == grammar:
+            return t
+    except (OSError, ValueError, EOFError, TypeError, AttributeError):
+        pass
+    from .gen_tables import build
+    t = build(grammar)
+    try:
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_bytes(marshal.dumps(t))
+        os.replace(tmp, path)
+    except OSError:
+        pass
+    return t
+
+
+def _cache_dir() -> Path:
+    import tempfile
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    folder = Path(base) / "cg2glsl"
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        if os.access(folder, os.W_OK):
+            return folder
+    except OSError:
+        pass
+    return Path(tempfile.gettempdir())

@@ -1,4 +1,4 @@
-"""The benchmark corpus (NVIDIA's example programs, from the installed nvidia-cg-doc) and table printing."""
+"""The benchmark corpora: NVIDIA's example programs (installed nvidia-cg-doc) and ../shared/corpora/libretro-dev."""
 from __future__ import annotations
 
 import os
@@ -7,10 +7,11 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = Path(os.environ.get("CG2GLSL_CG_EXAMPLES", "/usr/share/doc/nvidia-cg-doc/examples/OpenGL"))
+LIBRETRO = Path(os.environ.get("CG2GLSL_LIBRETRO", ROOT.parent / "shared/corpora/libretro-dev"))
 
 
 def programs():
-    """[(path, entry, stage)] of every vertex/fragment program in the examples."""
+    """[(path, entry, stage)] of every vertex/fragment program in NVIDIA's examples."""
     manifest = tomllib.loads((ROOT / "tests/corpus/nvidia_examples.toml").read_text())
     out = []
     for p in manifest["program"]:
@@ -21,11 +22,20 @@ def programs():
     return out
 
 
-def table(title, header, rows):
-    print(f"\n== {title}")
-    widths = [max(len(str(x)) for x in col) for col in zip(header, *rows)]
-    fmt = "  ".join(f"{{:<{w}}}" for w in widths)
-    print(fmt.format(*header))
-    print(fmt.format(*("-" * w for w in widths)))
-    for r in rows:
-        print(fmt.format(*r))
+def libretro_programs():
+    """[(path, entry, stage)] of every entry point (as `check` finds them) of the libretro corpus's .cg files."""
+    if not LIBRETRO.is_dir():
+        return []
+    from cg2glsl.check.discover import entry_points, find_files
+    from cg2glsl.compiler import Source
+    from cg2glsl.diagnostics import Sink
+    from cg2glsl.syntax.parser import parse
+    out = []
+    for f in find_files([str(LIBRETRO)]):
+        if not f.endswith(".cg"):
+            continue
+        src = Source(Path(f).read_text(encoding="utf-8", errors="replace"), f)
+        module = parse(src.pre.text, Sink()) if src.pre is not None and src.pre.ok else None
+        for entry, stage in (entry_points(module) if module is not None else []):
+            out.append((f, entry, stage or ""))
+    return out

@@ -1,0 +1,79 @@
+"""Timing a command as a user would see it: wall time and the child's peak RSS, median of N runs."""
+from __future__ import annotations
+
+import os
+import statistics
+import subprocess
+import sys
+import time
+
+PY = sys.executable
+CG2GLSL = [PY, "-m", "cg2glsl"]
+REPEAT = int(os.environ.get("CG2GLSL_BENCH_REPEAT", "7"))
+
+# As installed programs run: bytecode cached (some sandboxes set PYTHONDONTWRITEBYTECODE,
+# which would make every "cold" start recompile cg2glsl's sources).
+ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
+
+class Run:
+    """Median wall seconds and peak RSS (MiB) of `repeat` runs, and whether every run exited 0."""
+
+    def __init__(self, times, rss, ok, output=""):
+        self.times = times
+        self.seconds = statistics.median(times)
+        self.rss_mib = max(rss) / 1024
+        self.ok = ok
+        self.output = output
+
+    @property
+    def ms(self) -> float:
+        return self.seconds * 1000
+
+
+def run(cmd, *, stdin: str | None = None, repeat: int = REPEAT, warm: int = 1, env=None, cwd=None) -> Run:
+    """Run `cmd` `warm` times untimed (bytecode and page cache), then `repeat` times timed."""
+    env = env or ENV
+    times, rss, ok, out = [], [], True, ""
+    for i in range(warm + repeat):
+        t = time.perf_counter()
+        p = subprocess.Popen(cmd, stdin=subprocess.PIPE if stdin is not None else subprocess.DEVNULL,
+                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, cwd=cwd, text=True)
+        out, _ = _communicate(p, stdin)
+        _, status, usage = os.wait4(p.pid, 0)
+        dt = time.perf_counter() - t
+        code = os.waitstatus_to_exitcode(status)
+        p.returncode = code
+        if i >= warm:
+            times.append(dt)
+            rss.append(usage.ru_maxrss)
+            ok = ok and code == 0
+    return Run(times, rss, ok, out)
+
+
+def _communicate(p, stdin):
+    """Like Popen.communicate, but leaves the child unreaped so os.wait4 can read its rusage."""
+    if stdin is not None:
+        p.stdin.write(stdin)
+        p.stdin.close()
+    out = p.stdout.read()
+    p.stdout.close()
+    return out, None
+
+
+def goal(value: float, limit: float, unit: str, *, fmt: str = "{:.0f}", higher_is_better=False) -> str:
+    """'<= 60 ms' or 'MISSED (<= 60 ms)'."""
+    met = value >= limit if higher_is_better else value <= limit
+    text = f"{'>=' if higher_is_better else '<='} {fmt.format(limit)}{unit}"
+    return text if met else f"MISSED ({text})"
+
+
+def table(title, header, rows):
+    print(f"\n== {title}")
+    widths = [max(len(str(x)) for x in col) for col in zip(header, *rows)]
+    fmt = "  ".join(f"{{:<{w}}}" for w in widths)
+    print(fmt.format(*header).rstrip())
+    print(fmt.format(*("-" * w for w in widths)))
+    for r in rows:
+        print(fmt.format(*r).rstrip())
+    sys.stdout.flush()

@@ -1,0 +1,35 @@
+"""`python -m benchmarks.one FILE [REPEAT]`: one translation in this process, timed; prints JSON.
+
+{"ok", "seconds" (median of REPEAT, after imports), "rss_base_mib" (after imports, before the
+translation), "rss_peak_mib", "message" (the first diagnostic)}.
+"""
+from __future__ import annotations
+
+import json
+import resource
+import statistics
+import sys
+import time
+
+
+def main(argv):
+    path = argv[0]
+    repeat = int(argv[1]) if len(argv) > 1 else 1
+    from cg2glsl.compiler import Source
+    from cg2glsl.syntax.parser import get_parser
+    get_parser()
+    base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    text = open(path, encoding="utf-8").read()
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        r = Source(text, path).translate("main", target="330")
+        times.append(time.perf_counter() - t)
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    msg = next((d.message for d in r.diagnostics if d.is_error), "")
+    print(json.dumps({"ok": r.ok, "seconds": statistics.median(times), "rss_base_mib": base,
+                      "rss_peak_mib": peak, "message": msg}))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

@@ -75,10 +75,8 @@ def _read_source(path: str) -> str:
             data = fh.read()
     except OSError as e:
         raise click.ClickException(f"{path}: {e.strerror or e}")
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError:
-        return data.decode("latin-1")
+    from .preprocess import read_text
+    return read_text(data)
 
 
 class _Group(click.Group):
@@ -136,13 +134,15 @@ def main():
 @click.option("--reflect-all", is_flag=True, help="With --out-dir: write a .json beside each output.")
 @click.option("-D", "defines", multiple=True, metavar="NAME[=VALUE]", help="Define a preprocessor macro.")
 @click.option("-I", "include_dirs", multiple=True, type=click.Path(file_okay=False), help="Add an include folder.")
+@click.option("--include-root", type=click.Path(file_okay=False),
+              help="Refuse any #include that resolves outside this folder.")
 @click.option("--no-validate", is_flag=True, help="Do not run glslangValidator.")
 @click.option("--max-errors", default=20, show_default=True, type=click.IntRange(1, 1000))
 @click.option("--quiet", "-q", is_flag=True, help="Print errors only, no warnings.")
 @click.option("--jobs", "-j", default=1, show_default=True, type=click.IntRange(1, 256),
               help="Translate files in N processes (output order stays the input order).")
 def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_all, defines, include_dirs,
-              no_validate, max_errors, quiet, jobs):
+              include_root, no_validate, max_errors, quiet, jobs):
     """Translate Cg FILES to GLSL.
 
     On any error nothing is written for that program; with --out-dir the
@@ -162,7 +162,7 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
     if reflect_all and not out_dir:
         raise click.UsageError("--reflect-all needs --out-dir")
 
-    work = [(path, entry, stage, tlist, defs, list(include_dirs), max_errors) for path in files]
+    work = [(path, entry, stage, tlist, defs, list(include_dirs), include_root, max_errors) for path in files]
     if jobs > 1 and len(files) > 1:
         from concurrent.futures import ProcessPoolExecutor
         from .syntax.parser import get_parser
@@ -219,13 +219,14 @@ def _translate_one(job):
     """Translate one file for every target (a process-pool work item: plain data in and out)."""
     from .compiler import Result, Source
     from .diagnostics import Diagnostic, Severity
-    path, entry, stage, tlist, defs, include_dirs, max_errors = job
+    path, entry, stage, tlist, defs, include_dirs, include_root, max_errors = job
     try:
         text = _read_source(path)
     except click.ClickException as e:
         return [Result(path, entry, t, diagnostics=[Diagnostic(Severity.ERROR, e.message, code="io", file=path)])
                 for t in tlist]
-    src = Source(text, path if path != "-" else "<stdin>", defines=defs, include_dirs=include_dirs)
+    src = Source(text, path if path != "-" else "<stdin>", defines=defs, include_dirs=include_dirs,
+                 include_root=include_root)
     if entry != "auto":
         return src.translate_targets(entry, tlist, stage=stage, max_errors=max_errors)
     entries = _discover_entries(src)
@@ -257,7 +258,9 @@ def _discover_entries(src):
 @click.option("--target", "-t", "targets", multiple=True, metavar="TARGET", help="Targets for .cg inputs.")
 @click.option("-D", "defines", multiple=True, metavar="NAME[=VALUE]")
 @click.option("-I", "include_dirs", multiple=True, type=click.Path(file_okay=False))
-def validate(files, entry, stage, targets, defines, include_dirs):
+@click.option("--include-root", type=click.Path(file_okay=False),
+              help="Refuse any #include that resolves outside this folder.")
+def validate(files, entry, stage, targets, defines, include_dirs, include_root):
     """Validate GLSL files (.vert, .frag, .glsl) or Cg files (translated first) with glslangValidator."""
     from .compiler import Source, attach_validation
     from .tools import glslang
@@ -269,7 +272,8 @@ def validate(files, entry, stage, targets, defines, include_dirs):
     for path in files:
         ext = os.path.splitext(path)[1].lower()
         if ext == ".cg":
-            src = Source(_read_source(path), path, defines=defs, include_dirs=list(include_dirs))
+            src = Source(_read_source(path), path, defines=defs, include_dirs=list(include_dirs),
+                         include_root=include_root)
             rs = src.translate_targets(entry, tlist, stage=stage)
             ok = [r for r in rs if r.ok]
             try:

@@ -44,7 +44,7 @@ class Result:
 class Source:
     """One Cg file, preprocessed once and translated for any number of entries and targets."""
 
-    def __init__(self, text: str, path: str = "<input>", *, defines=None, include_dirs=()):
+    def __init__(self, text: str, path: str = "<input>", *, defines=None, include_dirs=(), include_root=None):
         self.path = path
         self.text = text
         self.pre: Preprocessed | None = None
@@ -54,7 +54,8 @@ class Source:
                                              code="limit", file=path))
             return
         try:
-            self.pre = preprocess(text, path, defines=defines, include_dirs=include_dirs)
+            self.pre = preprocess(text, path, defines=defines, include_dirs=include_dirs,
+                                  include_root=include_root)
             self.pre_diags = list(self.pre.diagnostics)
         except Exception as e:  # pragma: no cover - defensive
             self.pre_diags.append(_internal(e, path))
@@ -174,9 +175,11 @@ def _internal(e: BaseException, path: str) -> Diagnostic:
 
 
 def compile(text: str, *, path: str = "<input>", entry: str = "main", stage: str | None = None,
-            target: str = "330", defines=None, include_dirs=(), validate: bool = False) -> Result:
+            target: str = "330", defines=None, include_dirs=(), include_root=None,
+            validate: bool = False) -> Result:
     """Translate one Cg entry point to GLSL. `validate=True` also runs glslangValidator."""
-    r = Source(text, path, defines=defines, include_dirs=include_dirs).translate(entry, stage=stage, target=target)
+    r = Source(text, path, defines=defines, include_dirs=include_dirs,
+               include_root=include_root).translate(entry, stage=stage, target=target)
     if validate and r.ok:
         from .tools import glslang
         attach_validation(r, glslang.validate(r.stage, r.glsl))

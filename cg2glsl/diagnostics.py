@@ -32,6 +32,9 @@ class Diagnostic:
     # (preprocessor errors, glslang messages mapped to a line).
     file: str | None = None
     line: int | None = None
+    # For those: the #include directives ((file, line), ... outermost first) that brought `file` in.
+    # A diagnostic with a span gets them from the LineMap.
+    included_from: tuple = ()
 
     @property
     def is_error(self) -> bool:
@@ -74,6 +77,10 @@ class Sink:
 
 def render(diag: Diagnostic, line_map: LineMap | None, *, default_file: str = "<input>") -> str:
     """Format one diagnostic with its source line and a caret underline."""
+    chain = diag.included_from
+    if diag.span is not None and line_map is not None:
+        chain = line_map.included_from(diag.span.start)
+    lines = _include_lines(chain)
     if diag.span is not None and line_map is not None:
         loc = line_map.locate(diag.span.start)
         head = f"{loc.file}:{loc.line}:{loc.column}: {diag.severity.value}: {diag.message}"
@@ -88,19 +95,28 @@ def render(diag: Diagnostic, line_map: LineMap | None, *, default_file: str = "<
         pad = " " * (len(gutter) - 2) + "| "
         caret_col = min(loc.column - 1, len(text))
         prefix = "".join(c if c == "\t" else " " for c in text[:caret_col])
-        lines = [head, gutter + text.rstrip("\n"), pad + prefix + "^" + "~" * (width - 1)]
+        lines += [head, gutter + text.rstrip("\n"), pad + prefix + "^" + "~" * (width - 1)]
         where = f"{loc.file}:{loc.line}:{loc.column}"
     elif diag.line is not None:
         where = f"{diag.file or default_file}:{diag.line}"
         head = f"{where}: {diag.severity.value}: {diag.message}"
-        lines = [head]
+        lines.append(head)
         if line_map is not None:
             text = line_map.source_line(diag.file or default_file, diag.line)
             if text.strip():
                 lines.append(f"{diag.line:5d} | {text}")
     else:
         where = diag.file or default_file
-        lines = [f"{where}: {diag.severity.value}: {diag.message}"]
+        lines.append(f"{where}: {diag.severity.value}: {diag.message}")
     for note in diag.notes:
         lines.append(f"{where}: note: {note}")
     return "\n".join(lines)
+
+
+def _include_lines(chain) -> list[str]:
+    """`In file included from b.cgh:3,` / `                 from a.cg:12:`, innermost first, as C compilers print."""
+    out = []
+    for k, (file, line) in enumerate(reversed(chain)):
+        lead = "In file included from " if k == 0 else " " * len("In file included ") + "from "
+        out.append(f"{lead}{file}:{line}" + ("," if k < len(chain) - 1 else ":"))
+    return out

@@ -5,8 +5,11 @@ pure-Python C99 preprocessor) rather than one of our own. pcpp writes
 `#line N "file"` markers; we strip them into a LineMap so every later
 diagnostic points at the user's file and line, not at the expanded text.
 
-Limits guard against hostile input: include depth (cycles), includes outside
-the source's folder and -I dirs, and the size of the expanded text.
+Includes resolve as cgc and C compilers resolve them: `#include "x"` relative
+to the including file's folder, then the -I dirs; `#include <x>` in the -I dirs
+only; `..` is fine. Confinement is opt-in (`include_root`): an include that
+resolves outside that folder is refused. Limits guard against hostile input:
+include depth (cycles) and the size of the expanded text.
 """
 from __future__ import annotations
 
@@ -59,9 +62,19 @@ class Preprocessed:
         return not any(d.is_error for d in self.diagnostics)
 
 
+def read_text(data: bytes) -> str:
+    """A source file's bytes as text: UTF-8 (a BOM dropped), else Latin-1 (any byte is a Latin-1 character)."""
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError:
+        text = data.decode("latin-1")
+    return text[1:] if text.startswith("\ufeff") else text
+
+
 def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
-               include_dirs: list[str] | tuple[str, ...] = ()) -> Preprocessed:
+               include_dirs: list[str] | tuple[str, ...] = (), include_root: str | None = None) -> Preprocessed:
     defines = dict(defines or {})
+    text = _normalize(text)
     # Fast path: nothing for a preprocessor to do (no directive, no macro to expand).
     if "#" not in text and not defines:
         lm = LineMap.identity(text, path)
@@ -75,18 +88,19 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
     diags: list[Diagnostic] = []
     sources: dict[str, str] = {path: text}
     includes: list[str] = []
-    base_dir = os.path.dirname(os.path.abspath(path)) if path and not path.startswith("<") else os.getcwd()
-    allowed = [os.path.realpath(base_dir)] + [os.path.realpath(d) for d in include_dirs]
+    # the folder a quoted include of the main file is searched in first (stdin: the working directory)
+    base_dir = os.path.dirname(path) if path and not path.startswith("<") else ""
+    root = os.path.realpath(include_root) if include_root else None
+    # each include's file -> the name it is shown by (the including file's folder or the -I dir, joined
+    # with the name as written), and the chain of (file, line) #include directives that brought it in
+    display: dict[str, str] = {os.path.realpath(path): path} if path else {}
+    events: list[tuple[str, tuple]] = []          # (real path of the file opened, its include chain)
 
     def shown(file):
-        """pcpp names files relative to the working directory; show the user's spelling."""
+        """pcpp names files by absolute path; show the user's spelling."""
         if not file:
             return path
-        real = os.path.realpath(file)
-        for p in sources:
-            if os.path.realpath(p) == real:
-                return p
-        return file
+        return display.get(os.path.realpath(file), file)
 
     class _Cpp(Preprocessor):
         def on_error(self, file, line, msg):
@@ -95,24 +109,61 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
                 msg = f"malformed #if expression '{m.group(3).strip()}'"
             elif msg.startswith("Unterminated "):
                 msg = f"unterminated {msg[len('Unterminated '):].strip()} (missing #endif)"
-            diags.append(Diagnostic(Severity.ERROR, msg, code="preprocess", file=shown(file), line=line or None))
+            diags.append(Diagnostic(Severity.ERROR, msg, code="preprocess", file=shown(file), line=line or None,
+                                    included_from=tuple(self.chain)))
             self.return_code += 1
+
+        chain: list[tuple[str, int]] = []    # the #include directives being processed, outermost first
+        _outside = None                        # this include resolved outside the include root
+
+        def include(self, tokens, original_line):
+            # C: a quoted include searches the including file's folder, not the folders of the
+            # files that included it (pcpp searches them all): keep only the innermost one
+            saved, self.temp_path = self.temp_path, self.temp_path[:1]
+            first = original_line[0] if original_line else None
+            self._name = tokens[0].value[1:-1] if tokens and tokens[0].type == self.t_STRING else None
+            self._outside = None
+            self.chain.append((shown(first.source) if first is not None else path,
+                               first.lineno if first is not None else 0))
+            try:
+                yield from super().include(tokens, original_line)
+            finally:
+                self.chain.pop()
+                self.temp_path = saved
 
         def on_file_open(self, is_system_include, includepath):
             real = os.path.realpath(includepath)
-            if not any(real == d or real.startswith(d + os.sep) for d in allowed):
-                raise IOError(f"outside the include path: {includepath}")
+            if self._outside is not None:
+                raise IOError("resolves outside the include root")   # the first match decides, as in C
+            if is_system_include and not include_dirs:
+                raise IOError("no -I folders")                         # pcpp would look in the working dir
+            if root is not None and os.path.isfile(real) and not (real == root or real.startswith(root + os.sep)):
+                self._outside = real
+                raise IOError("resolves outside the include root")
             if self.include_depth >= MAX_INCLUDE_DEPTH:
                 self._too_deep = True
                 raise IOError("include nested too deeply")
             if os.path.isfile(real) and os.path.getsize(real) > MAX_SOURCE_BYTES:
                 raise IOError("file too large")
-            fh = super().on_file_open(is_system_include, includepath)
-            data = fh.read()
-            fh.close()
+            with open(includepath, "rb") as fh:
+                data = _normalize(read_text(fh.read()))
+            display.setdefault(real, self._display_name(includepath))
             sources[includepath] = data
             includes.append(includepath)
+            events.append((real, tuple(self.chain)))
             return io.StringIO(data)
+
+        def _display_name(self, found):
+            """The include as the user would spell it: the folder it was found in, joined with its name."""
+            name = self._name
+            if name is not None and not os.path.isabs(name):
+                includer = self.chain[-1][0] if self.chain else path
+                here = os.path.dirname(includer) if includer and not includer.startswith("<") else ""
+                for d in [here, *include_dirs]:
+                    cand = os.path.normpath(os.path.join(d, name))
+                    if os.path.abspath(cand) == os.path.abspath(found):
+                        return cand
+            return found
 
         def on_include_not_found(self, is_malformed, is_system_include, curdir, includepath):
             d = self.lastdirective
@@ -122,10 +173,17 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
                        "(an include cycle?)")
             elif is_malformed:
                 msg = f"malformed #include {includepath}"
+            elif self._outside is not None:
+                msg = f"#include \"{includepath}\" resolves outside the include root {include_root}"
+            elif is_system_include:
+                msg = (f"cannot open include file <{includepath}> (searched the -I dirs)" if include_dirs else
+                       f"cannot open include file <{includepath}> (an #include <...> searches only -I dirs; "
+                       "none given)")
             else:
-                msg = (f"cannot open include file \"{includepath}\" (searched the source's folder"
-                       + (" and -I dirs" if include_dirs else "") + ")")
-            diags.append(Diagnostic(Severity.ERROR, msg, code="include", **where))
+                msg = (f"cannot open include file \"{includepath}\" (searched the including file's folder"
+                       + (" and the -I dirs" if include_dirs else "") + ")")
+            diags.append(Diagnostic(Severity.ERROR, msg, code="include",
+                                    included_from=tuple(self.chain[:-1]), **where))
             self.return_code += 1
             raise OutputDirective(Action.IgnoreAndRemove)
 
@@ -143,11 +201,13 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
             words = "".join(t.value for t in toks).strip()
             if directive.value == "error":
                 diags.append(Diagnostic(Severity.ERROR, f"#error {words}", code="preprocess",
-                                        file=shown(directive.source), line=directive.lineno))
+                                        file=shown(directive.source), line=directive.lineno,
+                                        included_from=tuple(self.chain)))
                 return True
             if directive.value == "warning":
                 diags.append(Diagnostic(Severity.WARNING, f"#warning {words}", code="preprocess",
-                                        file=shown(directive.source), line=directive.lineno))
+                                        file=shown(directive.source), line=directive.lineno,
+                                        included_from=tuple(self.chain)))
                 return True
             return None   # #pragma, #line, anything else: pass through
 
@@ -159,7 +219,6 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
     cpp.compress = 0
     for d in include_dirs:
         cpp.add_path(d)
-    cpp.add_path(base_dir)
     for name, value in defines.items():
         cpp.define(f"{name} {value}")
     out = _BudgetedOutput()
@@ -174,12 +233,19 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
         diags.append(Diagnostic(Severity.ERROR, "macro expansion nested too deeply", code="limit", file=path))
     except Exception as e:  # pcpp raises plain exceptions on some malformed input
         diags.append(Diagnostic(Severity.ERROR, f"preprocessor failed: {e}", code="preprocess", file=path))
-    # pcpp names files in its markers by a path relative to the working
-    # directory; show them the way the user named them.
-    names = {os.path.realpath(p): p for p in sources}
-    expanded, origins, pragmas = _strip_markers(out.getvalue(), path, names)
-    lm = LineMap(expanded, origins, sources)
+    expanded, origins, chains, pragmas = _strip_markers(out.getvalue(), path, shown, events)
+    sources = {shown(p): t for p, t in sources.items()}
+    lm = LineMap(expanded, origins, sources, chains)
     return Preprocessed(expanded, lm, pragmas, diags, includes, _comments(lm), _header(text))
+
+
+def _normalize(text: str) -> str:
+    """CRLF (and old-Mac CR) line ends as LF, a UTF-8 BOM dropped: as cgc reads them."""
+    if text.startswith("\ufeff"):
+        text = text[1:]
+    if "\r" in text:
+        text = text.replace("\r\n", "\n").replace("\r", "\n")
+    return text
 
 
 class _TooLarge(Exception):
@@ -195,12 +261,20 @@ class _BudgetedOutput(io.StringIO):
         return super().write(s)
 
 
-def _strip_markers(text: str, path: str, names: dict[str, str]):
-    """Remove #line markers and #pragma lines; return (text, origins, pragmas)."""
+def _strip_markers(text: str, path: str, shown, events):
+    """Remove #line markers and #pragma lines; return (text, origins, include chains, pragmas).
+
+    A marker naming another file either enters the next file opened (`events`, in order; a file
+    that printed nothing has no marker) or returns to one of the files that included this one.
+    """
     origins: list[tuple[str, int]] = []
+    chains: list[tuple] = []
     pragmas: list[tuple[str, int, str]] = []
     lines_out: list[str] = []
     file, line = path, 1
+    chain: tuple = ()
+    real_of = {}
+    next_event = 0
     for raw in text.split("\n"):
         stripped = raw.lstrip()
         if stripped.startswith("#"):
@@ -209,19 +283,32 @@ def _strip_markers(text: str, path: str, names: dict[str, str]):
                 line = int(m.group(1))
                 if m.group(2) is not None:
                     marker = m.group(2).replace("\\\\", "\\")
-                    file = names.get(os.path.realpath(marker), marker)
+                    new = shown(marker)
+                    if new != file:
+                        up = [k for k, (f, _l) in enumerate(chain) if f == new]
+                        if up:
+                            chain = chain[:up[-1]]
+                        else:
+                            real = real_of.setdefault(marker, os.path.realpath(marker))
+                            for k in range(next_event, len(events)):
+                                if events[k][0] == real:
+                                    chain, next_event = events[k][1], k + 1
+                                    break
+                    file = new
                 continue
             pm = _PRAGMA.match(raw)
             if pm:
                 pragmas.append((file, line, pm.group(1).strip()))
                 lines_out.append("")
                 origins.append((file, line))
+                chains.append(chain)
                 line += 1
                 continue
         lines_out.append(raw)
         origins.append((file, line))
+        chains.append(chain)
         line += 1
-    return "\n".join(lines_out), origins, pragmas
+    return "\n".join(lines_out), origins, chains, pragmas
 
 
 _COMMENT_SCAN = re.compile(r'"(?:\\.|[^"\\\n])*"|//[^\n]*|/\*(?:[^*]|\*(?!/))*\*/')

@@ -34,13 +34,17 @@ class LineMap:
 
     `origins[i]` is the (file, line) that preprocessed line i came from;
     `sources` holds each original file's text so diagnostics can show the
-    user's own line, not the macro-expanded one.
+    user's own line, not the macro-expanded one. `chains[i]` is the chain of
+    `#include` directives, ((file, line), ...) outermost first, that brought
+    line i's file in (empty for the main file).
     """
 
-    def __init__(self, text: str, origins: list[tuple[str, int]], sources: dict[str, str]):
+    def __init__(self, text: str, origins: list[tuple[str, int]], sources: dict[str, str],
+                 chains: list[tuple] | None = None):
         self.text = text
         self.origins = origins
         self.sources = sources
+        self.chains = chains
         self._line_starts = [0]
         for i, ch in enumerate(text):
             if ch == "\n":
@@ -65,6 +69,13 @@ class LineMap:
         column = offset - self._line_starts[idx] + 1
         file, line = self.origins[idx] if idx < len(self.origins) else self.origins[-1]
         return Location(file, line, column, self.source_line(file, line))
+
+    def included_from(self, offset: int) -> tuple:
+        """The #include directives ((file, line), ... outermost first) that brought `offset`'s line in."""
+        if not self.chains:
+            return ()
+        idx = self.line_of(max(0, min(offset, len(self.text))))
+        return self.chains[idx] if idx < len(self.chains) else ()
 
     def source_line(self, file: str, line: int) -> str:
         lines = self._source_lines.get(file)

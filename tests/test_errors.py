@@ -19,7 +19,8 @@ ERRORS = HERE / "errors"
 
 
 @pytest.mark.parametrize("cg", sorted(ERRORS.glob("*.cg")), ids=lambda p: p.stem)
-def test_error(cg, update_snapshots):
+def test_error(cg, update_snapshots, monkeypatch):
+    monkeypatch.chdir(HERE)         # the path shown is errors/NAME.cg, and its includes resolve from there
     data = cg.read_bytes()
     try:  # as the CLI reads files
         text = data.decode("utf-8")

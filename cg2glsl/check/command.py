@@ -56,13 +56,14 @@ def _validator_problem() -> str | None:
 
 
 def build_jobs(files, cfg: cfgmod.Config, *, targets, entries, defines, include_dirs, validate, link, render,
-               max_errors) -> list[Job]:
+               max_errors, include_root=None) -> list[Job]:
     jobs = []
     for path in files:
         job = Job(path, list(targets or cfg.targets or DEFAULT_TARGETS), validate=validate, link=link,
                   render=render, max_errors=max_errors)
         job.defines = {**cfg.defines}
         job.include_dirs = list(cfg.include_dirs)
+        job.include_root = include_root or cfg.include_root
         skip = False
         for rule in cfg.rules:
             if not matches(path, rule.match, cfg.root):
@@ -95,6 +96,8 @@ def build_jobs(files, cfg: cfgmod.Config, *, targets, entries, defines, include_
               help="Check these entries in every file instead of discovering them (repeatable).")
 @click.option("-D", "defines", multiple=True, metavar="NAME[=VALUE]", help="Define a preprocessor macro.")
 @click.option("-I", "include_dirs", multiple=True, type=click.Path(file_okay=False), help="Add an include folder.")
+@click.option("--include-root", type=click.Path(file_okay=False),
+              help="Refuse any #include that resolves outside this folder (default: the config's include-root).")
 @click.option("--config", "config_path", type=click.Path(exists=True, dir_okay=False),
               help="cg2glsl.toml or pyproject.toml (default: the one in the working directory).")
 @click.option("--no-config", is_flag=True, help="Ignore any configuration file.")
@@ -111,7 +114,7 @@ def build_jobs(files, cfg: cfgmod.Config, *, targets, entries, defines, include_
               help="Errors reported per translation before it stops.")
 @click.option("--quiet", "-q", is_flag=True, help="Errors only: no warnings or notes.")
 @click.option("--verbose", "-v", is_flag=True, help="Also list every check that passed (text format).")
-def check(paths, targets, entries, defines, include_dirs, config_path, no_config, link, render, no_validate,
+def check(paths, targets, entries, defines, include_dirs, include_root, config_path, no_config, link, render, no_validate,
           fmt, output, jobs, timeout, max_errors, quiet, verbose):
     """Translate and validate every Cg program (.cg, .cgfx) under PATHS (default: .), for CI and pre-commit.
 
@@ -138,7 +141,7 @@ def check(paths, targets, entries, defines, include_dirs, config_path, no_config
             raise click.UsageError(problem)
     job_list = build_jobs(files, cfg, targets=tlist, entries=_split(entries), defines=_defines(defines),
                           include_dirs=include_dirs, validate=not no_validate, link=link, render=render,
-                          max_errors=max_errors)
+                          max_errors=max_errors, include_root=include_root)
 
     show_bar = fmt == "text" and sys.stderr.isatty() and len(job_list) >= PROGRESS_MIN_FILES
     if show_bar:

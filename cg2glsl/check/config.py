@@ -9,6 +9,7 @@ a file. Paths and globs are relative to the configuration file's folder::
     exclude = ["shaders/vendor/*"]
     defines = { QUALITY = "2" }
     include-dirs = ["shaders/include"]
+    include-root = "shaders"              # refuse any #include that resolves outside it
 
     [[file]]                              # [[tool.cg2glsl.file]] in pyproject.toml
     match = "shaders/water*.cg"           # a glob; later tables override earlier ones
@@ -36,7 +37,7 @@ except ImportError:  # Python 3.10
 from ..glsl.targets import TARGETS
 
 STAGES = ("vertex", "fragment")
-TOP_KEYS = {"targets", "paths", "exclude", "defines", "include-dirs", "file"}
+TOP_KEYS = {"targets", "paths", "exclude", "defines", "include-dirs", "include-root", "file"}
 FILE_KEYS = {"match", "entries", "stages", "targets", "defines", "include-dirs", "link", "skip"}
 
 
@@ -65,6 +66,7 @@ class Config:
     exclude: list[str] = field(default_factory=list)
     defines: dict[str, str] = field(default_factory=dict)
     include_dirs: list[str] = field(default_factory=list)
+    include_root: str | None = None
     rules: list[FileRule] = field(default_factory=list)
 
 
@@ -110,6 +112,10 @@ def parse(data: dict, where: str = "<config>", root: str = ".", path: str | None
     cfg.exclude = _strings(data.get("exclude", []), "exclude", where)
     cfg.defines = _defines(data.get("defines", {}), where)
     cfg.include_dirs = [os.path.join(root, d) for d in _strings(data.get("include-dirs", []), "include-dirs", where)]
+    if "include-root" in data:
+        if not isinstance(data["include-root"], str):
+            raise ConfigError(f"{where}: 'include-root' must be a string (a folder)")
+        cfg.include_root = os.path.join(root, data["include-root"])
     files = data.get("file", [])
     if not isinstance(files, list):
         raise ConfigError(f"{where}: 'file' must be an array of tables ([[file]])")

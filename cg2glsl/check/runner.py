@@ -29,6 +29,7 @@ class Job:
     stages: dict[str, str] = field(default_factory=dict)
     defines: dict[str, str] = field(default_factory=dict)
     include_dirs: list[str] = field(default_factory=list)
+    include_root: str | None = None
     link_pairs: list[tuple[str, str]] | None = None  # None: pair one vertex with one fragment entry
     validate: bool = True
     link: bool = False
@@ -122,10 +123,8 @@ def read_source(path: str) -> str:
         raise _Refused(f"file is larger than {MAX_SOURCE_BYTES} bytes ({size} bytes); not checked", "limit")
     with open(path, "rb") as fh:
         data = fh.read()
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError:
-        return data.decode("latin-1")
+    from ..preprocess import read_text
+    return read_text(data)
 
 
 class _Refused(Exception):
@@ -159,7 +158,7 @@ def _check(job: Job, rep: FileReport) -> None:
     from .discover import entry_points, geometry_programs
 
     text = read_source(job.path)
-    src = Source(text, job.path, defines=job.defines, include_dirs=job.include_dirs)
+    src = Source(text, job.path, defines=job.defines, include_dirs=job.include_dirs, include_root=job.include_root)
     if src.pre is None or any(d.is_error for d in src.pre_diags):
         rep.issues.extend(_issue(d, src.line_map, job.path) for d in src.pre_diags)
         return

@@ -174,6 +174,20 @@ def test_pyproject_table_and_entry_override(project):
     assert ("pair.cg", "fs", "110") in cases and all(e == "fs" for _, e, _ in cases)
 
 
+def test_include_root_in_config_and_on_the_command_line(project):
+    (project / "common.inc").write_text("#define K 2.0\n")
+    (project / "shaders" / "up.cg").write_text('#include "../common.inc"\n'
+                                               "float4 main(float4 c : COLOR) : COLOR { return c * K; }\n")
+    opts = ["--format", "json", "--no-validate", "-t", "330"]
+    doc = json.loads(run(opts + ["shaders/up.cg"], project).output)
+    assert doc["ok"]          # no root: found beside the including file's folder, as cgc finds it
+    (project / "cg2glsl.toml").write_text('include-root = "shaders"\n')
+    r = run(opts + ["shaders/up.cg"], project)
+    assert r.exit_code == 1 and "resolves outside the include root" in r.output
+    r = run(opts + ["--include-root", ".", "shaders/up.cg"], project)
+    assert r.exit_code == 0, r.output
+
+
 def test_bad_config_is_a_usage_error(project):
     (project / "cg2glsl.toml").write_text('targets = ["330"]\ntargetz = 1\n')
     r = run([], project)

@@ -85,26 +85,26 @@ def test_include_cycle_stops_with_depth_message(tmp_path):
     assert f"nested more than {MAX_INCLUDE_DEPTH} levels deep" in msgs and "include cycle" in msgs
 
 
-def test_include_outside_the_source_folder_is_refused(tmp_path):
+def test_include_outside_the_include_root_is_refused(tmp_path):
     secret = tmp_path / "secret.cg"
     secret.write_text("float4 leaked;\n")
     src = tmp_path / "src"
     src.mkdir()
     main = src / "main.cg"
     main.write_text('#include "../secret.cg"\n' + FRAG.format(body="return c;"))
-    r = _translate(main.read_text(), str(main))
+    r = _translate(main.read_text(), str(main), include_root=str(src))
     assert not r.ok
-    assert any('cannot open include file "../secret.cg"' in d.message for d in _errors(r))
-    # an -I folder makes it reachable
-    ok = _translate(main.read_text(), str(main), include_dirs=[str(tmp_path)])
-    assert ok.ok, [d.message for d in ok.diagnostics]
+    assert any('"../secret.cg" resolves outside the include root' in d.message for d in _errors(r))
+    # an -I folder does not widen the root
+    r = _translate(main.read_text(), str(main), include_dirs=[str(tmp_path)], include_root=str(src))
+    assert not r.ok
 
 
-def test_absolute_include_outside_is_refused(tmp_path):
+def test_absolute_include_outside_the_root_is_refused(tmp_path):
     main = tmp_path / "main.cg"
     main.write_text('#include "/etc/passwd"\n' + FRAG.format(body="return c;"))
-    r = _translate(main.read_text(), str(main))
-    assert any("/etc/passwd" in d.message and "cannot open include" in d.message for d in _errors(r))
+    r = _translate(main.read_text(), str(main), include_root=str(tmp_path))
+    assert any("/etc/passwd" in d.message and "outside the include root" in d.message for d in _errors(r))
 
 
 def test_expansion_budget_stops_a_wide_macro(monkeypatch):

@@ -71,8 +71,9 @@ def test_position_inside_include(tmp_path):
     src = '#include "lib.cgh"\nfloat4 main() : COLOR { return helper(1); }\n'
     r = Source(src, str(tmp_path / "main.cg")).translate("main")
     out = lines_of(r)
-    assert out[0].endswith("lib.cgh:4:14: error: undeclared identifier 'missing'")
-    assert out[1] == "    4 |   return x + missing;"
+    assert out[0] == f"In file included from {tmp_path / 'main.cg'}:1:"
+    assert out[1].endswith("lib.cgh:4:14: error: undeclared identifier 'missing'")
+    assert out[2] == "    4 |   return x + missing;"
 
 
 def test_position_after_multiline_macro_and_comment():

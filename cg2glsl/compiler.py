@@ -65,12 +65,15 @@ class Source:
         return self.pre.line_map if self.pre else None
 
     def translate(self, entry: str, *, stage: str | None = None, target: str = "330",
-                  max_errors: int = 20) -> Result:
-        return self.translate_targets(entry, [target], stage=stage, max_errors=max_errors)[0]
+                  max_errors: int = 20, naming=None) -> Result:
+        return self.translate_targets(entry, [target], stage=stage, max_errors=max_errors, naming=naming)[0]
 
     def translate_targets(self, entry: str, targets: list[str], *, stage: str | None = None,
-                          max_errors: int = 20) -> list[Result]:
-        """Parse and check once, then write each target."""
+                          max_errors: int = 20, naming=None) -> list[Result]:
+        """Parse and check once, then write each target.
+
+        `naming`: an interface naming profile (glsl.retroarch.RetroArchNaming) that renames the
+        entry point's interface for a host; it lowers the checked program once, before writing."""
         results = [Result(self.path, entry, t, line_map=self.line_map) for t in targets]
         if self.pre is None or any(d.is_error for d in self.pre_diags):
             for r in results:
@@ -78,7 +81,7 @@ class Source:
             return results
         from .glsl import targets as tg
         for r in results:
-            if r.target not in tg.TARGETS:
+            if r.target not in tg.TARGETS and not (naming is not None and r.target == naming.target.name):
                 r.diagnostics = [Diagnostic(Severity.ERROR, f"unknown target '{r.target}' "
                                             f"(choose from {', '.join(tg.TARGETS)})", code="usage")]
         sink = Sink(max_errors)
@@ -90,6 +93,8 @@ class Source:
             module = parse(self.pre.text, sink)
             if module is not None and not sink.has_errors:
                 prog = analyze(module, entry, stage, sink)
+            if prog is not None and naming is not None and not sink.has_errors:
+                naming.lower(prog, lambda span, msg: sink.warning(span, msg, code="host"))
         except TooManyErrors:
             sink.items.append(Diagnostic(Severity.ERROR, f"too many errors ({max_errors}); stopping",
                                          code="limit", file=self.path))
@@ -106,16 +111,17 @@ class Source:
             if prog is None or any(d.is_error for d in front):
                 continue
             r.stage = prog.stage
-            self._write(prog, r, max_errors)
+            self._write(prog, r, max_errors, naming)
         return results
 
-    def _write(self, prog, r: Result, max_errors: int):
+    def _write(self, prog, r: Result, max_errors: int, naming=None):
         from .glsl import targets as tg
         from .glsl.writer import Unsupported, Writer
         sink = Sink(max_errors)
         try:
-            out = Writer(prog, tg.get(r.target), sink, self.pre.comments, self.pre.header_comments,
-                         self.pre.line_map).write()
+            target = naming.target if naming is not None and r.target == naming.target.name else tg.get(r.target)
+            out = Writer(prog, target, sink, self.pre.comments, self.pre.header_comments,
+                         self.pre.line_map, naming=naming).write()
         except (Unsupported, TooManyErrors):
             out = None
         except RecursionError:

@@ -44,9 +44,11 @@ class Interface:
     # ---- planning (before names are assigned)
     def plan(self):
         entry = self.prog.entry
+        naming = self.w.naming
         for p in entry.params:
             if p.kind == "uniform":
-                self.uniforms.append(p)
+                if naming is None or naming.keeps_uniform(p):
+                    self.uniforms.append(p)
             elif p.direction == "in":
                 self.collect(p, self.inputs, "in")
             elif p.direction == "out":
@@ -113,6 +115,7 @@ class Interface:
 
     def bind_inputs(self):
         used_locations = {}
+        self.attribute_names: set[str] = set()
         for s in self.inputs:
             if self.stage == "vertex":
                 loc = S.ATTRIBUTE_LOCATIONS.get(s.semantic)
@@ -128,6 +131,8 @@ class Interface:
                 # without layout(location) (GLSL 1.x) the host binds by name: no number to report
                 s.kind, s.location = "attribute", loc if self.w.target.layout_locations else None
                 s.glsl = s.path.replace(".", "_").replace("[", "_").replace("]", "")
+                if self.w.naming is not None:
+                    s.glsl = self.w.naming.attribute(s, self.attribute_names) or s.glsl
                 s.glsl_type = self.w.type_name(s.type.with_base("float"), False)
             else:
                 if s.semantic == "POSITION":
@@ -198,7 +203,7 @@ class Interface:
 
     def reserved_names(self) -> set[str]:
         names = {s.glsl for s in self.inputs + self.outputs if s.kind in ("attribute",)}
-        return names | {"main"}
+        return names | {"main"} | (self.w.naming.reserved if self.w.naming is not None else set())
 
     def name_uniforms(self):
         """Uniform parameters of the entry keep their Cg names (binding by name)."""

@@ -9,3 +9,4 @@ distinct pass program into RetroArch's one-file GLSL format (both stages
 under `#if defined(VERTEX)` / `#elif defined(FRAGMENT)`).
 """
 from .model import Pass, Preset, PresetError, Texture, parse_cgp, write_preset_text  # noqa: F401
+from .convert import Conversion, PassFile, convert, translate_pass, validate_pass_files  # noqa: F401

@@ -1,0 +1,277 @@
+"""RetroArch's interface for a shader pass: Cg names -> RetroArch's GLSL names.
+
+RetroArch's Cg driver finds a pass's inputs by Cg name (`IN.video_size`,
+`ORIG.texture`, `PASS2.tex_coord`, `modelViewProj`, a look-up texture's id)
+or by semantic (POSITION, TEXCOORD0, COLOR, TEXCOORD1); its GLSL driver
+finds the same values under other names (`InputSize`, `OrigTexture`,
+`Pass2TexCoord`, `MVPMatrix`, the id again). Both maps are tables below
+(RetroArch's gfx/drivers_shader/shader_gl_cg.c and shader_glsl.c).
+
+`RetroArchNaming` is the naming profile the writer's interface consults:
+before writing, `lower()` rewrites uses of the Cg names into uses of
+synthetic uniforms with RetroArch's names (`IN.frame_count` becomes
+`float(FrameCount)`: RetroArch sets FrameCount with glUniform1i), and the
+interface names vertex attributes with `attribute()`. The user's code keeps
+its own names everywhere else.
+"""
+from __future__ import annotations
+
+import dataclasses
+import re
+
+from ..sema.symbols import VarSym
+from ..sema.types import Numeric, Sampler, StructType
+from ..source import Span
+from ..syntax import ast
+
+# Cg struct variable -> prefix of its RetroArch GLSL names (texture, video_size, texture_size, tex_coord)
+FRAME_PREFIXES = [
+    (re.compile(r"^IN$"), lambda m: ""),
+    (re.compile(r"^ORIG$"), lambda m: "Orig"),
+    (re.compile(r"^FEEDBACK$"), lambda m: "Feedback"),
+    (re.compile(r"^PREV$"), lambda m: "Prev"),
+    (re.compile(r"^PREV([1-6])$"), lambda m: f"Prev{m.group(1)}"),
+    (re.compile(r"^PASS(\d+)$"), lambda m: f"Pass{m.group(1)}"),
+    (re.compile(r"^PASSPREV(\d+)$"), lambda m: f"PassPrev{m.group(1)}"),
+]
+FRAME_MEMBERS = {"texture": "Texture", "video_size": "InputSize", "texture_size": "TextureSize"}
+# members a struct must consist of to be read as a pass alias (`uniform input ORIG_LINEARIZED`)
+FRAME_SHAPE = {"texture", "video_size", "texture_size", "tex_coord", "output_size"}
+
+# IN's other members: (GLSL name, GLSL-side Cg type); int ones are set with glUniform1i
+IN_MEMBERS = {
+    "output_size": ("OutputSize", Numeric("float", 2)),
+    "frame_count": ("FrameCount", Numeric("int")),
+    "frame_direction": ("FrameDirection", Numeric("int")),
+}
+MVP_NAMES = ("modelViewProj",)          # top-level uniform; IN.mvp_matrix too
+MVP = "MVPMatrix"
+
+# vertex inputs: by Cg name first (the driver's cgGetNamedParameter), then by semantic
+ATTRIBUTES_BY_PATH = {"IN.vertex_coord": "VertexCoord", "IN.tex_coord": "TexCoord",
+                      "IN.lut_tex_coord": "LUTTexCoord", "IN.color": "COLOR"}
+ATTRIBUTES_BY_SEMANTIC = {"POSITION": "VertexCoord", "TEXCOORD0": "TexCoord", "COLOR0": "COLOR",
+                          "TEXCOORD1": "LUTTexCoord"}
+
+INPUT_TEXTURE = "Texture"               # the pass input: texture unit 0
+
+
+def frame_prefix(name: str, t) -> str | None:
+    for rx, fn in FRAME_PREFIXES:
+        m = rx.match(name)
+        if m:
+            return fn(m)
+    if isinstance(t, StructType) and t.fields and {f.name for f in t.fields} <= FRAME_SHAPE \
+            and any(f.name in FRAME_MEMBERS for f in t.fields):
+        return name                     # a pass alias: RetroArch uses the alias as the prefix
+    return None
+
+
+def _is_vec2(t) -> bool:
+    return isinstance(t, Numeric) and t.is_float and t.rows == 2 and not t.cols
+
+
+class RetroArchNaming:
+    """The naming profile for one translation (one stage of one pass)."""
+
+    def __init__(self):
+        self.synthetic: dict[str, VarSym] = {}
+        self.dropped: set[int] = set()        # ids of uniform symbols fully replaced
+        self.reserved: set[str] = {INPUT_TEXTURE, MVP, "FragColor", "PARAMETER_UNIFORM"} | {
+            n for n, _ in IN_MEMBERS.values()}
+        self.notes: list[tuple] = []          # (span, message) warnings for the caller's sink
+
+    # ---- the interface's questions
+    def keeps_uniform(self, sym) -> bool:
+        return id(sym) not in self.dropped
+
+    def attribute(self, slot, taken: set[str]) -> str | None:
+        name = None
+        path = slot.path
+        head, _, member = path.partition(".")
+        if head != "IN" and member == "tex_coord":
+            p = frame_prefix(head, getattr(slot.sym, "type", None) if slot.sym else None)
+            if p is not None:
+                name = p + "TexCoord"
+        if name is None:
+            name = ATTRIBUTES_BY_SEMANTIC.get(slot.semantic) or ATTRIBUTES_BY_PATH.get(path)
+        if name is None or name in taken:
+            return None
+        taken.add(name)
+        return name
+
+    # ---- lowering: Cg names -> RetroArch's uniforms
+    def uniform(self, name: str, t) -> VarSym:
+        s = self.synthetic.get(name)
+        if s is None:
+            s = VarSym(name, t, "uniform", used=True)
+            s.glsl = name
+            self.synthetic[name] = s
+            self.reserved.add(name)
+        return s
+
+    def lower(self, prog, warn) -> None:
+        entry = prog.entry
+        uniforms = [p for p in entry.params if p.kind == "uniform"] + [g for g in prog.globals if g.kind == "uniform"]
+        input_tex = self._input_sampler(uniforms)
+        for u in uniforms:
+            if isinstance(u.type, Sampler) and u is input_tex:
+                u.glsl = INPUT_TEXTURE
+        structs = {id(u): u for u in uniforms if isinstance(u.type, StructType)}
+        mvps = {id(u): u for u in uniforms if u.name in MVP_NAMES and _is_mat4(u.type)}
+        remaining: dict[int, int] = {}
+
+        def member(e):
+            if isinstance(e, ast.Member) and isinstance(e.base, ast.Name) and id(e.base.symbol) in structs:
+                rep = self._leaf(e.base.symbol, e.name, e.ty)
+                if rep is not None:
+                    return dataclasses.replace(rep, span=e.span) if hasattr(rep, "span") else rep
+            if isinstance(e, ast.Call) and isinstance(e.target, tuple) and e.target[0] == "mul":
+                rep = self._mul(e, mvps, structs)
+                if rep is not None:
+                    return rep
+            return e
+
+        for root in _roots(prog):
+            _rewrite(root, member)
+        # whole uses left: a sampler-free struct whose every member has a RetroArch name is rebuilt
+        for root in _roots(prog):
+            _rewrite(root, lambda e: self._whole(e, structs))
+        for root in _roots(prog):
+            _count(root, remaining)
+        for u in list(structs.values()) + list(mvps.values()):
+            if remaining.get(id(u), 0) == 0:
+                self.dropped.add(id(u))
+            elif id(u) in mvps:
+                warn(u.span, f"'{u.name}' is used other than as mul({u.name}, v): it stays a uniform of its own, "
+                     f"which RetroArch does not set (it sets {MVP})")
+            else:
+                unmapped = [f.name for f in u.type.fields if self._leaf(u, f.name, f.type) is None]
+                why = (f"members {', '.join(unmapped)} have no RetroArch GLSL name" if unmapped else
+                       "it is used whole and holds a sampler")
+                warn(u.span, f"uniform '{u.name}' stays a struct uniform ({why}); RetroArch does not set it")
+        prog.globals[:0] = [s for s in self.synthetic.values()]
+        prog.globals[:] = [g for g in prog.globals if id(g) not in self.dropped]
+
+    def _input_sampler(self, uniforms):
+        """The sampler RetroArch binds the pass input to (unit 0): IN.texture, else TEXUNIT0, else the first."""
+        top = [u for u in uniforms if isinstance(u.type, Sampler)]
+        for u in top:
+            sem = u.semantic.name.upper() if u.semantic is not None else ""
+            if sem in ("TEXUNIT0", "TEX0") or (u.semantic is not None and (u.semantic.argument or "").lower() == "s0"):
+                return u
+        if any(u.name == "IN" and isinstance(u.type, StructType) and u.type.field("texture") for u in uniforms):
+            return None
+        return top[0] if top else None
+
+    def _leaf(self, u, name, ty):
+        """The replacement of `u.name` (a struct uniform's member), or None when RetroArch has no name for it."""
+        prefix = frame_prefix(u.name, u.type)
+        if prefix is None:
+            return None
+        span = Span(0, 0)
+        if u.name == "IN" and name == "mvp_matrix" and _is_mat4(ty):
+            return None                   # only through mul(), like modelViewProj
+        if u.name == "IN" and name in IN_MEMBERS:
+            glsl, gt = IN_MEMBERS[name]
+            if not (isinstance(ty, Numeric) and not ty.cols and (ty.rows == gt.rows or gt.rows == 0 and ty.rows == 0)):
+                return None
+            s = self.uniform(glsl, gt)
+            n = ast.Name(span, glsl, ty=gt, symbol=s)
+            return n if gt == ty else ast.Convert(span, n, ty=ty)
+        if name not in FRAME_MEMBERS:
+            return None
+        glsl = prefix + FRAME_MEMBERS[name]
+        if name == "texture":
+            if not isinstance(ty, Sampler):
+                return None
+            return ast.Name(span, glsl, ty=ty, symbol=self.uniform(glsl, ty))
+        if not _is_vec2(ty):
+            return None
+        gt = Numeric("float", 2)
+        n = ast.Name(span, glsl, ty=gt, symbol=self.uniform(glsl, gt))
+        return n if ty == gt else ast.Convert(span, n, ty=ty)
+
+    def _mul(self, e, mvps, structs):
+        """mul(modelViewProj, v) -> mul(v, MVPMatrix): GLSL's MVPMatrix is Cg's matrix transposed."""
+        a, b = e.args
+        def is_mvp(x):
+            if isinstance(x, ast.Name) and id(x.symbol) in mvps:
+                return True
+            return (isinstance(x, ast.Member) and x.name == "mvp_matrix" and isinstance(x.base, ast.Name)
+                    and id(x.base.symbol) in structs and x.base.symbol.name == "IN" and _is_mat4(x.ty))
+        if e.target[1] == ("matrix", "vector") and is_mvp(a):
+            m = ast.Name(a.span, MVP, ty=a.ty, symbol=self.uniform(MVP, a.ty))
+            return dataclasses.replace(e, args=[b, m], target=("mul", ("vector", "matrix")))
+        if e.target[1] == ("vector", "matrix") and is_mvp(b):
+            m = ast.Name(b.span, MVP, ty=b.ty, symbol=self.uniform(MVP, b.ty))
+            return dataclasses.replace(e, args=[m, a], target=("mul", ("matrix", "vector")))
+        return None
+
+    def _whole(self, e, structs):
+        if isinstance(e, ast.Name) and id(e.symbol) in structs:
+            u = e.symbol
+            if any(isinstance(f.type, Sampler) for f in u.type.fields):
+                return e
+            leaves = [self._leaf(u, f.name, f.type) for f in u.type.fields]
+            if all(x is not None for x in leaves):
+                return ast.Construct(e.span, ast.TypeRef(u.type.name, e.span), leaves, ty=u.type)
+        return e
+
+
+def _is_mat4(t) -> bool:
+    return isinstance(t, Numeric) and t.rows == 4 and t.cols == 4
+
+
+def _roots(prog):
+    for f in prog.functions:
+        if f.decl is not None and getattr(f.decl, "body", None) is not None:
+            yield f.decl.body
+    for g in prog.globals:
+        d = g.decl
+        if d is not None and getattr(d, "init", None) is not None:
+            yield d
+
+
+def _children(node):
+    for f in dataclasses.fields(node):
+        if f.name in ("ty", "symbol", "target", "span", "name_span", "op_span", "type"):
+            continue
+        yield f.name, getattr(node, f.name)
+
+
+def _rewrite(node, fn):
+    """Rewrite every expression below `node` bottom-up with fn (which returns the node or a replacement)."""
+    for name, v in _children(node):
+        if isinstance(v, (ast.Expr, ast.Stmt, ast.VarDecl)):
+            _rewrite(v, fn)
+            if isinstance(v, ast.Expr):
+                setattr(node, name, fn(v))
+        elif isinstance(v, list):
+            for i, x in enumerate(v):
+                if isinstance(x, (ast.Expr, ast.Stmt, ast.VarDecl)):
+                    _rewrite(x, fn)
+                    if isinstance(x, ast.Expr):
+                        v[i] = fn(x)
+
+
+def _count(node, counts):
+    for _name, v in _children(node):
+        items = v if isinstance(v, list) else [v]
+        for x in items:
+            if isinstance(x, ast.Name):
+                counts[id(x.symbol)] = counts.get(id(x.symbol), 0) + 1
+            if isinstance(x, (ast.Expr, ast.Stmt, ast.VarDecl)):
+                _count(x, counts)
+
+
+def _portable_target():
+    """What the writer writes for a pass that must compile under whatever #version RetroArch prepends:
+    the GLSL ES 1.00 feature set (a subset of 1.10's), legacy spellings that passfile.py turns into
+    COMPAT_ macros, and no precision qualifiers (the pass file sets default precisions for ES)."""
+    from .targets import GLSL100ES
+    return dataclasses.replace(GLSL100ES, name="retroarch", precision=False)
+
+
+TARGET = _portable_target()
+RetroArchNaming.target = TARGET

@@ -81,7 +81,7 @@ def _read_source(path: str) -> str:
 
 class _Group(click.Group):
     # Commands imported only when used, so `translate` does not pay for `check`'s imports.
-    LAZY = {"check": ("cg2glsl.check", "check")}
+    LAZY = {"check": ("cg2glsl.check", "check"), "preset": ("cg2glsl.preset.command", "preset")}
 
     def list_commands(self, ctx):
         return sorted(set(super().list_commands(ctx)) | set(self.LAZY))

@@ -152,6 +152,9 @@ class RetroArchNaming:
                 warn(u.span, f"uniform '{u.name}' stays a struct uniform ({why}); RetroArch does not set it")
         prog.globals[:0] = [s for s in self.synthetic.values()]
         prog.globals[:] = [g for g in prog.globals if id(g) not in self.dropped]
+        # a struct only the replaced uniforms had (`struct input`) is not written
+        used = _used_structs(prog, self.dropped)
+        prog.structs[:] = [st for st in prog.structs if st in used]
 
     def _input_sampler(self, uniforms):
         """The sampler RetroArch binds the pass input to (unit 0): IN.texture, else TEXUNIT0, else the first."""
@@ -221,6 +224,39 @@ class RetroArchNaming:
 
 def _is_mat4(t) -> bool:
     return isinstance(t, Numeric) and t.rows == 4 and t.cols == 4
+
+
+def _used_structs(prog, dropped) -> set:
+    seen: set = set()
+
+    def add(t):
+        while hasattr(t, "elem"):
+            t = t.elem
+        if isinstance(t, StructType) and t not in seen:
+            seen.add(t)
+            for f in t.fields:
+                add(f.type)
+
+    for f in prog.functions:
+        add(f.ret)
+        for p in f.params:
+            if id(p) not in dropped:
+                add(p.type)
+    for g in prog.globals:
+        add(g.type)
+
+    def walk(node):
+        for _name, v in _children(node):
+            for x in (v if isinstance(v, list) else [v]):
+                if isinstance(x, (ast.Expr, ast.Stmt, ast.VarDecl)):
+                    add(getattr(x, "ty", None))
+                    sym = getattr(x, "symbol", None)
+                    if sym is not None and hasattr(sym, "type"):
+                        add(sym.type)
+                    walk(x)
+    for root in _roots(prog):
+        walk(root)
+    return seen
 
 
 def _roots(prog):

@@ -114,14 +114,15 @@ class RetroArchNaming:
         entry = prog.entry
         uniforms = [p for p in entry.params if p.kind == "uniform"] + [g for g in prog.globals if g.kind == "uniform"]
         input_tex = self._input_sampler(uniforms)
-        for u in uniforms:
-            if isinstance(u.type, Sampler) and u is input_tex:
-                u.glsl = INPUT_TEXTURE
+        tops = {id(input_tex): input_tex} if input_tex is not None else {}
         structs = {id(u): u for u in uniforms if isinstance(u.type, StructType)}
         mvps = {id(u): u for u in uniforms if u.name in MVP_NAMES and _is_mat4(u.type)}
         remaining: dict[int, int] = {}
 
         def member(e):
+            if isinstance(e, ast.Name) and id(e.symbol) in tops:
+                # the pass input, however the program names it (IN.texture may name it too)
+                return ast.Name(e.span, INPUT_TEXTURE, ty=e.ty, symbol=self.uniform(INPUT_TEXTURE, e.ty))
             if isinstance(e, ast.Member) and isinstance(e.base, ast.Name) and id(e.base.symbol) in structs:
                 rep = self._leaf(e.base.symbol, e.name, e.ty)
                 if rep is not None:
@@ -139,6 +140,9 @@ class RetroArchNaming:
             _rewrite(root, lambda e: self._whole(e, structs))
         for root in _roots(prog):
             _count(root, remaining)
+        for u in tops.values():
+            if remaining.get(id(u), 0) == 0:
+                self.dropped.add(id(u))
         for u in list(structs.values()) + list(mvps.values()):
             if remaining.get(id(u), 0) == 0:
                 self.dropped.add(id(u))

@@ -1,0 +1,97 @@
+"""Corpus: every RetroArch preset of ../shared/corpora/libretro-dev, converted.
+
+Read in place (never copied into this repository); skipped where absent.
+Presets are split into chunks so xdist spreads them; within a chunk each
+distinct pass program is translated once and all stages x headers go through
+one glslangValidator process. Checked for every preset:
+  - it parses;
+  - every pass program that translates compiles, each stage, under each
+    `#version` header RetroArch may prepend (a failure is a cg2glsl bug);
+  - a preset whose passes all translate converts, and its .glslp parses back
+    to the same settings;
+  - a pass that does not translate is classified with cgc (the oracle):
+    cgc compiles it (a gap in cg2glsl, counted and listed) or not (broken
+    upstream).
+The counts print with `-rP` (and go to build/presets/convert-chunk-N.txt).
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+from cg2glsl.compare import cgc as cgcmod
+from cg2glsl.preset import convert, parse_cgp, translate_pass, validate_pass_files
+
+from conftest import needs_glslang
+
+CORPUS = Path(os.environ.get("CG2GLSL_LIBRETRO", Path(__file__).resolve().parents[2].parent / "shared" / "corpora"
+                             / "libretro-dev"))
+if not CORPUS.is_dir():
+    CORPUS = Path("/work/shared/corpora/libretro-dev")
+CHUNKS = 8
+PRESETS = sorted(str(p) for p in CORPUS.rglob("*.cgp")) if CORPUS.is_dir() else []
+
+pytestmark = [pytest.mark.corpus,
+              pytest.mark.skipif(not PRESETS, reason=f"libretro corpus not found at {CORPUS}")]
+
+
+def cgc_compiles(path: str) -> bool:
+    if cgcmod.cgc_path() is None:
+        return False
+    return all(cgcmod.run_cgc(path, entry, stage, defines=["PARAMETER_UNIFORM"], version="").ok
+               for entry, stage in (("main_vertex", "vertex"), ("main_fragment", "fragment")))
+
+
+@needs_glslang
+@pytest.mark.parametrize("chunk", range(CHUNKS))
+def test_presets_convert(chunk, tmp_path):
+    presets = PRESETS[chunk::CHUNKS]
+    parsed = [parse_cgp(p, root=str(CORPUS)) for p in presets]     # every preset parses
+    cache = {}
+    for pre in parsed:
+        for p in pre.passes:
+            key = (os.path.realpath(p.path), "retroarch", tuple(pre.aliases))
+            if key not in cache:
+                cache[key] = translate_pass(p.path, aliases=pre.aliases)
+    translated = [pf for pf in cache.values() if pf.ok]
+    validate_pass_files(translated)
+    rejected = [(pf.source, d.message) for pf in translated for d in pf.diagnostics if d.code == "internal"]
+    assert not rejected, rejected
+    internal = [(pf.source, d.message) for pf in cache.values() for d in pf.diagnostics
+                if d.is_error and "internal compiler error" in d.message]
+    assert not internal, internal
+
+    converted, gaps, upstream = 0, [], 0
+    cgc_ok: dict[str, bool] = {}
+    for pre in parsed:
+        passes = [cache[(os.path.realpath(p.path), "retroarch", tuple(pre.aliases))] for p in pre.passes]
+        if all(pf.ok for pf in passes):
+            out = tmp_path / str(len(os.listdir(tmp_path)))
+            conv = convert(pre, str(out), base=str(CORPUS), cache=cache)
+            assert conv.ok, (pre.path, [d.message for d in conv.diagnostics])
+            back = parse_cgp(conv.glslp).settings()
+            want = pre.settings()
+            for p in want["passes"]:
+                p["shader"] = os.path.splitext(p["shader"])[0] + ".glsl"
+            assert back == want, pre.path
+            converted += 1
+            continue
+        failing = [pf for pf in passes if not pf.ok]
+        for pf in failing:
+            if pf.source not in cgc_ok:
+                cgc_ok[pf.source] = cgc_compiles(pf.source)
+        if all(cgc_ok[pf.source] for pf in failing):
+            first = next(d.message for d in failing[0].diagnostics if d.is_error)
+            gaps.append(f"{os.path.relpath(pre.path, CORPUS)}: {os.path.relpath(failing[0].source, CORPUS)}: {first}")
+        else:
+            upstream += 1
+    lines = [f"chunk {chunk}: {converted} of {len(presets)} presets converted; "
+             f"{len(translated)} of {len(cache)} pass programs translated, every stage valid under 4 headers; "
+             f"{len(gaps)} presets cgc compiles but cg2glsl does not yet; {upstream} broken upstream (cgc fails too)"]
+    lines += [f"  gap: {g}" for g in gaps]
+    report = Path("build/presets")
+    report.mkdir(parents=True, exist_ok=True)
+    (report / f"convert-chunk-{chunk}.txt").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))

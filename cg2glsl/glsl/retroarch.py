@@ -16,9 +16,10 @@ its own names everywhere else.
 """
 from __future__ import annotations
 
-import dataclasses
+import copy
 import re
 
+from ..records import fields as record_fields
 from ..sema.symbols import VarSym
 from ..sema.types import Numeric, Sampler, StructType
 from ..source import Span
@@ -54,6 +55,8 @@ ATTRIBUTES_BY_SEMANTIC = {"POSITION": "VertexCoord", "TEXCOORD0": "TexCoord", "C
                           "TEXCOORD1": "LUTTexCoord"}
 
 INPUT_TEXTURE = "Texture"               # the pass input: texture unit 0
+# declaration order of RetroArch's uniforms (as its converted shaders have them); the rest follow in use order
+ORDER = (MVP, "FrameDirection", "FrameCount", "OutputSize", "TextureSize", "InputSize", INPUT_TEXTURE)
 
 
 def frame_prefix(name: str, t) -> str | None:
@@ -126,7 +129,7 @@ class RetroArchNaming:
             if isinstance(e, ast.Member) and isinstance(e.base, ast.Name) and id(e.base.symbol) in structs:
                 rep = self._leaf(e.base.symbol, e.name, e.ty)
                 if rep is not None:
-                    return dataclasses.replace(rep, span=e.span) if hasattr(rep, "span") else rep
+                    return _replace(rep, span=e.span)
             if isinstance(e, ast.Call) and isinstance(e.target, tuple) and e.target[0] == "mul":
                 rep = self._mul(e, mvps, structs)
                 if rep is not None:
@@ -154,7 +157,9 @@ class RetroArchNaming:
                 why = (f"members {', '.join(unmapped)} have no RetroArch GLSL name" if unmapped else
                        "it is used whole and holds a sampler")
                 warn(u.span, f"uniform '{u.name}' stays a struct uniform ({why}); RetroArch does not set it")
-        prog.globals[:0] = [s for s in self.synthetic.values()]
+        first = {n: i for i, n in enumerate(ORDER)}
+        synth = sorted(self.synthetic.values(), key=lambda s: first.get(s.name, len(ORDER)))   # stable
+        prog.globals[:0] = synth
         prog.globals[:] = [g for g in prog.globals if id(g) not in self.dropped]
         # a struct only the replaced uniforms had (`struct input`) is not written
         used = _used_structs(prog, self.dropped)
@@ -209,10 +214,10 @@ class RetroArchNaming:
                     and id(x.base.symbol) in structs and x.base.symbol.name == "IN" and _is_mat4(x.ty))
         if e.target[1] == ("matrix", "vector") and is_mvp(a):
             m = ast.Name(a.span, MVP, ty=a.ty, symbol=self.uniform(MVP, a.ty))
-            return dataclasses.replace(e, args=[b, m], target=("mul", ("vector", "matrix")))
+            return _replace(e, args=[b, m], target=("mul", ("vector", "matrix")))
         if e.target[1] == ("vector", "matrix") and is_mvp(b):
             m = ast.Name(b.span, MVP, ty=b.ty, symbol=self.uniform(MVP, b.ty))
-            return dataclasses.replace(e, args=[m, a], target=("mul", ("matrix", "vector")))
+            return _replace(e, args=[m, a], target=("mul", ("matrix", "vector")))
         return None
 
     def _whole(self, e, structs):
@@ -273,11 +278,18 @@ def _roots(prog):
             yield d
 
 
+def _replace(node, **changes):
+    new = copy.copy(node)
+    for k, v in changes.items():
+        setattr(new, k, v)
+    return new
+
+
 def _children(node):
-    for f in dataclasses.fields(node):
-        if f.name in ("ty", "symbol", "target", "span", "name_span", "op_span", "type"):
+    for name in record_fields(node):
+        if name in ("ty", "symbol", "target", "span", "name_span", "op_span", "type"):
             continue
-        yield f.name, getattr(node, f.name)
+        yield name, getattr(node, name)
 
 
 def _rewrite(node, fn):
@@ -310,7 +322,10 @@ def _portable_target():
     the GLSL ES 1.00 feature set (a subset of 1.10's), legacy spellings that passfile.py turns into
     COMPAT_ macros, and no precision qualifiers (the pass file sets default precisions for ES)."""
     from .targets import GLSL100ES
-    return dataclasses.replace(GLSL100ES, name="retroarch", precision=False)
+    t = copy.copy(GLSL100ES)
+    object.__setattr__(t, "name", "retroarch")       # Target is frozen: a copy with two facts changed
+    object.__setattr__(t, "precision", False)
+    return t
 
 
 TARGET = _portable_target()

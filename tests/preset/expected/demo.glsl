@@ -87,13 +87,13 @@ uniform COMPAT_PRECISION float MIX;
 #define MIX 0.25
 #endif
 
-uniform sampler2D Texture;
 uniform sampler2D MASK;
-uniform sampler2D OrigTexture;
-uniform vec2 OrigTextureSize;
-uniform vec2 TextureSize;
 uniform int FrameCount;
 uniform vec2 OutputSize;
+uniform vec2 TextureSize;
+uniform sampler2D Texture;
+uniform sampler2D OrigTexture;
+uniform vec2 OrigTextureSize;
 
 COMPAT_VARYING vec4 cg_TexCoord0;  // TEXCOORD0
 

@@ -77,7 +77,8 @@ def _is_vec2(t) -> bool:
 class RetroArchNaming:
     """The naming profile for one translation (one stage of one pass)."""
 
-    def __init__(self):
+    def __init__(self, luts=()):
+        self.luts = set(luts)                 # the preset's look-up texture ids: samplers bound by name
         self.synthetic: dict[str, VarSym] = {}
         self.dropped: set[int] = set()        # ids of uniform symbols fully replaced
         self.reserved: set[str] = {INPUT_TEXTURE, MVP, "FragColor", "PARAMETER_UNIFORM"} | {
@@ -136,6 +137,7 @@ class RetroArchNaming:
                     return rep
             return e
 
+        _inline_sampler_locals(prog)
         for root in _roots(prog):
             _rewrite(root, member)
         # whole uses left: a sampler-free struct whose every member has a RetroArch name is rebuilt
@@ -166,8 +168,9 @@ class RetroArchNaming:
         prog.structs[:] = [st for st in prog.structs if st in used]
 
     def _input_sampler(self, uniforms):
-        """The sampler RetroArch binds the pass input to (unit 0): IN.texture, else TEXUNIT0, else the first."""
-        top = [u for u in uniforms if isinstance(u.type, Sampler)]
+        """The sampler RetroArch binds the pass input to (unit 0): IN.texture, else TEXUNIT0, else the first
+    that is not a look-up texture."""
+        top = [u for u in uniforms if isinstance(u.type, Sampler) and u.name not in self.luts]
         for u in top:
             sem = u.semantic.name.upper() if u.semantic is not None else ""
             if sem in ("TEXUNIT0", "TEX0") or (u.semantic is not None and (u.semantic.argument or "").lower() == "s0"):
@@ -233,6 +236,48 @@ class RetroArchNaming:
 
 def _is_mat4(t) -> bool:
     return isinstance(t, Numeric) and t.rows == 4 and t.cols == 4
+
+
+def _inline_sampler_locals(prog) -> None:
+    """`const sampler2D t = big ? tex_large : tex_small;` as a local: GLSL has no sampler variables, so
+    each use of `t` reads its initializer (a uniform or a struct member) instead."""
+    alias: dict[int, object] = {}
+
+    def collect(node):
+        for _name, v in _children(node):
+            for x in (v if isinstance(v, list) else [v]):
+                if isinstance(x, ast.Block):
+                    keep = []
+                    for st in x.body:
+                        if isinstance(st, ast.DeclStmt) and st.decls and all(
+                                isinstance(getattr(d.symbol, "type", None), Sampler) and d.init is not None
+                                and isinstance(d.init, (ast.Name, ast.Member)) for d in st.decls):
+                            for d in st.decls:
+                                alias[id(d.symbol)] = d.init
+                            continue
+                        keep.append(st)
+                    x.body[:] = keep
+                if isinstance(x, (ast.Expr, ast.Stmt, ast.VarDecl)):
+                    collect(x)
+
+    for f in prog.functions:
+        if f.decl is not None and getattr(f.decl, "body", None) is not None:
+            collect(_Holder(f.decl.body))
+    if alias:
+        def sub(e):
+            while isinstance(e, ast.Name) and id(e.symbol) in alias:
+                e = copy.copy(alias[id(e.symbol)])
+            return e
+        for root in _roots(prog):
+            _rewrite(root, sub)
+
+
+class _Holder:
+    """A parent for a function body, so the walkers see the body itself."""
+    __record_fields__ = ("body",)
+
+    def __init__(self, body):
+        self.body = body
 
 
 def _used_structs(prog, dropped) -> set:

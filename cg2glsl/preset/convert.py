@@ -64,8 +64,16 @@ def glsl_name(path: str) -> str:
     return root + ".glsl"
 
 
-def translate_pass(path: str, *, target: str = PORTABLE, aliases=()) -> PassFile:
-    """One Cg pass program -> the text of its RetroArch .glsl (not validated, not written)."""
+def pass_key(path, target, aliases, luts) -> tuple:
+    """What a pass's translation depends on: the program, the target, the preset's aliases and LUT ids."""
+    return (os.path.realpath(path), target, tuple(aliases), tuple(luts))
+
+
+def translate_pass(path: str, *, target: str = PORTABLE, aliases=(), luts=()) -> PassFile:
+    """One Cg pass program -> the text of its RetroArch .glsl (not validated, not written).
+
+    `aliases`: the preset's pass aliases (each defines NAME_ALIAS, as RetroArch does); `luts`: its
+    look-up texture ids (samplers of those names stay themselves, never the pass input)."""
     from ..compiler import Source
     from ..glsl.retroarch import RetroArchNaming
     from ..preprocess import MAX_SOURCE_BYTES
@@ -84,7 +92,7 @@ def translate_pass(path: str, *, target: str = PORTABLE, aliases=()) -> PassFile
     pfile.line_map = src.line_map
     stages = {}
     for entry, stage in ENTRIES:
-        r = src.translate(entry, stage=stage, target=target, naming=RetroArchNaming())
+        r = src.translate(entry, stage=stage, target=target, naming=RetroArchNaming(luts))
         pfile.diagnostics += [d for d in r.diagnostics if d not in pfile.diagnostics]
         if not r.ok:
             return pfile
@@ -204,10 +212,11 @@ def convert(pre: Preset, out_dir: str, *, target: str = PORTABLE, base: str | No
     conv = Conversion(pre, glslp)
     cache = {} if cache is None else cache
     aliases = tuple(pre.aliases)
+    luts = tuple(sorted(t.name for t in pre.textures))
     for p in pre.passes:
-        key = (os.path.realpath(p.path), target, aliases)
+        key = pass_key(p.path, target, aliases, luts)
         if key not in cache:
-            cache[key] = translate_pass(p.path, target=target, aliases=aliases)
+            cache[key] = translate_pass(p.path, target=target, aliases=aliases, luts=luts)
         conv.passes.append(cache[key])
     if validate:
         validate_pass_files(conv.passes)

@@ -23,6 +23,7 @@ import pytest
 
 from cg2glsl.compare import cgc as cgcmod
 from cg2glsl.preset import convert, parse_cgp, translate_pass, validate_pass_files
+from cg2glsl.preset.convert import pass_key
 
 from conftest import needs_glslang
 
@@ -35,6 +36,10 @@ PRESETS = sorted(str(p) for p in CORPUS.rglob("*.cgp")) if CORPUS.is_dir() else 
 
 pytestmark = [pytest.mark.corpus,
               pytest.mark.skipif(not PRESETS, reason=f"libretro corpus not found at {CORPUS}")]
+
+
+def luts(pre):
+    return tuple(sorted(t.name for t in pre.textures))
 
 
 def cgc_compiles(path: str) -> bool:
@@ -52,9 +57,9 @@ def test_presets_convert(chunk, tmp_path):
     cache = {}
     for pre in parsed:
         for p in pre.passes:
-            key = (os.path.realpath(p.path), "retroarch", tuple(pre.aliases))
+            key = pass_key(p.path, "retroarch", pre.aliases, luts(pre))
             if key not in cache:
-                cache[key] = translate_pass(p.path, aliases=pre.aliases)
+                cache[key] = translate_pass(p.path, aliases=pre.aliases, luts=luts(pre))
     translated = [pf for pf in cache.values() if pf.ok]
     validate_pass_files(translated)
     rejected = [(pf.source, d.message) for pf in translated for d in pf.diagnostics if d.code == "internal"]
@@ -66,7 +71,7 @@ def test_presets_convert(chunk, tmp_path):
     converted, gaps, upstream = 0, [], 0
     cgc_ok: dict[str, bool] = {}
     for pre in parsed:
-        passes = [cache[(os.path.realpath(p.path), "retroarch", tuple(pre.aliases))] for p in pre.passes]
+        passes = [cache[pass_key(p.path, "retroarch", pre.aliases, luts(pre))] for p in pre.passes]
         if all(pf.ok for pf in passes):
             out = tmp_path / str(len(os.listdir(tmp_path)))
             conv = convert(pre, str(out), base=str(CORPUS), cache=cache)

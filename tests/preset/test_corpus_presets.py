@@ -1,8 +1,8 @@
 """Corpus: every RetroArch preset of ../shared/corpora/libretro-dev, converted.
 
 Read in place (never copied into this repository); skipped where absent.
-Presets are split into chunks so xdist spreads them; within a chunk each
-distinct pass program is translated once and all stages x headers go through
+Presets are split into chunks so xdist spreads them (presets sharing a pass
+program in one chunk); within a chunk each distinct pass program is translated once and all stages x headers go through
 one glslangValidator process. Checked for every preset:
   - it parses;
   - every pass program that translates compiles, each stage, under each
@@ -34,12 +34,52 @@ if not CORPUS.is_dir():
 CHUNKS = 8
 PRESETS = sorted(str(p) for p in CORPUS.rglob("*.cgp")) if CORPUS.is_dir() else []
 
-pytestmark = [pytest.mark.corpus,
-              pytest.mark.skipif(not PRESETS, reason=f"libretro corpus not found at {CORPUS}")]
-
 
 def luts(pre):
     return tuple(sorted(t.name for t in pre.textures))
+
+
+def _chunks(paths: list[str], n: int) -> list[list[str]]:
+    """Presets that share a pass program go to one chunk, so each program is translated once: the
+    groups (connected by shared passes) are packed, largest first, into the chunk with least work."""
+    keys = []
+    for path in paths:
+        try:
+            pre = parse_cgp(path, check_files=False)
+            keys.append({pass_key(p.path, "retroarch", pre.aliases, luts(pre)) for p in pre.passes})
+        except Exception:                      # reported by the test itself
+            keys.append(set())
+    parent = list(range(len(paths)))
+
+    def find(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+    owner = {}
+    for i, ks in enumerate(keys):
+        for k in ks:
+            if k in owner:
+                parent[find(i)] = find(owner[k])
+            else:
+                owner[k] = i
+    groups: dict[int, list[int]] = {}
+    for i in range(len(paths)):
+        groups.setdefault(find(i), []).append(i)
+    work = lambda g: len(set().union(*[keys[i] for i in g])) or 1
+    bins = [[] for _ in range(n)]
+    load = [0] * n
+    for g in sorted(groups.values(), key=lambda g: (-work(g), g[0])):
+        k = load.index(min(load))
+        bins[k] += g
+        load[k] += work(g)
+    return [[paths[i] for i in sorted(b)] for b in bins]
+
+
+CHUNKED = _chunks(PRESETS, CHUNKS) if PRESETS else [[] for _ in range(CHUNKS)]
+
+pytestmark = [pytest.mark.corpus,
+              pytest.mark.skipif(not PRESETS, reason=f"libretro corpus not found at {CORPUS}")]
 
 
 def cgc_compiles(path: str) -> bool:
@@ -52,7 +92,7 @@ def cgc_compiles(path: str) -> bool:
 @needs_glslang
 @pytest.mark.parametrize("chunk", range(CHUNKS))
 def test_presets_convert(chunk, tmp_path):
-    presets = PRESETS[chunk::CHUNKS]
+    presets = CHUNKED[chunk]
     parsed = [parse_cgp(p, root=str(CORPUS)) for p in presets]     # every preset parses
     cache = {}
     for pre in parsed:

@@ -285,6 +285,10 @@ class ExpressionWriter:
     def mul(self, e, form):
         # The forms are a table (intrinsics.MUL_FORMS): GLSL sees the transpose of every
         # Cg matrix (its columns are Cg's rows), so each Cg product swaps its operands.
+        if not self.target.non_square_matrices and form in (("vector", "matrix"), ("matrix", "vector")):
+            expanded = self.mul_rows(e, form)
+            if expanded is not None:
+                return expanded
         template = itab.MUL_FORMS[form]
         if template.startswith("dot"):
             text = re.sub(r"\{(\d)\}", lambda m: self.template_arg(e.args[int(m.group(1))], template, m), template)
@@ -294,3 +298,34 @@ class ExpressionWriter:
         return (f"{self.expr(e.args[first], PREC['*'])} * {self.expr(e.args[second], PREC['*'] + 1)}",
                 PREC["*"])
 
+
+    def mul_rows(self, e, form):
+        """`mul(w, float4x3(a, b, c, d))` without non-square matrices (GLSL 1.10, ES 1.00): the matrix is
+        built from its rows right there, so the product is `w.x * a + w.y * b + ...` (or, matrix first,
+        a vector of dot products). Only when the vector is a plain value that may be read twice."""
+        mi, vi = (1, 0) if form == ("vector", "matrix") else (0, 1)
+        m, v = e.args[mi], e.args[vi]
+        while isinstance(m, ast.Convert) and isinstance(m.operand.ty, Numeric) and \
+                (m.operand.ty.rows, m.operand.ty.cols) == (m.ty.rows, m.ty.cols):
+            m = m.operand
+        t = m.ty
+        if not (isinstance(m, ast.Construct) and isinstance(t, Numeric) and t.is_matrix and t.rows != t.cols
+                and len(m.args) == t.rows and all(isinstance(a.ty, Numeric) and a.ty.rows == t.cols and not a.ty.cols
+                                                  for a in m.args) and _pure(v)):
+            return None
+        if mi == 1:
+            vt = self.expr(v, PREC["postfix"])
+            terms = [f"{vt}.{'xyzw'[i]} * {self.expr(r, PREC['*'] + 1)}" for i, r in enumerate(m.args)]
+            return " + ".join(terms), PREC["+"]
+        vt = self.expr(v, PREC["="])
+        dots = [f"dot({self.expr(r, PREC['='])}, {vt})" for r in m.args]
+        return f"{glsl_vec(t.rows)}({', '.join(dots)})", PREC["primary"]
+
+
+def _pure(e) -> bool:
+    """An expression that may be evaluated twice: names, members, constant indices, literals."""
+    while isinstance(e, (ast.Convert, ast.Member)):
+        e = e.operand if isinstance(e, ast.Convert) else e.base
+    if isinstance(e, ast.Index):
+        return _pure(e.base) and isinstance(e.index, (ast.Literal, ast.Name))
+    return isinstance(e, (ast.Name, ast.Literal))

@@ -82,10 +82,12 @@ pytestmark = [pytest.mark.corpus,
               pytest.mark.skipif(not PRESETS, reason=f"libretro corpus not found at {CORPUS}")]
 
 
-def cgc_compiles(path: str) -> bool:
+def cgc_compiles(path: str, aliases=()) -> bool:
+    """cgc as RetroArch runs it: -DPARAMETER_UNIFORM and -D<alias>_ALIAS for the preset's aliases."""
     if cgcmod.cgc_path() is None:
         return False
-    return all(cgcmod.run_cgc(path, entry, stage, defines=["PARAMETER_UNIFORM"], version="").ok
+    defines = ["PARAMETER_UNIFORM"] + [f"{a}_ALIAS" for a in aliases]
+    return all(cgcmod.run_cgc(path, entry, stage, defines=defines, version="").ok
                for entry, stage in (("main_vertex", "vertex"), ("main_fragment", "fragment")))
 
 
@@ -109,7 +111,7 @@ def test_presets_convert(chunk, tmp_path):
     assert not internal, internal
 
     converted, gaps, upstream = 0, [], 0
-    cgc_ok: dict[str, bool] = {}
+    cgc_ok: dict[tuple, bool] = {}
     for pre in parsed:
         passes = [cache[pass_key(p.path, "retroarch", pre.aliases, luts(pre))] for p in pre.passes]
         if all(pf.ok for pf in passes):
@@ -125,9 +127,9 @@ def test_presets_convert(chunk, tmp_path):
             continue
         failing = [pf for pf in passes if not pf.ok]
         for pf in failing:
-            if pf.source not in cgc_ok:
-                cgc_ok[pf.source] = cgc_compiles(pf.source)
-        if all(cgc_ok[pf.source] for pf in failing):
+            if (pf.source, pf.aliases) not in cgc_ok:
+                cgc_ok[(pf.source, pf.aliases)] = cgc_compiles(pf.source, pf.aliases)
+        if all(cgc_ok[(pf.source, pf.aliases)] for pf in failing):
             first = next(d.message for d in failing[0].diagnostics if d.is_error)
             gaps.append(f"{os.path.relpath(pre.path, CORPUS)}: {os.path.relpath(failing[0].source, CORPUS)}: {first}")
         else:

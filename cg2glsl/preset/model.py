@@ -387,7 +387,7 @@ def parse_cgp(path: str, *, root: str | None = None, check_files: bool = True) -
     got = take("feedback_pass", "int")
     if got is not None:
         if not 0 <= got[0] < n:
-            raise _error(got[1], got[2], f"feedback_pass = {got[0]}: there are only {n} passes", "value")
+            raise _error(got[1], got[2], f"feedback_pass = {got[0]}: the preset has {n} pass{'es' if n != 1 else ''}", "value")
         pre.feedback_pass = got[0]
 
     for key, (value, file, line) in rd.values.items():

@@ -161,3 +161,17 @@ def test_rewrite_keeps_everything_but_pass_paths(tmp_path):
     want["passes"][0]["shader"] = "a.glsl"
     assert back.settings() == want
     assert os.path.basename(back.passes[0].path) == "a.glsl"
+
+
+def test_feedback_pass(tmp_path):
+    pre = parse(tmp_path, "shaders = 2\nshader0 = a.cg\nshader1 = b.cg\nfeedback_pass = 1\n")
+    assert pre.feedback_pass == 1
+    with pytest.raises(PresetError) as ei:
+        parse(tmp_path, "shaders = 1\nshader0 = a.cg\nfeedback_pass = 3\n")
+    assert ei.value.diagnostic.line == 3 and "the preset has 1 pass" in ei.value.diagnostic.message
+
+
+def test_absolute_scale_is_whole_pixels(tmp_path):
+    with pytest.raises(PresetError) as ei:
+        parse(tmp_path, "shaders = 1\nshader0 = a.cg\nscale_type0 = absolute\nscale0 = 2.5\n")
+    assert ei.value.diagnostic.line == 4 and "whole number of pixels" in ei.value.diagnostic.message

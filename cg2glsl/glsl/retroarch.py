@@ -48,10 +48,12 @@ IN_MEMBERS = {
 MVP_NAMES = ("modelViewProj",)          # top-level uniform; IN.mvp_matrix too
 MVP = "MVPMatrix"
 
-# vertex inputs: by Cg name first (the driver's cgGetNamedParameter), then by semantic
+# vertex inputs: by Cg name first (the driver's cgGetNamedParameter), then by semantic. The colour is
+# `Color`: shader_glsl.c asks for that name (libretro's script-converted shaders say COLOR, which
+# RetroArch never feeds, so their vertex colour reads (0, 0, 0, 1)).
 ATTRIBUTES_BY_PATH = {"IN.vertex_coord": "VertexCoord", "IN.tex_coord": "TexCoord",
-                      "IN.lut_tex_coord": "LUTTexCoord", "IN.color": "COLOR"}
-ATTRIBUTES_BY_SEMANTIC = {"POSITION": "VertexCoord", "TEXCOORD0": "TexCoord", "COLOR0": "COLOR",
+                      "IN.lut_tex_coord": "LUTTexCoord", "IN.color": "Color"}
+ATTRIBUTES_BY_SEMANTIC = {"POSITION": "VertexCoord", "TEXCOORD0": "TexCoord", "COLOR0": "Color",
                           "TEXCOORD1": "LUTTexCoord"}
 
 INPUT_TEXTURE = "Texture"               # the pass input: texture unit 0
@@ -81,7 +83,8 @@ class RetroArchNaming:
         self.luts = set(luts)                 # the preset's look-up texture ids: samplers bound by name
         self.synthetic: dict[str, VarSym] = {}
         self.dropped: set[int] = set()        # ids of uniform symbols fully replaced
-        self.reserved: set[str] = {INPUT_TEXTURE, MVP, "FragColor", "PARAMETER_UNIFORM"} | {
+        self.reserved: set[str] = {INPUT_TEXTURE, MVP, "FragColor", "PARAMETER_UNIFORM", "VertexCoord",
+                                   "TexCoord", "Color", "LUTTexCoord"} | {
             n for n, _ in IN_MEMBERS.values()}
         self.notes: list[tuple] = []          # (span, message) warnings for the caller's sink
 

@@ -16,13 +16,14 @@ the code base relies on (tests/unit/test_records.py holds it to the stdlib's):
 - `slots=True`: the class is rebuilt with `__slots__` for its own fields.
 
 Methods a class defines itself are kept. Only `__init__` is generated code
-(one small `exec`); repr, eq and hash are shared functions that read the
-class's field names. `fields(obj)` and `is_record(obj)` stand in for
+(one small `exec`); repr, eq and hash are closures that read the class's
+fields through an `operator.attrgetter`. `fields(obj)` and `is_record(obj)` stand in for
 `dataclasses.fields` / `is_dataclass` (they return field names).
 """
 from __future__ import annotations
 
 import threading
+from operator import attrgetter
 
 __all__ = ["dataclass", "field", "fields", "is_record", "FrozenInstanceError"]
 
@@ -79,18 +80,27 @@ def _repr(self):
             _repr_running.discard(key)
 
 
-def _values(self):
-    return tuple(getattr(self, n) for n in getattr(type(self), _FIELDS))
+def _methods(names):
+    """__eq__ and __hash__ over the fields `names` (attrgetter: no code generated, C speed)."""
+    if not names:
+        def values(self):
+            return ()
+    elif len(names) == 1:
+        one = attrgetter(names[0])
 
+        def values(self):
+            return (one(self),)
+    else:
+        values = attrgetter(*names)
 
-def _eq(self, other):
-    if other.__class__ is self.__class__:
-        return _values(self) == _values(other)
-    return NotImplemented
+    def __eq__(self, other):
+        if other.__class__ is self.__class__:
+            return values(self) == values(other)
+        return NotImplemented
 
-
-def _hash(self):
-    return hash(_values(self))
+    def __hash__(self):
+        return hash(values(self))
+    return values, __eq__, __hash__
 
 
 def _frozen_setattr(self, name, value):
@@ -102,7 +112,7 @@ def _frozen_delattr(self, name):
 
 
 def _getstate(self):
-    return _values(self)
+    return tuple(getattr(self, n) for n in getattr(type(self), _FIELDS))
 
 
 def _setstate(self, state):
@@ -217,10 +227,11 @@ def _process(cls, eq, frozen, slots):
         cls.__init__ = _make_init(cls, names, defaults, factories, frozen)
     if "__repr__" not in d:
         cls.__repr__ = _repr
+    _, eq_method, hash_method = _methods(names)
     if eq and "__eq__" not in d:
-        cls.__eq__ = _eq
+        cls.__eq__ = eq_method
     if not explicit_hash and eq:
-        cls.__hash__ = _hash if frozen else None
+        cls.__hash__ = hash_method if frozen else None
     if frozen:
         cls.__setattr__ = _frozen_setattr
         cls.__delattr__ = _frozen_delattr

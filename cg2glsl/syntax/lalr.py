@@ -46,7 +46,10 @@ class Parser:
         self.states = tables["states"]
         self.start = tables["start"]
         self.end = tables["end"]
-        self.rules = [(origin, size, _callback(transformer, name, expand1, include))
+        # A `?rule` reduced from one kept child passes that child through unchanged (most of
+        # the precedence cascade: unary -> multiplicative -> ... -> expr): no call, callback None.
+        self.rules = [(origin, size, None if expand1 and size == 1 and include in (None, ((0, False),))
+                       else _callback(transformer, name, expand1, include))
                       for origin, size, name, expand1, include in tables["rules"]]
 
     def parse(self, tokens, eof):
@@ -67,6 +70,9 @@ class Parser:
                     value_stack.append(tok)
                     break
                 origin, size, callback = rules[~action]
+                if callback is None:          # unit passthrough: only the state changes
+                    state_stack[-1] = states[state_stack[-2]][origin]
+                    continue
                 if size:
                     children = value_stack[-size:]
                     del state_stack[-size:]
@@ -83,17 +89,19 @@ class Parser:
             if action >= 0:     # lark never shifts $END; the goto to the end state accepts
                 raise ParseError(len(tokens), eof, _expected(states[state_stack[-1]]))  # pragma: no cover
             origin, size, callback = rules[~action]
-            if size:
-                children = value_stack[-size:]
-                del state_stack[-size:]
-                del value_stack[-size:]
+            if callback is None:
+                state_stack[-1] = states[state_stack[-2]][origin]
             else:
-                children = []
-            value = callback(children)
-            state_stack.append(states[state_stack[-1]][origin])
-            value_stack.append(value)
+                if size:
+                    children = value_stack[-size:]
+                    del state_stack[-size:]
+                    del value_stack[-size:]
+                else:
+                    children = []
+                value_stack.append(callback(children))
+                state_stack.append(states[state_stack[-1]][origin])
             if state_stack[-1] == end:
-                return value
+                return value_stack[-1]
 
 
 def _expected(actions) -> set[str]:

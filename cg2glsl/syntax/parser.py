@@ -29,10 +29,22 @@ def _span_of(node) -> Span | None:
 
 
 def _join(*nodes) -> Span:
-    spans = [s for s in (_span_of(n) for n in nodes) if s is not None]
-    if not spans:
-        return Span(0, 0)
-    return Span(min(s.start for s in spans), max(s.end for s in spans))
+    """The span from the first to the last of `nodes` (tokens or nodes; None and span-less ones skipped)."""
+    start = end = None
+    for n in nodes:
+        if n.__class__ is Token:
+            a, b = n.start_pos, n.end_pos
+        else:
+            sp = getattr(n, "span", None)
+            if sp is None:
+                continue
+            a, b = sp.start, sp.end
+        if start is None:
+            start, end = a, b
+        else:
+            start = a if a < start else start
+            end = b if b > end else end
+    return Span(0, 0) if start is None else Span(start, end)
 
 
 _FLOAT_SUFFIX = "fFhHxX"

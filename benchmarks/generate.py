@@ -25,18 +25,17 @@ def sized(kb: int) -> str:
 
 
 def chain(terms: int) -> str:
-    """`return a + b * c - a + ...` with `terms` operands: one flat expression."""
-    ops = ["+", "*", "-", "+"]
-    expr = " ".join(f"{'abc'[i % 3]} {ops[i % 4]}" for i in range(terms - 1)) + " a"
+    """`return a + b - c + ...` with `terms` operands: one flat sum (a left-deep tree `terms` deep)."""
+    expr = " ".join(f"{'abc'[i % 3]} {'+-'[i % 2]}" for i in range(terms - 1)) + " a"
     return ("float4 main(float4 a : TEXCOORD0, float4 b : TEXCOORD1, float4 c : TEXCOORD2) : COLOR\n{\n"
             f"    return {expr};\n}}\n")
 
 
 def parens(depth: int) -> str:
-    """`((((a + 1) * b) + 1) ...)`: `depth` nested parentheses."""
-    expr = "a"
+    """`(a + (b * (a - ...)))`: `depth` nested parentheses, each holding an operation."""
+    expr = "b"
     for i in range(depth):
-        expr = f"({expr} {'+*'[i % 2]} b)" if i % 10 == 0 else f"({expr})"
+        expr = f"({'ab'[i % 2]} {'+*-'[i % 3]} {expr})"
     return ("float4 main(float4 a : TEXCOORD0, float4 b : TEXCOORD1) : COLOR\n{\n"
             f"    return {expr};\n}}\n")
 

@@ -9,6 +9,7 @@ input, never a traceback.
 """
 from __future__ import annotations
 
+import sys
 import traceback
 from .records import dataclass, field
 
@@ -73,7 +74,18 @@ class Source:
         """Parse and check once, then write each target.
 
         `naming`: an interface naming profile (glsl.retroarch.RetroArchNaming) that renames the
-        entry point's interface for a host; it lowers the checked program once, before writing."""
+        entry point's interface for a host; it lowers the checked program once, before writing.
+
+        Checking and writing recurse over the syntax tree. A program nested deeper than
+        Python's default recursion allows (a flat sum of thousands of terms, a thousand
+        nested blocks) is translated again in a thread with a large stack and recursion
+        limit (see deep_call), so only nesting beyond sema's MAX_DEPTH is an error."""
+        try:
+            return self._translate_targets(entry, targets, stage, max_errors, naming, deep=False)
+        except _TooDeepForDefaults:
+            return deep_call(self._translate_targets, entry, targets, stage, max_errors, naming, deep=True)
+
+    def _translate_targets(self, entry, targets, stage, max_errors, naming, deep: bool) -> list[Result]:
         results = [Result(self.path, entry, t, line_map=self.line_map) for t in targets]
         if self.pre is None or any(d.is_error for d in self.pre_diags):
             for r in results:
@@ -99,6 +111,8 @@ class Source:
             sink.items.append(Diagnostic(Severity.ERROR, f"too many errors ({max_errors}); stopping",
                                          code="limit", file=self.path))
         except RecursionError:
+            if not deep:
+                raise _TooDeepForDefaults()
             sink.items.append(Diagnostic(Severity.ERROR, "program nested too deeply to analyse", code="limit",
                                          file=self.path))
         except Exception as e:
@@ -111,10 +125,10 @@ class Source:
             if prog is None or any(d.is_error for d in front):
                 continue
             r.stage = prog.stage
-            self._write(prog, r, max_errors, naming)
+            self._write(prog, r, max_errors, naming, deep)
         return results
 
-    def _write(self, prog, r: Result, max_errors: int, naming=None):
+    def _write(self, prog, r: Result, max_errors: int, naming=None, deep: bool = True):
         from .glsl import targets as tg
         from .glsl.writer import Unsupported, Writer
         sink = Sink(max_errors)
@@ -125,6 +139,8 @@ class Source:
         except (Unsupported, TooManyErrors):
             out = None
         except RecursionError:
+            if not deep:
+                raise _TooDeepForDefaults()
             sink.error(None, "program nested too deeply to write", code="limit")
             out = None
         except Exception as e:
@@ -170,6 +186,45 @@ def attach_validation(r: Result, v) -> None:
         if not any(d.is_error for d in r.diagnostics):
             r.diagnostics.append(Diagnostic(Severity.ERROR, f"internal error: GLSL {r.target} validation failed",
                                             code="internal", file=r.path))
+
+
+class _TooDeepForDefaults(Exception):
+    """Recursion ran out at Python's default limit: translate again with deep_call."""
+
+
+DEEP_RECURSION_LIMIT = 400_000
+DEEP_STACK_BYTES = 1 << 30       # reserved address space; only the pages a deep program touches are used
+
+
+def deep_call(fn, *args, **kwargs):
+    """fn(*args, **kwargs) in a thread with a 1 GiB stack and a recursion limit of 400,000.
+
+    The limit is process-wide in CPython, so it is raised only for the call (and only if
+    lower). Enough for sema's MAX_DEPTH (sema/check.py) of nesting in every stage."""
+    import threading
+    box: dict = {}
+
+    def run():
+        try:
+            box["value"] = fn(*args, **kwargs)
+        except BaseException as e:      # re-raised in the caller's thread
+            box["error"] = e
+    old_limit = sys.getrecursionlimit()
+    old_stack = threading.stack_size()
+    try:
+        threading.stack_size(DEEP_STACK_BYTES)
+        sys.setrecursionlimit(max(old_limit, DEEP_RECURSION_LIMIT))
+        t = threading.Thread(target=run, name="cg2glsl-deep")
+        t.start()
+    finally:
+        threading.stack_size(old_stack)
+    try:
+        t.join()
+    finally:
+        sys.setrecursionlimit(old_limit)
+    if "error" in box:
+        raise box["error"]
+    return box["value"]
 
 
 def _internal(e: BaseException, path: str) -> Diagnostic:

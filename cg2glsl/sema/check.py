@@ -31,7 +31,10 @@ def analyze(module: ast.Module, entry_name: str, stage: str | None, sink: Sink) 
 
 
 class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
-    MAX_DEPTH = 200
+    # Expressions and statements nested deeper than this are an error ("nested more than N deep").
+    # Ordinary code (a sum of 10,000 terms, 1,000 nested blocks) stays well below it; deeper than
+    # Python's default recursion allows is translated in a deep thread (compiler.deep_call).
+    MAX_DEPTH = 20_000
 
     def __init__(self, module: ast.Module, sink: Sink):
         self.module = module

@@ -165,7 +165,9 @@ def test_5000_nested_parentheses():
     ("ifs", "float4 r = c; " + "if (c.x > 0) { " * 3000 + "r = r * 2;" + " }" * 3000 + " return r;"),
     ("ifs-without-braces", "float4 r = c; " + "if (c.x > 0) " * 3000 + "r = r * 2; return r;"),
 ])
-def test_deep_nesting_is_a_limit_diagnostic(name, body):
+def test_deep_nesting_is_a_limit_diagnostic(name, body, monkeypatch):
+    from cg2glsl.sema.check import _Checker
+    monkeypatch.setattr(_Checker, "MAX_DEPTH", 200)     # the real limit (20,000) is costly to reach in a test
     t = time.perf_counter()
     r = _translate(FRAG.format(body=body))
     assert time.perf_counter() - t < 20
@@ -174,25 +176,39 @@ def test_deep_nesting_is_a_limit_diagnostic(name, body):
     assert any("nested more than 200 deep" in d.message for d in errs)
 
 
-def test_deep_statements_say_statements():
+def test_deep_statements_say_statements(monkeypatch):
+    from cg2glsl.sema.check import _Checker
+    monkeypatch.setattr(_Checker, "MAX_DEPTH", 200)
     r = _translate(FRAG.format(body="float4 r = c; " + "if (c.x > 0) { " * 3000 + "r = r * 2;" + " }" * 3000
                                + " return r;"))
     assert any("statements nested more than" in d.message for d in _errors(r))
 
 
-def test_5000_nested_blocks_no_recursion_error():
-    from cg2glsl.sema.check import analyze
-    from cg2glsl.syntax.parser import parse
-    text = FRAG.format(body="{" * 5000 + "}" * 5000 + " return c;")
-    sink = Sink(20)
-    module = parse(Source(text, "t.cg").pre.text, sink)
-    try:
-        analyze(module, "main", None, sink)
-    except RecursionError:
-        pytest.fail("RecursionError in sema")
+@pytest.mark.parametrize("name,body", [
+    ("sum of 10,000 terms", "return " + "c + c - " * 5000 + "c;"),
+    ("1,000 nested parentheses", "return " + "(c + " * 1000 + "c" + ")" * 1000 + ";"),
+    ("1,000 nested blocks", "float4 r = c; " + "{ r = r * 0.5; " * 1000 + "}" * 1000 + " return r;"),
+    ("1,000 nested ifs", "float4 r = c; " + "if (r.x > 0) { r = r * 2; " * 1000 + "}" * 1000 + " return r;"),
+])
+def test_ordinary_deep_code_translates(name, body):
+    """Deeper than Python's default recursion limit: translated in a deep thread (compiler.deep_call)."""
+    r = _translate(FRAG.format(body=body))
+    assert r.ok, [d.message for d in r.diagnostics]
+    assert sys.getrecursionlimit() < 100_000          # raised only while the deep thread ran
 
 
-def test_5000_nested_blocks_are_a_limit_diagnostic():
+def test_beyond_the_limit_in_the_deep_thread_is_a_limit_diagnostic(monkeypatch):
+    from cg2glsl.sema.check import _Checker
+    monkeypatch.setattr(_Checker, "MAX_DEPTH", 3000)    # above the default recursion limit: the deep path
+    r = _translate(FRAG.format(body="return " + "c + " * 4000 + "c;"))
+    errs = _errors(r)
+    assert errs and all(d.code == "limit" for d in errs), [d.message for d in errs]
+    assert any("expression nested more than 3000 deep" in d.message for d in errs)
+
+
+def test_5000_nested_blocks_are_a_limit_diagnostic(monkeypatch):
+    from cg2glsl.sema.check import _Checker
+    monkeypatch.setattr(_Checker, "MAX_DEPTH", 200)
     r = _translate(FRAG.format(body="{" * 5000 + "}" * 5000 + " return c;"))
     errs = _errors(r)
     assert errs and all(d.code == "limit" for d in errs)

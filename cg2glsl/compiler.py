@@ -9,6 +9,7 @@ input, never a traceback.
 """
 from __future__ import annotations
 
+import gc
 import sys
 import traceback
 from .records import dataclass, field
@@ -80,10 +81,15 @@ class Source:
         Python's default recursion allows (a flat sum of thousands of terms, a thousand
         nested blocks) is translated again in a thread with a large stack and recursion
         limit (see deep_call), so only nesting beyond sema's MAX_DEPTH is an error."""
+        gc_was_on = gc.isenabled()
+        gc.disable()          # see _GC_NOTE
         try:
             return self._translate_targets(entry, targets, stage, max_errors, naming, deep=False)
         except _TooDeepForDefaults:
             return deep_call(self._translate_targets, entry, targets, stage, max_errors, naming, deep=True)
+        finally:
+            if gc_was_on:
+                gc.enable()
 
     def _translate_targets(self, entry, targets, stage, max_errors, naming, deep: bool) -> list[Result]:
         results = [Result(self.path, entry, t, line_map=self.line_map) for t in targets]
@@ -186,6 +192,12 @@ def attach_validation(r: Result, v) -> None:
         if not any(d.is_error for d in r.diagnostics):
             r.diagnostics.append(Diagnostic(Severity.ERROR, f"internal error: GLSL {r.target} validation failed",
                                             code="internal", file=r.path))
+
+
+# _GC_NOTE: a translation allocates hundreds of thousands of small objects that all stay
+# alive until it ends (tokens, AST, types); CPython's cyclic collector would traverse them
+# again and again as they accumulate, which made a 1 MiB program quadratic (38 s instead of
+# 3 s). The collector is paused during a translation and resumed after it.
 
 
 class _TooDeepForDefaults(Exception):

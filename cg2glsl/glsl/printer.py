@@ -7,6 +7,8 @@ and `unsupported()`, which reports a construct the target cannot express.
 """
 from __future__ import annotations
 
+from bisect import bisect_left, bisect_right
+
 from ..records import dataclass, field
 
 from ..diagnostics import Sink
@@ -78,6 +80,8 @@ class Printer:
         self.comments = kept
         self.line_map = line_map
         self.comment_done = [False] * len(self.comments)
+        self.comment_pos = [c[0] for c in self.comments]     # sorted: bisect, never a scan from the start
+        self.first_undone = 0                                # comments before it are all written
         self.namer = Namer()
         self.cur_span: Span | None = None     # the construct being written, for errors without a span
         self.raw_helpers: dict[str, str] = {}  # helpers written out whole (ES 1D lookups, texCUBEproj)
@@ -96,10 +100,12 @@ class Printer:
     def trailing_comment(self, offset: int) -> str:
         """`  // ...` for a one-line comment that followed this statement's code in the source."""
         start = self.line_start(offset)
-        for i, c in enumerate(self.comments):
+        comments = self.comments
+        for i in range(bisect_left(self.comment_pos, start), len(comments)):
+            c = comments[i]
             if c[0] > start:
                 break
-            if c[0] == start and len(c) > 2 and c[2] and not self.comment_done[i] and "\n" not in c[1]:
+            if len(c) > 2 and c[2] and not self.comment_done[i] and "\n" not in c[1]:
                 self.comment_done[i] = True
                 return "  " + comment_lines(c[1])[0]
         return ""
@@ -111,7 +117,14 @@ class Printer:
     # ---- comments carried over from the Cg source
     def comments_before(self, offset: int, lo: int = -1):
         own_line = self.line_start(offset)
-        for i, c in enumerate(self.comments):
+        done = self.comment_done
+        first = self.first_undone
+        while first < len(done) and done[first]:
+            first += 1
+        self.first_undone = first
+        comments = self.comments
+        for i in range(max(first, bisect_right(self.comment_pos, lo)), len(comments)):
+            c = comments[i]
             pos, text = c[0], c[1]
             if pos > offset:
                 break

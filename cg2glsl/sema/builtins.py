@@ -60,12 +60,12 @@ class BuiltinCalls:
         best = None
         sizes = [0, 2, 3, 4] if any(p.lstrip("&")[:1] == "g" for p in row.params) else [None]
         msizes = [2, 3, 4] if any(p == "Mq" for p in row.params) else [None]
+        gbase = self.generic_base(row, args)
         for n in sizes:
             for q in msizes:
                 ptypes = []
                 cost = 0
                 ok = True
-                gbase = self.generic_base(row, args)
                 for a, pat in zip(args, row.params):
                     pt = self.pattern_type(pat.lstrip("&"), n, q, a.ty, gbase)
                     if pt is None:

@@ -149,8 +149,19 @@ _NUMERIC_NAME = re.compile(r"^(float|half|fixed|int|uint|bool|double|cint|cfloat
 _SAMPLER_NAME = re.compile(r"^sampler(|1D|2D|3D|CUBE|RECT|1DARRAY|2DARRAY|CUBEARRAY|BUF)$")
 
 
+_BUILTIN_CACHE: dict = {}
+
+
 def builtin_type(name: str) -> Type | None:
-    """The Cg type a built-in type name denotes, or None."""
+    """The Cg type a built-in type name denotes, or None (types are immutable: cached)."""
+    try:
+        return _BUILTIN_CACHE[name]
+    except KeyError:
+        t = _BUILTIN_CACHE[name] = _builtin_type(name)
+        return t
+
+
+def _builtin_type(name: str) -> Type | None:
     m = _NUMERIC_NAME.match(name)
     if m:
         base = {"cint": "int", "cfloat": "float"}.get(m.group(1), m.group(1))

@@ -56,52 +56,56 @@ class Parser:
         """Feed `tokens` then `eof` (the `$END` token); the start rule's value, or ParseError."""
         states = self.states
         rules = self.rules
-        state_stack = [self.start]
-        value_stack = []
-        index = 0
+        state = self.start
+        stack = [state]            # states; values[i] is the value that led into stack[i + 1]
+        values = []
+        actions = states[state]
         for index, tok in enumerate(tokens):
             ttype = tok.type
             while True:
-                action = states[state_stack[-1]].get(ttype)
+                action = actions.get(ttype)
                 if action is None:
-                    raise ParseError(index, tok, _expected(states[state_stack[-1]]))
+                    raise ParseError(index, tok, _expected(actions))
                 if action >= 0:
-                    state_stack.append(action)
-                    value_stack.append(tok)
+                    stack.append(action)
+                    values.append(tok)
+                    actions = states[action]
                     break
                 origin, size, callback = rules[~action]
                 if callback is None:          # unit passthrough: only the state changes
-                    state_stack[-1] = states[state_stack[-2]][origin]
-                    continue
-                if size:
-                    children = value_stack[-size:]
-                    del state_stack[-size:]
-                    del value_stack[-size:]
+                    state = stack[-1] = states[stack[-2]][origin]
                 else:
-                    children = []
-                value_stack.append(callback(children))
-                state_stack.append(states[state_stack[-1]][origin])
+                    if size:
+                        children = values[-size:]
+                        del stack[-size:]
+                        del values[-size:]
+                    else:
+                        children = []
+                    values.append(callback(children))
+                    state = states[stack[-1]][origin]
+                    stack.append(state)
+                actions = states[state]
         end = self.end
         while True:
-            action = states[state_stack[-1]].get("$END")
-            if action is None:
-                raise ParseError(len(tokens), eof, _expected(states[state_stack[-1]]))
-            if action >= 0:     # lark never shifts $END; the goto to the end state accepts
-                raise ParseError(len(tokens), eof, _expected(states[state_stack[-1]]))  # pragma: no cover
+            action = actions.get("$END")
+            if action is None or action >= 0:     # lark never shifts $END: the goto to `end` accepts
+                raise ParseError(len(tokens), eof, _expected(actions))
             origin, size, callback = rules[~action]
             if callback is None:
-                state_stack[-1] = states[state_stack[-2]][origin]
+                state = stack[-1] = states[stack[-2]][origin]
             else:
                 if size:
-                    children = value_stack[-size:]
-                    del state_stack[-size:]
-                    del value_stack[-size:]
+                    children = values[-size:]
+                    del stack[-size:]
+                    del values[-size:]
                 else:
                     children = []
-                value_stack.append(callback(children))
-                state_stack.append(states[state_stack[-1]][origin])
-            if state_stack[-1] == end:
-                return value_stack[-1]
+                values.append(callback(children))
+                state = states[stack[-1]][origin]
+                stack.append(state)
+            if state == end:
+                return values[-1]
+            actions = states[state]
 
 
 def _expected(actions) -> set[str]:

@@ -51,15 +51,15 @@ _OPERATORS = [
 ]
 OPERATOR_TYPES = dict(_OPERATORS)
 
-_MASTER = re.compile(r"""
-  (?P<ws>[ \t\r\n\f\v]+)
-| (?P<comment>//[^\n]*|/\*(?:[^*]|\*(?!/))*\*/)
+# Leading whitespace is part of each match (one regex call a token, not two).
+_MASTER = re.compile(r"""[ \t\r\n\f\v]*(?:
+  (?P<comment>//[^\n]*|/\*(?:[^*]|\*(?!/))*\*/)
 | (?P<unclosed>/\*)
 | (?P<float>(?:(?:\d+\.\d*|\.\d+)(?:[eE][+-]?\d+)?|\d+[eE][+-]?\d+)[fFhHxX]?|\d+[fFhHxX](?![A-Za-z0-9_]))
 | (?P<int>0[xX][0-9a-fA-F]+[uU]?|\d+[uU]?)
 | (?P<ident>[A-Za-z_][A-Za-z0-9_]*)
 | (?P<string>"(?:\\.|[^"\\\n])*")
-| (?P<op>""" + "|".join(re.escape(op) for op, _ in _OPERATORS) + r""")
+| (?P<op>""" + "|".join(re.escape(op) for op, _ in _OPERATORS) + r"""))
 """, re.VERBOSE)
 
 
@@ -97,12 +97,19 @@ class Token(str):
         return (Token, (self.type, str(self), self.start_pos, None, None, None, None, self.end_pos))
 
 
+# identifier text -> token type, for the words that are not IDENT
+_WORDS = {**{t: "TYPE_NAME" for t in BUILTIN_TYPES}, **{q: "QUALIFIER" for q in QUALIFIERS}, **KEYWORDS}
+_SPACE = re.compile(r"[ \t\r\n\f\v]*")
+
+
 def tokenize(text, type_names: set[str] | None = None, comments: list | None = None):
     """Tokens of `text`; identifiers declared as struct/typedef names lex as TYPE_NAME after that."""
     user_types = set() if type_names is None else type_names
     pos = 0
     n = len(text)
     match = _MASTER.match
+    words = _WORDS.get
+    new = str.__new__
     prev_type = None           # the previous significant token type, to spot `struct NAME`
     typedef_depth = None       # brace depth at which a `typedef` is open
     depth = 0
@@ -110,29 +117,25 @@ def tokenize(text, type_names: set[str] | None = None, comments: list | None = N
     while pos < n:
         m = match(text, pos)
         if m is None:
+            pos = _SPACE.match(text, pos).end()
+            if pos == n:
+                break
             ch = text[pos]
             shown = repr(ch) if ch.isprintable() else f"\\x{ord(ch):02x}"
             raise LexError(f"invalid character {shown} in program text", pos)
         kind = m.lastgroup
         end = m.end()
-        if kind == "ws":
-            pos = end
-            continue
         if kind == "comment":
             if comments is not None:
-                comments.append((pos, m.group()))
+                comments.append((m.start(kind), m.group(kind)))
             pos = end
             continue
-        value = m.group()
+        value = m.group(kind)
+        pos = end - len(value)
         if kind == "ident":
-            if value in KEYWORDS:
-                ttype = KEYWORDS[value]
-            elif value in QUALIFIERS:
-                ttype = "QUALIFIER"
-            elif value in BUILTIN_TYPES or value in user_types:
-                ttype = "TYPE_NAME"
-            else:
-                ttype = "IDENT"
+            ttype = words(value)
+            if ttype is None:
+                ttype = "TYPE_NAME" if value in user_types else "IDENT"
             if prev_type == "STRUCT" and ttype == "IDENT":
                 user_types.add(value)      # `struct Light {` declares a type for what follows
             if ttype == "IDENT":
@@ -157,7 +160,10 @@ def tokenize(text, type_names: set[str] | None = None, comments: list | None = N
             raise LexError("unterminated /* comment", pos, 2)
         if ttype == "TYPEDEF":
             typedef_depth = depth
-        tok = Token(ttype, value, pos, None, None, None, None, end)
+        tok = new(Token, value)        # Token(ttype, value, pos, ..., end) without the call
+        tok.type = ttype
+        tok.start_pos = pos
+        tok.end_pos = end
         yield tok
         prev_type = ttype
         pos = end

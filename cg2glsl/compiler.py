@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import gc
 import sys
-import traceback
 from .records import dataclass, field
 
 from .diagnostics import Diagnostic, Severity, Sink, TooManyErrors
@@ -240,6 +239,7 @@ def deep_call(fn, *args, **kwargs):
 
 
 def _internal(e: BaseException, path: str) -> Diagnostic:
+    import traceback                 # only on this path: it costs every start otherwise
     tb = traceback.extract_tb(e.__traceback__)
     where = f" at {tb[-1].filename.rsplit('/', 1)[-1]}:{tb[-1].lineno}" if tb else ""
     return Diagnostic(Severity.ERROR, f"internal compiler error: {type(e).__name__}: {e}{where}",

@@ -45,10 +45,13 @@ class LineMap:
         self.origins = origins
         self.sources = sources
         self.chains = chains
-        self._line_starts = [0]
-        for i, ch in enumerate(text):
-            if ch == "\n":
-                self._line_starts.append(i + 1)
+        starts = [0]
+        find = text.find
+        i = find("\n")
+        while i >= 0:                  # str.find, not a Python loop over every character
+            starts.append(i + 1)
+            i = find("\n", i + 1)
+        self._line_starts = starts
         self._source_lines: dict[str, list[str]] = {}
 
     @classmethod

@@ -53,13 +53,14 @@ class Parser:
                       for origin, size, name, expand1, include in tables["rules"]]
 
     def parse(self, tokens, eof):
-        """Feed `tokens` then `eof` (the `$END` token); the start rule's value, or ParseError."""
+        """Feed `tokens` (any iterable) then `eof` (the `$END` token); the start rule's value, or ParseError."""
         states = self.states
         rules = self.rules
         state = self.start
         stack = [state]            # states; values[i] is the value that led into stack[i + 1]
         values = []
         actions = states[state]
+        index = -1
         for index, tok in enumerate(tokens):
             ttype = tok.type
             while True:
@@ -89,7 +90,7 @@ class Parser:
         while True:
             action = actions.get("$END")
             if action is None or action >= 0:     # lark never shifts $END: the goto to `end` accepts
-                raise ParseError(len(tokens), eof, _expected(actions))
+                raise ParseError(index + 1, eof, _expected(actions))
             origin, size, callback = rules[~action]
             if callback is None:
                 state = stack[-1] = states[stack[-2]][origin]

@@ -11,6 +11,8 @@ several errors. CgFX render state (techniques, passes, `sampler_state`,
 """
 from __future__ import annotations
 
+import re
+
 from ..diagnostics import Sink
 from ..source import Span
 from . import ast
@@ -413,6 +415,17 @@ def _describe_token(tok: Token) -> str:
 def parse(text: str, sink: Sink) -> ast.Module | None:
     """Parse preprocessed Cg text. Reports syntax errors into `sink`; None if any."""
     parser = get_parser()
+    if _STREAMABLE.search(text) is None:
+        # Nothing to rewrite in the token list: parse straight from the lexer, so the tokens
+        # are never all alive at once (a 1 MiB program has 330,000 of them). Any error, lexical
+        # or syntactic, and the text is parsed again the careful way below, which reports it.
+        comments: list[tuple[int, str]] = []
+        try:
+            module = parser.parse(tokenize(text, comments=comments), Token("$END", "", 0, None, None, None, None, 0))
+            module.comments = comments
+            return module
+        except (LexError, ParseError):
+            pass
     # Lex up front: lexical errors get their own message, and the parser then
     # only sees well-formed tokens (interactive recovery needs that).
     comments: list[tuple[int, str]] = []
@@ -565,6 +578,12 @@ EFFECT_TEXTURE_TYPES = {"texture", "texture1D", "texture2D", "texture3D", "textu
                         # shader arrays: `vertexshader Torus[6] = { compile vp40 f(...), ... };`
                         "vertexshader", "pixelshader", "geometryshader", "fragmentshader",
                         "VertexShader", "PixelShader", "GeometryShader"}
+
+
+# Words that make parse() rewrite or check the token list (drop_effect_state, _merge_unsigned,
+# the interface check): a text without any of them is parsed straight from the lexer.
+_STREAMABLE = re.compile(r"\b(?:%s)\b" % "|".join(sorted(
+    EFFECT_BLOCKS | EFFECT_TEXTURE_TYPES | {"sampler_state", "unsigned", "interface"})))
 
 
 def drop_effect_state(tokens: list[Token]) -> list[Token]:

@@ -259,6 +259,10 @@ class Interface:
         if self.uniforms:
             w.emit("")
         declared = set()
+        naming = w.naming
+        for a in (naming.attributes.values() if naming is not None else ()):
+            if a.glsl not in {s.glsl for s in self.inputs if s.kind == "attribute"}:
+                w.emit(f"{'in' if tg.in_out else 'attribute'} {w.type_name(a.type, False)} {a.glsl};")
         for s in self.inputs:
             if s.kind == "attribute":
                 qual = "in" if tg.in_out else "attribute"

@@ -87,6 +87,8 @@ class RetroArchNaming:
                                    "TexCoord", "Color", "LUTTexCoord"} | {
             n for n, _ in IN_MEMBERS.values()}
         self.notes: list[tuple] = []          # (span, message) warnings for the caller's sink
+        self.attributes: dict[str, VarSym] = {}   # vertex inputs reached through uniform structs
+        self.stage = None
 
     # ---- the interface's questions
     def keeps_uniform(self, sym) -> bool:
@@ -117,8 +119,27 @@ class RetroArchNaming:
             self.reserved.add(name)
         return s
 
+    def attribute_input(self, name: str, t) -> VarSym:
+        """A vertex attribute RetroArch feeds (`PrevTexCoord`) read through a uniform struct's member."""
+        s = self.attributes.get(name)
+        if s is None:
+            s = VarSym(name, t, "global", used=True)
+            s.glsl = name
+            self.attributes[name] = s
+            self.reserved.add(name)
+        return s
+
+    def _probe(self, fn):
+        """fn() without keeping the synthetic names it creates (asking is not using)."""
+        saved = dict(self.synthetic), dict(self.attributes), set(self.reserved)
+        try:
+            return fn()
+        finally:
+            self.synthetic, self.attributes, self.reserved = saved[0], saved[1], saved[2]
+
     def lower(self, prog, warn) -> None:
         entry = prog.entry
+        self.stage = prog.stage
         uniforms = [p for p in entry.params if p.kind == "uniform"] + [g for g in prog.globals if g.kind == "uniform"]
         input_tex = self._input_sampler(uniforms)
         tops = {id(input_tex): input_tex} if input_tex is not None else {}
@@ -158,7 +179,8 @@ class RetroArchNaming:
                 warn(u.span, f"'{u.name}' is used other than as mul({u.name}, v): it stays a uniform of its own, "
                      f"which RetroArch does not set (it sets {MVP})")
             else:
-                unmapped = [f.name for f in u.type.fields if self._leaf(u, f.name, f.type) is None]
+                unmapped = self._probe(lambda: [f.name for f in u.type.fields
+                                                if self._leaf(u, f.name, f.type) is None])
                 why = (f"members {', '.join(unmapped)} have no RetroArch GLSL name" if unmapped else
                        "it is used whole and holds a sampler")
                 warn(u.span, f"uniform '{u.name}' stays a struct uniform ({why}); RetroArch does not set it")
@@ -197,6 +219,10 @@ class RetroArchNaming:
             s = self.uniform(glsl, gt)
             n = ast.Name(span, glsl, ty=gt, symbol=s)
             return n if gt == ty else ast.Convert(span, n, ty=ty)
+        if name == "tex_coord" and self.stage == "vertex" and _is_vec2(ty):
+            # RetroArch feeds <frame>.tex_coord as a vertex attribute, however the struct is declared
+            gt = Numeric("float", 2)
+            return ast.Name(span, prefix + "TexCoord", ty=gt, symbol=self.attribute_input(prefix + "TexCoord", gt))
         if name not in FRAME_MEMBERS:
             return None
         glsl = prefix + FRAME_MEMBERS[name]
@@ -231,8 +257,9 @@ class RetroArchNaming:
             u = e.symbol
             if any(isinstance(f.type, Sampler) for f in u.type.fields):
                 return e
-            leaves = [self._leaf(u, f.name, f.type) for f in u.type.fields]
+            leaves = self._probe(lambda: [self._leaf(u, f.name, f.type) for f in u.type.fields])
             if all(x is not None for x in leaves):
+                leaves = [self._leaf(u, f.name, f.type) for f in u.type.fields]
                 return ast.Construct(e.span, ast.TypeRef(u.type.name, e.span), leaves, ty=u.type)
         return e
 

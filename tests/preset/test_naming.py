@@ -1,0 +1,78 @@
+"""RetroArch's naming profile on small programs: each Cg name RetroArch's drivers bind, and its GLSL name."""
+from __future__ import annotations
+
+from cg2glsl.compiler import Source
+from cg2glsl.glsl.retroarch import RetroArchNaming
+
+from conftest import needs_glslang
+
+PASS = """
+struct input { float2 video_size; float2 texture_size; float2 output_size; float frame_count; float frame_direction; };
+struct frame { float2 video_size; float2 texture_size; sampler2D texture; float2 tex_coord; };
+
+float2 ratio(input I) { return I.video_size / I.texture_size; }
+
+void main_vertex(float4 position : POSITION, float2 tex : TEXCOORD0, float4 color : COLOR,
+                 out float4 oPosition : POSITION, out float2 oTex : TEXCOORD0, out float2 oPrev : TEXCOORD1,
+                 out float4 oColor : COLOR, uniform frame PREV2, uniform input IN, uniform float4x4 modelViewProj)
+{
+    oPosition = mul(modelViewProj, position);
+    oTex = tex * ratio(IN);
+    oPrev = PREV2.tex_coord;
+    oColor = color * IN.frame_direction;
+}
+
+float4 main_fragment(float2 tex : TEXCOORD0, float2 prev : TEXCOORD1, uniform sampler2D decal,
+                     uniform frame PASS3, uniform frame PASSPREV2, uniform frame FIRST, uniform sampler2D LUT) : COLOR
+{
+    return tex2D(decal, tex) + tex2D(PASS3.texture, prev * PASS3.video_size / PASS3.texture_size)
+         + tex2D(PASSPREV2.texture, tex) + tex2D(FIRST.texture, tex) * FIRST.video_size.x + tex2D(LUT, tex);
+}
+"""
+
+
+def stage(entry, kind, luts=()):
+    r = Source(PASS, "pass.cg").translate(entry, stage=kind, target="retroarch", naming=RetroArchNaming(luts))
+    assert r.ok, [d.message for d in r.diagnostics]
+    return r.glsl
+
+
+def test_vertex_names():
+    g = stage("main_vertex", "vertex")
+    for line in ("attribute vec4 VertexCoord;", "attribute vec2 TexCoord;", "attribute vec4 Color;",
+                 "attribute vec2 Prev2TexCoord;", "uniform mat4 MVPMatrix;", "uniform vec2 InputSize;",
+                 "uniform vec2 TextureSize;", "uniform int FrameDirection;",
+                 "oPosition = MVPMatrix * position;",              # mul(modelViewProj, v), transposes undone
+                 "oTex = tex * ratio(input_(InputSize, TextureSize, OutputSize, float(FrameCount), "
+                 "float(FrameDirection)));",                       # IN passed whole: rebuilt from its names
+                 "oPrev = Prev2TexCoord;", "oColor = color * float(FrameDirection);"):
+        assert line in g, line
+    assert "modelViewProj" not in g and "uniform input_ IN" not in g and "PREV2" not in g
+
+
+def test_fragment_names():
+    g = stage("main_fragment", "fragment", luts=("LUT",))
+    for line in ("uniform sampler2D Texture;", "uniform sampler2D Pass3Texture;", "uniform vec2 Pass3InputSize;",
+                 "uniform vec2 Pass3TextureSize;", "uniform sampler2D PassPrev2Texture;",
+                 "uniform sampler2D FIRSTTexture;", "uniform vec2 FIRSTInputSize;", "uniform sampler2D LUT;",
+                 "texture2D(Texture, tex)"):
+        assert line in g, line
+    assert "decal" not in g and "struct frame" not in g
+
+
+def test_a_lut_is_never_the_pass_input():
+    src = PASS.replace("uniform sampler2D decal,", "uniform sampler2D LUT2, uniform sampler2D decal,")
+    src = src.replace("tex2D(decal, tex)", "tex2D(decal, tex) + tex2D(LUT2, tex)")
+    r = Source(src, "pass.cg").translate("main_fragment", stage="fragment", target="retroarch",
+                                         naming=RetroArchNaming(("LUT", "LUT2")))
+    assert r.ok
+    assert "uniform sampler2D LUT2;" in r.glsl and "texture2D(Texture, tex)" in r.glsl
+
+
+@needs_glslang
+def test_the_pass_file_compiles_everywhere(tmp_path):
+    from cg2glsl.preset import translate_pass, validate_pass_files
+    (tmp_path / "pass.cg").write_text(PASS)
+    p = translate_pass(str(tmp_path / "pass.cg"), aliases=("FIRST",), luts=("LUT",))
+    validate_pass_files([p])
+    assert p.ok, [d.message for d in p.diagnostics]

@@ -41,7 +41,7 @@ class Target:
     @property
     def family(self) -> str:
         """Key into per-target tables of the built-ins (intrinsics.py): "110" or "*"."""
-        return "110" if self.version < 130 and not self.es else "*"
+        return "110" if self.version < 130 else "*"     # ES 1.00 has 1.10's built-ins, not trunc() or transpose()
 
     def version_line(self) -> str:
         if self.es and self.version == 100:

@@ -5,9 +5,10 @@
     cg2glsl render frag.cg --entry main -o out.png
     cg2glsl diff a.png b.png --heatmap d.png
 
-Exit codes: 0 success, 1 translation/validation errors (or images that
-differ), 2 usage errors. Only this module prints, and diagnostics always go
-through `diagnostics.render`; heavy imports (numpy, moderngl) happen inside
+Exit codes (exits.py): 0 success, 1 the input has errors, 2 usage, 3 a tool
+or the system failed. Outputs are written through outputs.py. Only this
+module prints, and diagnostics always go through `diagnostics.render`
+(diagformat.py for colour, JSON and SARIF); heavy imports (numpy, moderngl) happen inside
 the commands that need them, so `translate` starts fast.
 """
 from __future__ import annotations
@@ -19,9 +20,12 @@ import sys
 import click
 
 from . import __version__
+from .exits import ENVIRONMENT, FAILED, TABLE, USAGE, CommandError
+from .inputs import mirrored_paths, read_source as _read_source
 
 TARGET_NAMES = ("110", "120", "330", "450", "300es", "100es")
 EXT = {"vertex": "vert", "fragment": "frag"}
+GLSL_STAGES = {".vert": "vertex", ".vs": "vertex", ".frag": "fragment", ".fs": "fragment"}
 
 
 def _targets(values) -> list[str]:
@@ -46,37 +50,73 @@ def _defines(values) -> dict[str, str]:
         raise click.BadParameter(str(e), param_hint="-D")
 
 
-def _print_diags(result, *, quiet_warnings=False, seen: set | None = None) -> int:
-    """Print a result's diagnostics; `seen` drops repeats (one Cg warning, several targets)."""
-    from .diagnostics import render
-    n = 0
-    for d in result.diagnostics:
-        n += d.is_error
-        if quiet_warnings and not d.is_error:
-            continue
-        text = render(d, result.line_map, default_file=result.path)
-        if seen is not None:
-            if text in seen:
+class _Diags:
+    """Where a command's diagnostics go: text on stderr as they come (coloured when --color says
+    so), or one JSON / SARIF document on stderr when the command ends (diagformat.py)."""
+
+    def __init__(self, fmt: str = "text", color: str = "auto"):
+        self.fmt = fmt
+        self.records: list[dict] = []
+        self.seen: set = set()
+        if fmt == "text":
+            from .diagformat import use_color
+            self.color = use_color(color, sys.stderr)
+        else:
+            self.color = False
+
+    def result(self, result, *, quiet_warnings=False) -> int:
+        """A translation's diagnostics, each once (one Cg warning, several targets); the error count."""
+        from .diagnostics import render
+        n = 0
+        for d in result.diagnostics:
+            n += d.is_error
+            if quiet_warnings and not d.is_error:
                 continue
-            seen.add(text)
+            text = render(d, result.line_map, default_file=result.path)
+            if text in self.seen:
+                continue
+            self.seen.add(text)
+            if self.fmt == "text":
+                self.text(text)
+            else:
+                from .diagformat import record
+                self.records.append(record(d, result.line_map, default_file=result.path, rendered=text))
+        return n
+
+    def plain(self, severity, message, *, file=None, line=None, code=""):
+        from .diagformat import plain_record
+        rec = plain_record(severity, message, file=file, line=line, code=code)
+        if self.fmt == "text":
+            self.text(rec["rendered"])
+        else:
+            self.records.append(rec)
+
+    def text(self, text: str) -> None:
+        if self.color:
+            from .diagformat import colorize
+            text = colorize(text)
         click.echo(text, err=True)
-    return n
+
+    def summary(self, text: str) -> None:
+        if self.fmt == "text":
+            click.echo(text, err=True)
+
+    def finish(self) -> None:
+        if self.fmt == "json":
+            from .diagformat import as_json
+            click.echo(as_json(self.records), err=True, nl=False)
+        elif self.fmt == "sarif":
+            from .diagformat import as_sarif
+            click.echo(as_sarif(self.records), err=True, nl=False)
+        self.records = []
 
 
-def _read_source(path: str) -> str:
-    from .preprocess import MAX_SOURCE_BYTES
-    if path == "-":
-        return sys.stdin.read()
-    try:
-        size = os.path.getsize(path)
-        if size > MAX_SOURCE_BYTES:
-            raise click.ClickException(f"{path}: file is larger than {MAX_SOURCE_BYTES} bytes")
-        with open(path, "rb") as fh:
-            data = fh.read()
-    except OSError as e:
-        raise click.ClickException(f"{path}: {e.strerror or e}")
-    from .preprocess import read_text
-    return read_text(data)
+def _diag_options(f):
+    f = click.option("--color", type=click.Choice(["auto", "always", "never"]), default="auto",
+                     show_default=True, help="Colour diagnostics (auto: on a terminal, unless NO_COLOR is set).")(f)
+    return click.option("--diagnostics-format", "diag_format", type=click.Choice(["text", "json", "sarif"]),
+                        default="text", show_default=True,
+                        help="Diagnostics on stderr as compiler text, one JSON document or SARIF 2.1.0.")(f)
 
 
 class _Group(click.Group):
@@ -91,12 +131,26 @@ class _Group(click.Group):
             import importlib
             module, attr = self.LAZY[name]
             self.add_command(getattr(importlib.import_module(module), attr), name)
-        return super().get_command(ctx, name)
+        cmd = super().get_command(ctx, name)
+        if cmd is not None and not cmd.epilog:
+            cmd.epilog = EXIT_HELP        # every subcommand's --help ends with the one exit table
+        return cmd
+
+    def invoke(self, ctx):
+        from .outputs import OutputError
+        try:
+            return super().invoke(ctx)
+        except (OutputError, CommandError) as e:
+            click.echo(str(e), err=True)
+            ctx.exit(e.exit_code)
+        except KeyboardInterrupt:       # click would say "Aborted!" and exit 1; outputs.py has cleaned up
+            click.echo("interrupted", err=True)
+            ctx.exit(130)
 
     def main(self, *args, **kwargs):
         try:
             return super().main(*args, **kwargs)
-        except KeyboardInterrupt:  # pragma: no cover
+        except KeyboardInterrupt:
             click.echo("interrupted", err=True)
             sys.exit(130)
         except BrokenPipeError:  # `cg2glsl translate x.cg | head`: not an error of ours
@@ -107,7 +161,10 @@ class _Group(click.Group):
             sys.exit(1)
 
 
-@click.group(cls=_Group, context_settings={"help_option_names": ["-h", "--help"]})
+EXIT_HELP = "\b\n" + TABLE       # \b: click prints the table as it is, unwrapped
+
+
+@click.group(cls=_Group, context_settings={"help_option_names": ["-h", "--help"]}, epilog=EXIT_HELP)
 @click.version_option(__version__, prog_name="cg2glsl")
 def main():
     """Translate NVIDIA Cg vertex and fragment programs to readable, validated GLSL.
@@ -132,6 +189,8 @@ def main():
               help="Write FILE.ENTRY.vert|frag per input (one folder per target when several).")
 @click.option("--reflect", type=click.Path(dir_okay=False), help="Write the interface as JSON (one output).")
 @click.option("--reflect-all", is_flag=True, help="With --out-dir: write a .json beside each output.")
+@click.option("--root", type=click.Path(file_okay=False),
+              help="With --out-dir: mirror input paths relative to DIR [default: the inputs' common folder].")
 @click.option("-D", "defines", multiple=True, metavar="NAME[=VALUE]", help="Define a preprocessor macro.")
 @click.option("-I", "include_dirs", multiple=True, type=click.Path(file_okay=False), help="Add an include folder.")
 @click.option("--include-root", type=click.Path(file_okay=False),
@@ -141,15 +200,16 @@ def main():
 @click.option("--quiet", "-q", is_flag=True, help="Print errors only, no warnings.")
 @click.option("--jobs", "-j", default=1, show_default=True, type=click.IntRange(1, 256),
               help="Translate files in N processes (output order stays the input order).")
-def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_all, defines, include_dirs,
-              include_root, no_validate, max_errors, quiet, jobs):
+@_diag_options
+def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_all, root, defines, include_dirs,
+              include_root, no_validate, max_errors, quiet, jobs, diag_format, color):
     """Translate Cg FILES to GLSL.
 
     On any error nothing is written for that program; with --out-dir the
     other files are still translated and the exit status is 1.
     """
     from .compiler import attach_validation
-    from .fsutil import atomic_write
+    from .outputs import Outputs
 
     tlist = _targets(targets)
     defs = _defines(defines)
@@ -161,6 +221,9 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
         raise click.UsageError("--reflect names one file; with --out-dir use --reflect-all")
     if reflect_all and not out_dir:
         raise click.UsageError("--reflect-all needs --out-dir")
+    if root and not out_dir:
+        raise click.UsageError("--root needs --out-dir")
+    rel = mirrored_paths(files, root) if out_dir else {}
 
     work = [(path, entry, stage, tlist, defs, list(include_dirs), include_root, max_errors) for path in files]
     if jobs > 1 and len(files) > 1:
@@ -180,39 +243,44 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
             try:
                 verdicts = glslang.validate_many([(r.stage, r.glsl) for r in ok])
             except glslang.ValidatorMissing as e:
-                raise click.ClickException(str(e))
+                raise CommandError(f"error: {e}", ENVIRONMENT)
             for r, v in zip(ok, verdicts):
                 attach_validation(r, v)
 
     failed = 0
-    seen: set = set()
+    diags = _Diags(diag_format, color)
     for r in results:
-        failed += _print_diags(r, quiet_warnings=quiet, seen=seen) > 0 or not r.ok
-
-    if not out_dir:
-        r = results[0]
-        if not r.ok:
-            sys.exit(1)
-        if output and output != "-":
-            atomic_write(output, r.glsl)
-        else:
-            click.echo(r.glsl, nl=False)
-        if reflect:
-            atomic_write(reflect, json.dumps(r.reflection, indent=2) + "\n")
-        return
-
-    for r in results:
-        if not r.ok:
-            continue
-        stem = os.path.splitext(os.path.basename(r.path))[0]
-        folder = os.path.join(out_dir, r.target) if len(tlist) > 1 else out_dir
-        base = os.path.join(folder, f"{stem}.{r.entry}.{EXT[r.stage]}")
-        atomic_write(base, r.glsl)
-        if reflect_all:
-            atomic_write(base + ".json", json.dumps(r.reflection, indent=2) + "\n")
+        failed += diags.result(r, quiet_warnings=quiet) > 0 or not r.ok
+    diags.finish()
     if failed:
-        click.echo(f"{failed} of {len(results)} translations failed", err=True)
-        sys.exit(1)
+        if len(results) > 1:
+            diags.summary(f"{failed} of {len(results)} translations failed; nothing written")
+        sys.exit(_failure_status(results))
+
+    # Every output of the command is staged and committed together (outputs.py).
+    with Outputs(create_under=out_dir) as out:
+        if not out_dir:
+            r = results[0]
+            out.add(output or "-", r.glsl)
+            if reflect:
+                out.add(reflect, json.dumps(r.reflection, indent=2) + "\n")
+        else:
+            for r in results:
+                folder = os.path.join(out_dir, r.target) if len(tlist) > 1 else out_dir
+                base = os.path.join(folder, f"{rel[r.path]}.{r.entry}.{EXT[r.stage]}")
+                out.add(base, r.glsl, origin=r.path)
+                if reflect_all:
+                    out.add(base + ".json", json.dumps(r.reflection, indent=2) + "\n", origin=r.path)
+
+
+def _failure_status(results) -> int:
+    """2 when an input could not be read, 3 when a tool failed, else 1 (exits.py)."""
+    codes = {d.code for r in results for d in r.diagnostics if d.is_error}
+    if "io" in codes:
+        return USAGE
+    if "validator" in codes:
+        return ENVIRONMENT
+    return FAILED
 
 
 def _translate_one(job):
@@ -222,8 +290,9 @@ def _translate_one(job):
     path, entry, stage, tlist, defs, include_dirs, include_root, max_errors = job
     try:
         text = _read_source(path)
-    except click.ClickException as e:
-        return [Result(path, entry, t, diagnostics=[Diagnostic(Severity.ERROR, e.message, code="io", file=path)])
+    except CommandError as e:
+        msg = str(e).split(": error: ", 1)[-1]
+        return [Result(path, entry, t, diagnostics=[Diagnostic(Severity.ERROR, msg, code="io", file=path)])
                 for t in tlist]
     src = Source(text, path if path != "-" else "<stdin>", defines=defs, include_dirs=include_dirs,
                  include_root=include_root)
@@ -260,55 +329,58 @@ def _discover_entries(src):
 @click.option("-I", "include_dirs", multiple=True, type=click.Path(file_okay=False))
 @click.option("--include-root", type=click.Path(file_okay=False),
               help="Refuse any #include that resolves outside this folder.")
-def validate(files, entry, stage, targets, defines, include_dirs, include_root):
+@_diag_options
+def validate(files, entry, stage, targets, defines, include_dirs, include_root, diag_format, color):
     """Validate GLSL files (.vert, .frag, .glsl) or Cg files (translated first) with glslangValidator."""
     from .compiler import Source, attach_validation
     from .tools import glslang
 
     tlist = _targets(targets)
     defs = _defines(defines)
-    failed = 0
-    total = 0
-    for path in files:
+    stages = {}
+    for path in files:          # usage errors first, before any work
         ext = os.path.splitext(path)[1].lower()
-        if ext == ".cg":
-            src = Source(_read_source(path), path, defines=defs, include_dirs=list(include_dirs),
-                         include_root=include_root)
-            rs = src.translate_targets(entry, tlist, stage=stage)
-            ok = [r for r in rs if r.ok]
-            try:
+        if ext != ".cg":
+            stages[path] = stage or GLSL_STAGES.get(ext)
+            if stages[path] is None:
+                raise click.UsageError(f"{path}: cannot tell the stage from '{ext}'; pass --stage")
+    diags = _Diags(diag_format, color)
+    failed = total = tool_failed = 0
+    try:
+        for path in files:
+            if path not in stages:
+                src = Source(_read_source(path), path, defines=defs, include_dirs=list(include_dirs),
+                             include_root=include_root)
+                rs = src.translate_targets(entry, tlist, stage=stage)
+                ok = [r for r in rs if r.ok]
                 for r, v in zip(ok, glslang.validate_many([(r.stage, r.glsl) for r in ok])):
                     attach_validation(r, v)
-            except glslang.ValidatorMissing as e:
-                raise click.ClickException(str(e))
-            seen: set = set()
-            for r in rs:
-                total += 1
-                bad = _print_diags(r, seen=seen) > 0 or not r.ok
-                failed += bad
-                if not bad:
-                    click.echo(f"{path}: {r.entry} ({r.stage}, GLSL {r.target}): ok")
-            continue
-        st = stage or {".vert": "vertex", ".vs": "vertex", ".frag": "fragment", ".fs": "fragment"}.get(ext)
-        if st is None:
-            raise click.UsageError(f"{path}: cannot tell the stage from '{ext}'; pass --stage")
-        total += 1
-        try:
-            v = glslang.validate(st, _read_source(path))
-        except glslang.ValidatorMissing as e:
-            raise click.ClickException(str(e))
-        for m in v.messages:
-            where = f"{path}:{m.line}" if m.line else path
-            click.echo(f"{where}: {m.severity}: {m.text}", err=True)
-        if v.failure:
-            click.echo(f"{path}: error: {v.failure}", err=True)
-        if v.ok:
-            click.echo(f"{path}: ok")
-        else:
-            failed += 1
+                for r in rs:
+                    total += 1
+                    bad = diags.result(r) > 0 or not r.ok
+                    failed += bad
+                    tool_failed += any(d.code == "validator" for d in r.diagnostics)
+                    if not bad:
+                        click.echo(f"{path}: {r.entry} ({r.stage}, GLSL {r.target}): ok")
+                continue
+            total += 1
+            v = glslang.validate(stages[path], _read_source(path))
+            for m in v.messages:
+                diags.plain(m.severity, m.text, file=path, line=m.line, code="glsl")
+            if v.failure:
+                tool_failed += 1
+                diags.plain("error", v.failure, file=path, code="validator")
+            if v.ok:
+                click.echo(f"{path}: ok")
+            else:
+                failed += 1
+    except glslang.ValidatorMissing as e:
+        raise CommandError(f"error: {e}", ENVIRONMENT)
+    finally:
+        diags.finish()
     if failed:
-        click.echo(f"{failed} of {total} failed validation", err=True)
-        sys.exit(1)
+        diags.summary(f"{failed} of {total} failed validation")
+        sys.exit(ENVIRONMENT if tool_failed else FAILED)
 
 
 def _parse_size(value: str) -> tuple[int, int]:

@@ -87,3 +87,24 @@ def check_expr(expr: str, expected: dict, rtype: str = "float4", env: dict | Non
         elif got != want:
             failures.append(f"[{target}] expected {want!r}\n{' ' * (len(target) + 3)}got      {got!r}")
     assert not failures, f"{expr}:\n" + "\n".join(failures)
+
+
+def tree(root) -> dict:
+    """Every path under `root` with what it is and holds (links and FIFOs not followed): compare
+    before and after a command to prove nothing outside its intended outputs changed."""
+    import os
+    import stat
+    out = {}
+    for dirpath, dirs, files in os.walk(root):
+        for name in dirs + files:
+            p = os.path.join(dirpath, name)
+            st = os.lstat(p)
+            rel = os.path.relpath(p, root)
+            if stat.S_ISREG(st.st_mode):
+                with open(p, "rb") as fh:
+                    out[rel] = ("file", fh.read(), stat.S_IMODE(st.st_mode), st.st_mtime_ns)
+            elif stat.S_ISLNK(st.st_mode):
+                out[rel] = ("link", os.readlink(p))
+            else:
+                out[rel] = (stat.S_IFMT(st.st_mode), stat.S_IMODE(st.st_mode))
+    return out

@@ -5,9 +5,10 @@
     cg2glsl check a.cg b.cg --entry main --jobs 4 --format github
 
 Exit status: 0 every check passed (warnings allowed), 1 a translation,
-validation, link or render failed (or a file timed out or hit a compiler
-bug), 2 usage: bad option or configuration, no .cg file found, or
-glslangValidator missing while validation is on.
+validation, link or render failed (or a file failed to read or preprocess,
+timed out or hit a compiler bug), 2 usage: bad option or configuration, no
+.cg file found, 3 glslangValidator missing while validation is on, or the
+report cannot be written (exits.py).
 """
 from __future__ import annotations
 
@@ -17,12 +18,20 @@ import time
 
 import click
 
+from ..exits import ENVIRONMENT, USAGE, CommandError
 from . import config as cfgmod
 from .discover import find_files, matches
 from .report import FORMATS, format_reports, summarize, summary_line
 from .runner import Job, run_jobs
 
 DEFAULT_TARGETS = ["110", "330", "300es"]
+EXT = {"vertex": "vert", "fragment": "frag"}
+
+
+class _NotATerminal:
+    @staticmethod
+    def isatty():
+        return False
 PROGRESS_MIN_FILES = 4
 
 
@@ -104,9 +113,16 @@ def build_jobs(files, cfg: cfgmod.Config, *, targets, entries, defines, include_
 @click.option("--link", is_flag=True, help="Link each file's vertex/fragment pair (glslang and OpenGL).")
 @click.option("--render", is_flag=True, help="Render a small smoke frame of each fragment program (OpenGL).")
 @click.option("--no-validate", is_flag=True, help="Skip glslangValidator.")
-@click.option("--format", "fmt", type=click.Choice(FORMATS), default="text", show_default=True)
+@click.option("--format", "--diagnostics-format", "fmt", type=click.Choice(FORMATS), default="text",
+              show_default=True, help="Report format (sarif: SARIF 2.1.0 for GitHub code scanning and editors).")
+@click.option("--color", type=click.Choice(["auto", "always", "never"]), default="auto", show_default=True,
+              help="Colour the text report (auto: on a terminal, unless NO_COLOR is set).")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write the report here (atomically), "
               "not to stdout.")
+@click.option("--out-dir", type=click.Path(file_okay=False),
+              help="Also write the GLSL of every translation that passed: DIR/TARGET/PATH.ENTRY.vert|frag.")
+@click.option("--root", type=click.Path(file_okay=False),
+              help="With --out-dir: mirror paths relative to DIR [default: the files' common folder].")
 @click.option("--jobs", "-j", default=1, show_default=True, type=click.IntRange(1, 256), help="Worker processes.")
 @click.option("--timeout", default=60.0, show_default=True, type=click.FloatRange(0),
               help="Seconds allowed per file (0: no limit).")
@@ -114,15 +130,19 @@ def build_jobs(files, cfg: cfgmod.Config, *, targets, entries, defines, include_
               help="Errors reported per translation before it stops.")
 @click.option("--quiet", "-q", is_flag=True, help="Errors only: no warnings or notes.")
 @click.option("--verbose", "-v", is_flag=True, help="Also list every check that passed (text format).")
-def check(paths, targets, entries, defines, include_dirs, include_root, config_path, no_config, link, render, no_validate,
-          fmt, output, jobs, timeout, max_errors, quiet, verbose):
+def check(paths, targets, entries, defines, include_dirs, include_root, config_path, no_config, link, render,
+          no_validate, fmt, color, output, out_dir, root, jobs, timeout, max_errors, quiet, verbose):
     """Translate and validate every Cg program (.cg, .cgfx) under PATHS (default: .), for CI and pre-commit.
 
     Entry points come from the configuration ([tool.cg2glsl] in pyproject.toml,
     or cg2glsl.toml) or are discovered: functions with binding semantics that
     no other function calls, and functions named main, main_vertex or
     main_fragment. Every entry is translated for every target and checked with
-    glslangValidator. Exit 0: all passed; 1: something failed; 2: usage.
+    glslangValidator. The report (-o) and --out-dir's GLSL are written together
+    at the end, or not at all when one of them cannot be written.
+
+    Exit 0: all passed; 1: something failed; 2: usage or an unreadable file;
+    3: glslangValidator missing or failing, or an output cannot be written.
     """
     t0 = time.perf_counter()
     try:
@@ -138,10 +158,21 @@ def check(paths, targets, entries, defines, include_dirs, include_root, config_p
     if not no_validate:
         problem = _validator_problem()
         if problem:
-            raise click.UsageError(problem)
+            click.echo(f"error: {problem}", err=True)
+            sys.exit(ENVIRONMENT)
+    if root and not out_dir:
+        raise click.UsageError("--root needs --out-dir")
     job_list = build_jobs(files, cfg, targets=tlist, entries=_split(entries), defines=_defines(defines),
                           include_dirs=include_dirs, validate=not no_validate, link=link, render=render,
                           max_errors=max_errors, include_root=include_root)
+    if out_dir:
+        from ..inputs import mirrored_paths
+        try:
+            rel = mirrored_paths([j.path for j in job_list], root)
+        except CommandError as e:
+            raise click.UsageError(str(e).removeprefix("error: "))
+        for j in job_list:
+            j.keep_glsl = True
 
     show_bar = fmt == "text" and sys.stderr.isatty() and len(job_list) >= PROGRESS_MIN_FILES
     if show_bar:
@@ -153,10 +184,32 @@ def check(paths, targets, entries, defines, include_dirs, include_root, config_p
         reports = run_jobs(job_list, workers=jobs, timeout=timeout or None)
     s = summarize(reports, time.perf_counter() - t0)
     text = format_reports(fmt, reports, s, warnings=not quiet, verbose=verbose)
+    if fmt == "text":
+        from ..diagformat import colorize, use_color
+        if use_color(color, sys.stdout if not output else _NotATerminal):
+            text = colorize(text)
+    from ..outputs import OutputError, Outputs
+    try:
+        with Outputs(create_under=out_dir) as out:
+            if out_dir:
+                for rep in reports:
+                    for c in rep.cases:
+                        if c.kind == "translate" and c.ok and (c.entry, c.target) in rep.glsl:
+                            stage, glsl = rep.glsl[(c.entry, c.target)]
+                            out.add(os.path.join(out_dir, c.target, f"{rel[rep.path]}.{c.entry}.{EXT[stage]}"),
+                                    glsl, origin=rep.path)
+            out.add(output or "-", text)
+    except OutputError as e:
+        click.echo(str(e), err=True)
+        sys.exit(e.exit_code)
     if output:
-        from ..fsutil import atomic_write
-        atomic_write(output, text)
         click.echo(summary_line(s), err=True)
-    else:
-        click.echo(text, nl=False)
-    sys.exit(0 if s.ok else 1)
+    sys.exit(exit_status(reports, s))
+
+
+def exit_status(reports, s) -> int:
+    """exits.py's table: 2 an input could not be read, 3 the validator failed, else 0 or 1."""
+    if s.ok:
+        return 0
+    codes = {i.code for rep in reports for i in rep.all_issues() if i.is_error}
+    return USAGE if "io" in codes else ENVIRONMENT if "validator" in codes else 1

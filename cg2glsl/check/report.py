@@ -1,9 +1,10 @@
-"""FileReports -> the four output formats of `cg2glsl check`.
+"""FileReports -> the output formats of `cg2glsl check`.
 
     text    the compiler's own diagnostics (file:line:col, source line, caret), then one summary line
     json    {"version": 1, "summary": {...}, "files": [{"path", "ok", "issues", "cases": [...]}]}
     junit   JUnit XML: one <testcase> per entry x target (and link / render case), classname = the file
     github  GitHub Actions workflow commands (::error file=..,line=..,col=..::message), then the summary
+    sarif   SARIF 2.1.0 (GitHub code scanning, editors), through diagformat.as_sarif
 
 Each formatter is a pure function returning the whole text.
 """
@@ -15,13 +16,14 @@ from xml.sax.saxutils import escape, quoteattr
 
 from .runner import FileReport, Issue
 
-FORMATS = ("text", "json", "junit", "github")
+FORMATS = ("text", "json", "junit", "github", "sarif")
 
 
 @dataclass
 class Summary:
     files: int = 0
     files_failed: int = 0
+    files_untranslated: int = 0     # failed before any translation: unreadable, preprocessor or parse errors
     cases: int = 0
     failed: int = 0
     errors: int = 0
@@ -39,6 +41,7 @@ def summarize(reports: list[FileReport], seconds: float = 0.0) -> Summary:
     s = Summary(files=len(reports), seconds=seconds)
     for rep in reports:
         s.files_failed += not rep.ok
+        s.files_untranslated += any(i.is_error and i.code not in ("timeout", "internal") for i in rep.issues)
         s.cases += len(rep.cases)
         s.failed += sum(not c.ok for c in rep.cases)
         for i in rep.all_issues():
@@ -51,6 +54,10 @@ def summarize(reports: list[FileReport], seconds: float = 0.0) -> Summary:
 
 def summary_line(s: Summary) -> str:
     parts = [f"{s.cases - s.failed} ok", f"{s.failed} failed"]
+    if s.files_untranslated:
+        n = s.files_untranslated
+        parts.append(f"{n} file{'s' * (n != 1)} failed before translation (unreadable, preprocessor or "
+                     "parse errors)")
     if s.warnings:
         parts.append(f"{s.warnings} warning{'s' * (s.warnings != 1)}")
     if s.internal:
@@ -95,14 +102,15 @@ def text(reports: list[FileReport], s: Summary, *, warnings: bool = True, verbos
 
 def _issue_json(i: Issue) -> dict:
     return {"severity": i.severity, "message": i.message, "file": i.file, "line": i.line, "column": i.column,
-            "code": i.code, "rendered": i.rendered}
+            "code": i.code, "notes": i.notes, "includes": i.includes, "rendered": i.rendered}
 
 
 def to_json(reports: list[FileReport], s: Summary) -> str:
     doc = {
         "version": 1,
         "ok": s.ok,
-        "summary": {"files": s.files, "files_failed": s.files_failed, "checks": s.cases, "failed": s.failed,
+        "summary": {"files": s.files, "files_failed": s.files_failed,
+                    "files_failed_before_translation": s.files_untranslated, "checks": s.cases, "failed": s.failed,
                     "errors": s.errors, "warnings": s.warnings, "internal_errors": s.internal,
                     "timeouts": s.timeouts, "seconds": round(s.seconds, 3)},
         "files": [{
@@ -190,7 +198,27 @@ def github(reports: list[FileReport], s: Summary, *, warnings: bool = True) -> s
     return "\n".join(out) + "\n"
 
 
+def sarif(reports: list[FileReport], s: Summary, *, warnings: bool = True) -> str:
+    """SARIF 2.1.0 (diagformat.as_sarif): one result per issue and place, not one per target."""
+    from ..diagformat import as_sarif
+    records, seen = [], set()
+    for rep in reports:
+        for i in rep.all_issues():
+            if not _shown(i, warnings):
+                continue
+            key = (i.severity, i.message, i.file, i.line, i.column)
+            if key in seen:
+                continue
+            seen.add(key)
+            records.append({"severity": i.severity, "code": i.code, "message": i.message, "file": i.file,
+                            "line": i.line, "column": i.column, "end_column": i.end_column, "notes": i.notes,
+                            "includes": i.includes, "rendered": i.rendered})
+    return as_sarif(records)
+
+
 def format_reports(fmt: str, reports: list[FileReport], s: Summary, *, warnings=True, verbose=False) -> str:
+    if fmt == "sarif":
+        return sarif(reports, s, warnings=warnings)
     if fmt == "json":
         return to_json(reports, s)
     if fmt == "junit":

@@ -35,6 +35,7 @@ class Job:
     link: bool = False
     render: bool = False
     max_errors: int = 20
+    keep_glsl: bool = False                       # --out-dir: bring the GLSL back in FileReport.glsl
     # Validation left to run_jobs, which validates the GLSL of many files in one
     # glslangValidator process (starting one per file costs more than the check itself).
     defer_validation: bool = False
@@ -49,6 +50,9 @@ class Issue:
     column: int | None = None
     code: str = ""
     rendered: str = ""       # the compiler's own formatting: file:line:col, source line, caret, notes
+    notes: list[str] = field(default_factory=list)
+    end_column: int | None = None
+    includes: list[dict] = field(default_factory=list)   # "In file included from": [{"file", "line"}], innermost first
 
     @property
     def is_error(self) -> bool:
@@ -86,6 +90,7 @@ class FileReport:
     geometry: list[str] = field(default_factory=list)    # geometry programs seen (not checked)
     seconds: float = 0.0
     unvalidated: list = field(default_factory=list, repr=False)   # (case index, Result) awaiting glslang
+    glsl: dict = field(default_factory=dict, repr=False)          # (entry, target) -> (stage, GLSL), Job.keep_glsl
 
     @property
     def ok(self) -> bool:
@@ -100,21 +105,15 @@ class FileReport:
 # ----------------------------------------------------------------------------- one file
 
 def _issue(d, line_map, path) -> Issue:
-    from ..diagnostics import render
-    line = col = None
-    file = d.file or path
-    if d.span is not None and line_map is not None:
-        loc = line_map.locate(d.span.start)
-        file, line, col = loc.file, loc.line, loc.column
-    elif d.line is not None:
-        line = d.line
-    return Issue(d.severity.value, d.message, file, line, col, d.code,
-                 render(d, line_map, default_file=path))
+    from ..diagformat import record
+    r = record(d, line_map, default_file=path)
+    return Issue(r["severity"], r["message"], r["file"], r["line"], r["column"], d.code, r["rendered"],
+                 r["notes"], r["end_column"], r["includes"])
 
 
 def _plain(path, message, severity="error", code="check", notes=()) -> Issue:
     text = f"{path}: {severity}: {message}" + "".join(f"\n{path}: note: {n}" for n in notes)
-    return Issue(severity, message, path, code=code, rendered=text)
+    return Issue(severity, message, path, code=code, rendered=text, notes=list(notes))
 
 
 def read_source(path: str) -> str:
@@ -200,6 +199,8 @@ def _check(job: Job, rep: FileReport) -> None:
                 attach_validation(r, v)
 
     for r, dt in results:
+        if job.keep_glsl and r.ok:
+            rep.glsl[(r.entry, r.target)] = (r.stage, r.glsl)
         if deferred and r.ok:
             rep.unvalidated.append((len(rep.cases), r))
         rep.cases.append(_case(job, r, dt))

@@ -2,7 +2,7 @@
 as a function; the CLI wires it.
 
 Exit codes: 0 the two compilers agree, 1 they disagree or the program cannot be compared
-(the text says precisely why), 2 usage errors and cgc not installed.
+(the text says precisely why), 2 usage errors, 3 cgc not installed or no OpenGL context (exits.py).
 """
 from __future__ import annotations
 
@@ -26,8 +26,9 @@ def _defines(defines) -> dict:
 
 def compare_command(path, entry, stage=None, target="330", defines=(), include_dirs=(),
                     heatmap_path=None) -> tuple[int, str]:
+    from ..exits import ENVIRONMENT
     if cgc_path() is None:
-        return 2, ("error: cgc (NVIDIA Cg Toolkit) is not installed, so there is nothing to compare with; "
+        return ENVIRONMENT, ("error: cgc (NVIDIA Cg Toolkit) is not installed, so there is nothing to compare with; "
                    "install nvidia-cg-toolkit (Debian non-free) and make sure `cgc` is on PATH")
     if not os.path.isfile(path):
         return 2, f"error: {path}: no such file"
@@ -37,14 +38,14 @@ def compare_command(path, entry, stage=None, target="330", defines=(), include_d
     if target not in SUPPORTED_TARGETS:
         return 2, (f"error: compare runs cgc with -po version=330 and renders both on a desktop GL 3.3 core "
                    f"context; --target must be one of {', '.join(SUPPORTED_TARGETS)}, not {target!r}")
-    with open(path, encoding="utf-8", errors="replace") as f:
-        text = f.read()
+    from ..inputs import read_source
+    text = read_source(path)               # exits.CommandError (2) when unreadable
     try:
         c = compare_source(text, path, entry, stage, target, _defines(defines), tuple(include_dirs or ()))
     except Exception as e:  # no GL context, driver trouble
         from ..render.harness import RenderUnavailable
         if isinstance(e, RenderUnavailable):
-            return 1, f"{path}: {entry}: cannot compare: no OpenGL context: {e}"
+            return ENVIRONMENT, f"{path}: {entry}: cannot compare: no OpenGL context: {e}"
         raise
     head = f"{path}: {entry} ({c.stage or 'unknown stage'}, target {target}): "
     if c.status == AGREE:
@@ -54,12 +55,12 @@ def compare_command(path, entry, stage=None, target="330", defines=(), include_d
     else:
         lines = [head + "DISAGREES with cgc: " + c.reason]
     if heatmap_path and c.heatmap is not None:
-        from PIL import Image
-        d = os.path.dirname(os.path.abspath(heatmap_path))
-        os.makedirs(d, exist_ok=True)
-        tmp = heatmap_path + ".tmp.png"
-        Image.fromarray(c.heatmap).save(tmp)
-        os.replace(tmp, heatmap_path)
+        from ..outputs import OutputError
+        from ..render.imgdiff import save_png
+        try:
+            save_png(heatmap_path, c.heatmap)
+        except OutputError as e:
+            return e.exit_code, "\n".join(lines + [str(e)])
         lines.append(f"heat map (cgc | cg2glsl | difference): {heatmap_path}")
     elif heatmap_path:
         lines.append("no heat map: only fragment comparisons that ran produce one")

@@ -7,6 +7,7 @@ and `unsupported()`, which reports a construct the target cannot express.
 """
 from __future__ import annotations
 
+import re
 from bisect import bisect_left, bisect_right
 
 from ..records import dataclass, field
@@ -137,9 +138,15 @@ class Printer:
 
 
 
+# Loaders (moderngl-window, three.js, engines) scan GLSL text for these lines without knowing
+# comments: `//#include "x.h"` carried over from Cg would make them include a file.
+_LOADER_DIRECTIVE = re.compile(r"#\s*(include|version|extension)\b")
+
+
 def comment_lines(text: str) -> list[str]:
     # GLSL's character set is ASCII (before 4.20 even in comments): keep the text, not the bytes
     text = "".join(c if (32 <= ord(c) < 127 or c in "\n\t") else "?" for c in text.replace("\r\n", "\n"))
+    text = _LOADER_DIRECTIVE.sub(r"(\1)", text)
     if text.startswith("//"):
         return [text.rstrip()]
     # keep block comments as written, re-indented by the writer

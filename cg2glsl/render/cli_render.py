@@ -25,8 +25,8 @@ def _translate(path, entry, target, stage, defines, include_dirs):
     from ..compiler import Source, attach_validation
     from ..diagnostics import render as render_diag
     from ..tools import glslang
-    with open(path, encoding="utf-8", errors="replace") as fh:
-        text = fh.read()
+    from ..inputs import read_source
+    text = read_source(path)               # exits.CommandError (2) when unreadable
     src = Source(text, path, defines=defines, include_dirs=include_dirs)
     r = src.translate(entry, stage=stage, target=target)
     if r.ok:
@@ -41,6 +41,8 @@ def _translate(path, entry, target, stage, defines, include_dirs):
 def render_command(frag_path, entry, vertex_path, vertex_entry, target, size, uniforms, textures, blend,
                    defines, include_dirs, output):
     """All of `cg2glsl render`; returns (exit code, messages)."""
+    from ..exits import ENVIRONMENT, USAGE
+    from ..outputs import OutputError
     from . import harness
     from .imgdiff import load_image, save_png, ImageError
 
@@ -58,20 +60,20 @@ def render_command(frag_path, entry, vertex_path, vertex_entry, target, size, un
     try:
         ctx = harness.get_context()
     except harness.RenderUnavailable as e:
-        return 1, messages + [f"error: no OpenGL context for rendering: {e}"]
+        return ENVIRONMENT, messages + [f"error: no OpenGL context for rendering: {e}"]
     if target not in harness.supported_targets(ctx):
-        return 1, messages + [f"error: this OpenGL context cannot compile GLSL {target}"]
+        return ENVIRONMENT, messages + [f"error: this OpenGL context cannot compile GLSL {target}"]
     tex = {}
     for name, path in textures.items():
         try:
             img = load_image(path)
         except ImageError as e:
-            return 1, messages + [f"error: {e}"]
+            return USAGE, messages + [f"error: {e}"]
         tex[name] = harness.Texture(np.flipud(img).copy(), filter="linear", wrap="repeat")
     known = {u["name"] for r in (fr, vr) if r for u in r.reflection["uniforms"]}
     unknown = sorted(set(uniforms) - known)
     if unknown:
-        return 2, messages + [f"error: no uniform named {', '.join(unknown)} (uniforms: {', '.join(sorted(known)) or 'none'})"]
+        return USAGE, messages + [f"error: no uniform named {', '.join(unknown)} (uniforms: {', '.join(sorted(known)) or 'none'})"]
     missing = sorted(n for n in known if n not in uniforms and n not in tex
                      and not any(u["name"] == n and u["binding"] is not None
                                  for r in (fr, vr) if r for u in r.reflection["uniforms"]))
@@ -92,6 +94,9 @@ def render_command(frag_path, entry, vertex_path, vertex_entry, target, size, un
                                  allow_missing=True)
     except harness.RenderError as e:
         return 1, messages + [f"error: {e}"]
-    save_png(output, res.rgba8)
+    try:
+        save_png(output, res.rgba8)
+    except OutputError as e:
+        return e.exit_code, messages + [str(e)]
     messages.append(f"wrote {output} ({size[0]}x{size[1]}, GLSL {target}, {ctx.info.get('GL_RENDERER', '?')})")
     return 0, messages

@@ -10,7 +10,6 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -179,22 +178,11 @@ def save_png(path, image) -> None:
         arr = arr[..., 0]
     if not (arr.ndim == 2 or (arr.ndim == 3 and arr.shape[2] in (3, 4))):
         raise ImageError(f"save_png: unsupported shape {arr.shape}")
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
-    try:
-        # mkstemp creates the file 0600; give it the mode an ordinary open() would
-        umask = os.umask(0)
-        os.umask(umask)
-        os.fchmod(fd, 0o666 & ~umask)
-        with os.fdopen(fd, "wb") as f:
-            Image.fromarray(np.ascontiguousarray(arr)).save(f, format="PNG")
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+    import io
+    from ..outputs import write_all
+    buf = io.BytesIO()
+    Image.fromarray(np.ascontiguousarray(arr)).save(buf, format="PNG")
+    write_all({os.fspath(path): buf.getvalue()})       # raises outputs.OutputError
 
 
 def diff_command_main(a_path, b_path, tolerance: float = 2.0, max_fraction: float = 0.005,
@@ -204,6 +192,7 @@ def diff_command_main(a_path, b_path, tolerance: float = 2.0, max_fraction: floa
     0 = within threshold, 1 = over threshold, 2 = error (unreadable
     image, size mismatch, bad arguments).
     """
+    from ..outputs import OutputError
     try:
         a = load_image(a_path)
         b = load_image(b_path)
@@ -212,6 +201,8 @@ def diff_command_main(a_path, b_path, tolerance: float = 2.0, max_fraction: floa
         if heatmap_path is not None:
             save_png(heatmap_path, heatmap(a, b, tolerance))
             lines.append(f"heatmap written to {heatmap_path}")
+    except OutputError as exc:
+        return exc.exit_code, str(exc)
     except (ImageError, ValueError, OSError) as exc:
         return 2, f"error: {exc}"
     return (0 if res.passed else 1), "\n".join(lines)

@@ -134,14 +134,14 @@ def test_usage_errors_exit_2(project, tmp_path):
     assert r.exit_code == 2 and "no .cg files" in r.output
 
 
-def test_missing_validator_exits_2(project, monkeypatch):
+def test_missing_validator_exits_3(project, monkeypatch):
     monkeypatch.setenv("CG2GLSL_GLSLANG", "/nonexistent/glslangValidator")
     r = run([], project)
-    assert r.exit_code == 2 and "does not exist or is not executable" in r.output
+    assert r.exit_code == 3 and "does not exist or is not executable" in r.output
     monkeypatch.delenv("CG2GLSL_GLSLANG")
     monkeypatch.setenv("PATH", "/nonexistent")
     r = run([], project)
-    assert r.exit_code == 2 and "glslangValidator not found" in r.output
+    assert r.exit_code == 3 and "glslangValidator not found" in r.output
     assert run(["--no-validate"], project).exit_code == 0
 
 

@@ -43,7 +43,7 @@ def test_cgc_missing(monkeypatch, tmp_path):
     import cg2glsl.compare.command as cmd
     monkeypatch.setattr(cmd, "cgc_path", lambda: None)
     code, text = compare_command(str(f), "main")
-    assert code == 2 and "cgc" in text and "not installed" in text
+    assert code == 3 and "cgc" in text and "not installed" in text
 
 
 FRAG = """

@@ -10,6 +10,7 @@ Verdicts:
 """
 from __future__ import annotations
 
+import re
 import signal
 import time
 import traceback
@@ -41,6 +42,16 @@ def _alarm(*_):
     raise _Hang()
 
 
+_DIRECTIVE = re.compile(r"^\s*#\s*(include|version|extension)\b")
+
+
+def _loader_lines(glsl: str) -> list[str]:
+    """Lines a directive-scanning loader acts on beyond the writer's own #version (line 1) and #extension lines."""
+    lines = glsl.split("\n")
+    return [l for i, l in enumerate(lines) if _DIRECTIVE.match(l)
+            and not (i == 0 and l.startswith("#version ")) and not l.startswith("#extension GL_")]
+
+
 def run_case(text: str, entry: str = "main", stage: str | None = None, *, path: str = "fuzz.cg",
              targets=TARGETS, budget: float = 10.0, validate: bool = True) -> Verdict:
     t0 = time.perf_counter()
@@ -67,6 +78,9 @@ def run_case(text: str, entry: str = "main", stage: str | None = None, *, path: 
     msgs = []
     kind = "ok"
     for r in results:
+        if r.ok and r.glsl and _loader_lines(r.glsl):
+            kind = "internal"
+            msgs.append(f"[{r.target}] a GLSL loader would act on: {_loader_lines(r.glsl)[:3]}")
         for d in r.diagnostics:
             if d.is_error:
                 msgs.append(f"[{r.target}] " + render(d, r.line_map, default_file=path))

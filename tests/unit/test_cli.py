@@ -79,7 +79,8 @@ def test_usage_several_targets_need_out_dir(run, tmp_path):
 
 def test_missing_input_file(run):
     r = run("translate", "nope.cg")
-    assert r.exit_code != 0 and "Traceback" not in r.output
+    assert r.exit_code == 2 and "Traceback" not in r.output
+    assert "nope.cg: error: cannot read: No such file or directory" in r.stderr
 
 
 # ---- -o is atomic ------------------------------------------------------------------------------------
@@ -127,13 +128,38 @@ def test_out_dir_several_targets_subfolders(run, tmp_path):
     assert (tmp_path / "o/300es/shade.main.frag").read_text().startswith("#version 300 es")
 
 
-def test_out_dir_failure_writes_the_others(run, tmp_path):
+def test_out_dir_failure_writes_nothing(run, tmp_path):
     good = write(tmp_path / "good.cg", FRAG)
     bad = write(tmp_path / "bad.cg", BROKEN)
     r = run("translate", good, bad, "--out-dir", tmp_path / "o", "--no-validate")
     assert r.exit_code == 1
-    assert [p.name for p in (tmp_path / "o").iterdir()] == ["good.main.frag"]
-    assert "1 of 2 translations failed" in r.stderr
+    assert not (tmp_path / "o").exists()
+    assert "1 of 2 translations failed; nothing written" in r.stderr
+
+
+def test_out_dir_mirrors_relative_paths(run, tmp_path):
+    a = write(tmp_path / "src/a/shade.cg", FRAG)
+    b = write(tmp_path / "src/b/shade.cg", FRAG)
+    r = run("translate", a, b, "--out-dir", tmp_path / "o", "--no-validate")
+    assert r.exit_code == 0, r.stderr
+    files = sorted(str(p.relative_to(tmp_path / "o")) for p in (tmp_path / "o").rglob("*") if p.is_file())
+    assert files == ["a/shade.main.frag", "b/shade.main.frag"]
+    r = run("translate", a, "--out-dir", tmp_path / "o2", "--root", tmp_path, "--no-validate")
+    assert r.exit_code == 0, r.stderr
+    assert (tmp_path / "o2/src/a/shade.main.frag").is_file()
+    r = run("translate", a, "--out-dir", tmp_path / "o3", "--root", tmp_path / "src/b", "--no-validate")
+    assert r.exit_code == 2 and "is not under --root" in r.stderr
+    assert not (tmp_path / "o3").exists()
+
+
+def test_out_dir_collision_is_an_error_before_writing(run, tmp_path):
+    a = write(tmp_path / "shade.cg", FRAG)
+    b = write(tmp_path / "shade.cgfx", FRAG)
+    r = run("translate", a, b, "--out-dir", tmp_path / "o", "--no-validate")
+    assert r.exit_code == 2
+    assert (f"{tmp_path / 'o' / 'shade.main.frag'}: error: two outputs of this command collide here "
+            f"(from {a} and {b}); nothing written") in r.stderr
+    assert not (tmp_path / "o").exists()
 
 
 # ---- --reflect ------------------------------------------------------------------------------------------

@@ -95,7 +95,7 @@ class _Diags:
         if self.color:
             from .diagformat import colorize
             text = colorize(text)
-        click.echo(text, err=True)
+        click.echo(text, err=True, color=self.color or None)   # click strips colour off a non-terminal
 
     def summary(self, text: str) -> None:
         if self.fmt == "text":

@@ -198,7 +198,7 @@ def check(paths, targets, entries, defines, include_dirs, include_root, config_p
                             stage, glsl = rep.glsl[(c.entry, c.target)]
                             out.add(os.path.join(out_dir, c.target, f"{rel[rep.path]}.{c.entry}.{EXT[stage]}"),
                                     glsl, origin=rep.path)
-            out.add(output or "-", text)
+            out.add(output or "-", text)        # stdout: bytes as they are, colour kept
     except OutputError as e:
         click.echo(str(e), err=True)
         sys.exit(e.exit_code)

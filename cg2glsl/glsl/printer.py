@@ -10,9 +10,8 @@ from __future__ import annotations
 import re
 from bisect import bisect_left, bisect_right
 
-from ..records import dataclass, field
-
 from ..diagnostics import Sink
+from ..records import dataclass, field
 from ..sema.check import Program
 from ..source import Span
 from .names import Namer

@@ -93,11 +93,14 @@ def preset(source, out_dir, target, root, no_validate, quiet):
         if not conv.ok:
             failed += 1
             continue
-        from ..fsutil import atomic_write
-        for f, data in conv.files.items():
-            if written.get(f) != data:
-                atomic_write(f, data)
-                written[f] = data
+        from ..outputs import OutputError, write_all
+        new = {f: data for f, data in conv.files.items() if written.get(f) != data}
+        try:
+            write_all(new, create_under=out_dir)      # all of this preset's files, or none
+        except OutputError as e:
+            click.echo(str(e), err=True)
+            raise SystemExit(e.exit_code)
+        written.update(new)
         if not quiet:
             click.echo(f"{path} -> {conv.glslp}", err=True)
     if not quiet and len(presets) > 1:

@@ -199,7 +199,6 @@ def layout_base(pre: Preset) -> str:
 def convert(pre: Preset, out_dir: str, *, target: str = PORTABLE, base: str | None = None,
             validate: bool = True, write: bool = True, cache: dict | None = None) -> Conversion:
     """Translate a preset's passes, build its .glslp; write everything under out_dir unless an error."""
-    from ..fsutil import atomic_write
     if target not in HEADERS:
         raise ValueError(f"unknown target '{target}' (choose from {', '.join(TARGETS)})")
     base = os.path.abspath(base or layout_base(pre))
@@ -249,6 +248,6 @@ def convert(pre: Preset, out_dir: str, *, target: str = PORTABLE, base: str | No
                                                file=pre.path, code="escape"))
             return conv
     if write:
-        for dest, data in conv.files.items():
-            atomic_write(dest, data)
+        from ..outputs import write_all
+        write_all(conv.files, create_under=out_dir)     # all or nothing; raises outputs.OutputError
     return conv

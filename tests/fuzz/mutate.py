@@ -22,10 +22,14 @@ VOCAB = ["{", "}", "(", ")", "[", "]", ";", ",", ".", ":", "?", "=", "+=", "#", 
 
 EXAMPLES = Path(os.environ.get("CG2GLSL_CG_EXAMPLES", "/usr/share/doc/nvidia-cg-doc/examples/OpenGL"))
 ROOT = Path(__file__).resolve().parents[2]
+LIBRETRO = ROOT.parent / "shared" / "corpora" / "libretro-dev"
+ENTRY = re.compile(r"\b(main_vertex|main_fragment)\s*\(")
 
 
 def seeds() -> list[tuple[str, str, str | None, str]]:
-    """(path, entry, stage, text) of every real shader to mutate: NVIDIA's examples (when installed), original_cg/."""
+    """(path, entry, stage, text) of every real shader to mutate: NVIDIA's examples (when installed),
+    original_cg/, and libretro's shader library (../shared/corpora/libretro-dev, when present): each
+    of its main_vertex / main_fragment entries, read in place so its #includes resolve."""
     out = []
     manifest = tomllib.loads((ROOT / "tests/corpus/nvidia_examples.toml").read_text())
     if EXAMPLES.is_dir():
@@ -36,6 +40,11 @@ def seeds() -> list[tuple[str, str, str | None, str]]:
                     out.append((str(f), p["entry"], p["stage"], f.read_text(errors="replace")))
     for f in sorted((ROOT / "original_cg").glob("*.cg")):
         out.append((str(f), "main", None, f.read_text(errors="replace")))
+    if LIBRETRO.is_dir():
+        for f in sorted(LIBRETRO.rglob("*.cg")):
+            text = f.read_text(errors="replace")
+            for entry in dict.fromkeys(ENTRY.findall(text)):
+                out.append((str(f), entry, "vertex" if entry == "main_vertex" else "fragment", text))
     return out
 
 

@@ -6,7 +6,8 @@ Verdicts:
     rejected     the compiler reported ordinary errors (fine for mutated input; a finding for generated programs)
     internal     an "internal compiler error" diagnostic, or GLSL that glslangValidator rejects (code "internal")
     crash        an exception escaped the compiler (a traceback)
-    hang         the case ran past its time budget
+    hang         the case used more than its budget of CPU time (CPU, not wall-clock time: a busy
+                 machine must not turn slow cases into "hangs")
 """
 from __future__ import annotations
 
@@ -55,8 +56,8 @@ def _loader_lines(glsl: str) -> list[str]:
 def run_case(text: str, entry: str = "main", stage: str | None = None, *, path: str = "fuzz.cg",
              targets=TARGETS, budget: float = 10.0, validate: bool = True) -> Verdict:
     t0 = time.perf_counter()
-    old = signal.signal(signal.SIGALRM, _alarm)
-    signal.setitimer(signal.ITIMER_REAL, budget)
+    old = signal.signal(signal.SIGPROF, _alarm)
+    signal.setitimer(signal.ITIMER_PROF, budget)
     try:
         results = Source(text, path).translate_targets(entry, list(targets), stage=stage)
         if validate:
@@ -66,14 +67,14 @@ def run_case(text: str, entry: str = "main", stage: str | None = None, *, path: 
                 for r, v in zip(ok, glslang.validate_many([(r.stage, r.glsl) for r in ok])):
                     attach_validation(r, v)
     except _Hang:
-        return Verdict("hang", time.perf_counter() - t0, [f"no result within {budget:g} s"])
+        return Verdict("hang", time.perf_counter() - t0, [f"no result within {budget:g} s of CPU time"])
     except BaseException as e:  # noqa: BLE001 - a fuzzer reports everything
         if isinstance(e, KeyboardInterrupt):
             raise
         return Verdict("crash", time.perf_counter() - t0, ["".join(traceback.format_exception(e))])
     finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, old)
+        signal.setitimer(signal.ITIMER_PROF, 0)
+        signal.signal(signal.SIGPROF, old)
     dt = time.perf_counter() - t0
     msgs = []
     kind = "ok"

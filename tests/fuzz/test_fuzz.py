@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 from conftest import needs_glslang
 
 from .gen import HypothesisChooser, RandomChooser, program
-from .mutate import mutate, seeds
+from .mutate import LIBRETRO as LIBRETRO_DIR, mutate, seeds
 from .oracle import run_case
 
 FAST = settings(max_examples=12, derandomize=True, deadline=None, database=None,
@@ -44,18 +44,32 @@ def test_generated_programs_fixed_seeds(seed):
         assert v.kind in ("ok", "unsupported"), _explain(text, v)
 
 
-CORPUS = seeds()
+ALL = seeds()
+LIBRETRO = [s for s in ALL if s[0].startswith(str(LIBRETRO_DIR))]
+CORPUS = [s for s in ALL if s not in LIBRETRO]
+
+
+def _mutated(corpus, seed):
+    rng = random.Random(f"mutation:{seed}")
+    path, entry, stage, base = corpus[rng.randrange(len(corpus))]
+    text = mutate(base, rng)
+    v = run_case(text, entry, stage, path=path, budget=10)
+    assert not v.bad, _explain(text, v)
 
 
 @needs_glslang
 @pytest.mark.parametrize("seed", range(60))
 def test_mutated_shaders_never_crash_or_hang(seed):
     """Mutated real shaders: errors are fine, an internal error, a traceback or a hang is not."""
-    rng = random.Random(f"mutation:{seed}")
-    path, entry, stage, base = CORPUS[rng.randrange(len(CORPUS))]
-    text = mutate(base, rng)
-    v = run_case(text, entry, stage, path=path, budget=10)
-    assert not v.bad, _explain(text, v)
+    _mutated(CORPUS, seed)
+
+
+@needs_glslang
+@pytest.mark.skipif(not LIBRETRO, reason=f"libretro shader corpus not found at {LIBRETRO_DIR}")
+@pytest.mark.parametrize("seed", range(16))
+def test_mutated_libretro_shaders_never_crash_or_hang(seed):
+    """The same on libretro's shader library: large real programs with shared headers (read in place)."""
+    _mutated(LIBRETRO, seed)
 
 
 def test_mutation_is_deterministic():

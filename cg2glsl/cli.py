@@ -56,13 +56,10 @@ class _Diags:
 
     def __init__(self, fmt: str = "text", color: str = "auto"):
         self.fmt = fmt
+        self.color_choice = color
+        self.color: bool | None = None        # decided at the first diagnostic: nothing to import otherwise
         self.records: list[dict] = []
         self.seen: set = set()
-        if fmt == "text":
-            from .diagformat import use_color
-            self.color = use_color(color, sys.stderr)
-        else:
-            self.color = False
 
     def result(self, result, *, quiet_warnings=False) -> int:
         """A translation's diagnostics, each once (one Cg warning, several targets); the error count."""
@@ -92,6 +89,9 @@ class _Diags:
             self.records.append(rec)
 
     def text(self, text: str) -> None:
+        if self.color is None:
+            from .diagformat import use_color
+            self.color = use_color(self.color_choice, sys.stderr)
         if self.color:
             from .diagformat import colorize
             text = colorize(text)

@@ -4,11 +4,12 @@
     cg2glsl check shaders/ --target 330,300es --link --format junit -o report.xml
     cg2glsl check a.cg b.cg --entry main --jobs 4 --format github
 
-Exit status: 0 every check passed (warnings allowed), 1 a translation,
-validation, link or render failed (or a file failed to read or preprocess,
-timed out or hit a compiler bug), 2 usage: bad option or configuration, no
-.cg file found, 3 glslangValidator missing while validation is on, or the
-report cannot be written (exits.py).
+Exit status (exits.py): 0 every check passed (warnings allowed), 1 a
+translation, validation, link or render failed (or a file failed to
+preprocess or parse, timed out or hit a compiler bug), 2 usage: bad option
+or configuration, no .cg file found, a file that cannot be read, 3
+glslangValidator missing or failing while validation is on, or the report
+or --out-dir cannot be written.
 """
 from __future__ import annotations
 
@@ -26,12 +27,6 @@ from .runner import Job, run_jobs
 
 DEFAULT_TARGETS = ["110", "330", "300es"]
 EXT = {"vertex": "vert", "fragment": "frag"}
-
-
-class _NotATerminal:
-    @staticmethod
-    def isatty():
-        return False
 PROGRESS_MIN_FILES = 4
 
 
@@ -186,7 +181,7 @@ def check(paths, targets, entries, defines, include_dirs, include_root, config_p
     text = format_reports(fmt, reports, s, warnings=not quiet, verbose=verbose)
     if fmt == "text":
         from ..diagformat import colorize, use_color
-        if use_color(color, sys.stdout if not output else _NotATerminal):
+        if use_color(color, sys.stdout) if not output else color == "always":
             text = colorize(text)
     from ..outputs import OutputError, Outputs
     try:

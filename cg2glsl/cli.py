@@ -8,8 +8,8 @@
 Exit codes (exits.py): 0 success, 1 the input has errors, 2 usage, 3 a tool
 or the system failed. Outputs are written through outputs.py. Only this
 module prints, and diagnostics always go through `diagnostics.render`
-(diagformat.py for colour, JSON and SARIF); heavy imports (numpy, moderngl) happen inside
-the commands that need them, so `translate` starts fast.
+(diagformat.py for colour, JSON and SARIF); heavy imports (numpy, moderngl)
+happen inside the commands that need them, so `translate` starts fast.
 """
 from __future__ import annotations
 
@@ -205,8 +205,8 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
               include_root, no_validate, max_errors, quiet, jobs, diag_format, color):
     """Translate Cg FILES to GLSL.
 
-    On any error nothing is written for that program; with --out-dir the
-    other files are still translated and the exit status is 1.
+    Every file and target is translated and its diagnostics printed; the
+    outputs are written together only when all succeeded, else none is.
     """
     from .compiler import attach_validation
     from .outputs import Outputs

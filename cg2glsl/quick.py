@@ -132,21 +132,16 @@ def fast_translate(args: list[str]) -> int | None:
         attach_validation(r, verdict)
         if not r.ok or r.diagnostics:
             return None
-    output = opts["output"]
+    from .outputs import OutputError, write_all
     try:
-        if output and output != "-":            # as cli.translate writes it
-            from .fsutil import atomic_write
-            atomic_write(output, r.glsl)
-        else:
-            sys.stdout.write(r.glsl)
-            sys.stdout.flush()
+        write_all({opts["output"] or "-": r.glsl})     # as cli.translate writes it (outputs.py)
     except BrokenPipeError:          # `cg2glsl translate x.cg | head`: as the click command does
         try:
             sys.stdout = open(os.devnull, "w")
         except OSError:
             pass
         return 1
-    except OSError:                  # nothing was written (atomic_write): click reports it
+    except OutputError:              # nothing was written: the click command reports it
         return None
     return 0
 

@@ -445,25 +445,83 @@ def render(file, entry, vertex_file, vertex_entry, target, size, uniforms, textu
 
 @main.command()
 @click.argument("file", type=click.Path(dir_okay=False))
-@click.option("--entry", "-e", required=True, help="Entry function.")
+@click.option("--entry", "-e", help="Entry function (a .cg file; not for a .cgp preset).")
 @click.option("--stage", "-s", type=click.Choice(["vertex", "fragment"]), help="Stage (inferred when omitted).")
 @click.option("--target", "-t", default="330", type=click.Choice(["330", "450"]), show_default=True,
               help="cg2glsl's target; cgc runs with -po version=330.")
 @click.option("-D", "defines", multiple=True, metavar="NAME[=VALUE]")
 @click.option("-I", "include_dirs", multiple=True, type=click.Path(file_okay=False))
-@click.option("--heatmap", type=click.Path(dir_okay=False), help="Fragments: write cgc | cg2glsl | difference.")
-def compare(file, entry, stage, target, defines, include_dirs, heatmap):
+@click.option("--heatmap", type=click.Path(dir_okay=False),
+              help="Write cgc | cg2glsl | difference (fragments, presets).")
+@click.option("--input", "input_image", type=click.Path(dir_okay=False),
+              help="A .cgp preset: the input image (default: tests' pixel-art image).")
+@click.option("--frames", default=3, show_default=True, type=click.IntRange(1, 1000),
+              help="A .cgp preset: frames to render (history and frame counters count).")
+@click.option("--viewport", "--size", "viewport", help="A .cgp preset: WIDTHxHEIGHT of the output.")
+@click.option("--report", "report_dir", type=click.Path(file_okay=False),
+              help="A .cgp preset: write an HTML page with the images there (index.html).")
+def compare(file, entry, stage, target, defines, include_dirs, heatmap, input_image, frames, viewport,
+            report_dir):
     """Render cgc's and cg2glsl's translations on identical inputs and compare them.
 
     Fragment programs: a 64x64 full-screen quad, every varying fed by semantic,
     uniforms and textures derived from their names; agree when >= 99% of pixels
     are within 2/255. Vertex programs: every output captured by transform
-    feedback; agree within 1e-4 relative. Exit 0 agree, 1 disagree or cannot
-    compare (the reason is printed), 2 usage error or cgc not installed.
+    feedback; agree within 1e-4 relative. A .cgp preset: render-preset --via cgc
+    vs render-preset of cg2glsl's .glslp, over --frames frames; agree when >=
+    99.5% of pixels are within 2/255 in every frame. Exit 0 agree, 1 disagree or
+    cannot compare (the reason is printed), 2 usage error or cgc not installed.
     """
+    if file.lower().endswith(".cgp"):
+        from .multipass.compare import compare_preset_command
+        code, text = compare_preset_command(file, input_image, frames=frames,
+                                            viewport=_parse_size(viewport) if viewport else None,
+                                            heatmap_path=heatmap, report_dir=report_dir)
+        click.echo(text, err=code == 2)
+        sys.exit(code)
+    if not entry:
+        raise click.UsageError("--entry is required for a Cg program")
     from .compare.command import compare_command
     code, text = compare_command(file, entry, stage, target, list(defines), list(include_dirs), heatmap)
     click.echo(text, err=code == 2)
+    sys.exit(code)
+
+
+@main.command("render-preset")
+@click.argument("preset", type=click.Path(dir_okay=False))
+@click.option("--input", "input_image", required=True, type=click.Path(dir_okay=False),
+              help="The input frame (PNG, ...), as a core would hand it to RetroArch.")
+@click.option("--frames", default=1, show_default=True, type=click.IntRange(1, 10000),
+              help="Frames to render; the last one is written (FrameCount, PREV history, feedback).")
+@click.option("--viewport", "--size", "viewport", metavar="WxH",
+              help="Size of the output (RetroArch's viewport); default: 4x the input.")
+@click.option("--param", "params", multiple=True, metavar="NAME=V",
+              help="Override a #pragma parameter (after the preset's own values).")
+@click.option("--via", type=click.Choice(["cg2glsl", "cgc"]), default="cg2glsl", show_default=True,
+              help="A .cgp: translate its passes with cg2glsl (a .glslp) or compile them with NVIDIA's cgc.")
+@click.option("--scroll", default="0,0", show_default=True, metavar="DX,DY",
+              help="Move the input by DX,DY pixels each frame (so frame history shows).")
+@click.option("--texture-size", type=click.Choice(["pot", "exact"]), default="pot", show_default=True,
+              help="Power-of-two textures as RetroArch's GL driver (TextureSize > InputSize), or exact.")
+@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False), help="PNG to write.")
+def render_preset(preset, input_image, frames, viewport, params, via, scroll, texture_size, output):
+    """Render a RetroArch preset (.cgp or .glslp) headless, pass by pass, as RetroArch would.
+
+    Scale rules, framebuffer formats, filtering, wrap modes, mipmaps, FrameCount and
+    frame_count_mod, PREV..PREV6 history, feedback, look-up textures and parameters follow
+    RetroArch's GL driver. Exit 0 written, 1 cannot render (the reason is printed), 2 usage.
+    """
+    from .multipass.command import parse_params, render_preset_command
+    try:
+        values = parse_params(params)
+        dx, dy = (int(x) for x in scroll.split(","))
+    except ValueError as e:
+        raise click.BadParameter(str(e))
+    code, messages = render_preset_command(
+        preset, input_image, output, frames=frames, viewport=_parse_size(viewport) if viewport else None,
+        params=values, via="cgc" if via == "cgc" else "glsl", scroll=(dx, dy), texture_size=texture_size)
+    for m in messages:
+        click.echo(m, err=code != 0)
     sys.exit(code)
 
 

@@ -77,6 +77,18 @@ class ChainResult:
     frames: list = field(default_factory=list)   # every frame's image
     passes: list = field(default_factory=list)   # (w, h) of each pass's output
     notes: list = field(default_factory=list)
+    pass_images: list = field(default_factory=list)   # each pass's output in the last frame
+
+
+def read_surface(s: "Surface") -> np.ndarray:
+    """The image part of a pass's output texture as float (H, W, 4), row 0 = top (values as stored)."""
+    tw, th = s.tex_size
+    w, h = s.size
+    if s.tex.dtype == "f4":
+        a = np.frombuffer(s.tex.read(), dtype=np.float32).reshape(th, tw, 4)
+    else:
+        a = np.frombuffer(s.tex.read(), dtype=np.uint8).reshape(th, tw, 4).astype(np.float32) / 255.0
+    return a[:h, :w].copy()
 
 
 def pass_sizes(chain: Chain, source: tuple, viewport: tuple) -> list[tuple]:
@@ -287,6 +299,8 @@ class ChainRenderer:
         chain = self.chain
         n = len(chain.passes)
         res = []                                # moderngl objects to release
+        history: list = []                      # the last originals, newest first (own release)
+        orig = None
         try:
             first = frames[0]
             src_size = (first.shape[1], first.shape[0])
@@ -326,7 +340,6 @@ class ChainRenderer:
             images = []
             for k, img in enumerate(frames):
                 orig = self._upload(img)
-                res.append(orig.tex)
                 for s in [orig] + history:
                     self._sampling(s, p0.filter_linear, p0.wrap_mode, p0.mipmap_input)
                 for i, p in enumerate(chain.passes):
@@ -350,6 +363,8 @@ class ChainRenderer:
                 data = final_fbo.read(components=4, dtype="f1")
                 image = np.frombuffer(data, dtype=np.uint8).reshape(viewport[1], viewport[0], 4)[::-1]
                 images.append(image.astype(np.float32) / 255.0)
+                if k == len(frames) - 1:
+                    pass_images = [read_surface(s) if s is not None else images[-1] for s in outs]
                 if feedback is not None:
                     # the feedback pass's output becomes next frame's Feedback: swap the two
                     cur = outs[fb_pass]
@@ -357,10 +372,17 @@ class ChainRenderer:
                     fbos[fb_pass].release()
                     fbos[fb_pass] = ctx.framebuffer(color_attachments=[outs[fb_pass].tex])
                     res.append(fbos[fb_pass])
-                history = [orig] + history[:MAX_PREV - 1]
-            return ChainResult(images[-1], images, sizes, list(self.notes))
+                dropped = history[-1]
+                history = [orig] + history[:-1]
+                if dropped is not black and dropped not in history:
+                    dropped.tex.release()
+                orig = None
+            return ChainResult(images[-1], images, sizes, list(self.notes), pass_images)
         finally:
             from ..render.harness import release_all
+            own = {id(x): x for x in history + ([orig] if orig is not None else []) if x.tex not in res}
+            for x in own.values():
+                x.tex.release()
             release_all(res)
 
 

@@ -1,0 +1,143 @@
+"""``cg2glsl render-preset PRESET --input IMAGE [--frames N] [--viewport WxH] [--param N=V]
+[--via cgc] -o OUT.png`` as a function; the CLI wires it.
+
+A ``.glslp`` renders as RetroArch's GL driver would. A ``.cgp`` is first converted by
+cg2glsl (``cg2glsl preset``) into a temporary ``.glslp`` and rendered from that; with
+``via="cgc"`` its passes are compiled by NVIDIA's cgc instead (the oracle of the tests).
+
+Exit codes: 0 written, 1 the preset cannot be rendered (the reason is printed: a pass that
+does not translate or compile, a missing file ...), 2 usage errors.
+"""
+from __future__ import annotations
+
+import os
+import tempfile
+from contextlib import contextmanager
+
+from .chain import Chain, ChainError, load_chain
+from .programs import CannotRender
+
+DEFAULT_SCALE = 4          # viewport = input size x 4 unless given
+
+
+@contextmanager
+def converted(cgp_path: str):
+    """The .cgp converted by cg2glsl into a temporary .glslp: yields its Chain."""
+    try:
+        from ..preset import convert, parse_cgp
+    except ImportError:
+        raise ChainError("cg2glsl's preset converter (cg2glsl.preset.convert) is not available "
+                         "in this build; use --via cgc") from None
+    with tempfile.TemporaryDirectory(prefix="cg2glsl-preset-") as tmp:
+        try:
+            preset = parse_cgp(cgp_path)
+            report = convert(preset, tmp)
+        except ChainError:
+            raise
+        except Exception as e:   # PresetError: file:line: message
+            raise ChainError(str(e)) from None
+        errors = _report_errors(report)
+        if errors:
+            raise CannotRender("cg2glsl cannot convert the preset: " + errors)
+        out = _written_glslp(report, tmp, cgp_path)
+        yield load_chain(out)
+
+
+def _report_errors(report) -> str:
+    errs = getattr(report, "errors", None)
+    if callable(errs):
+        errs = errs()
+    if not errs:
+        return ""
+    first = errs[0]
+    text = getattr(first, "message", None) or str(first)
+    return f"{text}" + (f" (and {len(errs) - 1} more)" if len(errs) > 1 else "")
+
+
+def _written_glslp(report, out_dir: str, cgp_path: str) -> str:
+    for attr in ("glslp", "glslp_path", "path", "preset_path"):
+        p = getattr(report, attr, None)
+        if isinstance(p, str) and p.endswith(".glslp") and os.path.isfile(p):
+            return p
+    stem = os.path.splitext(os.path.basename(cgp_path))[0]
+    p = os.path.join(out_dir, stem + ".glslp")
+    if os.path.isfile(p):
+        return p
+    for root, _d, files in os.walk(out_dir):
+        for f in files:
+            if f.endswith(".glslp"):
+                return os.path.join(root, f)
+    raise ChainError(f"{cgp_path}: the converter wrote no .glslp")
+
+
+@contextmanager
+def open_chain(path: str, via: str = "glsl"):
+    """The Chain to render for ``path``: a .glslp as is, a .cgp through cgc or through cg2glsl."""
+    ext = os.path.splitext(path)[1].lower()
+    if ext == ".cgp" and via != "cgc":
+        with converted(path) as chain:
+            yield chain, "glsl"
+        return
+    chain = load_chain(path)
+    if via == "cgc" and chain.kind != "cg":
+        raise ChainError(f"{path}: --via cgc needs a preset of Cg passes (.cgp)")
+    yield chain, ("cgc" if chain.kind == "cg" else "glsl")
+
+
+def render_preset(path: str, input_path: str, *, frames: int = 1, viewport=None, params=None,
+                  via: str = "glsl", scroll=(0, 0), texture_size: str = "pot", ctx=None,
+                  program_cache=None):
+    """Render ``path`` over ``frames`` frames of ``input_path``: a ChainResult."""
+    from .render import ChainRenderer, load_frames
+    imgs = load_frames(input_path, frames, scroll)
+    if viewport is None:
+        viewport = (imgs[0].shape[1] * DEFAULT_SCALE, imgs[0].shape[0] * DEFAULT_SCALE)
+    if ctx is None:
+        from ..render.harness import get_context
+        ctx = get_context(330)
+    with open_chain(path, via) as (chain, kind):
+        r = ChainRenderer(ctx, chain, via=kind, params=params, texture_size=texture_size,
+                          program_cache=program_cache)
+        return r.run(imgs, tuple(viewport))
+
+
+def render_preset_command(path, input_path, output, *, frames=1, viewport=None, params=None,
+                          via="glsl", scroll=(0, 0), texture_size="pot") -> tuple[int, list[str]]:
+    from ..render.harness import RenderUnavailable
+    from ..render.imgdiff import save_png
+    if not os.path.isfile(path):
+        return 2, [f"error: {path}: no such file"]
+    if os.path.splitext(path)[1].lower() not in (".cgp", ".glslp"):
+        return 2, [f"error: {path}: not a preset (.cgp or .glslp)"]
+    try:
+        res = render_preset(path, input_path, frames=frames, viewport=viewport, params=params, via=via,
+                            scroll=scroll, texture_size=texture_size)
+    except ChainError as e:
+        return 1, [f"error: {e}"]
+    except CannotRender as e:
+        return 1, [f"{path}: cannot render: {e}"]
+    except RenderUnavailable as e:
+        return 1, [f"{path}: cannot render: no OpenGL context: {e}"]
+    d = os.path.dirname(os.path.abspath(output))
+    os.makedirs(d, exist_ok=True)
+    save_png(output, res.image)
+    sizes = " -> ".join(f"{w}x{h}" for w, h in res.passes)
+    h, w = res.image.shape[:2]
+    return 0, [f"{output}: {w}x{h}, {len(res.frames)} frame(s), {len(res.passes)} pass(es) ({sizes})"] + \
+        [f"note: {n}" for n in res.notes]
+
+
+def parse_params(values) -> dict:
+    out = {}
+    for v in values or ():
+        name, eq, num = v.partition("=")
+        if not eq or not name.strip():
+            raise ValueError(f"'{v}' is not NAME=VALUE")
+        try:
+            out[name.strip()] = float(num)
+        except ValueError:
+            raise ValueError(f"'{v}': {num!r} is not a number") from None
+    return out
+
+
+__all__ = ["Chain", "open_chain", "render_preset", "render_preset_command", "parse_params"]

@@ -4,7 +4,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: setup test demo bench bench-gpu fuzz compare-report update-goldens update-snapshots grammar clean
+.PHONY: setup test demo bench bench-gpu fuzz compare-report preset-report update-goldens update-snapshots grammar clean
 
 setup: $(STAMP)
 
@@ -29,6 +29,9 @@ update-goldens: setup
 
 compare-report: setup
 	$(PY) -m cg2glsl.compare.report
+
+preset-report: setup
+	$(PY) -m cg2glsl.multipass.report --out-dir build/presets
 
 fuzz: setup
 	$(PY) -m tests.fuzz.run --minutes 10

@@ -473,7 +473,7 @@ def compare(file, entry, stage, target, defines, include_dirs, heatmap, input_im
     cannot compare (the reason is printed), 2 usage error or cgc not installed.
     """
     if file.lower().endswith(".cgp"):
-        from .multipass.compare import compare_preset_command
+        from .multipass.report import compare_preset_command
         code, text = compare_preset_command(file, input_image, frames=frames,
                                             viewport=_parse_size(viewport) if viewport else None,
                                             heatmap_path=heatmap, report_dir=report_dir)

@@ -32,3 +32,41 @@ def ctx():
         return harness.get_context()
     except harness.RenderUnavailable as exc:
         pytest.skip(f"no OpenGL context: {exc}")
+
+
+# ---- the preset corpus test (tests/presets/test_corpus_presets.py) leaves one JSON per chunk;
+# the controller prints what they add up to (xdist workers' prints would be lost)
+
+def _preset_results_dir():
+    from pathlib import Path
+    return Path(__file__).resolve().parents[1] / "build" / "presets" / "test-results"
+
+
+def pytest_sessionstart(session):
+    if not hasattr(session.config, "workerinput"):        # the controller, or a run without xdist
+        d = _preset_results_dir()
+        if d.is_dir():
+            for f in d.glob("chunk-*.json"):
+                f.unlink()
+
+
+def pytest_terminal_summary(terminalreporter, exitstatus, config):
+    import collections
+    import json
+    files = sorted(_preset_results_dir().glob("chunk-*.json")) if _preset_results_dir().is_dir() else []
+    if not files:
+        return
+    rows = [r for f in files for r in json.loads(f.read_text())]
+    counts = collections.Counter(r["status"] for r in rows)
+    tr = terminalreporter
+    tr.section("RetroArch presets: cg2glsl's .glslp vs cgc's passes")
+    tr.write_line(f"{len(rows)} presets: " + ", ".join(f"{n} {s}" for s, n in counts.most_common()))
+    kinds = collections.Counter()
+    import re
+    for r in rows:
+        if r["status"] != "agree":
+            why = re.sub(r"\S+\.(cgp|cg|glslp|glsl|png)\b", "FILE", r["reason"])
+            kinds[(r["status"], re.sub(r"(?<![A-Za-z_])\d+(\.\d+)?", "N", why).split("\n")[0][:150])] += 1
+    for (st, why), n in kinds.most_common():
+        tr.write_line(f"  {n:4d}  {st}: {why}")
+    tr.write_line(f"per preset: {files[0].parent}/chunk-*.json")

@@ -4,7 +4,7 @@ A ``Chain`` is the render plan of a ``.cgp`` or ``.glslp``: per pass its program
 RetroArch's settings (scale rules, framebuffer format, filtering of its *input*, wrap mode,
 mipmaps, frame_count_mod, alias), the look-up textures, the preset's parameter overrides
 and the feedback pass. ``chain_from_preset`` builds it from the preset model of
-:mod:`cg2glsl.preset`; ``load_chain`` reads a preset file through that parser.
+:mod:`cg2glsl.preset` (``presetfile.load_chain`` reads a preset file into one).
 
 Defaults are RetroArch's (gfx/video_shader_parse.c): a pass without ``scale_type`` renders
 at 1x its source, or at the viewport when it is the last pass; ``scale`` defaults to 1;
@@ -121,15 +121,3 @@ def chain_from_preset(preset, path: str) -> Chain:
             for t in preset.textures]
     params = {k: float(v) for k, v in preset.parameters.items()}
     return Chain(os.path.abspath(path), passes, luts, params, preset.feedback_pass)
-
-
-def load_chain(path: str) -> Chain:
-    """Parse a .cgp / .glslp with cg2glsl's preset parser and plan its rendering."""
-    from . import presetfile
-    try:
-        preset = presetfile.parse(path)
-    except ChainError:
-        raise
-    except Exception as e:  # the parser's PresetError: file:line: message
-        raise ChainError(str(e)) from None
-    return chain_from_preset(preset, path)

@@ -14,7 +14,8 @@ import os
 import tempfile
 from contextlib import contextmanager
 
-from .chain import Chain, ChainError, load_chain
+from .chain import Chain, ChainError
+from .presetfile import load_chain
 from .programs import CannotRender
 
 DEFAULT_SCALE = 4          # viewport = input size x 4 unless given

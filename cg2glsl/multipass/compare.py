@@ -91,7 +91,7 @@ def compare_preset(path: str, input_path: str, *, frames: int = FRAMES, viewport
 
 
 def a_path(preset_path: str, index: int) -> str:
-    from .chain import load_chain
+    from .presetfile import load_chain
     try:
         return load_chain(preset_path).passes[index].path
     except (ChainError, IndexError):
@@ -101,38 +101,3 @@ def a_path(preset_path: str, index: int) -> str:
 def default_input() -> str:
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     return os.path.join(root, "tests", "data", "pixelart.png")
-
-
-def compare_preset_command(path, input_path=None, *, frames=FRAMES, viewport=None, heatmap_path=None,
-                           report_dir=None) -> tuple[int, str]:
-    from ..compare.cgc import cgc_path
-    from ..render.harness import RenderUnavailable
-    from ..render.imgdiff import save_png
-    if cgc_path() is None:
-        return 2, ("error: cgc (NVIDIA Cg Toolkit) is not installed, so there is nothing to compare with; "
-                   "install nvidia-cg-toolkit (Debian non-free)")
-    if not os.path.isfile(path):
-        return 2, f"error: {path}: no such file"
-    input_path = input_path or default_input()
-    if not os.path.isfile(input_path):
-        return 2, f"error: {input_path}: no such file"
-    try:
-        c = compare_preset(path, input_path, frames=frames, viewport=viewport)
-    except RenderUnavailable as e:
-        return 1, f"{path}: cannot compare: no OpenGL context: {e}"
-    label = {AGREE: "agrees with cgc", DISAGREE: "DISAGREES with cgc", OURS_FAIL: "cg2glsl cannot render it",
-             CANNOT: "cannot compare"}[c.status]
-    lines = [f"{path}: {c.passes} passes: {label}: {c.reason}"]
-    if heatmap_path:
-        h = c.heatmap(2)
-        if h is not None:
-            os.makedirs(os.path.dirname(os.path.abspath(heatmap_path)), exist_ok=True)
-            save_png(heatmap_path, h)
-            lines.append(f"heat map (cgc | cg2glsl | difference): {heatmap_path}")
-        else:
-            lines.append("no heat map: the preset did not render both ways")
-    if report_dir:
-        from .report import write_report
-        page = write_report([c], report_dir, title=f"cg2glsl vs cgc: {os.path.basename(path)}")
-        lines.append(f"report: {page}")
-    return (0 if c.agrees else 1), "\n".join(lines)

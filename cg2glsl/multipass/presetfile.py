@@ -10,9 +10,20 @@ import os
 import re
 from types import SimpleNamespace
 
-from .chain import ChainError, SCALE_TYPES, WRAP_MODES
+from .chain import Chain, ChainError, SCALE_TYPES, WRAP_MODES, chain_from_preset
 
 _LINE = re.compile(r'^\s*([A-Za-z_][\w.]*)\s*=\s*(?:"([^"]*)"|([^#]*?))\s*(?:#.*)?$')
+
+
+def load_chain(path: str) -> Chain:
+    """Parse a .cgp / .glslp and plan its rendering (ChainError: file, line and reason)."""
+    try:
+        preset = parse(path)
+    except ChainError:
+        raise
+    except Exception as e:  # the parser's PresetError: file:line: message
+        raise ChainError(str(e)) from None
+    return chain_from_preset(preset, path)
 
 
 def parse(path: str):

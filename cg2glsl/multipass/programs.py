@@ -319,8 +319,9 @@ def _glsl_type(cgtype: str) -> str | None:
     return {"int": "ivec", "bool": "bvec"}.get(m.group(1), "vec") + str(n)
 
 
-def _member_path(cgname: str) -> str | None:
-    return cgname.split(".", 1)[1] if "." in cgname else None
+def _member_path(cgname: str) -> str:
+    """``OUT.one`` / ``main_vertex.one`` -> ``one`` (a struct member); a plain parameter keeps its name."""
+    return cgname.split(".", 1)[1] if "." in cgname else cgname
 
 
 def _insert_before_main(text: str, decls: str) -> str:
@@ -334,18 +335,21 @@ def carry_varyings(vs: str, fs: str, vvars, fvars, what: str) -> tuple[str, str]
     cgc's GLSL profile keeps such struct members in plain globals (``_ret_0._one`` written
     by the vertex stage, ``_VOUT1._one1`` read by the fragment stage), so the value never
     crosses; Cg's other profiles give them spare interpolants. They are matched by their
-    Cg member name (``one``) and passed as extra ``out``/``in`` variables.
+    Cg member name (``one``; a plain ``out float x`` parameter by its name) and passed as extra
+    ``out``/``in`` variables.
     """
     outs = {}
     for v in vvars:
-        if v.direction == "out" and v.glsl.startswith("_") and _member_path(v.name):
+        if v.direction == "out" and v.glsl.startswith("_"):
             outs[_member_path(v.name)] = v
     pairs = []
     for v in fvars:
         if v.direction != "in" or not v.referenced or not v.glsl.startswith("_"):
             continue
+        if re.search(rf"^\s*(?:\w+\s+)*in\s+\w+\s+{re.escape(v.glsl)}\s*;", fs, re.M):
+            continue                # a plain parameter: cgc declared it as an input itself
         path = _member_path(v.name)
-        src = outs.get(path) if path else None
+        src = outs.get(path)
         ty = _glsl_type(v.cgtype)
         if src is None or ty is None:
             raise CannotRender(f"cgc's GLSL for {what} reads the fragment input {v.name} (no semantic) "

@@ -91,6 +91,20 @@ def read_surface(s: "Surface") -> np.ndarray:
     return a[:h, :w].copy()
 
 
+_lut_cache: dict = {}
+
+
+def _lut_pixels(path: str) -> np.ndarray:
+    """A look-up texture's RGBA pixels, row 0 = top (decoded once per file and version)."""
+    from PIL import Image
+    st = os.stat(path)
+    key = (os.path.abspath(path), st.st_mtime_ns, st.st_size)
+    if key not in _lut_cache:
+        with Image.open(path) as im:
+            _lut_cache[key] = np.ascontiguousarray(np.asarray(im.convert("RGBA")))
+    return _lut_cache[key]
+
+
 def pass_sizes(chain: Chain, source: tuple, viewport: tuple) -> list[tuple]:
     """Output size of each pass (RetroArch's scale rules; truncated, at least 1 px)."""
     out = []
@@ -173,10 +187,8 @@ class ChainRenderer:
         gl.glActiveTexture(0x84C0)
 
     def _load_lut(self, lut: LutSpec) -> Surface:
-        from PIL import Image
         try:
-            with Image.open(lut.path) as im:
-                img = np.asarray(im.convert("RGBA"))
+            img = _lut_pixels(lut.path)
         except (OSError, ValueError) as e:
             raise ChainError(f"{self.chain.path}: look-up texture {lut.name} ({lut.path}): {e}") from None
         h, w = img.shape[:2]

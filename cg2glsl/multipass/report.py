@@ -17,7 +17,7 @@ import shutil
 import sys
 import time
 
-from .compare import AGREE, CANNOT, DISAGREE, OURS_FAIL, compare_preset, default_input
+from .compare import AGREE, CANNOT, DISAGREE, FRAMES, OURS_FAIL, compare_preset, default_input
 
 CORPUS = os.environ.get("CG2GLSL_LIBRETRO", os.path.join(
     os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "..", "shared",
@@ -54,7 +54,7 @@ def summary(rows, elapsed: float | None = None) -> str:
 def _reason_kind(reason: str) -> str:
     """A reason without the file names and numbers that make each one unique."""
     r = re.sub(r"\S+\.(cgp|cg|glslp|glsl|png)\b", "FILE", reason)
-    r = re.sub(r"\d+(\.\d+)?", "N", r)
+    r = re.sub(r"(?<![A-Za-z_])\d+(\.\d+)?", "N", r)
     return r.split("\n")[0][:160]
 
 
@@ -112,7 +112,8 @@ def write_report(rows, out_dir: str, *, title: str = "cg2glsl vs cgc: RetroArch 
 def run(root: str = CORPUS, out_dir: str = "build/presets", *, input_path: str | None = None,
         max_passes: int | None = None, limit: int | None = None, viewport=None, echo=print):
     from ..render.harness import get_context
-    from .chain import ChainError, load_chain
+    from .chain import ChainError
+    from .presetfile import load_chain
     from .compare import PresetComparison
     ctx = get_context(330)
     cache: dict = {}
@@ -135,6 +136,40 @@ def run(root: str = CORPUS, out_dir: str = "build/presets", *, input_path: str |
     echo(summary(rows, elapsed))
     echo(f"report: {page}")
     return rows
+
+
+def compare_preset_command(path, input_path=None, *, frames=FRAMES, viewport=None, heatmap_path=None,
+                           report_dir=None) -> tuple[int, str]:
+    from ..compare.cgc import cgc_path
+    from ..render.harness import RenderUnavailable
+    from ..render.imgdiff import save_png
+    if cgc_path() is None:
+        return 2, ("error: cgc (NVIDIA Cg Toolkit) is not installed, so there is nothing to compare with; "
+                   "install nvidia-cg-toolkit (Debian non-free)")
+    if not os.path.isfile(path):
+        return 2, f"error: {path}: no such file"
+    input_path = input_path or default_input()
+    if not os.path.isfile(input_path):
+        return 2, f"error: {input_path}: no such file"
+    try:
+        c = compare_preset(path, input_path, frames=frames, viewport=viewport)
+    except RenderUnavailable as e:
+        return 1, f"{path}: cannot compare: no OpenGL context: {e}"
+    label = {AGREE: "agrees with cgc", DISAGREE: "DISAGREES with cgc", OURS_FAIL: "cg2glsl cannot render it",
+             CANNOT: "cannot compare"}[c.status]
+    lines = [f"{path}: {c.passes} passes: {label}: {c.reason}"]
+    if heatmap_path:
+        h = c.heatmap(2)
+        if h is not None:
+            os.makedirs(os.path.dirname(os.path.abspath(heatmap_path)), exist_ok=True)
+            save_png(heatmap_path, h)
+            lines.append(f"heat map (cgc | cg2glsl | difference): {heatmap_path}")
+        else:
+            lines.append("no heat map: the preset did not render both ways")
+    if report_dir:
+        page = write_report([c], report_dir, title=f"cg2glsl vs cgc: {os.path.basename(path)}")
+        lines.append(f"report: {page}")
+    return (0 if c.agrees else 1), "\n".join(lines)
 
 
 def main(argv=None) -> int:

@@ -12,7 +12,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cg2glsl.multipass.chain import ChainError, PassSpec, Chain, load_chain
+from cg2glsl.multipass.chain import Chain, ChainError, PassSpec
+from cg2glsl.multipass.presetfile import load_chain
 from cg2glsl.multipass.command import render_preset, render_preset_command
 from cg2glsl.multipass.render import pass_sizes
 

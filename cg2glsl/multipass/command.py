@@ -22,61 +22,44 @@ DEFAULT_SCALE = 4          # viewport = input size x 4 unless given
 
 
 @contextmanager
-def converted(cgp_path: str):
-    """The .cgp converted by cg2glsl into a temporary .glslp: yields its Chain."""
-    try:
-        from ..preset import convert, parse_cgp
-    except ImportError:
-        raise ChainError("cg2glsl's preset converter (cg2glsl.preset.convert) is not available "
-                         "in this build; use --via cgc") from None
+def converted(cgp_path: str, cache: dict | None = None):
+    """The .cgp converted by cg2glsl (``cg2glsl preset``) into a temporary .glslp: yields its Chain.
+
+    ``cache`` is the converter's translation cache (shared across presets that reuse passes)."""
+    from ..preset import convert, parse_cgp
     with tempfile.TemporaryDirectory(prefix="cg2glsl-preset-") as tmp:
         try:
             preset = parse_cgp(cgp_path)
-            report = convert(preset, tmp)
+            conv = convert(preset, tmp, validate=False, cache=cache)
         except ChainError:
             raise
         except Exception as e:   # PresetError: file:line: message
             raise ChainError(str(e)) from None
-        errors = _report_errors(report)
-        if errors:
-            raise CannotRender("cg2glsl cannot convert the preset: " + errors)
-        out = _written_glslp(report, tmp, cgp_path)
-        yield load_chain(out)
+        if not conv.ok:
+            raise CannotRender("cg2glsl cannot convert the preset: " + conversion_error(conv))
+        yield load_chain(conv.glslp)
 
 
-def _report_errors(report) -> str:
-    errs = getattr(report, "errors", None)
-    if callable(errs):
-        errs = errs()
-    if not errs:
-        return ""
-    first = errs[0]
-    text = getattr(first, "message", None) or str(first)
-    return f"{text}" + (f" (and {len(errs) - 1} more)" if len(errs) > 1 else "")
-
-
-def _written_glslp(report, out_dir: str, cgp_path: str) -> str:
-    for attr in ("glslp", "glslp_path", "path", "preset_path"):
-        p = getattr(report, attr, None)
-        if isinstance(p, str) and p.endswith(".glslp") and os.path.isfile(p):
-            return p
-    stem = os.path.splitext(os.path.basename(cgp_path))[0]
-    p = os.path.join(out_dir, stem + ".glslp")
-    if os.path.isfile(p):
-        return p
-    for root, _d, files in os.walk(out_dir):
-        for f in files:
-            if f.endswith(".glslp"):
-                return os.path.join(root, f)
-    raise ChainError(f"{cgp_path}: the converter wrote no .glslp")
+def conversion_error(conv) -> str:
+    """The first error of a failed conversion, as the compiler prints it (file:line:col: error: ...)."""
+    from ..diagnostics import render
+    for pfile in conv.passes:
+        for d in pfile.diagnostics:
+            if d.is_error:
+                text = render(d, pfile.line_map, default_file=pfile.source).strip().splitlines()
+                return text[0] if text else d.message
+    for d in conv.diagnostics:
+        if d.is_error:
+            return d.message
+    return "no .glslp written"
 
 
 @contextmanager
-def open_chain(path: str, via: str = "glsl"):
+def open_chain(path: str, via: str = "glsl", convert_cache: dict | None = None):
     """The Chain to render for ``path``: a .glslp as is, a .cgp through cgc or through cg2glsl."""
     ext = os.path.splitext(path)[1].lower()
     if ext == ".cgp" and via != "cgc":
-        with converted(path) as chain:
+        with converted(path, convert_cache) as chain:
             yield chain, "glsl"
         return
     chain = load_chain(path)
@@ -87,7 +70,7 @@ def open_chain(path: str, via: str = "glsl"):
 
 def render_preset(path: str, input_path: str, *, frames: int = 1, viewport=None, params=None,
                   via: str = "glsl", scroll=(0, 0), texture_size: str = "pot", ctx=None,
-                  program_cache=None):
+                  program_cache=None, convert_cache=None):
     """Render ``path`` over ``frames`` frames of ``input_path``: a ChainResult."""
     from .render import ChainRenderer, load_frames
     imgs = load_frames(input_path, frames, scroll)
@@ -96,7 +79,7 @@ def render_preset(path: str, input_path: str, *, frames: int = 1, viewport=None,
     if ctx is None:
         from ..render.harness import get_context
         ctx = get_context(330)
-    with open_chain(path, via) as (chain, kind):
+    with open_chain(path, via, convert_cache) as (chain, kind):
         r = ChainRenderer(ctx, chain, via=kind, params=params, texture_size=texture_size,
                           program_cache=program_cache)
         return r.run(imgs, tuple(viewport))

@@ -61,7 +61,7 @@ def metrics(a: np.ndarray, b: np.ndarray) -> dict:
 
 
 def compare_preset(path: str, input_path: str, *, frames: int = FRAMES, viewport=None, ctx=None,
-                   program_cache=None, texture_size: str = "pot") -> PresetComparison:
+                   program_cache=None, convert_cache=None, texture_size: str = "pot") -> PresetComparison:
     import time
     from .command import render_preset
     t0 = time.perf_counter()
@@ -72,7 +72,7 @@ def compare_preset(path: str, input_path: str, *, frames: int = FRAMES, viewport
     except (ChainError, CannotRender) as e:
         return PresetComparison(path, CANNOT, str(e), seconds=time.perf_counter() - t0)
     try:
-        b = render_preset(path, input_path, via="glsl", **kw)
+        b = render_preset(path, input_path, via="glsl", convert_cache=convert_cache, **kw)
     except (ChainError, CannotRender) as e:
         return PresetComparison(path, OURS_FAIL, str(e), len(a.passes), cgc_image=a.image,
                                 seconds=time.perf_counter() - t0)

@@ -196,7 +196,17 @@ def build_glsl_pass(ctx, path: str, aliases=(), version: str = "330", cache=None
     return GlslPass(prog)
 
 
+def _unhook_includes(text: str) -> str:
+    """moderngl expands ``#include "x"`` anywhere in the text, comments too (and fails on a name it
+    was not given); a GL compiler ignores comments. Split the word where it is not a directive."""
+    if "#include" not in text:
+        return text
+    return "\n".join(ln.replace("#include", "# include") if "#include" in ln and not ln.lstrip().startswith("#")
+                     else ln for ln in text.split("\n"))
+
+
 def _link(ctx, vs, fs, what, cache, outputs=None):
+    vs, fs = _unhook_includes(vs), _unhook_includes(fs)
     key = (vs, fs)
     if cache is not None and key in cache:
         return cache[key]

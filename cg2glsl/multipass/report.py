@@ -117,6 +117,7 @@ def run(root: str = CORPUS, out_dir: str = "build/presets", *, input_path: str |
     from .compare import PresetComparison
     ctx = get_context(330)
     cache: dict = {}
+    converted: dict = {}
     input_path = input_path or default_input()
     rows = []
     t0 = time.perf_counter()
@@ -130,7 +131,8 @@ def run(root: str = CORPUS, out_dir: str = "build/presets", *, input_path: str |
             if n > max_passes:
                 rows.append(PresetComparison(path, CANNOT, f"more than {max_passes} passes", n))
                 continue
-        rows.append(compare_preset(path, input_path, viewport=viewport, ctx=ctx, program_cache=cache))
+        rows.append(compare_preset(path, input_path, viewport=viewport, ctx=ctx, program_cache=cache,
+                                   convert_cache=converted))
     elapsed = time.perf_counter() - t0
     page = write_report(rows, out_dir, root=root, input_path=input_path, elapsed=elapsed)
     echo(summary(rows, elapsed))

@@ -41,7 +41,8 @@ pytestmark = [
     pytest.mark.skipif(shutil.which("cgc") is None, reason="cgc (nvidia-cg-toolkit) is not installed"),
 ]
 
-_cache: dict = {}
+_cache: dict = {}          # linked GL programs, per worker
+_converted: dict = {}      # cg2glsl's translations of pass programs, per worker
 
 
 def _classify(rel: str, ctx) -> dict:
@@ -57,7 +58,7 @@ def _classify(rel: str, ctx) -> dict:
         return {"preset": rel, "status": "excluded", "reason": f"more than {MAX_PASSES} passes", "passes": n}
     worst = None
     for img in IMAGES:
-        c = compare_preset(path, str(img), viewport=VIEWPORT, ctx=ctx, program_cache=_cache)
+        c = compare_preset(path, str(img), viewport=VIEWPORT, ctx=ctx, program_cache=_cache, convert_cache=_converted)
         row = {"preset": rel, "status": c.status, "reason": f"{img.name}: {c.reason}", "passes": n}
         if c.status != AGREE:
             return row

@@ -34,7 +34,7 @@ def ctx():
         pytest.skip(f"no OpenGL context: {exc}")
 
 
-# ---- the preset corpus test (tests/presets/test_corpus_presets.py) leaves one JSON per chunk;
+# ---- the preset corpus test (tests/preset/test_render_corpus.py) leaves one JSON per chunk;
 # the controller prints what they add up to (xdist workers' prints would be lost)
 
 def _preset_results_dir():

@@ -97,9 +97,13 @@ def write_report(rows, out_dir: str, *, title: str = "cg2glsl vs cgc: RetroArch 
         else:
             diff = "<td></td>"
         name = os.path.relpath(c.path, root) if root else os.path.basename(c.path)
+        per_pass = ""
+        if c.pass_metrics:
+            per_pass = "<br><small>each pass, last frame: " + " | ".join(
+                f"{100 * m['within']:.1f}%" for m in c.pass_metrics) + " within 2/255</small>"
         parts.append(f"<tr class={CSS[c.status]}><td>{e(name)}<br><small>{c.passes} passes, "
                      f"{c.seconds:.1f} s</small></td><td><img src='img/input.png' width=96 alt='input'></td>"
-                     + "".join(cells) + diff + f"<td><b>{e(c.status)}</b><br>{e(c.reason)}</td></tr>")
+                     + "".join(cells) + diff + f"<td><b>{e(c.status)}</b><br>{e(c.reason)}{per_pass}</td></tr>")
     parts.append("</table></body></html>")
     page = os.path.join(out_dir, "index.html")
     tmp = page + ".tmp"

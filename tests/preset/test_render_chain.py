@@ -200,3 +200,30 @@ def test_errors_are_reported_not_raised(tmp_path):
     assert code == 2
     with pytest.raises(ChainError):
         load_chain(str(tmp_path / "nope.glslp"))
+
+
+@pytest.mark.skipif(shutil.which("cgc") is None, reason="cgc (nvidia-cg-toolkit) is not installed")
+def test_compare_a_cg_preset_both_ways(tmp_path):
+    from cg2glsl.multipass.report import compare_preset_command
+    p = preset(tmp_path, "shaders = 2\nshader0 = copy.cg\nfilter_linear0 = true\nscale_type0 = source\n"
+               "scale0 = 1.5\nshader1 = framecount.cg\nfilter_linear1 = false\n", "c.cgp")
+    heat, rep = tmp_path / "h.png", tmp_path / "rep"
+    code, text = compare_preset_command(p, str(PIXELART), frames=3, viewport=(96, 72), heatmap_path=str(heat),
+                                        report_dir=str(rep))
+    assert code == 0 and "agrees with cgc" in text and "3 frames" in text, text
+    assert heat.stat().st_size > 0 and (rep / "index.html").exists()
+
+
+def test_render_preset_cli(tmp_path):
+    from click.testing import CliRunner
+    from cg2glsl.cli import main
+    p = preset(tmp_path, "shaders = 1\nshader0 = lut_param.glsl\n"
+               "textures = Stripes\nStripes = stripes.png\nStripes_linear = false\n")
+    out = tmp_path / "o.png"
+    r = CliRunner().invoke(main, ["render-preset", p, "--input", str(PIXELART), "--viewport", "64x48",
+                                  "--param", "GAIN=1", "--frames", "2", "-o", str(out)])
+    assert r.exit_code == 0, r.output
+    from cg2glsl.render.imgdiff import diff_images, load_image
+    assert diff_images(load_image(out)[..., :3], input_image()[..., :3], tolerance=1, max_fraction=0).passed
+    r = CliRunner().invoke(main, ["render-preset", p, "--input", str(PIXELART), "--param", "GAIN", "-o", str(out)])
+    assert r.exit_code == 2

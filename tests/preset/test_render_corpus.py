@@ -12,6 +12,7 @@ with the reason (and then it must still differ).
 """
 from __future__ import annotations
 
+import collections
 import json
 import os
 import shutil
@@ -26,6 +27,7 @@ RESULTS = ROOT / "build" / "presets" / "test-results"
 MAX_PASSES = 8
 VIEWPORT = (128, 96)
 CHUNKS = 16
+SHARED_BY = 8          # programs used by more presets do not tie them into one chunk
 
 # preset (relative to the corpus) -> why cg2glsl's rendering differs from cgc's
 KNOWN_DIFFERENCES: dict[str, str] = {}
@@ -33,6 +35,45 @@ KNOWN_DIFFERENCES: dict[str, str] = {}
 
 def _presets():
     return sorted(str(p.relative_to(CORPUS)) for p in CORPUS.rglob("*.cgp")) if CORPUS.is_dir() else []
+
+
+def _chunks(n: int) -> list[list[str]]:
+    """Presets that share a pass program go to one chunk (cgc and cg2glsl then see each program once
+    per worker); the groups are packed, largest first, into the chunk with the fewest presets."""
+    from cg2glsl.multipass.chain import ChainError
+    from cg2glsl.multipass.presetfile import load_chain
+    rels = _presets()
+    parent = list(range(len(rels)))
+
+    def find(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+    progs = []
+    for rel in rels:
+        try:
+            progs.append({os.path.realpath(p.path) for p in load_chain(str(CORPUS / rel)).passes})
+        except ChainError:
+            progs.append(set())
+    uses = collections.Counter(p for ps in progs for p in ps)
+    owner: dict = {}
+    for i, ps in enumerate(progs):
+        for prog in ps:
+            if uses[prog] > SHARED_BY:          # a stock pass of half the library would make one chunk
+                continue
+            j = owner.setdefault(prog, i)
+            parent[find(i)] = find(j)
+    groups: dict = {}
+    for i, rel in enumerate(rels):
+        groups.setdefault(find(i), []).append(rel)
+    chunks: list[list[str]] = [[] for _ in range(n)]
+    for g in sorted(groups.values(), key=len, reverse=True):
+        min(chunks, key=len).extend(g)
+    return chunks
+
+
+_CHUNKS = None
 
 
 pytestmark = [
@@ -69,7 +110,10 @@ def _classify(rel: str, ctx) -> dict:
 @pytest.mark.parametrize("chunk", range(CHUNKS))
 def test_preset_renders_like_cgc(ctx, chunk):
     from cg2glsl.multipass.compare import AGREE, DISAGREE
-    mine = _presets()[chunk::CHUNKS]
+    global _CHUNKS
+    if _CHUNKS is None:
+        _CHUNKS = _chunks(CHUNKS)
+    mine = _CHUNKS[chunk]
     rows = [_classify(rel, ctx) for rel in mine]
     RESULTS.mkdir(parents=True, exist_ok=True)
     (RESULTS / f"chunk-{chunk:02d}.json").write_text(json.dumps(rows, indent=1))

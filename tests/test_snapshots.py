@@ -2,8 +2,9 @@
 
 Each input may have a <name>.toml beside it:
     entries = [["main", "fragment"], ["vmain", "vertex"]]   # default: [["main", <inferred>]]
-    targets = ["110", "330", "300es"]                        # default: these three
+    targets = ["110", "330", "300es"]                        # default: all six
     defines = {NAME = "1"}
+    unsupported = {100es = "sampler3D"}   # targets that must refuse it, with a piece of the diagnostic
 Every snapshot is also run through glslangValidator. `pytest --update-snapshots`
 rewrites them; CG2GLSL_SNAPSHOT=<substring> runs only matching inputs.
 """
@@ -24,7 +25,7 @@ from conftest import needs_glslang
 HERE = Path(__file__).parent
 IN = HERE / "in"
 OUT = HERE / "out"
-DEFAULT_TARGETS = ["110", "330", "300es"]
+DEFAULT_TARGETS = ["110", "120", "330", "450", "300es", "100es"]
 EXT = {"vertex": "vert", "fragment": "frag"}
 
 
@@ -35,18 +36,24 @@ def cases():
             continue
         cfg_path = cg.with_suffix(".toml")
         cfg = tomllib.loads(cfg_path.read_text()) if cfg_path.exists() else {}
+        refused = cfg.get("unsupported", {})
         for entry, stage in cfg.get("entries", [["main", None]]):
             for target in cfg.get("targets", DEFAULT_TARGETS):
-                yield pytest.param(cg, entry, stage, target, cfg.get("defines", {}),
+                yield pytest.param(cg, entry, stage, target, cfg.get("defines", {}), refused.get(target),
                                    id=f"{cg.stem}.{entry}.{target}")
 
 
 @needs_glslang
-@pytest.mark.parametrize("cg,entry,stage,target,defines", list(cases()))
-def test_snapshot(cg, entry, stage, target, defines, update_snapshots):
+@pytest.mark.parametrize("cg,entry,stage,target,defines,refused", list(cases()))
+def test_snapshot(cg, entry, stage, target, defines, refused, update_snapshots):
     src = Source(cg.read_text(), str(cg.relative_to(HERE.parent)), defines=defines)
     r = src.translate(entry, stage=stage, target=target)
     messages = "\n".join(render(d, r.line_map) for d in r.diagnostics)
+    if refused is not None:
+        # a target that cannot express the program says so, at the construct
+        assert not r.ok and r.glsl is None, r.glsl
+        assert any(d.code == "unsupported" and refused in d.message for d in r.diagnostics), messages
+        return
     assert r.ok, messages
     v = glslang.validate(r.stage, r.glsl)
     assert v.ok, "\n".join(f"{m.line}: {m.text}" for m in v.messages) + "\n" + r.glsl

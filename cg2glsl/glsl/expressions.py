@@ -8,6 +8,7 @@ from ..sema.check import FuncSym
 from ..sema.types import Numeric, StructType
 from ..syntax import ast
 from ..tables import intrinsics as itab
+from .features import needs
 from .helpers import glsl_vec
 from .printer import COMPARE_FUNCS, PREC, fmt_float
 
@@ -111,8 +112,7 @@ class ExpressionWriter:
                 return f"not({self.expr(e.operand)})", PREC["primary"]
             return f"!{self.expr(e.operand, PREC['unary'])}", PREC["unary"]
         if op == "~":
-            if not self.target.integer_ops:
-                self.unsupported(e.span, "operator '~' needs GLSL 1.30 or later")
+            self.require("integer_ops", e.span, "operator '~'")
             return f"~{self.expr(e.operand, PREC['unary'])}", PREC["unary"]
         inner = self.expr(e.operand, PREC["unary"])
         if op == "+":
@@ -140,8 +140,8 @@ class ExpressionWriter:
                     if sp < need or (isinstance(side, ast.Binary) and side.op in mixed):
                         txt = f"({txt})"
                     parts.append(txt)
-                if op in ("|", "^") and not self.target.integer_ops:
-                    self.unsupported(e.op_span or e.span, f"operator '{op}' needs GLSL 1.30 or later")
+                if op in ("|", "^"):
+                    self.require("integer_ops", e.op_span or e.span, f"operator '{op}'")
                 return f"{parts[0]} {op} {parts[1]}", p
         if op in ("&&", "||"):
             if t.is_vector:
@@ -156,8 +156,8 @@ class ExpressionWriter:
             lop = {"&": "&&", "|": "||", "^": "^^"}[op]
             p = PREC[lop]
             return f"{self.expr(e.left, p)} {lop} {self.expr(e.right, p + 1)}", p
-        if op in ("&", "|", "^", "<<", ">>") and not self.target.integer_ops:
-            self.unsupported(e.op_span or e.span, f"operator '{op}' needs GLSL 1.30 or later")
+        if op in ("&", "|", "^", "<<", ">>"):
+            self.require("integer_ops", e.op_span or e.span, f"operator '{op}'")
         if op == "%":
             if t.is_float:
                 self.need_helper("fmod", t)
@@ -189,8 +189,8 @@ class ExpressionWriter:
         if bop == "%" and (tt.is_float or not self.target.integer_ops):
             fake = ast.Binary(e.span, "%", e.target, e.value, ty=tt)
             return f"{target} = {self.expr(fake, PREC['='])}", PREC["="]
-        if bop in ("&", "|", "^", "<<", ">>") and not self.target.integer_ops:
-            self.unsupported(e.span, f"operator '{op}' needs GLSL 1.30 or later")
+        if bop in ("&", "|", "^", "<<", ">>"):
+            self.require("integer_ops", e.span, f"operator '{op}'")
         return f"{target} {op} {self.expr(e.value, PREC['='])}", PREC["="]
 
     def x_Ternary(self, e):
@@ -247,17 +247,15 @@ class ExpressionWriter:
             return f"{row.name}({inner})", PREC["primary"]
         if row.name == "clip":
             self.unsupported(e.span, "clip() is a statement; it cannot be used inside an expression")
-        if row.name == "transpose" and not self.target.transpose and e.args[0].ty.rows != e.args[0].ty.cols:
-            self.unsupported(e.span, "transpose of a non-square matrix needs GLSL 1.20 or later")
+        if row.name == "transpose" and e.args[0].ty.rows != e.args[0].ty.cols:
+            self.require("non_square_matrices", e.span, "transpose of a non-square matrix")
         template = row.emit
         if isinstance(template, dict):
-            # "has:<flag>" rows win on targets with that capability (transpose on 1.20),
-            # then the target family ("110" for GLSL 1.x, "*" for the rest)
-            caps = [v for k, v in template.items() if k.startswith("has:") and getattr(self.target, k[4:], False)]
-            template = caps[0] if caps else template.get(self.target.family, template.get("*"))
-        if template is None:
-            self.unsupported(e.span, row.min_version.get(self.target.family)
-                             or f"{row.name}() has no GLSL {self.target.name} equivalent")
+            # the first form whose feature the target has; "*" is the form for the others
+            wanted = [k for k in template if k != "*"]
+            template = next((v for k, v in template.items() if k == "*" or self.target.has(k)), None)
+            if template is None:
+                self.unsupported(e.span, f"{row.name}() needs {needs(wanted[0], self.target.es)}")
         if row.helper and "cg_" in template:
             self.need_helper(row.helper, e.args[0].ty)
         if row.name in ("ddx", "ddy", "fwidth") and "derivatives" in self.target.extensions:

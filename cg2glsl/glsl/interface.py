@@ -190,6 +190,10 @@ class Interface:
                         s.glsl = f"gl_FragData[{ci}]" if multi else "gl_FragColor"
                 elif s.semantic == "DEPTH":
                     s.kind, s.glsl, s.glsl_type = "builtin", "gl_FragDepth", "float"
+                    if not tg.has("frag_depth"):
+                        # ES 1.00: EXT_frag_depth's gl_FragDepthEXT (WebGL 1's EXT_frag_depth)
+                        self.w.extensions.add(tg.extension("frag_depth"))
+                        s.glsl = "gl_FragDepthEXT"
                 else:
                     self.w.sink.error(s.span, f"semantic {s.written_as} is not a fragment output", code="semantic")
                     raise Unsupported()
@@ -247,15 +251,8 @@ class Interface:
             if not u.used and not self.expressible(u):
                 self.uniforms.remove(u)
         for u in self.uniforms:
-            init = getattr(u.decl, "init", None) if u.kind == "uniform" else None
-            w.cur_span = u.span
-            if init is not None and tg.uniform_initializers and w.is_constant(init):
-                w.emit(f"uniform {w.decl(u.type, u.glsl, u)} = {w.init_expr(init, u.type)};", u.span)
-                continue
-            if init is not None:
-                w.sink.warning(init.span, f"initializer of uniform '{u.name}' dropped: GLSL {tg.name} has no "
-                               "uniform initializers, so the application must set it", code="dropped")
-            w.emit(f"uniform {w.decl(u.type, u.glsl, u)};", u.span)
+            with w.recovering():
+                self.write_uniform(u)
         if self.uniforms:
             w.emit("")
         declared = set()
@@ -281,6 +278,19 @@ class Interface:
                 declared.add(s.glsl)
                 loc = f"layout(location = {s.location}) " if tg.layout_locations else ""
                 w.emit(f"{loc}out {w.type_name(Numeric('float', 4))} {s.glsl};  // {s.written_as}")
+
+    def write_uniform(self, u):
+        w = self.w
+        tg = w.target
+        init = getattr(u.decl, "init", None) if u.kind == "uniform" else None
+        w.cur_span = u.span
+        if init is not None and tg.uniform_initializers and w.is_constant(init):
+            w.emit(f"uniform {w.decl(u.type, u.glsl, u)} = {w.init_expr(init, u.type)};", u.span)
+            return
+        if init is not None:
+            w.sink.warning(init.span, f"initializer of uniform '{u.name}' dropped: GLSL {tg.name} has no "
+                           "uniform initializers, so the application must set it", code="dropped")
+        w.emit(f"uniform {w.decl(u.type, u.glsl, u)};", u.span)
 
     def expressible(self, u) -> bool:
         from ..diagnostics import Sink

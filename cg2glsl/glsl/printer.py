@@ -9,11 +9,13 @@ from __future__ import annotations
 
 import re
 from bisect import bisect_left, bisect_right
+from contextlib import contextmanager
 
 from ..diagnostics import Sink
 from ..records import dataclass, field
 from ..sema.check import Program
 from ..source import Span
+from .features import needs
 from .names import Namer
 from .targets import Target
 
@@ -36,6 +38,9 @@ PREC = {
     "==": 10, "!=": 10, "<": 11, ">": 11, "<=": 11, ">=": 11, "<<": 12, ">>": 12,
     "+": 13, "-": 13, "*": 14, "/": 14, "%": 14, "unary": 15, "postfix": 16, "primary": 17,
 }
+# sampler kinds not every target has -> the feature that brings them
+SAMPLER_FEATURES = {"RECT": "texture_rect", "1DARRAY": "texture_array", "2DARRAY": "texture_array",
+                    "CUBEARRAY": "texture_cube_array", "BUF": "texture_buffer", "3D": "texture_3d"}
 COMPARE_FUNCS = {"<": "lessThan", ">": "greaterThan", "<=": "lessThanEqual", ">=": "greaterThanEqual",
                  "==": "equal", "!=": "notEqual"}
 
@@ -64,6 +69,7 @@ class Printer:
         self.sink = sink
         self.helpers_needed: dict[str, set] = {}
         self.extensions: set[str] = set()
+        self.missing_features: set[str] = set()   # reported by require()
         self.precision_samplers: set[str] = set()
         self.lines: list[tuple[str, Span | None]] = []
         self.indent = 0
@@ -109,6 +115,32 @@ class Printer:
                 self.comment_done[i] = True
                 return "  " + comment_lines(c[1])[0]
         return ""
+
+    @contextmanager
+    def recovering(self):
+        """Go on after an unsupported construct (already reported) with the next one, so a
+        program hears of every construct its target lacks at once; nothing is written."""
+        indent, n = self.indent, len(self.lines)
+        try:
+            yield
+        except Unsupported:
+            self.indent = indent
+            del self.lines[n:]
+
+    def require(self, feature: str, span, construct: str) -> None:
+        """`construct` needs `feature`: the target has it, an extension brings it (its line is
+        recorded), or it is reported at `span` (see features.py)."""
+        tg = self.target
+        if tg.has(feature):
+            return
+        ext = tg.extension(feature)
+        if ext is not None:
+            self.extensions.add(ext)
+            return
+        if feature in self.missing_features:
+            raise Unsupported()       # reported once, at its first construct
+        self.missing_features.add(feature)
+        self.unsupported(span, f"{construct} needs {needs(feature, tg.es)}")
 
     def unsupported(self, span, message):
         self.sink.error(span or self.cur_span, f"{message} (target {self.target.name})", code="unsupported")

@@ -37,6 +37,10 @@ class StatementWriter:
     def write_stmt(self, s):
         if s is None:
             return
+        with self.recovering():
+            self._write_stmt(s)
+
+    def _write_stmt(self, s):
         self.cur_span = s.span
         self.comments_before(s.span.start)
         if isinstance(s, ast.Block):
@@ -130,8 +134,7 @@ class StatementWriter:
     def init_expr(self, e, t) -> str:
         if isinstance(e, ast.InitList):
             if isinstance(t, Array):
-                if not self.target.array_constructors:
-                    self.unsupported(e.span, "an array initializer needs GLSL 1.20 or later")
+                self.require("array_constructors", e.span, "an array initializer")
                 inner = ", ".join(self.init_expr(i, t.elem) for i in e.items)
                 return f"{self.type_name(t.elem, False)}{self.dims(t.elem)}[{len(e.items)}]({inner})"
             if isinstance(t, StructType):

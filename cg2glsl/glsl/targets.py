@@ -1,12 +1,14 @@
-"""GLSL targets as data.
+"""GLSL targets as data: a target is (version, es, profile); what it can do comes from features.py.
 
-How a version differs from the others is a row here, not an `if version <
-330` in the writer: the writer asks a target for its facts. A new target
-(120, 450, ES 100) is one more entry in TARGETS.
+How a version differs from the others is a row of the feature table, not an
+`if version < 330` in the writer: the writer asks `target.has(feature)` and
+`target.extension(feature)`. A new target (1.40, ES 3.10) is one more line in
+TARGETS.
 """
 from __future__ import annotations
 
-from ..records import dataclass, field
+from ..records import dataclass
+from .features import FEATURES, version_name
 
 
 @dataclass(frozen=True)
@@ -15,33 +17,28 @@ class Target:
     version: int                   # 110, 330, 300 ...
     es: bool = False
     profile: str = ""              # "" | "core" | "compatibility"
-    in_out: bool = True            # in/out (else attribute/varying)
-    frag_out_variable: bool = True  # `out vec4 cg_FragColor` (else gl_FragColor/gl_FragData)
-    layout_locations: bool = True  # layout(location = N) on attributes and fragment outputs
-    modern_texture: bool = True    # texture()/textureProj()/textureLod() (else texture2D()...)
-    non_square_matrices: bool = True
-    array_constructors: bool = True
-    integer_ops: bool = True       # %, bitwise operators, uint (GLSL 1.30+)
-    builtin_round: bool = True     # roundEven, trunc, isnan, isinf, sinh... (1.30+)
-    mix_bvec: bool = True          # mix(x, y, bvec) selects component-wise (1.30+)
-    determinant: bool = True       # determinant() (1.50+, ES 3.00)
-    transpose: bool = True         # transpose() (1.20+)
-    texture_rect: bool = True
-    texture_1d: bool = True
-    const_global_arrays: bool = True  # `const float t[3] = float[3](...)` at global scope
-    matrix_from_matrix: bool = True   # mat3(mat4) (1.20+)
-    uniform_initializers: bool = True  # `uniform float x = 1.0;` (desktop 1.20+, not ES)
-    frag_lod_suffix: str = ""         # texture2DLod in fragments: "" (ARB extension), "EXT" (ES 2.0)
-    texture_3d: bool = True
-    shadow_samplers: bool = True
-    grad_suffix: str = "ARB"          # texture2DGradARB / texture2DGradEXT
-    precision: bool = False        # precision qualifiers (ES)
-    extensions: dict = field(default_factory=dict)   # feature -> extension line needed on this target
+
+    def has(self, feature: str) -> bool:
+        """In the core language of this version."""
+        f = FEATURES[feature]
+        first = f.es if self.es else f.desktop
+        return first is not None and self.version >= first
+
+    def extension(self, feature: str) -> str | None:
+        """The `#extension` line that brings a feature this version lacks, if one does."""
+        if self.has(feature):
+            return None
+        for kind, first, line in FEATURES[feature].extensions:
+            if (kind == "es") == self.es and self.version >= first:
+                return line
+        return None
+
+    def available(self, feature: str) -> bool:
+        return self.has(feature) or self.extension(feature) is not None
 
     @property
-    def family(self) -> str:
-        """Key into per-target tables of the built-ins (intrinsics.py): "110" or "*"."""
-        return "110" if self.version < 130 else "*"     # ES 1.00 has 1.10's built-ins, not trunc() or transpose()
+    def glsl_name(self) -> str:
+        return version_name(self.version, self.es)
 
     def version_line(self) -> str:
         if self.es and self.version == 100:
@@ -50,39 +47,43 @@ class Target:
             return f"#version {self.version} es"
         return f"#version {self.version}" + (f" {self.profile}" if self.profile and self.version >= 150 else "")
 
+    # ---- shorthands the writer reads often
+    in_out = property(lambda self: self.has("in_out"))
+    frag_out_variable = property(lambda self: self.has("frag_out_variable"))
+    layout_locations = property(lambda self: self.has("layout_locations"))
+    modern_texture = property(lambda self: self.has("modern_texture"))
+    non_square_matrices = property(lambda self: self.has("non_square_matrices"))
+    array_constructors = property(lambda self: self.has("array_constructors"))
+    integer_ops = property(lambda self: self.has("integer_ops"))
+    builtin_round = property(lambda self: self.has("builtins_130"))
+    mix_bvec = property(lambda self: self.has("mix_bvec"))
+    transpose = property(lambda self: self.has("transpose"))
+    texture_rect = property(lambda self: self.available("texture_rect"))
+    texture_1d = property(lambda self: self.has("texture_1d"))
+    texture_3d = property(lambda self: self.has("texture_3d"))
+    shadow_samplers = property(lambda self: self.has("shadow_samplers"))
+    const_global_arrays = property(lambda self: self.has("const_global_arrays"))
+    matrix_from_matrix = property(lambda self: self.has("matrix_from_matrix"))
+    uniform_initializers = property(lambda self: self.has("uniform_initializers"))
+    precision = property(lambda self: self.has("precision"))
+    # explicit-LOD names: texture2DLod (ARB_shader_texture_lod) / texture2DLodEXT (EXT_shader_texture_lod)
+    frag_lod_suffix = property(lambda self: "EXT" if self.es else "")
+    grad_suffix = property(lambda self: "EXT" if self.es else "ARB")
 
-GLSL110 = Target(
-    "110", 110, in_out=False, frag_out_variable=False, layout_locations=False, modern_texture=False,
-    non_square_matrices=False, array_constructors=False, integer_ops=False, builtin_round=False,
-    mix_bvec=False, determinant=False, transpose=False, const_global_arrays=False, matrix_from_matrix=False,
-    uniform_initializers=False,
-    extensions={"texture_lod_fragment": "#extension GL_ARB_shader_texture_lod : require",
-                "texture_grad": "#extension GL_ARB_shader_texture_lod : require",
-                "texture_rect": "#extension GL_ARB_texture_rectangle : require"},
-)
-GLSL120 = Target(
-    "120", 120, in_out=False, frag_out_variable=False, layout_locations=False, modern_texture=False,
-    integer_ops=False, builtin_round=False, mix_bvec=False, determinant=False,
-    extensions=GLSL110.extensions,
-)
-GLSL330 = Target("330", 330, profile="core", determinant=True)
-GLSL450 = Target("450", 450, profile="core")
-GLSL300ES = Target("300es", 300, es=True, precision=True, texture_rect=False, texture_1d=False,
-                   uniform_initializers=False)
+    @property
+    def extensions(self) -> dict:
+        """feature -> the #extension line this target needs for it (features it lacks in core)."""
+        return {n: ext for n in FEATURES if (ext := self.extension(n)) is not None}
 
-# OpenGL ES 2.0 / WebGL 1: GLSL 1.10's feature set, ES precision, no 1D/3D/RECT textures in core.
-GLSL100ES = Target(
-    "100es", 100, es=True, precision=True, in_out=False, frag_out_variable=False, layout_locations=False,
-    modern_texture=False, non_square_matrices=False, array_constructors=False, integer_ops=False,
-    builtin_round=False, mix_bvec=False, determinant=False, transpose=False, const_global_arrays=False,
-    matrix_from_matrix=False, uniform_initializers=False, texture_rect=False, texture_1d=False,
-    frag_lod_suffix="EXT", grad_suffix="EXT", texture_3d=False, shadow_samplers=False,
-    extensions={"texture_lod_fragment": "#extension GL_EXT_shader_texture_lod : require",
-                "texture_grad": "#extension GL_EXT_shader_texture_lod : require",
-                "derivatives": "#extension GL_OES_standard_derivatives : enable"},
-)
 
-TARGETS = {t.name: t for t in (GLSL110, GLSL120, GLSL330, GLSL450, GLSL300ES, GLSL100ES)}
+TARGETS = {t.name: t for t in (
+    Target("110", 110),
+    Target("120", 120),
+    Target("330", 330, profile="core"),
+    Target("450", 450, profile="core"),
+    Target("300es", 300, es=True),
+    Target("100es", 100, es=True),        # OpenGL ES 2.0 / WebGL 1
+)}
 DEFAULT_TARGET = "330"
 
 # ES precision for Cg's float bases: half -> mediump, fixed -> lowp.

@@ -5,7 +5,7 @@ from ..sema.types import Numeric
 from ..syntax import ast
 from ..tables import intrinsics as itab
 from .helpers import glsl_vec
-from .printer import PREC
+from .printer import PREC, SAMPLER_FEATURES
 
 
 class TextureWriter:
@@ -21,15 +21,13 @@ class TextureWriter:
         root = e.args[0]
         if form == "proj" and isinstance(root, ast.Name) and root.symbol in self.prog.shadow_samplers:
             shadow = shadow or (kind in ("1D", "2D", "RECT") and n == dims + 2)
-        if kind == "RECT" and not tg.texture_rect:
-            self.unsupported(e.span, f"{e.name}(): OpenGL ES has no rectangle textures")
-        if kind in ("1DARRAY", "2DARRAY") and not tg.modern_texture:
-            self.unsupported(e.span, f"{e.name}(): texture arrays need GLSL 1.30 or later")
+        if kind in SAMPLER_FEATURES:
+            self.require(SAMPLER_FEATURES[kind], e.span, f"{e.name}()")
         stage_frag = self.prog.stage == "fragment"
         coord = self.expr(c, PREC["="]) if c is not None else ""
         cpost = self.expr(c, PREC["postfix"]) if c is not None else ""
-        if form in ("size", "fetch") and not tg.modern_texture:
-            self.unsupported(e.span, f"{e.name}() needs GLSL 1.30 or later")
+        if form in ("size", "fetch"):
+            self.require("texture_size_fetch", e.span, f"{e.name}()")
         if form == "size":
             lod = self.expr(e.args[1], PREC["="]) if len(e.args) > 1 else "0"
             size = f"textureSize({s})" if kind == "RECT" else f"textureSize({s}, {lod})"

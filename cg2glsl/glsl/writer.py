@@ -19,7 +19,7 @@ from .expressions import ExpressionWriter
 from .helpers import glsl_vec, helper_source
 from .interface import Interface
 from .names import Namer
-from .printer import Output, Printer, Unsupported, comment_lines
+from .printer import SAMPLER_FEATURES, Output, Printer, Unsupported, comment_lines
 from .statements import StatementWriter
 from .targets import PRECISION
 from .textures import TextureWriter
@@ -36,8 +36,7 @@ class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
                 if t.rows == t.cols:
                     name = f"mat{t.rows}"
                 else:
-                    if not self.target.non_square_matrices:
-                        self.unsupported(None, f"non-square matrix {t.cg()} needs GLSL 1.20 or later")
+                    self.require("non_square_matrices", None, f"non-square matrix {t.cg()}")
                     name = f"mat{t.rows}x{t.cols}"
                 if t.base not in T.FLOAT_BASES:
                     name = name  # GLSL matrices are float; int matrices become float ones
@@ -65,18 +64,10 @@ class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
             self.unsupported(None, "a generic 'sampler' needs a dimension (sampler2D, samplerCUBE...)")
         if kind == "1D" and not self.target.texture_1d:
             kind = "2D"       # emulated: a 2D texture one texel high (see texture())
-        if kind == "RECT" and not self.target.texture_rect:
-            self.unsupported(None, "samplerRECT: OpenGL ES has no rectangle textures")
-        if kind in ("1DARRAY", "2DARRAY", "CUBEARRAY", "BUF") and not self.target.modern_texture:
-            self.unsupported(None, f"sampler{kind}: texture arrays and buffers need GLSL 1.30 / ES 3.00")
-        if kind == "CUBEARRAY" and (self.target.es or self.target.version < 400):
-            self.unsupported(None, "samplerCUBEARRAY needs GLSL 4.00")
-        if kind == "3D" and not self.target.texture_3d:
-            self.unsupported(None, "sampler3D: OpenGL ES 2.0 has no 3D textures (OES_texture_3D is not core)")
-        if shadow and not self.target.shadow_samplers:
-            self.unsupported(None, f"a shadow lookup on sampler{kind}: OpenGL ES 2.0 has no shadow samplers")
-        if kind == "RECT" and "texture_rect" in self.target.extensions:
-            self.extensions.add(self.target.extensions["texture_rect"])
+        if kind in SAMPLER_FEATURES:
+            self.require(SAMPLER_FEATURES[kind], None, f"sampler{kind}")
+        if shadow:
+            self.require("shadow_samplers", None, f"a shadow lookup on sampler{kind}")
         name = {"1D": "sampler1D", "2D": "sampler2D", "3D": "sampler3D", "CUBE": "samplerCube",
                 "RECT": "sampler2DRect", "1DARRAY": "sampler1DArray", "2DARRAY": "sampler2DArray",
                 "CUBEARRAY": "samplerCubeArray", "BUF": "samplerBuffer"}[kind]
@@ -158,7 +149,8 @@ class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
         # structs
         self.lines = []
         for st in prog.structs:
-            self.write_struct(st)
+            with self.recovering():
+                self.write_struct(st)
         struct_lines = self.lines
 
         # uniforms, attributes, varyings, outputs (before the functions, whose comments
@@ -173,13 +165,15 @@ class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
         for g in prog.globals:
             if g.kind == "uniform":
                 continue
-            self.write_global(g, init_globals)
+            with self.recovering():
+                self.write_global(g, init_globals)
         global_lines = self.lines
 
         # functions, callees first
         self.lines = []
         for f in prog.functions:
-            self.write_function(f)
+            with self.recovering():
+                self.write_function(f)
         function_lines = self.lines
 
         # main(): the entry point's interface
@@ -195,7 +189,7 @@ class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
                     src = helper_source(name, t, self.target)
                 except KeyError as e:
                     self.sink.error(None, f"{e.args[0]} (target {self.target.name})", code="unsupported")
-                    raise Unsupported()
+                    continue
                 for line in src.split("\n"):
                     self.emit(line)
                 self.emit("")
@@ -245,6 +239,8 @@ class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
             all_lines.pop()
         text = "\n".join(l for l, _ in all_lines) + "\n"
         spans = [s for _, s in all_lines]
+        if self.sink.has_errors:
+            raise Unsupported()       # every one is reported; nothing is written
         return Output(text, spans, iface.reflection(), dict(self.namer.renamed))
 
     def write_struct(self, st: StructType):

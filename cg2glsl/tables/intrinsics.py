@@ -14,14 +14,16 @@ glslang's hlslParseables writes HLSL's intrinsics:
     &x   an `out` parameter of pattern x
 
 `emit` says how the call prints in GLSL: a template over the arguments
-({0}, {1}, ...; {T} is the result's GLSL type, {T0} argument 0's), keyed by
-target family where targets differ, or the name of a helper function in
-HELPERS that the writer emits once per type that uses it. `mul` and the
+({0}, {1}, ...; {T} is the result's GLSL type, {T0f} argument 0's as float).
+Where targets differ it is a dict keyed by the feature (glsl/features.py)
+each form needs, tried in order; "*" is the form for targets without them
+(often a `cg_` helper from glsl/helpers.py, emitted once per type used;
+None: no form, and the diagnostic names the feature). `mul` and the
 texture functions have dedicated rows below; the writer reads them too.
 """
 from __future__ import annotations
 
-from ..records import dataclass, field
+from ..records import dataclass
 
 
 @dataclass(frozen=True)
@@ -29,10 +31,9 @@ class Intrinsic:
     name: str
     params: tuple[str, ...]
     result: str
-    emit: object                        # str template, or {target_family: template}
+    emit: object                        # str template, or {feature: template, ..., "*": fallback}
     stages: str = "vf"                  # "f": fragment only (ddx/ddy, clip, discard-like)
     helper: str | None = None           # key into HELPERS, emitted on use
-    min_version: dict = field(default_factory=dict)   # target family -> note when unavailable
     note: str = ""
 
 
@@ -48,17 +49,17 @@ def _rows():
         add(fn, "gF", "gF", f"{fn}({{0}})")
     add("atan", "gF", "gF", "atan({0})")
     add("abs", "gF", "gF", "abs({0})")
-    add("abs", "gI", "gI", {"110": "{T}(abs({T0f}({0})))", "*": "abs({0})"})
+    add("abs", "gI", "gI", {"builtins_130": "abs({0})", "*": "{T}(abs({T0f}({0})))"})
     add("sign", "gF", "gF", "sign({0})")
-    add("sign", "gI", "gI", {"110": "{T}(sign({T0f}({0})))", "*": "sign({0})"})
+    add("sign", "gI", "gI", {"builtins_130": "sign({0})", "*": "{T}(sign({T0f}({0})))"})
     add("pow", "gF gF", "gF", "pow({0}, {1})")
     add("min", "gF gF", "gF", "min({0}, {1})")
     add("max", "gF gF", "gF", "max({0}, {1})")
-    add("min", "gI gI", "gI", {"110": "{T}(min({T0f}({0}), {T0f}({1})))", "*": "min({0}, {1})"})
-    add("max", "gI gI", "gI", {"110": "{T}(max({T0f}({0}), {T0f}({1})))", "*": "max({0}, {1})"})
+    add("min", "gI gI", "gI", {"builtins_130": "min({0}, {1})", "*": "{T}(min({T0f}({0}), {T0f}({1})))"})
+    add("max", "gI gI", "gI", {"builtins_130": "max({0}, {1})", "*": "{T}(max({T0f}({0}), {T0f}({1})))"})
     add("clamp", "gF gF gF", "gF", "clamp({0}, {1}, {2})")
-    add("clamp", "gI gI gI", "gI", {"110": "{T}(clamp({T0f}({0}), {T0f}({1}), {T0f}({2})))",
-                                   "*": "clamp({0}, {1}, {2})"})
+    add("clamp", "gI gI gI", "gI", {"builtins_130": "clamp({0}, {1}, {2})",
+                                   "*": "{T}(clamp({T0f}({0}), {T0f}({1}), {T0f}({2})))"})
     add("step", "gF gF", "gF", "step({0}, {1})")
     add("smoothstep", "gF gF gF", "gF", "smoothstep({0}, {1}, {2})")
     add("length", "gF", "F", "length({0})")
@@ -92,34 +93,32 @@ def _rows():
     add("log10", "gF", "gF", "(log2({0}) * 0.30102999566398120)")
     add("round", "gF", "gF", "floor({0} + 0.5)",
         note="halves round up (towards +inf), exactly as cgc's GLSL profiles compute it (floor(x + 0.5))")
-    add("trunc", "gF", "gF", {"110": "cg_trunc({0})", "*": "trunc({0})"}, helper="trunc")
+    add("trunc", "gF", "gF", {"builtins_130": "trunc({0})", "*": "cg_trunc({0})"}, helper="trunc")
     add("lit", "F F F", "F4", "cg_lit({0}, {1}, {2})", helper="lit")
     add("sincos", "gF &gF &gF", "V", "cg_sincos({0}, {1}, {2})", helper="sincos")
-    add("modf", "gF &gF", "gF", {"110": "cg_modf({0}, {1})", "*": "modf({0}, {1})"}, helper="modf")
+    add("modf", "gF &gF", "gF", {"builtins_130": "modf({0}, {1})", "*": "cg_modf({0}, {1})"}, helper="modf")
     add("frexp", "gF &gF", "gF", "cg_frexp({0}, {1})", helper="frexp")
     add("frexp", "gF &gI", "gF", "cg_frexpi({0}, {1})", helper="frexpi",
         note="cgc's own signature: the exponent is an int (cgc rejects the documented float one)")
     # cgc converts the exponent to int (truncation towards zero) before scaling
-    add("ldexp", "gF gF", "gF", {"110": "({0} * exp2(cg_trunc({1})))", "*": "({0} * exp2(trunc({1})))"},
+    add("ldexp", "gF gF", "gF", {"builtins_130": "({0} * exp2(trunc({1})))", "*": "({0} * exp2(cg_trunc({1})))"},
         helper="trunc")
     add("ldexp", "gF gI", "gF", "({0} * exp2({T0f}({1})))")
-    add("isnan", "gF", "gB", {"110": "cg_isnan({0})", "*": "isnan({0})"}, helper="isnan")
-    add("isinf", "gF", "gB", {"110": "cg_isinf({0})", "*": "isinf({0})"}, helper="isinf")
+    add("isnan", "gF", "gB", {"builtins_130": "isnan({0})", "*": "cg_isnan({0})"}, helper="isnan")
+    add("isinf", "gF", "gB", {"builtins_130": "isinf({0})", "*": "cg_isinf({0})"}, helper="isinf")
     add("isfinite", "gF", "gB", "cg_isfinite({0})", helper="isfinite")
-    add("sinh", "gF", "gF", {"110": "cg_sinh({0})", "*": "sinh({0})"}, helper="sinh")
-    add("cosh", "gF", "gF", {"110": "cg_cosh({0})", "*": "cosh({0})"}, helper="cosh")
-    add("tanh", "gF", "gF", {"110": "cg_tanh({0})", "*": "tanh({0})"}, helper="tanh")
+    add("sinh", "gF", "gF", {"builtins_130": "sinh({0})", "*": "cg_sinh({0})"}, helper="sinh")
+    add("cosh", "gF", "gF", {"builtins_130": "cosh({0})", "*": "cg_cosh({0})"}, helper="cosh")
+    add("tanh", "gF", "gF", {"builtins_130": "tanh({0})", "*": "cg_tanh({0})"}, helper="tanh")
     add("any", "gN", "B", "cg_any")        # writer: scalar -> bool(x); vector -> any(bvecN(x))
     add("all", "gN", "B", "cg_all")
     add("clip", "gF", "V", "cg_clip", stages="f")   # writer: if (any(lessThan(x, 0))) discard;
 
     # ---- matrices (Cg row-major meaning; GLSL matrix columns hold Cg rows)
-    add("determinant", "Mq", "F", {"110": "cg_determinant({0})", "*": "determinant({0})"}, helper="determinant")
-    add("transpose", "M", "Mt", {"has:transpose": "transpose({0})", "110": "cg_transpose({0})",
-                                 "*": "transpose({0})"}, helper="transpose")
+    add("determinant", "Mq", "F", {"determinant": "determinant({0})", "*": "cg_determinant({0})"}, helper="determinant")
+    add("transpose", "M", "Mt", {"transpose": "transpose({0})", "*": "cg_transpose({0})"}, helper="transpose")
     # inverse(M^T) == inverse(M)^T, so GLSL's inverse of the column-stored Cg rows is the Cg inverse
-    add("inverse", "Mq", "Mq", {"110": None, "*": "inverse({0})"},
-        min_version={"110": "inverse() needs GLSL 1.40 or later"})
+    add("inverse", "Mq", "Mq", {"inverse": "inverse({0})", "*": None})
     return R
 
 

@@ -124,9 +124,9 @@ ROWS = [
     ("texCUBElod(sc, a)", "float4", split("textureCubeLod(sc, a.xyz, a.w)", "textureLod(sc, a.xyz, a.w)")),
     ("texCUBEbias(sc, a)", "float4", split("textureCube(sc, a.xyz, a.w)", "texture(sc, a.xyz, a.w)")),
     ("texRECT(sr, u2)", "float4", {**same("texture2DRect(sr, u2)", LEGACY), "330": "texture(sr, u2)",
-                                   "300es": Error("OpenGL ES has no rectangle textures")}),
+                                   "300es": Error("samplerRECT needs desktop GLSL 1.40 or later (no GLSL ES version has it)")}),
     ("texRECTproj(sr, u3)", "float4", {**same("texture2DRectProj(sr, u3)", LEGACY), "330": "textureProj(sr, u3)",
-                                       "300es": Error("OpenGL ES has no rectangle textures")}),
+                                       "300es": Error("samplerRECT needs desktop GLSL 1.40 or later (no GLSL ES version has it)")}),
     # ---- misuse
     ("cross(u2, v2)", "float3", same(Error("no matching overload for 'cross(float2, float2)'"))),
     ("dot(u3)", "float", same(Error("'dot' takes 2 arguments, got 1"))),

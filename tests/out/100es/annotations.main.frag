@@ -1,0 +1,27 @@
+#version 100
+#ifdef GL_FRAGMENT_PRECISION_HIGH
+precision highp float;
+precision highp int;
+#else
+precision mediump float;
+precision mediump int;
+#endif
+
+// Translated from Cg by cg2glsl: fragment program 'main'
+
+uniform vec4 diffuseColor;
+uniform float shininess;
+
+varying vec4 cg_TexCoord0;  // TEXCOORD0
+
+// Annotations on uniforms and functions are dropped, the values kept.
+vec4 main_(vec3 n)
+{
+    return diffuseColor * pow(clamp(n.z, 0.0, 1.0), shininess);
+}
+
+void main()
+{
+    vec4 cg_result = main_(cg_TexCoord0.xyz);
+    gl_FragColor = cg_result;
+}

@@ -1,0 +1,60 @@
+#version 120
+
+// Translated from Cg by cg2glsl: fragment program 'main'
+
+varying vec4 cg_TexCoord0;  // TEXCOORD0
+varying vec4 cg_TexCoord1;  // TEXCOORD1
+
+bvec2 cg_isfinite(vec2 x)
+{
+    return bvec2(vec2(equal(x, x)) * max(vec2(equal(x, vec2(0.0))), vec2(notEqual(x * 2.0, x))));
+}
+
+bool cg_isinf(float x)
+{
+    // x == 2x only for 0 and infinities
+    return x == x && x != 0.0 && x * 2.0 == x;
+}
+
+bvec4 cg_isnan(vec4 x)
+{
+    return notEqual(x, x);
+}
+
+// any, all, isnan, isinf, isfinite.
+vec4 main_(vec4 a, float x)
+{
+    bvec4 gt = greaterThan(a, vec4(0.5));
+    float r = 0.0;
+    if (any(gt))
+    {
+        r += 1.0;
+    }
+    if (all(bvec4(a)))  // all components non-zero
+    {
+        r += 2.0;
+    }
+    if (any(cg_isnan(a)))
+    {
+        r += 4.0;
+    }
+    if (cg_isinf(x))
+    {
+        r += 8.0;
+    }
+    if (all(cg_isfinite(a.xy)))
+    {
+        r += 16.0;
+    }
+    if (x != 0.0)  // scalar: x != 0
+    {
+        r += 32.0;
+    }
+    return vec4(r, 0.0, 0.0, 1.0);
+}
+
+void main()
+{
+    vec4 cg_result = main_(cg_TexCoord0, cg_TexCoord1.x);
+    gl_FragColor = cg_result;
+}

@@ -1,0 +1,41 @@
+#version 120
+
+// Translated from Cg by cg2glsl: fragment program 'main'
+
+varying vec4 cg_TexCoord0;  // TEXCOORD0
+
+// Function overloading and prototypes.
+float scale(float x)
+{
+    return x * 2.0;
+}
+
+vec3 scale(vec3 v)
+{
+    return v * 3.0;
+}
+
+int scale(int i)
+{
+    return i * 4;
+}
+
+// defined after its use
+float helper(float a, float b)
+{
+    return a + b;
+}
+
+vec4 main_(vec3 p)
+{
+    float a = scale(p.x);
+    vec3 b = scale(p);
+    int c = scale(2);
+    return vec4(b, helper(a, float(c)));
+}
+
+void main()
+{
+    vec4 cg_result = main_(cg_TexCoord0.xyz);
+    gl_FragColor = cg_result;
+}

@@ -396,11 +396,8 @@ def _portable_target():
     """What the writer writes for a pass that must compile under whatever #version RetroArch prepends:
     the GLSL ES 1.00 feature set (a subset of 1.10's), legacy spellings that passfile.py turns into
     COMPAT_ macros, and no precision qualifiers (the pass file sets default precisions for ES)."""
-    from .targets import GLSL100ES
-    t = copy.copy(GLSL100ES)
-    object.__setattr__(t, "name", "retroarch")       # Target is frozen: a copy with two facts changed
-    object.__setattr__(t, "precision", False)
-    return t
+    from .targets import Target
+    return Target("retroarch", 100, es=True, without=frozenset({"precision"}))
 
 
 TARGET = _portable_target()

@@ -17,9 +17,12 @@ class Target:
     version: int                   # 110, 330, 300 ...
     es: bool = False
     profile: str = ""              # "" | "core" | "compatibility"
+    without: frozenset = frozenset()   # features this target leaves out although its version has them
 
     def has(self, feature: str) -> bool:
         """In the core language of this version."""
+        if feature in self.without:
+            return False
         f = FEATURES[feature]
         first = f.es if self.es else f.desktop
         return first is not None and self.version >= first

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import os
 
+from ..preprocess import parse_defines
 from .cgc import cgc_path
 from .diff import AGREE, CANNOT, compare_source
 
@@ -15,13 +16,10 @@ SUPPORTED_TARGETS = ("330", "450")
 
 
 def _defines(defines) -> dict:
+    """-D values, parsed as translate parses them (`-D FOO` is FOO=1 for both compilers)."""
     if isinstance(defines, dict):
         return dict(defines)
-    out = {}
-    for d in defines or ():
-        k, _, v = str(d).partition("=")
-        out[k] = v
-    return out
+    return parse_defines(defines or ())
 
 
 def compare_command(path, entry, stage=None, target="330", defines=(), include_dirs=(),
@@ -38,10 +36,14 @@ def compare_command(path, entry, stage=None, target="330", defines=(), include_d
     if target not in SUPPORTED_TARGETS:
         return 2, (f"error: compare runs cgc with -po version=330 and renders both on a desktop GL 3.3 core "
                    f"context; --target must be one of {', '.join(SUPPORTED_TARGETS)}, not {target!r}")
+    try:
+        defs = _defines(defines)
+    except ValueError as e:
+        return 2, f"error: -D {e}"
     from ..inputs import read_source
     text = read_source(path)               # exits.CommandError (2) when unreadable
     try:
-        c = compare_source(text, path, entry, stage, target, _defines(defines), tuple(include_dirs or ()))
+        c = compare_source(text, path, entry, stage, target, defs, tuple(include_dirs or ()))
     except Exception as e:  # no GL context, driver trouble
         from ..render.harness import RenderUnavailable
         if isinstance(e, RenderUnavailable):

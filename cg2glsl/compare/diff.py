@@ -80,8 +80,8 @@ def compare_source(text: str, path: str, entry: str, stage: str | None = None, t
                           f"{_first_error(ours.diagnostics, ours.line_map, path)}); pass --stage", None)
     if cgc is None:
         if os.path.exists(path):
-            cgc = run_cgc(path, entry, stage, defines=[f"{k}={v}" if v not in (None, "") else k
-                                                       for k, v in (defines or {}).items()],
+            # NAME=VALUE spelled out: cgc's bare -DNAME would mean 1 where ours means the value given
+            cgc = run_cgc(path, entry, stage, defines=[f"{k}={v}" for k, v in (defines or {}).items()],
                           include_dirs=include_dirs)
         else:
             from .cgc import run_cgc_text

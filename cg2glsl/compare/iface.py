@@ -11,28 +11,11 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from ..tables.semantics import host_semantic
 from .cgc import CgcResult
 
-_NV_ATTR = {0: "POSITION", 1: "BLENDWEIGHT", 2: "NORMAL", 3: "COLOR0", 4: "COLOR1", 5: "FOG",
-            6: "PSIZE", 7: "BLENDINDICES"}
-_NV_ATTR.update({8 + i: f"TEXCOORD{i}" for i in range(8)})
-_ALIAS = {"COLOR": "COLOR0", "DIFFUSE": "COLOR0", "SPECULAR": "COLOR1", "TEXCOORD": "TEXCOORD0",
-          "FOGCOORD": "FOG", "FOG0": "FOG", "NORMAL0": "NORMAL", "POSITION0": "POSITION",
-          "HPOS": "POSITION", "PSIZ": "PSIZE", "PSIZE0": "PSIZE", "TANGENT0": "TANGENT",
-          "BINORMAL0": "BINORMAL", "BLENDWEIGHT0": "BLENDWEIGHT", "BLENDINDICES0": "BLENDINDICES",
-          "COL0": "COLOR0", "COL1": "COLOR1", "DEPR": "DEPTH", "DEPTH0": "DEPTH", "WPOS": "WPOS",
-          "VPOS": "WPOS", "TEX0": "TEXCOORD0", "BCOL0": "BCOL0", "FACE": "FACE"}
-
-
 def canon(sem: str) -> str:
-    s = (sem or "").strip().upper()
-    m = re.fullmatch(r"ATTR(\d+)", s)
-    if m and int(m.group(1)) in _NV_ATTR:
-        return _NV_ATTR[int(m.group(1))]
-    m = re.fullmatch(r"TEX(\d)", s)
-    if m:
-        return f"TEXCOORD{m.group(1)}"
-    return _ALIAS.get(s, s)
+    return host_semantic(sem)
 
 
 _VARYING_NAMES = {"COLOR0": "cg_FrontColor", "COLOR1": "cg_FrontSecondaryColor", "FOG": "cg_FogFragCoord",
@@ -144,25 +127,24 @@ def _sampler_gltypes(glsl: str) -> dict:
 
 
 def from_reflection(glsl: str, refl: dict) -> Interface:
+    """cg2glsl's side, from its reflection alone (glsl_type, interpolation): our GLSL is not parsed."""
     stage = refl["stage"]
     it = Interface("cg2glsl", stage, glsl)
-    decls = {d.name: d for d in declarations(glsl)}
     for i in refl.get("inputs", []):
         g = i.get("glsl") or ""
         if g.startswith("gl_"):
             continue
-        d = decls.get(g)
-        gltype = d.type if d else "vec4"
+        gltype = i.get("glsl_type") or "vec4"
         if stage == "vertex":
             it.attributes.append(Attribute(canon(i["semantic"]), g, gltype))
         else:
-            it.varyings.append(Varying(canon(i["semantic"]), g, gltype, d.qualifiers if d else ""))
+            interp = i.get("interpolation") or ""
+            it.varyings.append(Varying(canon(i["semantic"]), g, gltype, "" if interp == "smooth" else interp))
     for o in refl.get("outputs", []):
         it.outputs.append(Output(canon(o["semantic"]), o["glsl"], cg_width(o["type"]), o["type"]))
-    st = _sampler_gltypes(glsl)
     for u in refl.get("uniforms", []):
         if u["type"].lower().startswith("sampler") or u["type"].lower().startswith("texture"):
-            it.samplers.append(SamplerUse(u["name"], u["type"], u["glsl"], _sampler_type(st, u["glsl"], u["type"])))
+            it.samplers.append(SamplerUse(u["name"], u["type"], u["glsl"], u.get("glsl_type") or ""))
         else:
             it.uniforms.append(UniformLeaf(u["name"], u["type"], u["glsl"]))
     return it

@@ -120,6 +120,22 @@ def probes() -> list[Probe]:
         if fn == "lerp":
             variants += [("lerp(float4, float4, float)", "lerp(a, b, c.x)")]
         add(Probe(fn, variants, doms))
+    # ---- where GLSL leaves a case undefined and Cg does not (or cgc emits the same GLSL): inputs
+    # that reach the case; the probes share the function's name, so its known deviations apply
+    add(Probe("clamp", _gen_n("clamp", 3) + [("clamp(float4, float, float), bounds in any order",
+                                              "clamp(a, b.x, c.x)")], (EDGE, SMALL, SMALL),
+              note="bounds in either order: Cg's max(a, min(b, x))"))
+    add(Probe("smoothstep", _gen_n("smoothstep", 3) + [("smoothstep(float, float, float4), edge0 >= edge1",
+                                                        "smoothstep(a.x, b.x, c)")],
+              ([1.0, 2.0, 0.5, 0.3, 0.0, -1.0], [0.0, -1.0, 0.5, 0.3, 0.2, -2.0], EDGE),
+              note="edge0 >= edge1 (equal edges divide by zero in Cg's formula too)"))
+    add(Probe("pow", _gen_n("pow", 2), ([-2.0, -1.0, -0.5, 0.0, -0.0, -3.7], [2.0, 3.0, 0.5, -1.0, 0.0, 1.0]),
+              note="negative and zero bases: cgc emits GLSL pow as well"))
+    add(Probe("log", _gen_n("log", 1), ([0.0, -0.0, -1.0, -1e-30],), note="log of 0 and negatives"))
+    div = [-4.0, -3.0, -2.0, -1.0, 1.0, 2.0, 3.0, 5.0]
+    add(Probe("int / %", [(f"{t} {op} {t}", pad(f"(float{n if n > 1 else ''})(({t})i.{SW[n]} {op} ({t})b.{SW[n]})", n))
+                          for op in ("/", "%") for t, n in INTS], (EDGE, div),
+              note="integer division and remainder of negative operands truncate, as in C"))
     # ---- geometric
     V = [(t, n) for t, n in FLOATS if n > 1 or t == "float"]
     add(Probe("dot", _gen_n("dot", 2, V, result_scalar=True), (SMALL, SMALL)))

@@ -3,8 +3,9 @@ from __future__ import annotations
 
 import re
 
+from ..records import fields, is_record
 from ..sema import types as T
-from ..sema.check import FuncSym
+from ..sema.check import FuncSym, VarSym
 from ..sema.types import Numeric, StructType
 from ..syntax import ast
 from ..tables import intrinsics as itab
@@ -145,10 +146,10 @@ class ExpressionWriter:
                 return f"{parts[0]} {op} {parts[1]}", p
         if op in ("&&", "||"):
             if t.is_vector:
-                vt = glsl_vec(t.size)
-                fn = "min" if op == "&&" else "max"
-                return (f"{self.type_name(t, False)}({fn}({vt}({self.expr(e.left)}), {vt}({self.expr(e.right)})))",
-                        PREC["primary"])
+                # GLSL's && and || take scalars: a helper, component by component
+                fn = "and" if op == "&&" else "or"
+                self.need_helper(fn, t, keep_base=True)
+                return f"cg_{fn}({self.expr(e.left, PREC['='])}, {self.expr(e.right, PREC['='])})", PREC["primary"]
             p = PREC[op]
             return f"{self.expr(e.left, p)} {op} {self.expr(e.right, p + 1)}", p
         if op in ("&", "|", "^") and t.is_bool and not t.is_vector:
@@ -163,10 +164,10 @@ class ExpressionWriter:
                 self.need_helper("fmod", t)
                 return f"cg_fmod({self.expr(e.left)}, {self.expr(e.right)})", PREC["primary"]
             if not self.target.integer_ops:
-                # GLSL 1.x has no '%': a - b * (a / b), in integers (truncating, as C's %)
-                a = self.expr(e.left, PREC["*"] + 1)
-                b = self.expr(e.right, PREC["*"] + 1)
-                return f"{a} - {b} * ({a} / {b})", PREC["-"]
+                # GLSL 1.x has no '%': C's a - b * (a / b) (truncating), in a helper so that each
+                # operand is evaluated once (`i++ % 3`)
+                self.need_helper("imod", t, keep_base=True)
+                return f"cg_imod({self.expr(e.left, PREC['='])}, {self.expr(e.right, PREC['='])})", PREC["primary"]
         if op == "*" and lt.is_matrix and rt.is_matrix:
             return f"matrixCompMult({self.expr(e.left)}, {self.expr(e.right)})", PREC["primary"]
         if op == "/" and t.is_int and not self.target.integer_ops:
@@ -187,6 +188,12 @@ class ExpressionWriter:
         if bop == "*" and isinstance(tt, Numeric) and tt.is_matrix and e.value.ty.is_matrix:
             return f"{target} = matrixCompMult({target}, {self.expr(e.value)})", PREC["="]
         if bop == "%" and (tt.is_float or not self.target.integer_ops):
+            if has_side_effects(e.target):
+                # `a[i++] %= 3`: the target is evaluated once, as an inout argument
+                fn = "fmod" if tt.is_float else "imod"
+                self.need_helper(fn, tt, keep_base=True)
+                self.need_helper(fn + "_to", tt, keep_base=True)
+                return f"cg_{fn}_to({target}, {self.expr(e.value, PREC['='])})", PREC["primary"]
             fake = ast.Binary(e.span, "%", e.target, e.value, ty=tt)
             return f"{target} = {self.expr(fake, PREC['='])}", PREC["="]
         if bop in ("&", "|", "^", "<<", ">>"):
@@ -197,14 +204,16 @@ class ExpressionWriter:
         ct = e.cond.ty
         if ct.is_vector:
             t = e.ty
-            if self.target.mix_bvec:
+            if self.target.has("mix_bvec" if t.is_float else "mix_bvec_int"):
                 return f"mix({self.expr(e.other)}, {self.expr(e.then)}, {self.expr(e.cond)})", PREC["primary"]
             if t.is_float:
                 return (f"mix({self.expr(e.other)}, {self.expr(e.then)}, {glsl_vec(ct.size)}({self.expr(e.cond)}))",
                         PREC["primary"])
-            c, a, b = (self.expr(x, PREC["postfix"]) for x in (e.cond, e.then, e.other))
-            parts = [f"{c}.{s} ? {a}.{s} : {b}.{s}" for s in "xyzw"[:ct.size]]
-            return f"{self.type_name(t, False)}({', '.join(parts)})", PREC["primary"]
+            # int and bool vectors before GLSL 4.50 / ES 3.10: a helper selects component by component, and
+            # evaluates each operand once
+            self.need_helper("select", t, keep_base=True)
+            c, a, b = (self.expr(x, PREC["="]) for x in (e.cond, e.then, e.other))
+            return f"cg_select({c}, {a}, {b})", PREC["primary"]
         p = PREC["?:"]
         return (f"{self.expr(e.cond, p + 1)} ? {self.expr(e.then, PREC['='])} : {self.expr(e.other, p)}", p)
 
@@ -231,8 +240,14 @@ class ExpressionWriter:
             return self.intrinsic(e, tgt)
         raise AssertionError(f"unresolved call {e.name}")
 
-    def need_helper(self, name, t):
-        self.helpers_needed.setdefault(name, set()).add(t.with_base("float") if isinstance(t, Numeric) else t)
+    def need_helper(self, name, t, keep_base=False):
+        """Emit helper `name` for type t (its float form unless keep_base: one helper serves
+        float, half and fixed)."""
+        if isinstance(t, Numeric) and not keep_base:
+            t = t.with_base("float")
+        elif isinstance(t, Numeric) and t.base not in ("int", "uint", "bool"):
+            t = t.with_base("float" if t.is_float else "int")
+        self.helpers_needed.setdefault(name, set()).add(t)
 
     def intrinsic(self, e, row: itab.Intrinsic):
         if row.name in ("any", "all"):
@@ -250,6 +265,9 @@ class ExpressionWriter:
         if row.name == "transpose" and e.args[0].ty.rows != e.args[0].ty.cols:
             self.require("non_square_matrices", e.span, "transpose of a non-square matrix")
         template = row.emit
+        lo, hi = row.bounds
+        if row.unordered is not None and not self.constants_in_order(e.args[lo], e.args[hi], row.name == "smoothstep"):
+            template = row.unordered
         if isinstance(template, dict):
             # the first form whose feature the target has; "*" is the form for the others
             wanted = [k for k in template if k != "*"]
@@ -257,7 +275,9 @@ class ExpressionWriter:
             if template is None:
                 self.unsupported(e.span, f"{row.name}() needs {needs(wanted[0], self.target.es)}")
         if row.helper and "cg_" in template:
-            self.need_helper(row.helper, e.args[0].ty)
+            ht = e.args[row.helper_arg].ty
+            # smoothstep(float, float, float): the scalar-edge helper is the plain one
+            self.need_helper("smoothstep" if row.helper == "smoothstep_s" and ht.is_scalar else row.helper, ht)
         if row.name in ("ddx", "ddy", "fwidth") and "derivatives" in self.target.extensions:
             self.extensions.add(self.target.extensions["derivatives"])
         if row.name in ("ddx", "ddy", "fwidth") and self.prog.stage != "fragment":
@@ -272,6 +292,50 @@ class ExpressionWriter:
             text = text.replace("{" + k + "}", v)
         text = re.sub(r"\{(\d)\}", lambda m: self.template_arg(e.args[int(m.group(1))], text, m), text)
         return text, PREC["primary"]
+
+    def constant_components(self, e, matrices: bool = False) -> list[float] | None:
+        """The values of a constant scalar or vector (literals, constructors, negation, consts);
+        with `matrices`, of matrices and initializer lists too, in Cg order (row by row)."""
+        if isinstance(e, ast.Literal):
+            if e.kind == "bool" or (isinstance(e.ty, Numeric) and e.ty.is_bool):
+                return [1.0 if e.value else 0.0] if matrices else None
+            return [float(e.value)]
+        if isinstance(e, ast.Convert):
+            v = self.constant_components(e.operand, matrices)
+            t = e.ty
+            if v is not None and matrices and len(v) == 1 and isinstance(t, Numeric) and t.size > 1:
+                v = v * t.size                  # a scalar smeared to a vector or matrix
+            return v
+        if isinstance(e, ast.Unary) and e.op in ("-", "+"):
+            v = self.constant_components(e.operand, matrices)
+            return v if v is None or e.op == "+" else [-x for x in v]
+        parts = None
+        if isinstance(e, ast.Construct) and isinstance(e.ty, Numeric) and (matrices or not e.ty.is_matrix):
+            parts = e.args
+        elif isinstance(e, ast.InitList) and matrices:
+            parts = e.items
+        if parts is not None:
+            out = []
+            for a in parts:
+                v = self.constant_components(a, matrices)
+                if v is None:
+                    return None
+                out += v
+            return out
+        if isinstance(e, ast.Name):
+            s = e.symbol
+            if isinstance(s, VarSym) and s.kind == "const" and s.decl is not None and s.decl.init is not None:
+                return self.constant_components(s.decl.init, matrices)
+        return None
+
+    def constants_in_order(self, lo, hi, strict: bool) -> bool:
+        """lo <= hi (lo < hi when strict) in every component, both known constants."""
+        a, b = self.constant_components(lo), self.constant_components(hi)
+        if not a or not b or (len(a) != len(b) and 1 not in (len(a), len(b))):
+            return False
+        n = max(len(a), len(b))
+        a, b = a * n if len(a) == 1 else a, b * n if len(b) == 1 else b
+        return all(x < y if strict else x <= y for x, y in zip(a, b))
 
     def template_arg(self, arg, template, m):
         """An argument at a call position of a template needs no parentheses; elsewhere it might."""
@@ -327,3 +391,17 @@ def _pure(e) -> bool:
     if isinstance(e, ast.Index):
         return _pure(e.base) and isinstance(e.index, (ast.Literal, ast.Name))
     return isinstance(e, (ast.Name, ast.Literal))
+
+
+def has_side_effects(e) -> bool:
+    """An assignment, ++/-- or a call of a user function anywhere inside e."""
+    if isinstance(e, ast.Assign) or (isinstance(e, ast.Unary) and e.op[:2] in ("++", "--")):
+        return True
+    if isinstance(e, ast.Call) and isinstance(e.target, FuncSym):
+        return True
+    for name in fields(e) if is_record(e) else ():
+        v = getattr(e, name)
+        for x in v if isinstance(v, list) else (v,):
+            if isinstance(x, ast.Expr) and has_side_effects(x):
+                return True
+    return False

@@ -43,6 +43,7 @@ _ROWS = [
     Feature("uint", 130, 300, "unsigned integers"),
     Feature("integer_ops", 130, 300, "integer '%', bitwise operators and shifts"),
     Feature("mix_bvec", 130, 300, "mix() with a boolean vector selector"),
+    Feature("mix_bvec_int", 450, 310, "mix() of integer and boolean vectors with a boolean selector"),
     Feature("switch", 130, 300, "the switch statement"),
     Feature("double", 400, None, "double precision"),
     Feature("scalar_swizzle", 420, None, "swizzles of scalars"),

@@ -31,6 +31,21 @@ def helper_source(name: str, t: Numeric, target) -> str:
         return (f"{T} cg_fmod({T} x, {T} y)\n{{\n"
                 "    // Cg's fmod keeps the sign of x; GLSL's mod() takes the sign of y\n"
                 "    return sign(x) * fract(abs(x / y)) * abs(y);\n}")
+    if name in ("smoothstep", "smoothstep_s"):
+        edge = "float" if name == "smoothstep_s" else T
+        zero, one = ("0.0", "1.0") if n <= 1 else (f"{T}(0.0)", f"{T}(1.0)")
+        return (f"{T} cg_smoothstep({edge} a, {edge} b, {T} x)\n{{\n"
+                "    // Cg's smoothstep (its reference implementation, as cgc emits it): GLSL's is\n"
+                "    // undefined for a >= b\n"
+                f"    {T} t = max({zero}, min({one}, (x - a) / (b - a)));\n"
+                "    return t * t * (3.0 - 2.0 * t);\n}")
+    if name in ("imod", "select", "and", "or"):
+        return _componentwise(name, t)
+    if name in ("fmod_to", "imod_to"):
+        V = _glsl_type(t)
+        fn = name[:-3]
+        return (f"{V} cg_{fn}_to(inout {V} x, {V} y)\n{{\n"
+                f"    // x %= y with x evaluated once\n    x = cg_{fn}(x, y);\n    return x;\n}}")
     if name == "trunc":
         return f"{T} cg_trunc({T} x)\n{{\n    return sign(x) * floor(abs(x));\n}}"
     if name == "lit":
@@ -124,3 +139,28 @@ def _transpose(t: Numeric) -> str:
     for j in range(c):
         cols.append(f"vec{r}(" + ", ".join(f"m[{i}][{j}]" for i in range(r)) + ")")
     return f"{ty} cg_transpose({ty} m)\n{{\n    return {ty}({', '.join(cols)});\n}}"
+
+
+def _glsl_type(t: Numeric) -> str:
+    kind = "float" if t.is_float else ("bool" if t.is_bool else "int")
+    return glsl_vec(t.size, kind)
+
+
+def _componentwise(name: str, t: Numeric) -> str:
+    """Helpers that evaluate each operand once (where GLSL 1.x lacks the vector operation)."""
+    V, n = _glsl_type(t), t.size
+    B = glsl_vec(n, "bool")
+    comps = "xyzw"[:n] if n > 1 else ""
+
+    def each(fmt):
+        if n <= 1:
+            return fmt.format(s="")
+        return f"{V}(" + ", ".join(fmt.format(s="." + c) for c in comps) + ")"
+    if name == "imod":
+        return (f"{V} cg_imod({V} a, {V} b)\n{{\n"
+                "    // C's remainder (sign of a); GLSL 1.x has no '%'\n"
+                "    return a - b * (a / b);\n}")
+    if name == "select":
+        return f"{V} cg_select({B} c, {V} a, {V} b)\n{{\n    return {each('c{s} ? a{s} : b{s}')};\n}}"
+    op = "&&" if name == "and" else "||"
+    return f"{B} cg_{name}({B} a, {B} b)\n{{\n    return {each('a{s} ' + op + ' b{s}')};\n}}"

@@ -250,6 +250,8 @@ class Interface:
         for u in list(self.uniforms):
             if not u.used and not self.expressible(u):
                 self.uniforms.remove(u)
+        if tg.es and tg.version == 100:
+            self.check_es2_limits()
         for u in self.uniforms:
             with w.recovering():
                 self.write_uniform(u)
@@ -278,6 +280,21 @@ class Interface:
                 declared.add(s.glsl)
                 loc = f"layout(location = {s.location}) " if tg.layout_locations else ""
                 w.emit(f"{loc}out {w.type_name(Numeric('float', 4))} {s.glsl};  // {s.written_as}")
+
+    def check_es2_limits(self):
+        """GLES2 guarantees only 8 varying vectors and 16 vertex attributes (gl_MaxVaryingVectors,
+        gl_MaxVertexAttribs minimums): more may not link on a device with the minimum."""
+        w = self.w
+        varyings = {s.glsl for s in self.inputs + self.outputs if s.kind == "varying"}
+        attributes = [s for s in self.inputs if s.kind == "attribute"]
+        columns = sum(int(s.glsl_type[-1]) if s.glsl_type.startswith("mat") else 1 for s in attributes)
+        where = self.prog.entry.decl.name_span
+        if len(varyings) > 8:
+            w.sink.warning(where, f"{len(varyings)} varying vectors: OpenGL ES 2.0 guarantees 8 "
+                           "(gl_MaxVaryingVectors); this program may not link on every device", code="limit")
+        if columns > 16:
+            w.sink.warning(where, f"{columns} vertex attribute slots: OpenGL ES 2.0 guarantees 16 "
+                           "(gl_MaxVertexAttribs)", code="limit")
 
     def write_uniform(self, u):
         w = self.w
@@ -417,15 +434,28 @@ class Interface:
         prog = self.prog
 
         def slot_json(s: Slot):
+            interp = None
+            if s.kind == "varying":
+                interp = INTERPOLATION[s.interpolation] if s.interpolation else "smooth"
             return {"name": s.path if not s.path.startswith("cg_result") else prog.entry.name + s.path[9:],
                     "semantic": s.written_as.upper(), "type": s.type.cg(), "glsl": s.glsl,
-                    "location": s.location}
+                    "location": s.location, "glsl_type": s.glsl_type or None, "interpolation": interp}
 
         uniforms = []
         for u in self.uniforms:
+            init = getattr(u.decl, "init", None) if u.kind == "uniform" else None
+            default = w.constant_components(init, matrices=True) if init is not None else None
             for path, t, gpath in _uniform_leaves(w, u.type, u.name, u.glsl):
-                uniforms.append({"name": path, "type": t.cg(), "glsl": gpath,
-                                 "binding": self.bindings.get(path) if isinstance(t, Sampler) else None})
+                if isinstance(t, Sampler):
+                    gtype = w.sampler_type(t, path == u.name and u in prog.shadow_samplers)
+                else:
+                    gtype = w.type_name(t, False) + w.dims(t)
+                entry = {"name": path, "type": t.cg(), "glsl": gpath,
+                         "binding": self.bindings.get(path) if isinstance(t, Sampler) else None,
+                         "glsl_type": gtype}
+                if default is not None and path == u.name:
+                    entry["default"] = default      # Cg order (matrices row by row), as a host uploads it
+                uniforms.append(entry)
         return {
             "stage": prog.stage,
             "entry": prog.entry.name,
@@ -445,11 +475,10 @@ def _interpolation(w, s) -> str:
         return ""
     q = INTERPOLATION[s.interpolation]
     tg = w.target
-    ok = {"flat": tg.in_out, "noperspective": tg.in_out and not tg.es,
-          "centroid": tg.in_out or tg.version >= 120 and not tg.es}[q]
-    if not ok:
-        w.sink.error(s.span, f"'{s.written_as}': {q} interpolation has no GLSL {tg.name} equivalent", code="unsupported")
-        raise Unsupported()
+    # flat/noperspective/centroid need in/out storage too (GLSL 1.20's centroid varying aside)
+    w.require(q, s.span, f"'{s.written_as}': {q} interpolation")
+    if q != "centroid" and not tg.in_out:
+        w.require("in_out", s.span, f"'{s.written_as}': {q} interpolation")
     return q + " "
 
 

@@ -184,7 +184,7 @@ class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
         # helpers last: writing the rest is what requests them
         self.lines = []
         for name in sorted(self.helpers_needed):
-            for t in sorted(self.helpers_needed[name], key=lambda t: (t.rows, t.cols)):
+            for t in sorted(self.helpers_needed[name], key=lambda t: (t.rows, t.cols, t.base)):
                 try:
                     src = helper_source(name, t, self.target)
                 except KeyError as e:

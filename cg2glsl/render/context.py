@@ -76,10 +76,15 @@ _PROBE = {
               "#version 300 es\nprecision highp float;\nin vec4 cg_Color0;\n"
               "layout(location = 0) out vec4 o;\nvoid main() { o = cg_Color0; }\n"),
 }
+# the others of the six: the same programs under their #version line
+_PROBE["120"] = tuple(s.replace("#version 110", "#version 120") for s in _PROBE["110"])
+_PROBE["450"] = tuple(s.replace("#version 330", "#version 450") for s in _PROBE["330"])
+_PROBE["100es"] = tuple(s.replace("#version 110", "#version 100\nprecision highp float;") for s in _PROBE["110"])
 
 
 def supported_targets(ctx) -> frozenset:
-    """Which of "110", "330", "300es" this context compiles and links (probed once, cached)."""
+    """Which of the six targets ("110", "120", "330", "450", "300es", "100es") this context
+    compiles and links (probed once, cached)."""
     try:
         return _targets_cache[ctx]
     except KeyError:

@@ -12,6 +12,7 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
+from ..tables.semantics import host_semantic
 from .context import BindingError, ShaderError
 from .model import Mesh, Program, Texture
 
@@ -42,21 +43,8 @@ def is_builtin(glsl_name: str | None) -> bool:
     return bool(glsl_name) and glsl_name.startswith("gl_")
 
 
-_NV_ATTR = {0: "POSITION", 1: "BLENDWEIGHT", 2: "NORMAL", 3: "COLOR0", 4: "COLOR1",
-            5: "FOGCOORD", 6: "PSIZE", 7: "BLENDINDICES"}
-_NV_ATTR.update({8 + i: f"TEXCOORD{i}" for i in range(8)})
-_SEM_ALIAS = {"COLOR": "COLOR0", "DIFFUSE": "COLOR0", "SPECULAR": "COLOR1", "TEXCOORD": "TEXCOORD0",
-              "TANGENT": "TANGENT0", "BINORMAL": "BINORMAL0", "NORMAL0": "NORMAL",
-              "POSITION0": "POSITION", "PSIZE0": "PSIZE", "FOG": "FOGCOORD", "FOG0": "FOGCOORD",
-              "BLENDWEIGHT0": "BLENDWEIGHT", "BLENDINDICES0": "BLENDINDICES"}
-
-
 def canon_semantic(sem: str) -> str:
-    s = (sem or "").strip().upper()
-    m = re.fullmatch(r"ATTR(\d+)", s)
-    if m and int(m.group(1)) in _NV_ATTR:
-        return _NV_ATTR[int(m.group(1))]
-    return _SEM_ALIAS.get(s, s)
+    return host_semantic(sem)
 
 
 def lookup_semantic(arrays: Mapping[str, Any], sem: str):

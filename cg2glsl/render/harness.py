@@ -68,7 +68,8 @@ __all__ = [
 ]
 
 
-_TARGET_VERSION_LINE = {"110": "#version 110", "330": "#version 330", "300es": "#version 300 es"}
+_TARGET_VERSION_LINE = {"110": "#version 110", "120": "#version 120", "330": "#version 330",
+                        "450": "#version 450", "300es": "#version 300 es", "100es": "#version 100"}
 _ES_PRECISION = "precision highp float;\nprecision highp int;\n"
 _GL_PROGRAM_POINT_SIZE = 0x8642
 _GL_DITHER = 0x0BD0
@@ -157,7 +158,9 @@ def fullscreen_vertex_glsl(target: str, varyings: Sequence[str]) -> str:
     if target not in _TARGET_VERSION_LINE:
         raise BindingError(f"unknown GLSL target {target!r}")
     lines = [_TARGET_VERSION_LINE[target]]
-    if target == "110":
+    if target in ("110", "120", "100es"):
+        if target == "100es":
+            lines.append(_ES_PRECISION.strip())
         lines.append("attribute vec4 cg_h_position;")
         lines += [f"attribute vec4 cg_h_in{i};" for i in range(len(varyings))]
         lines += [f"varying vec4 {v};" for v in varyings]
@@ -274,6 +277,7 @@ _GLSL_WIDTH = {"float": 1, "vec2": 2, "vec3": 3, "vec4": 4, "int": 1, "ivec2": 2
 
 
 def _varying_width(glsl_src: str, name: str) -> int:
+    """For reflections without "glsl_type" (hand-written ones, older cg2glsl): the declaration."""
     if name == "gl_Position":
         return 4
     if name in ("gl_PointSize",) or name.startswith("gl_ClipDistance"):
@@ -306,7 +310,8 @@ def capture_vertex(ctx, vertex: Program, mesh: Mesh, uniforms: Mapping[str, Any]
         names.append(g)
     if not names:
         raise BindingError("vertex program has no outputs to capture")
-    widths = [_varying_width(vertex.glsl, g) for g in names]
+    declared = {o.get("glsl"): o.get("glsl_type") for o in vertex.reflection.get("outputs", [])}
+    widths = [_GLSL_WIDTH.get(declared.get(g) or "", 0) or _varying_width(vertex.glsl, g) for g in names]
     fs = _ES_DUMMY_FS if vertex.target == "300es" else None
     prog = cached_program(ctx, vertex.glsl, fs, names)
     resources: list = []

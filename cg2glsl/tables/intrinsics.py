@@ -35,6 +35,11 @@ class Intrinsic:
     stages: str = "vf"                  # "f": fragment only (ddx/ddy, clip, discard-like)
     helper: str | None = None           # key into HELPERS, emitted on use
     note: str = ""
+    # Cg's meaning where GLSL's function is undefined for some inputs: the form used unless the
+    # bounds (the arguments `bounds` names) are constants in order, where GLSL's means the same
+    unordered: object = None
+    bounds: tuple = (1, 2)
+    helper_arg: int = 0                 # the argument whose type the helper is generated for
 
 
 def _rows():
@@ -57,11 +62,17 @@ def _rows():
     add("max", "gF gF", "gF", "max({0}, {1})")
     add("min", "gI gI", "gI", {"builtins_130": "min({0}, {1})", "*": "{T}(min({T0f}({0}), {T0f}({1})))"})
     add("max", "gI gI", "gI", {"builtins_130": "max({0}, {1})", "*": "{T}(max({T0f}({0}), {T0f}({1})))"})
-    add("clamp", "gF gF gF", "gF", "clamp({0}, {1}, {2})")
+    # Cg's clamp is max(a, min(b, x)) (its reference manual; exactly what cgc emits); GLSL's
+    # clamp is undefined for a > b (Mesa returns b where Cg returns a)
+    add("clamp", "gF gF gF", "gF", "clamp({0}, {1}, {2})", unordered="max({1}, min({2}, {0}))")
     add("clamp", "gI gI gI", "gI", {"builtins_130": "clamp({0}, {1}, {2})",
-                                   "*": "{T}(clamp({T0f}({0}), {T0f}({1}), {T0f}({2})))"})
+                                   "*": "{T}(clamp({T0f}({0}), {T0f}({1}), {T0f}({2})))"},
+        unordered={"builtins_130": "max({1}, min({2}, {0}))",
+                   "*": "{T}(max({T0f}({1}), min({T0f}({2}), {T0f}({0}))))"})
     add("step", "gF gF", "gF", "step({0}, {1})")
-    add("smoothstep", "gF gF gF", "gF", "smoothstep({0}, {1}, {2})")
+    # Cg's smoothstep is its reference implementation (cgc emits it): defined for a >= b too
+    add("smoothstep", "gF gF gF", "gF", "smoothstep({0}, {1}, {2})", unordered="cg_smoothstep({0}, {1}, {2})",
+        helper="smoothstep", helper_arg=2, bounds=(0, 1))
     add("length", "gF", "F", "length({0})")
     add("distance", "gF gF", "F", "distance({0}, {1})")
     add("dot", "gF gF", "F", "dot({0}, {1})")
@@ -77,11 +88,12 @@ def _rows():
     # ---- renamed
     add("lerp", "gF gF gF", "gF", "mix({0}, {1}, {2})")
     add("lerp", "gF gF F", "gF", "mix({0}, {1}, {2})")
-    add("clamp", "gF F F", "gF", "clamp({0}, {1}, {2})")
+    add("clamp", "gF F F", "gF", "clamp({0}, {1}, {2})", unordered="max({T}({1}), min({T}({2}), {0}))")
     add("min", "gF F", "gF", "min({0}, {1})")
     add("max", "gF F", "gF", "max({0}, {1})")
     add("step", "F gF", "gF", "step({0}, {1})")
-    add("smoothstep", "F F gF", "gF", "smoothstep({0}, {1}, {2})")
+    add("smoothstep", "F F gF", "gF", "smoothstep({0}, {1}, {2})", unordered="cg_smoothstep({0}, {1}, {2})",
+        helper="smoothstep_s", helper_arg=2, bounds=(0, 1))
     add("frac", "gF", "gF", "fract({0})")
     add("rsqrt", "gF", "gF", "inversesqrt({0})")
     add("atan2", "gF gF", "gF", "atan({0}, {1})")

@@ -37,6 +37,22 @@ def canonical(semantic: str) -> str:
     return s
 
 
+# ATTRn as the conventional attribute it aliases (NVIDIA's numbering; 8..15 are TEXCOORD0..7)
+_ATTR_ALIASED = {0: "POSITION", 1: "BLENDWEIGHT", 2: "NORMAL", 3: "COLOR0", 4: "COLOR1", 5: "FOG",
+                 6: "PSIZE", 7: "BLENDINDICES", **{8 + i: f"TEXCOORD{i}" for i in range(8)}}
+_HOST_ALIASES = {"FOG0": "FOG", "PSIZE0": "PSIZE"}
+
+
+def host_semantic(semantic: str) -> str:
+    """The one key the render harness and compare give a semantic when they match a program's
+    inputs to data: canonical(), with ATTRn read as the attribute it aliases."""
+    s = canonical((semantic or "").strip())
+    m = re.fullmatch(r"ATTR(\d+)", s)
+    if m and int(m.group(1)) in _ATTR_ALIASED:
+        return _ATTR_ALIASED[int(m.group(1))]
+    return _HOST_ALIASES.get(s, s)
+
+
 # Vertex attribute locations (NVIDIA's aliasing of conventional attributes).
 ATTRIBUTE_LOCATIONS = {
     "POSITION": 0, "BLENDWEIGHT": 1, "NORMAL": 2, "COLOR0": 3, "COLOR1": 4, "FOG": 5,

@@ -31,3 +31,13 @@ def test_stdlib_suite_catches_swapped_atan2():
     import re
     r = stdlib.run_probe(p, mutate=lambda g: re.sub(r"atan\(([^,()]+), ([^,()]+)\)", r"atan(\2, \1)", g))
     assert r.status == "disagree"
+
+
+def test_stdlib_suite_catches_glsl_clamp_for_unordered_bounds():
+    # Cg's clamp is max(a, min(b, x)); GLSL's clamp is undefined (Mesa: b) when a > b
+    from cg2glsl.compare import stdlib
+    import re
+    p = [p for p in stdlib.probes() if p.name == "clamp" and "order" in p.note][0]
+    r = stdlib.run_probe(p, mutate=lambda g: re.sub(r"max\(([^,()]+), min\(([^,()]+), ([^()]+?)\)\)",
+                                                     r"clamp(\3, \1, \2)", g))
+    assert r.status == "disagree"

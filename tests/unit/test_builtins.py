@@ -40,7 +40,8 @@ ROWS = [
     ("max(x, y)", "float", same("max(x, y)")),
     ("max(a, 0.5)", "float4", same("max(a, 0.5)")),            # Cg's (float4, float) overload
     ("clamp(a, 0, 1)", "float4", same("clamp(a, 0.0, 1.0)")),  # int literals become float
-    ("clamp(x, y, z)", "float", same("clamp(x, y, z)")),
+    ("clamp(x, y, z)", "float", same("max(y, min(z, x))")),   # Cg's clamp: bounds in any order
+    ("clamp(x, 0.25, 0.5)", "float", same("clamp(x, 0.25, 0.5)")),
     ("step(0.5, a)", "float4", same("step(0.5, a)")),
     ("smoothstep(0, 1, x)", "float", same("smoothstep(0.0, 1.0, x)")),
     ("sin(x)", "float", same("sin(x)")),

@@ -173,9 +173,11 @@ def test_reflect_shape(run, tmp_path):
     assert list(data) == ["stage", "entry", "target", "inputs", "outputs", "uniforms"]
     assert (data["stage"], data["entry"], data["target"]) == ("fragment", "main", "330")
     for item in data["inputs"] + data["outputs"]:
-        assert set(item) == {"name", "semantic", "type", "glsl", "location"}
+        assert set(item) == {"name", "semantic", "type", "glsl", "location", "glsl_type", "interpolation"}
     for item in data["uniforms"]:
-        assert set(item) == {"name", "type", "glsl", "binding"}
+        assert set(item) == {"name", "type", "glsl", "binding", "glsl_type"}
+    assert [u["glsl_type"] for u in data["uniforms"]] == ["sampler2D", "vec4"]
+    assert [(i["glsl_type"], i["interpolation"]) for i in data["inputs"]] == [("vec4", "smooth")]
     assert [(u["name"], u["type"]) for u in data["uniforms"]] == [("image", "sampler2D"), ("tint", "float4")]
     assert data["uniforms"][0]["binding"] == 1                 # TEXUNIT1
     assert [i["semantic"] for i in data["inputs"]] == ["TEXCOORD0"]

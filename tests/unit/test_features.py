@@ -89,3 +89,19 @@ def test_all_six_targets_translate_a_plain_program(target):
     r = Source("float4 main(float4 c : COLOR0) : COLOR { return c; }", "t.cg").translate("main", target=target)
     assert r.ok, r.diagnostics
     assert r.glsl.startswith(TARGETS[target].version_line())
+
+
+def _vertex_with_varyings(n: int) -> str:
+    outs = "".join(f", out float4 t{i} : TEXCOORD{i}" for i in range(min(n, 8)))
+    outs += ", out float4 c0 : COLOR0" if n > 8 else ""
+    body = "".join(f" t{i} = p;" for i in range(min(n, 8))) + (" c0 = p;" if n > 8 else "")
+    return f"float4 main(float4 p : POSITION{outs}) : POSITION {{{body} return p; }}"
+
+
+@pytest.mark.parametrize("n,warned", [(8, False), (9, True)])
+def test_es2_warns_beyond_8_varying_vectors(n, warned):
+    for target in ("100es", "110"):
+        r = Source(_vertex_with_varyings(n), "t.cg").translate("main", target=target)
+        assert r.ok
+        got = any("OpenGL ES 2.0 guarantees 8" in d.message for d in r.diagnostics)
+        assert got == (warned and target == "100es"), [d.message for d in r.diagnostics]

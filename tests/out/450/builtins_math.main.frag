@@ -20,7 +20,7 @@ vec4 main_(vec4 a, vec4 b, float t)
     r += floor(a + 0.5) + trunc(b) + cg_fmod(a, b) + cg_fmod(a, vec4(2.0));
     r += pow(abs(a), b) + exp(a) + exp2(b) + log(abs(a)) + log2(abs(b)) + (log2(abs(a)) * 0.30102999566398120);
     r += sqrt(abs(a)) + inversesqrt(abs(b) + 1.0);
-    r += min(a, b) + max(a, 0.5) + clamp(a, 0.0, 1.0) + clamp(a, b, vec4(2.0)) + clamp(b, 0.0, 1.0);
+    r += min(a, b) + max(a, 0.5) + clamp(a, 0.0, 1.0) + max(b, min(vec4(2.0), a)) + clamp(b, 0.0, 1.0);
     r += mix(a, b, t) + mix(a, b, b) + step(0.5, a) + step(a, b) + smoothstep(0.0, 1.0, a);
     return r;
 }

@@ -1,0 +1,44 @@
+"""Operands with side effects are evaluated exactly once on every target, rendered.
+
+GLSL 1.x has no integer '%' and no vector select, and no target has a vector && or ||:
+each is lowered (to a helper call) so that `i++ % 3`, `a[i++] %= 3` and a vector `?:`
+whose operands have side effects run those side effects once, as Cg does.
+"""
+import numpy as np
+import pytest
+
+from cg2glsl.compiler import Source
+from cg2glsl.glsl.targets import TARGETS
+
+pytestmark = pytest.mark.render
+
+PROGRAM = """
+float4 main(float4 k : TEXCOORD0) : COLOR
+{
+    int i = (int)k.x;                    // 4
+    int r = (i++) % 3;                   // 4 % 3 = 1, i = 5
+    int a[4] = {7, 8, 9, 10};
+    a[i++ - 4] %= 3;                     // a[1] = 8 % 3 = 2, i = 6
+    float g[2] = {k.y, 2.5};             // k.y = 1.75
+    g[i++ - 6] %= 0.5;                   // g[0] = 0.25, i = 7
+    bool4 c = bool4(true, false, true, false);
+    int4 v = c ? int4(i++, 1, 2, 3) : int4(10, 20, 30, 40);   // i = 8, v = (7, 20, 2, 40)
+    bool4 l = c && (k > 0.5) || !c;      // (true, true, false, true)
+    return float4(r + 10 * a[1], g[0], v.x + 100 * i, v.y + v.z + v.w + 1000 * dot((float4)l, float4(1, 2, 4, 8))) / 1000.0;
+}
+"""
+# Cg's (and C's) answer: each side effect once
+EXPECTED = np.array([1 + 10 * 2, 0.25, 7 + 100 * 8, 20 + 2 + 40 + 1000 * (1 + 2 + 8)]) / 1000.0
+
+
+@pytest.mark.parametrize("target", sorted(TARGETS))
+def test_each_operand_is_evaluated_once(ctx, target):
+    from cg2glsl.render import harness
+    if target not in harness.supported_targets(ctx):
+        pytest.skip(f"this GL context cannot run GLSL {target}")
+    r = Source(PROGRAM, "side_effects.cg").translate("main", target=target)
+    assert r.ok, [d.message for d in r.diagnostics]
+    res = harness.render_fullscreen(ctx, harness.Program(r.glsl, r.reflection), size=(4, 4),
+                                    varyings={"TEXCOORD0": (4.0, 1.75, 0.0, 0.0)})
+    got = res.raw[..., :4].reshape(-1, 4)
+    assert np.allclose(got, EXPECTED, atol=1e-6), (got[0], EXPECTED, r.glsl)

@@ -31,34 +31,35 @@ class Run:
         return self.seconds * 1000
 
 
+TIME = "/usr/bin/time"     # GNU time: the child's own peak RSS (a child forked from this big
+#                            process would report this process's RSS as its own peak)
+
+
 def run(cmd, *, stdin: str | None = None, repeat: int = REPEAT, warm: int = 1, env=None, cwd=None) -> Run:
     """Run `cmd` `warm` times untimed (bytecode and page cache), then `repeat` times timed."""
+    import tempfile
     env = env or ENV
     times, rss, ok, out = [], [], True, ""
-    for i in range(warm + repeat):
-        t = time.perf_counter()
-        p = subprocess.Popen(cmd, stdin=subprocess.PIPE if stdin is not None else subprocess.DEVNULL,
-                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, cwd=cwd, text=True)
-        out, _ = _communicate(p, stdin)
-        _, status, usage = os.wait4(p.pid, 0)
-        dt = time.perf_counter() - t
-        code = os.waitstatus_to_exitcode(status)
-        p.returncode = code
-        if i >= warm:
-            times.append(dt)
-            rss.append(usage.ru_maxrss)
-            ok = ok and code == 0
+    fd, rss_file = tempfile.mkstemp(prefix="cg2glsl-bench-rss-")
+    os.close(fd)
+    wrap = [TIME, "-f", "%M", "-o", rss_file] if os.access(TIME, os.X_OK) else []
+    try:
+        for i in range(warm + repeat):
+            t = time.perf_counter()
+            p = subprocess.Popen(wrap + list(cmd), stdin=subprocess.PIPE if stdin is not None else subprocess.DEVNULL,
+                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, cwd=cwd, text=True)
+            out, _ = p.communicate(stdin)
+            dt = time.perf_counter() - t
+            if i >= warm:
+                times.append(dt)
+                ok = ok and p.returncode == 0
+                try:
+                    rss.append(int(open(rss_file).read().split()[-1]))
+                except (OSError, ValueError, IndexError):
+                    rss.append(0)
+    finally:
+        os.unlink(rss_file)
     return Run(times, rss, ok, out)
-
-
-def _communicate(p, stdin):
-    """Like Popen.communicate, but leaves the child unreaped so os.wait4 can read its rusage."""
-    if stdin is not None:
-        p.stdin.write(stdin)
-        p.stdin.close()
-    out = p.stdout.read()
-    p.stdout.close()
-    return out, None
 
 
 def goal(value: float, limit: float, unit: str, *, fmt: str = "{:.0f}", higher_is_better=False) -> str:

@@ -22,10 +22,12 @@ import click
 from . import __version__
 from .exits import ENVIRONMENT, FAILED, TABLE, USAGE, CommandError
 from .inputs import mirrored_paths, read_source as _read_source
+from .sema.stages import STAGES
 
 TARGET_NAMES = ("110", "120", "330", "450", "300es", "100es")
-EXT = {"vertex": "vert", "fragment": "frag"}
-GLSL_STAGES = {".vert": "vertex", ".vs": "vertex", ".frag": "fragment", ".fs": "fragment"}
+EXT = {"vertex": "vert", "fragment": "frag", "geometry": "geom", "tess_control": "tesc", "tess_eval": "tese"}
+GLSL_STAGES = {".vert": "vertex", ".vs": "vertex", ".frag": "fragment", ".fs": "fragment", ".geom": "geometry",
+               ".tesc": "tess_control", ".tese": "tess_eval"}
 
 
 def _targets(values) -> list[str]:
@@ -179,7 +181,7 @@ def main():
 @click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False, allow_dash=True))
 @click.option("--entry", "-e", default="main", show_default=True,
               help="Entry function; 'auto' translates every entry point found in each file (as `check` does).")
-@click.option("--stage", "-s", type=click.Choice(["vertex", "fragment"]),
+@click.option("--stage", "-s", type=click.Choice(STAGES),
               help="Program stage (inferred from the entry's output semantics when omitted).")
 @click.option("--target", "-t", "targets", multiple=True, metavar="TARGET",
               help="110, 120, 330, 450, 300es or 100es; repeat or comma-separate for several [default: 330].")
@@ -200,9 +202,13 @@ def main():
 @click.option("--quiet", "-q", is_flag=True, help="Print errors only, no warnings.")
 @click.option("--jobs", "-j", default=1, show_default=True, type=click.IntRange(1, 256),
               help="Translate files in N processes (output order stays the input order).")
+@click.option("--max-vertices", type=click.IntRange(1, 1024), metavar="N",
+              help="Geometry programs: most vertices one invocation emits (when the program does not bound it).")
+@click.option("--po", "--profile-option", "profile_options", multiple=True, metavar="OPTION",
+              help="A cgc profile option for geometry/tessellation entries: TRIANGLE_OUT, Vertices=6, PATCH_4...")
 @_diag_options
 def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_all, root, defines, include_dirs,
-              include_root, no_validate, max_errors, quiet, jobs, diag_format, color):
+              include_root, no_validate, max_errors, quiet, jobs, max_vertices, profile_options, diag_format, color):
     """Translate Cg FILES to GLSL.
 
     Every file and target is translated and its diagnostics printed; the
@@ -225,7 +231,9 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
         raise click.UsageError("--root needs --out-dir")
     rel = mirrored_paths(files, root) if out_dir else {}
 
-    work = [(path, entry, stage, tlist, defs, list(include_dirs), include_root, max_errors) for path in files]
+    opts = _profile_options(profile_options, max_vertices)
+    work = [(path, entry, stage, tlist, defs, list(include_dirs), include_root, max_errors, opts)
+            for path in files]
     if jobs > 1 and len(files) > 1:
         from concurrent.futures import ProcessPoolExecutor
         from .syntax.parser import get_parser
@@ -287,7 +295,7 @@ def _translate_one(job):
     """Translate one file for every target (a process-pool work item: plain data in and out)."""
     from .compiler import Result, Source
     from .diagnostics import Diagnostic, Severity
-    path, entry, stage, tlist, defs, include_dirs, include_root, max_errors = job
+    path, entry, stage, tlist, defs, include_dirs, include_root, max_errors, opts = job
     try:
         text = _read_source(path)
     except CommandError as e:
@@ -297,7 +305,7 @@ def _translate_one(job):
     src = Source(text, path if path != "-" else "<stdin>", defines=defs, include_dirs=include_dirs,
                  include_root=include_root)
     if entry != "auto":
-        return src.translate_targets(entry, tlist, stage=stage, max_errors=max_errors)
+        return src.translate_targets(entry, tlist, stage=stage, max_errors=max_errors, options=opts)
     entries = _discover_entries(src)
     if isinstance(entries, list) and not entries:
         return [Result(path, "auto", t, line_map=src.line_map, diagnostics=[Diagnostic(
@@ -306,7 +314,15 @@ def _translate_one(job):
     if not isinstance(entries, list):        # the file does not even parse: report that once
         return src.translate_targets("main", tlist[:1], stage=stage, max_errors=max_errors)
     return [r for e, st in entries for r in src.translate_targets(e, tlist, stage=stage or st,
-                                                                  max_errors=max_errors)]
+                                                                  max_errors=max_errors, options=opts)]
+
+
+def _profile_options(profile_options, max_vertices) -> list[str]:
+    """`--po A,B --po C=1 --max-vertices N` -> ["A", "B", "C=1", "Vertices=N"] (cgc's -po list)."""
+    out = [o.strip() for po in profile_options for o in po.split(",") if o.strip()]
+    if max_vertices is not None:
+        out.append(f"Vertices={max_vertices}")
+    return out
 
 
 def _discover_entries(src):
@@ -323,7 +339,7 @@ def _discover_entries(src):
 @main.command()
 @click.argument("files", nargs=-1, required=True, type=click.Path(exists=True, dir_okay=False))
 @click.option("--entry", "-e", default="main", show_default=True, help="Entry function (for .cg inputs).")
-@click.option("--stage", "-s", type=click.Choice(["vertex", "fragment"]), help="Stage of .glsl inputs.")
+@click.option("--stage", "-s", type=click.Choice(STAGES), help="Stage of .glsl inputs.")
 @click.option("--target", "-t", "targets", multiple=True, metavar="TARGET", help="Targets for .cg inputs.")
 @click.option("-D", "defines", multiple=True, metavar="NAME[=VALUE]")
 @click.option("-I", "include_dirs", multiple=True, type=click.Path(file_okay=False))
@@ -446,7 +462,7 @@ def render(file, entry, vertex_file, vertex_entry, target, size, uniforms, textu
 @main.command()
 @click.argument("file", type=click.Path(dir_okay=False))
 @click.option("--entry", "-e", help="Entry function (a .cg file; not for a .cgp preset).")
-@click.option("--stage", "-s", type=click.Choice(["vertex", "fragment"]), help="Stage (inferred when omitted).")
+@click.option("--stage", "-s", type=click.Choice(STAGES), help="Stage (inferred when omitted).")
 @click.option("--target", "-t", default="330", type=click.Choice(["330", "450"]), show_default=True,
               help="cg2glsl's target; cgc runs with -po version=330.")
 @click.option("-D", "defines", multiple=True, metavar="NAME[=VALUE]")

@@ -17,7 +17,7 @@ from .diagnostics import Diagnostic, Severity, Sink, TooManyErrors
 from .preprocess import MAX_SOURCE_BYTES, Preprocessed, preprocess
 from .source import LineMap
 
-STAGES = ("vertex", "fragment")
+STAGES = ("vertex", "fragment", "geometry", "tess_control", "tess_eval")
 
 
 @dataclass
@@ -66,15 +66,18 @@ class Source:
         return self.pre.line_map if self.pre else None
 
     def translate(self, entry: str, *, stage: str | None = None, target: str = "330",
-                  max_errors: int = 20, naming=None) -> Result:
-        return self.translate_targets(entry, [target], stage=stage, max_errors=max_errors, naming=naming)[0]
+                  max_errors: int = 20, naming=None, options=None) -> Result:
+        return self.translate_targets(entry, [target], stage=stage, max_errors=max_errors, naming=naming,
+                                      options=options)[0]
 
     def translate_targets(self, entry: str, targets: list[str], *, stage: str | None = None,
-                          max_errors: int = 20, naming=None) -> list[Result]:
+                          max_errors: int = 20, naming=None, options=None) -> list[Result]:
         """Parse and check once, then write each target.
 
         `naming`: an interface naming profile (glsl.retroarch.RetroArchNaming) that renames the
         entry point's interface for a host; it lowers the checked program once, before writing.
+        `options`: cgc-style profile options of geometry and tessellation programs (`TRIANGLE_OUT`,
+        `Vertices=6`; sema/stages.py).
 
         Checking and writing recurse over the syntax tree. A program nested deeper than
         Python's default recursion allows (a flat sum of thousands of terms, a thousand
@@ -83,14 +86,15 @@ class Source:
         gc_was_on = gc.isenabled()
         gc.disable()          # see _GC_NOTE
         try:
-            return self._translate_targets(entry, targets, stage, max_errors, naming, deep=False)
+            return self._translate_targets(entry, targets, stage, max_errors, naming, deep=False, options=options)
         except _TooDeepForDefaults:
-            return deep_call(self._translate_targets, entry, targets, stage, max_errors, naming, deep=True)
+            return deep_call(self._translate_targets, entry, targets, stage, max_errors, naming, deep=True,
+                             options=options)
         finally:
             if gc_was_on:
                 gc.enable()
 
-    def _translate_targets(self, entry, targets, stage, max_errors, naming, deep: bool) -> list[Result]:
+    def _translate_targets(self, entry, targets, stage, max_errors, naming, deep: bool, options=None) -> list[Result]:
         results = [Result(self.path, entry, t, line_map=self.line_map) for t in targets]
         if self.pre is None or any(d.is_error for d in self.pre_diags):
             for r in results:
@@ -109,7 +113,7 @@ class Source:
             from .syntax.parser import parse
             module = parse(self.pre.text, sink)
             if module is not None and not sink.has_errors:
-                prog = analyze(module, entry, stage, sink)
+                prog = analyze(module, entry, stage, sink, options)
             if prog is not None and naming is not None and not sink.has_errors:
                 naming.lower(prog, lambda span, msg: sink.warning(span, msg, code="host"))
         except TooManyErrors:
@@ -249,10 +253,10 @@ def _internal(e: BaseException, path: str) -> Diagnostic:
 
 def compile(text: str, *, path: str = "<input>", entry: str = "main", stage: str | None = None,
             target: str = "330", defines=None, include_dirs=(), include_root=None,
-            validate: bool = False) -> Result:
+            validate: bool = False, options=None) -> Result:
     """Translate one Cg entry point to GLSL. `validate=True` also runs glslangValidator."""
     r = Source(text, path, defines=defines, include_dirs=include_dirs,
-               include_root=include_root).translate(entry, stage=stage, target=target)
+               include_root=include_root).translate(entry, stage=stage, target=target, options=options)
     if validate and r.ok:
         from .tools import glslang
         attach_validation(r, glslang.validate(r.stage, r.glsl))

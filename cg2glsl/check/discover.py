@@ -2,9 +2,11 @@
 
 An entry point is a function whose parameters or return value carry binding
 semantics (`: POSITION`, `: TEXCOORD0`, or a struct whose fields do),
-ignoring `uniform` parameters, which no other function of the file calls
-and which is not a geometry program (TRIANGLE, POINT, ... qualifiers); or one named main, main_vertex or main_fragment. Helpers that take a
-semantic-carrying struct are called by an entry, so they drop out.
+ignoring `uniform` parameters, and which no other function of the file calls;
+or one named main, main_vertex or main_fragment; or a geometry or tessellation
+program, whose profile modifiers (TRIANGLE, gp5tcp PATCH_16 ...) name its
+stage. Helpers that take a semantic-carrying struct are called by an entry,
+so they drop out.
 """
 from __future__ import annotations
 
@@ -12,12 +14,11 @@ import os
 from fnmatch import fnmatchcase
 
 from ..records import fields, is_record
+from ..sema.stages import qualifier_stage
 from ..syntax import ast
 
 CG_SUFFIXES = (".cg", ".cgfx")
 NAMED_ENTRIES = {"main": None, "main_vertex": "vertex", "main_fragment": "fragment"}
-# gp4 geometry programs (`TRIANGLE void gs(AttribArray<float4> p : POSITION)`): no stage of ours
-GEOMETRY_QUALIFIERS = {"POINT", "LINE", "LINE_ADJ", "TRIANGLE", "TRIANGLE_ADJ"}
 SKIP_DIRS = {".git", ".hg", ".svn", ".venv", "venv", "node_modules", "__pycache__", "build", ".tox"}
 
 
@@ -107,13 +108,20 @@ def entry_points(module: ast.Module) -> list[tuple[str, str | None]]:
     out: list[tuple[str, str | None]] = []
     seen_names: set[str] = set()
     for f in functions:
+        named = qualifier_stage(f.qualifiers)
+        if named:
+            # `gp5tcp PATCH_16 void main(...)` beside `gp5tep ... main`: one entry per stage
+            if (f.name, named) not in seen_names:
+                out.append((f.name, named))
+                seen_names.add((f.name, named))
+            continue
         if f.name in seen_names:
             continue
         if f.name in NAMED_ENTRIES:
             out.append((f.name, NAMED_ENTRIES[f.name]))
             seen_names.add(f.name)
             continue
-        if f.name in called or GEOMETRY_QUALIFIERS & set(f.qualifiers):
+        if f.name in called:
             continue
         binding = f.semantic is not None or has_semantics(f.ret)
         for p in f.params:
@@ -128,6 +136,6 @@ def entry_points(module: ast.Module) -> list[tuple[str, str | None]]:
 
 
 def geometry_programs(module: ast.Module) -> list[str]:
-    """Names of the gp4 geometry programs of `module` (not checked; they stop automatic --link pairing)."""
+    """Names of the geometry and tessellation programs of `module` (they stop automatic --link pairing)."""
     return [f.name for f in module.items
-            if isinstance(f, ast.Function) and f.body is not None and GEOMETRY_QUALIFIERS & set(f.qualifiers)]
+            if isinstance(f, ast.Function) and f.body is not None and qualifier_stage(f.qualifiers)]

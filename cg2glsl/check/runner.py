@@ -186,7 +186,7 @@ def _check(job: Job, rep: FileReport) -> None:
     results = []
     for entry, stage in entries:
         t = time.perf_counter()
-        rs = src.translate_targets(entry, job.targets, stage=stage, max_errors=job.max_errors)
+        rs = src.translate_targets(entry, stage_targets(job.targets, stage), stage=stage, max_errors=job.max_errors)
         dt = (time.perf_counter() - t) / max(1, len(rs))
         results.extend((r, dt) for r in rs)
 
@@ -209,6 +209,16 @@ def _check(job: Job, rep: FileReport) -> None:
         _link(job, rep, results)
     if job.render:
         _render(job, rep, results)
+
+
+def stage_targets(targets: list[str], stage: str | None) -> list[str]:
+    """The targets that have `stage` (geometry: 1.50 / ES 3.2, or 1.x with GL_EXT_geometry_shader4;
+    tessellation: 4.00 / ES 3.2); 450 when none of them does."""
+    from ..glsl import targets as tg
+    if stage not in ("geometry", "tess_control", "tess_eval"):
+        return targets
+    kept = [t for t in targets if t in tg.TARGETS and tg.TARGETS[t].stage_support(stage)]
+    return kept or ["450"]
 
 
 def _case(job: Job, r, seconds: float) -> Case:

@@ -270,12 +270,14 @@ class Interface:
             elif s.kind == "varying" and s.glsl not in declared:
                 declared.add(s.glsl)
                 qual = "in" if tg.in_out else "varying"
-                w.emit(f"{_interpolation(w, s)}{qual} {s.glsl_type} {s.glsl};  // {s.written_as}")
+                w.emit(f"{self.varying_location(s)}{_interpolation(w, s)}{qual} {s.glsl_type} {s.glsl};"
+                       f"  // {s.written_as}")
         for s in self.outputs:
             if s.kind == "varying" and s.glsl not in declared:
                 declared.add(s.glsl)
                 qual = "out" if tg.in_out else "varying"
-                w.emit(f"{_interpolation(w, s)}{qual} {s.glsl_type} {s.glsl};  // {s.written_as}")
+                w.emit(f"{self.varying_location(s)}{_interpolation(w, s)}{qual} {s.glsl_type} {s.glsl};"
+                       f"  // {s.written_as}")
             elif s.kind == "fragout" and tg.frag_out_variable and s.glsl not in declared:
                 declared.add(s.glsl)
                 loc = f"layout(location = {s.location}) " if tg.layout_locations else ""
@@ -308,6 +310,18 @@ class Interface:
             w.sink.warning(init.span, f"initializer of uniform '{u.name}' dropped: GLSL {tg.name} has no "
                            "uniform initializers, so the application must set it", code="dropped")
         w.emit(f"uniform {w.decl(u.type, u.glsl, u)};", u.span)
+
+    def varying_location(self, s: Slot) -> str:
+        """`layout(location = n) ` where the target locates varyings (tables/semantics.py
+        VARYING_LOCATIONS: one number per semantic in every stage)."""
+        tg = self.w.target
+        loc = S.VARYING_LOCATIONS.get(s.semantic)
+        if not tg.varying_locations or loc is None:
+            return ""
+        if tg.varying_locations != "core":
+            self.w.extensions.add(f"#extension {tg.varying_locations} : require")
+        s.location = loc
+        return f"layout(location = {loc}) "
 
     def expressible(self, u) -> bool:
         from ..diagnostics import Sink

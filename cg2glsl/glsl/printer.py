@@ -179,7 +179,9 @@ def comment_lines(text: str) -> list[str]:
     text = "".join(c if (32 <= ord(c) < 127 or c in "\n\t") else "?" for c in text.replace("\r\n", "\n"))
     text = _LOADER_DIRECTIVE.sub(r"(\1)", text)
     if text.startswith("//"):
-        return [text.rstrip()]
+        # a `\` ending a // comment would continue it onto the next GLSL line: keep it from the end
+        line = text.rstrip()
+        return [line + " " if line.endswith("\\") else line]
     # keep block comments as written, re-indented by the writer
     lines = text.split("\n")
     out = [lines[0].rstrip()]

@@ -143,6 +143,9 @@ class StatementWriter:
         return self.expr(e, PREC["="])
 
     def write_expr_stmt(self, e, span):
+        if isinstance(e, ast.Call) and isinstance(e.target, tuple) and e.target[0] in ("emitVertex", "restartStrip"):
+            from .stages import write_emit
+            return write_emit(self, e, span)
         # Statement-only built-ins: clip() becomes a conditional discard.
         if isinstance(e, ast.Call) and isinstance(e.target, itab.Intrinsic) and e.target.name == "clip":
             x = e.args[0]

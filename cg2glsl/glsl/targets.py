@@ -39,6 +39,34 @@ class Target:
     def available(self, feature: str) -> bool:
         return self.has(feature) or self.extension(feature) is not None
 
+    # ---- geometry and tessellation stages (glsl/stages.py)
+    def stage_support(self, stage: str) -> bool:
+        """Whether this target has geometry / tessellation shaders at all."""
+        if stage == "geometry":
+            return self.version >= (320 if self.es else 150) or bool(self.geometry_ext)
+        if stage in ("tess_control", "tess_eval"):
+            return self.version >= (320 if self.es else 400)
+        return True
+
+    def stage_needs(self, stage: str) -> str:
+        if self.es:
+            return "ES 3.2"
+        return "GLSL 1.50" if stage == "geometry" else "GLSL 4.00"
+
+    @property
+    def varying_locations(self) -> str:
+        """layout(location = n) on varyings: "core" (desktop 4.10+, ES 3.10+), the extension that gives
+        them on the targets new with geometry/tessellation (150, 400), else "" (330 and older keep
+        name matching, as cgc's GLSL does). Geometry and tessellation stages always locate them."""
+        if self.version >= (310 if self.es else 410):
+            return "core"
+        return SSO if not self.es and self.name in ("150", "400") else ""
+
+    @property
+    def geometry_ext(self) -> str:
+        """GLSL 1.x geometry shaders go through GL_EXT_geometry_shader4, as cgc's glslg writes them."""
+        return GEOMETRY_SHADER4 if not self.es and self.version < 150 else ""
+
     @property
     def glsl_name(self) -> str:
         return version_name(self.version, self.es)
@@ -82,11 +110,16 @@ class Target:
 TARGETS = {t.name: t for t in (
     Target("110", 110),
     Target("120", 120),
+    Target("150", 150, profile="core"),   # geometry shaders' first core version
     Target("330", 330, profile="core"),
+    Target("400", 400, profile="core"),   # tessellation shaders' first version
     Target("450", 450, profile="core"),
     Target("300es", 300, es=True),
+    Target("320es", 320, es=True),        # ES 3.2: geometry and tessellation shaders
     Target("100es", 100, es=True),        # OpenGL ES 2.0 / WebGL 1
 )}
+SSO = "GL_ARB_separate_shader_objects"    # varying locations before GLSL 4.10
+GEOMETRY_SHADER4 = "#extension GL_EXT_geometry_shader4 : require"
 DEFAULT_TARGET = "330"
 
 # ES precision for Cg's float bases: half -> mediump, fixed -> lowp.

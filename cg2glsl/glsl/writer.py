@@ -18,6 +18,7 @@ from ..syntax import ast
 from .expressions import ExpressionWriter
 from .helpers import glsl_vec, helper_source
 from .interface import Interface
+from .stages import StageInterface
 from .names import Namer
 from .printer import SAMPLER_FEATURES, Output, Printer, Unsupported, comment_lines
 from .statements import StatementWriter
@@ -141,7 +142,8 @@ class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
     # ---- top level
     def write(self) -> Output:
         prog = self.prog
-        iface = Interface(self)
+        iface = Interface(self) if prog.stage in ("vertex", "fragment") else StageInterface(self)
+        self.iface = iface
         iface.plan()
         self.assign_names(iface.reserved_names())
         iface.name_uniforms()

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from ..diagnostics import Sink
 from ..syntax import ast
+from . import stages as ST
 from . import types as T
 from .builtins import BuiltinCalls, Fail
 from .expressions import ExpressionChecker
@@ -26,8 +27,10 @@ from .types import Array, Numeric, Sampler, StructType, Type
 __all__ = ["FuncSym", "Program", "VarSym", "analyze"]
 
 
-def analyze(module: ast.Module, entry_name: str, stage: str | None, sink: Sink) -> Program | None:
-    return _Checker(module, sink).run(entry_name, stage)
+def analyze(module: ast.Module, entry_name: str, stage: str | None, sink: Sink,
+            options=None) -> Program | None:
+    """`options`: cgc-style profile options for geometry and tessellation entries (sema/stages.py)."""
+    return _Checker(module, sink, ST.parse_options(options)).run(entry_name, stage)
 
 
 class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
@@ -36,8 +39,11 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
     # Python's default recursion allows is translated in a deep thread (compiler.deep_call).
     MAX_DEPTH = 20_000
 
-    def __init__(self, module: ast.Module, sink: Sink):
+    def __init__(self, module: ast.Module, sink: Sink, options: dict | None = None):
         self.module = module
+        self.options = options or {}
+        self.stage_info: ST.StageInfo | None = None
+        self.attrib_size: int | None = None   # length of AttribArray<T> (the entry's primitive or patch)
         self.sink = sink
         self.structs: dict[str, StructType] = {}
         self.struct_order: list[StructType] = []
@@ -67,6 +73,12 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
 
     # ---- driver
     def run(self, entry_name: str, stage: str | None) -> Program | None:
+        fn = self.prescan_entry(entry_name, stage)
+        if fn is not None:
+            stage = stage or ST.qualifier_stage(fn.qualifiers)
+            if stage in ST.STAGES[2:]:
+                self.stage_info = ST.stage_info(fn, stage, self.options, self.sink)
+                self.attrib_size = self.stage_info.array_size
         for item in self.module.items:
             try:
                 self.declare_top(item)
@@ -79,12 +91,17 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
             hint = f"; functions defined: {', '.join(names)}" if names else ""
             self.sink.error(None, f"entry function '{entry_name}' not found{hint}", code="entry")
             return None
+        if len(defined) > 1 and fn is not None:
+            # `gp5tcp ... main` and `gp5tep ... main` in one effect: the stage picks one
+            defined = [f for f in defined if f.decl is fn]
         if len(defined) > 1:
             self.error(defined[1].decl.name_span, f"entry function '{entry_name}' is overloaded; "
                        "cannot choose an entry")
             return None
         entry = defined[0]
         self.stage = stage or self.infer_stage(entry)
+        if self.stage in ST.STAGES[2:] and self.stage_info is None:
+            self.stage_info = ST.stage_info(entry.decl, self.stage, self.options, self.sink)
         self.entry = entry
         self.check_entry_signature(entry)
         self.worklist.append(entry)
@@ -100,9 +117,20 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
             return None
         used_globals = [g for g in self.global_list if g.used]
         used_structs = self.used_structs(used_funcs, used_globals)
+        if self.stage == "geometry" and not ST.max_vertices(self, entry):
+            return None
         return Program(self.module, entry, self.stage, used_funcs, used_structs, used_globals,
                        self.shadow_samplers,
-                       self.member_reads)
+                       self.member_reads, self.stage_info)
+
+    def prescan_entry(self, name: str, stage: str | None):
+        """The entry's declaration before anything is declared, for its profile modifiers (which size
+        every AttribArray); with several definitions, the one whose modifiers name `stage`."""
+        fns = [it for it in self.module.items if isinstance(it, ast.Function) and it.name == name
+               and it.body is not None]
+        if len(fns) > 1:
+            fns = [f for f in fns if ST.qualifier_stage(f.qualifiers) == stage] if stage else []
+        return fns[0] if len(fns) == 1 else None
 
     def call_order(self, entry: FuncSym):
         """Callees before callers (GLSL needs a function declared before its use), else source
@@ -129,8 +157,12 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
         return order
 
     def infer_stage(self, entry: FuncSym) -> str:
-        """vertex if the entry outputs POSITION; fragment if COLOR/DEPTH (or nothing)."""
+        """Its profile modifiers' stage; else vertex if the entry outputs POSITION; fragment if
+        COLOR/DEPTH (or nothing)."""
         from ..tables.semantics import canonical
+        named = ST.qualifier_stage(entry.decl.qualifiers)
+        if named:
+            return named
         sems = []
         if entry.semantic is not None:
             sems.append(canonical(entry.semantic.name))
@@ -273,7 +305,8 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
                 t = self.structs.get(name) or self.typedefs.get(name)
             if t is None:
                 if name.startswith("AttribArray<"):
-                    t = T.Array(T.builtin_type(name[12:-1]) or ERROR, None)
+                    # one element per vertex of the entry's primitive (or patch)
+                    t = T.Array(T.builtin_type(name[12:-1]) or ERROR, self.attrib_size)
                 else:
                     self.error(tref.span, f"unknown type '{name}'")
                     raise Fail()

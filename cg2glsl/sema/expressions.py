@@ -146,7 +146,14 @@ class ExpressionChecker:
             e.matrix_swizzle = elems
             e.ty = Numeric(bt.base, len(elems) if len(elems) > 1 else 0)
             return e
+        if isinstance(bt, Array) and e.name == "length" and bt.size is not None:
+            return ast.Literal(e.span, "int", bt.size, str(bt.size), ty=T.INT)   # AttribArray<T>.length
         self.error(e.name_span, f"type {bt} has no member '{e.name}'")
+        raise Fail()
+
+    def expr_Bound(self, e, scope):
+        self.error(e.semantic.span, f"a binding semantic (': {e.semantic.name}') on an expression is only "
+                   "allowed on emitVertex() arguments")
         raise Fail()
 
     def parse_swizzle(self, name, size, span, bt):
@@ -454,6 +461,9 @@ class ExpressionChecker:
         if e.method_of is not None:
             self.error(e.name_span, f"method call '.{e.name}()' is not supported (Cg interfaces are not translated)")
             raise Fail()
+        if e.name in ("emitVertex", "restartStrip") and e.name not in self.functions:
+            from .stages import check_emit
+            return check_emit(self, e, scope)
         e.args = [self.check_expr(a, scope) for a in e.args]
         user = self.functions.get(e.name)
         if user:

@@ -132,7 +132,7 @@ class StatementChecker:
         for bad in ("in", "out", "inout"):
             if bad in q:
                 self.error(d.name_span, f"'{bad}' is only valid on parameters, not on local variable '{d.name}'")
-        if d.semantic is not None:
+        if d.semantic is not None and self.stage != "geometry":
             self.warn(d.semantic.span, f"semantic '{d.semantic.name}' on local variable '{d.name}' is ignored")
         is_const = "const" in q
         if d.init is not None:
@@ -150,6 +150,8 @@ class StatementChecker:
             self.error(d.name_span, f"redefinition of '{d.name}'")
         kind = "local"
         sym = VarSym(d.name, t, kind, d.name_span, is_const=is_const, decl=d, order=self.next_order())
+        if self.stage == "geometry":
+            sym.semantic = d.semantic     # `float2 uv : TEXCOORD0;` names what emitVertex(uv) writes
         if "static" in q:
             sym.kind = "local"   # function-static: GLSL has none; a local keeps the value per call
         if is_const and isinstance(t, Numeric) and t.is_scalar and d.init is not None:

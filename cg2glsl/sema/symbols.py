@@ -46,12 +46,13 @@ class Program:
     """What sema hands to the back end."""
     module: ast.Module
     entry: FuncSym
-    stage: str                                     # vertex | fragment
+    stage: str                                     # vertex | fragment | geometry | tess_control | tess_eval
     functions: list[FuncSym]                       # reachable, callees before callers (entry last)
     structs: list[StructType]                      # in declaration order, all that are used
     globals: list[VarSym]                          # used globals (uniform, static, const), in order
     shadow_samplers: set = field(default_factory=set)   # VarSym ids used with shadow lookups
     member_reads: set = field(default_factory=set)  # (StructType, field name) the code reads
+    stage_info: "StageInfo | None" = None           # geometry and tessellation facts (sema/stages.py)
 
 
 class Scope:

@@ -101,6 +101,14 @@ class Call(Expr):
 
 
 @dataclass(slots=True)
+class Bound(Expr):
+    """`expr : SEMANTIC`, an argument of a geometry program's emitVertex()."""
+    expr: Expr
+    semantic: Semantic
+    ty: Any = None
+
+
+@dataclass(slots=True)
 class Construct(Expr):
     type: TypeRef
     args: list[Expr]

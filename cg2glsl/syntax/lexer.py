@@ -29,10 +29,14 @@ KEYWORDS = {
 }
 QUALIFIERS = {"const", "static", "uniform", "extern", "in", "out", "inout", "varying",
               "inline", "volatile", "shared", "packed", "noinline",
-              # geometry-program primitive qualifiers: parsed so files that also
-              # hold vertex/fragment entries can be read; geometry entries are not translated
+              "precise",
+              # profile modifiers before an entry: geometry primitives (gp4gp) and
+              # tessellation domain, spacing and winding (gp5tcp / gp5tep); PATCH_n below
               "POINT", "LINE", "LINE_ADJ", "TRIANGLE", "TRIANGLE_ADJ",
-              "POINT_OUT", "LINE_OUT", "TRIANGLE_OUT"}
+              "POINT_OUT", "LINE_OUT", "TRIANGLE_OUT",
+              "gp4gp", "gp5gp", "gp5tcp", "gp5tep", "TRIANGLES", "QUADS", "ISOLINES", "POINT_MODE",
+              "SPACE_EQUAL", "SPACE_FRACTIONAL_EVEN", "SPACE_FRACTIONAL_ODD", "ORDER_CW", "ORDER_CCW"}
+_PATCH = re.compile(r"PATCH_([1-9]|[12][0-9]|3[0-2])$")
 
 # Longest operators first: the regex alternation takes the first that matches.
 _OPERATORS = [
@@ -61,6 +65,9 @@ _MASTER = re.compile(r"""[ \t\r\n\f\v]*(?:
 | (?P<string>"(?:\\.|[^"\\\n])*")
 | (?P<op>""" + "|".join(re.escape(op) for op, _ in _OPERATORS) + r"""))
 """, re.VERBOSE)
+
+
+_PRECISE_ATTR = re.compile(r"\[\s*precise\s*\]")
 
 
 class LexError(Exception):
@@ -134,12 +141,19 @@ def tokenize(text, type_names: set[str] | None = None, comments: list | None = N
         pos = end - len(value)
         if kind == "ident":
             ttype = words(value)
+            if ttype is None and value[:6] == "PATCH_" and _PATCH.match(value):
+                ttype = "QUALIFIER"             # PATCH_1 ... PATCH_32 (gp5 tessellation)
             if ttype is None:
                 ttype = "TYPE_NAME" if value in user_types else "IDENT"
             if prev_type == "STRUCT" and ttype == "IDENT":
                 user_types.add(value)      # `struct Light {` declares a type for what follows
             if ttype == "IDENT":
                 last_ident = (value, pos)
+        elif kind == "op" and value == "[" and prev_type in (None, "_SEMI", "LBRACE", "RBRACE") \
+                and _PRECISE_ATTR.match(text, pos):
+            # `[precise] float4 p = ...;` (cgc's attribute form) is the `precise` qualifier
+            end = _PRECISE_ATTR.match(text, pos).end()
+            ttype, value = "QUALIFIER", "precise"
         elif kind == "op":
             ttype = OPERATOR_TYPES[value]
             if ttype == "LBRACE":

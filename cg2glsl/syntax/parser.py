@@ -306,7 +306,7 @@ class _Build:
         return ast.Construct(_join(name, *args), tref, args)
 
     def bound_arg(self, c):
-        return c[0]
+        return ast.Bound(_join(c[0], c[1]), c[0], c[1])
 
     def args(self, c):
         return [a for a in c if a is not None]

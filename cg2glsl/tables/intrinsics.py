@@ -86,6 +86,9 @@ def _rows():
     add("ddy", "gF", "gF", "dFdy({0})", stages="f")
 
     # ---- renamed
+    # gp5's fused multiply-add: GLSL's fma() is 4.00 / ES 3.20 only; a * b + c elsewhere (the same to
+    # within one rounding, which is what fma() may differ by in GLSL too unless `precise`)
+    add("fma", "gF gF gF", "gF", "({0} * {1} + {2})")
     add("lerp", "gF gF gF", "gF", "mix({0}, {1}, {2})")
     add("lerp", "gF gF F", "gF", "mix({0}, {1}, {2})")
     add("clamp", "gF F F", "gF", "clamp({0}, {1}, {2})", unordered="max({T}({1}), min({T}({2}), {0}))")

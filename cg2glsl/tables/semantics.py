@@ -69,6 +69,18 @@ VARYINGS = {
     "BCOL1": ("cg_BackSecondaryColor", 4),
     "FOG": ("cg_FogFragCoord", 1),
     **{f"TEXCOORD{i}": (f"cg_TexCoord{i}", 4) for i in range(16)},
+    # generic ATTRn between the stages of gp5 programs (vertex inputs ATTRn are attributes)
+    **{f"ATTR{i}": (f"cg_Attr{i}", 4) for i in range(16)},
+}
+
+# layout(location) of each varying where the target has varying locations: the same number in
+# every stage, so stages translated one at a time link (a geometry or tessellation stage between
+# them too, whose inputs and outputs of one semantic cannot share a name). All below 32, the
+# smallest GL_MAX_VARYING_VECTORS of a 4.x driver.
+VARYING_LOCATIONS = {
+    **{f"TEXCOORD{i}": i for i in range(16)},
+    **{f"ATTR{i}": 16 + i for i in range(8)},
+    "COLOR0": 24, "COLOR1": 25, "BCOL0": 26, "BCOL1": 27, "FOG": 28,
 }
 
 

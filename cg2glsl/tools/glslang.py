@@ -15,7 +15,8 @@ import tempfile
 from ..records import dataclass, field
 
 DEFAULT_TIMEOUT = 30.0
-STAGE_EXT = {"vertex": "vert", "fragment": "frag"}
+UNVALIDATED_EXTENSION = "#extension GL_EXT_geometry_shader4"
+STAGE_EXT = {"vertex": "vert", "fragment": "frag", "geometry": "geom", "tess_control": "tesc", "tess_eval": "tese"}
 _MSG = re.compile(r"^(ERROR|WARNING): (?:(\d+):(\d+): )?(.*)$")
 
 
@@ -59,6 +60,15 @@ def validate_many(items: list[tuple[str, str]], *, timeout: float = DEFAULT_TIME
                                "glslang-tools) or pass --no-validate")
     if not items:
         return []
+    # glslangValidator has no GL_EXT_geometry_shader4 (GLSL 1.x geometry shaders, as cgc's glslg
+    # writes them): those are passed through unvalidated, with a warning that says so
+    unknown = [i for i, (_, text) in enumerate(items) if UNVALIDATED_EXTENSION in text]
+    if unknown:
+        rest = [it for i, it in enumerate(items) if i not in unknown]
+        done = iter(validate_many(rest, timeout=timeout) if rest else [])
+        note = Validation(True, [Message("warning", None, "not validated: glslangValidator does not know "
+                                         "GL_EXT_geometry_shader4 (GLSL 1.x geometry shaders)")])
+        return [note if i in unknown else next(done) for i in range(len(items))]
     with tempfile.TemporaryDirectory(prefix="cg2glsl-") as tmp:
         names = []
         for i, (stage, text) in enumerate(items):

@@ -76,9 +76,11 @@ def test_discovery_named_entries_and_uniform_only_functions():
     assert entries(text) == [("main_fragment", "fragment"), ("main_vertex", "vertex")]
 
 
-def test_discovery_skips_geometry_programs():
-    text = ("TRIANGLE void gs(AttribArray<float4> p : POSITION) { }\n" + GOOD)
-    assert entries(text) == [("main", None)]
+def test_discovery_finds_geometry_and_tessellation_programs():
+    text = ("TRIANGLE void gs(AttribArray<float4> p : POSITION) { }\n" + GOOD +
+            "gp5tcp PATCH_4 void main(in int id : CONTROLPOINT_ID) { }\n"
+            "gp5tep QUADS PATCH_4 void main(in float2 uv : UV, out float4 o : POSITION) { o = uv.xyxy; }\n")
+    assert entries(text) == [("gs", "geometry"), ("main", None), ("main", "tess_control"), ("main", "tess_eval")]
 
 
 def test_discovery_through_typedef():

@@ -63,7 +63,7 @@ def test_translate_error_exit_1(run, tmp_path):
 
 @pytest.mark.parametrize("args", [
     ["--target", "999"],
-    ["--stage", "geometry"],
+    ["--stage", "hull"],
     ["-D", "1BAD"],
     ["--bogus-option"],
 ])

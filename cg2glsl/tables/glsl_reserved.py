@@ -52,7 +52,10 @@ interpolateAtOffset noise1 noise2 noise3 noise4 EmitStreamVertex EndStreamPrimit
 EndPrimitive barrier memoryBarrier groupMemoryBarrier imageLoad imageStore atomicAdd main
 """.split())
 
-RESERVED = KEYWORDS | BUILTIN_FUNCTIONS
+# glslang declares these for ES 3.20 (a user function of the name is a redeclaration error there)
+GLSLANG_ES32_BUILTINS = {"average"}
+
+RESERVED = KEYWORDS | BUILTIN_FUNCTIONS | GLSLANG_ES32_BUILTINS
 
 
 def is_reserved(name: str) -> bool:

@@ -5,6 +5,7 @@ Each input may have a <name>.toml beside it:
     targets = ["110", "330", "300es"]                        # default: all six
     defines = {NAME = "1"}
     unsupported = {100es = "sampler3D"}   # targets that must refuse it, with a piece of the diagnostic
+    options = ["Vertices=8"]                                 # cgc profile options (geometry, tessellation)
 Every snapshot is also run through glslangValidator. `pytest --update-snapshots`
 rewrites them; CG2GLSL_SNAPSHOT=<substring> runs only matching inputs.
 """
@@ -26,7 +27,7 @@ HERE = Path(__file__).parent
 IN = HERE / "in"
 OUT = HERE / "out"
 DEFAULT_TARGETS = ["110", "120", "330", "450", "300es", "100es"]
-EXT = {"vertex": "vert", "fragment": "frag"}
+EXT = {"vertex": "vert", "fragment": "frag", "geometry": "geom", "tess_control": "tesc", "tess_eval": "tese"}
 
 
 def cases():
@@ -40,14 +41,14 @@ def cases():
         for entry, stage in cfg.get("entries", [["main", None]]):
             for target in cfg.get("targets", DEFAULT_TARGETS):
                 yield pytest.param(cg, entry, stage, target, cfg.get("defines", {}), refused.get(target),
-                                   id=f"{cg.stem}.{entry}.{target}")
+                                   cfg.get("options", []), id=f"{cg.stem}.{entry}.{target}")
 
 
 @needs_glslang
-@pytest.mark.parametrize("cg,entry,stage,target,defines,refused", list(cases()))
-def test_snapshot(cg, entry, stage, target, defines, refused, update_snapshots):
+@pytest.mark.parametrize("cg,entry,stage,target,defines,refused,options", list(cases()))
+def test_snapshot(cg, entry, stage, target, defines, refused, options, update_snapshots):
     src = Source(cg.read_text(), str(cg.relative_to(HERE.parent)), defines=defines)
-    r = src.translate(entry, stage=stage, target=target)
+    r = src.translate(entry, stage=stage, target=target, options=options)
     messages = "\n".join(render(d, r.line_map) for d in r.diagnostics)
     if refused is not None:
         # a target that cannot express the program says so, at the construct

@@ -194,10 +194,16 @@ class StageInterface(Interface):
         w = self.w
         tg = w.target
         info = self.info
-        if self.stage == "geometry" and not tg.geometry_ext:
+        if self.stage == "geometry":
             from ..sema.stages import INPUT_PRIMITIVES, OUTPUT_PRIMITIVES
-            w.emit(f"layout({INPUT_PRIMITIVES[info.input_primitive][0]}) in;")
-            w.emit(f"layout({OUTPUT_PRIMITIVES[info.output_primitive]}, max_vertices = {info.max_vertices}) out;")
+            prim_in, prim_out = INPUT_PRIMITIVES[info.input_primitive][0], OUTPUT_PRIMITIVES[info.output_primitive]
+            if tg.geometry_ext:
+                # GL_EXT_geometry_shader4 takes these from the application (glProgramParameteriEXT)
+                w.emit(f"// GEOMETRY_INPUT_TYPE_EXT {prim_in}, GEOMETRY_OUTPUT_TYPE_EXT {prim_out}, "
+                       f"GEOMETRY_VERTICES_OUT_EXT {info.max_vertices}")
+            else:
+                w.emit(f"layout({prim_in}) in;")
+                w.emit(f"layout({prim_out}, max_vertices = {info.max_vertices}) out;")
         elif self.stage == "tess_control":
             w.emit(f"layout(vertices = {info.patch}) out;")
         elif self.stage == "tess_eval":

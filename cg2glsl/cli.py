@@ -169,11 +169,11 @@ EXIT_HELP = "\b\n" + TABLE       # \b: click prints the table as it is, unwrappe
 @click.group(cls=_Group, context_settings={"help_option_names": ["-h", "--help"]}, epilog=EXIT_HELP)
 @click.version_option(__version__, prog_name="cg2glsl")
 def main():
-    """Translate NVIDIA Cg vertex and fragment programs to readable, validated GLSL.
+    """Translate NVIDIA Cg vertex, fragment, geometry and tessellation programs to readable, validated GLSL.
 
-    Targets: 110 (compatibility), 120, 330 (core, the default), 450, 300es
-    (OpenGL ES 3.0) and 100es (OpenGL ES 2.0 / WebGL 1). Every output is checked with glslangValidator unless
-    --no-validate is given.
+    Targets: 110 (compatibility), 120, 150 (core, geometry shaders), 330 (core, the default), 400
+    (tessellation shaders), 450, 300es (OpenGL ES 3.0), 320es (ES 3.2: geometry and tessellation) and 100es
+    (OpenGL ES 2.0 / WebGL 1). Every output is checked with glslangValidator unless --no-validate is given.
     """
 
 
@@ -182,13 +182,14 @@ def main():
 @click.option("--entry", "-e", default="main", show_default=True,
               help="Entry function; 'auto' translates every entry point found in each file (as `check` does).")
 @click.option("--stage", "-s", type=click.Choice(STAGES),
-              help="Program stage (inferred from the entry's output semantics when omitted).")
+              help="Program stage (inferred from the entry's profile modifiers or output semantics when omitted).")
 @click.option("--target", "-t", "targets", multiple=True, metavar="TARGET",
-              help="110, 120, 330, 450, 300es or 100es; repeat or comma-separate for several [default: 330].")
+              help="110, 120, 150, 330, 400, 450, 300es, 320es or 100es; repeat or comma-separate for several "
+                   "[default: 330].")
 @click.option("-o", "--output", type=click.Path(dir_okay=False, allow_dash=True),
               help="Output file ('-' for stdout; the default for one file and one target).")
 @click.option("--out-dir", type=click.Path(file_okay=False),
-              help="Write FILE.ENTRY.vert|frag per input (one folder per target when several).")
+              help="Write FILE.ENTRY.vert|frag|geom|tesc|tese per input (one folder per target when several).")
 @click.option("--reflect", type=click.Path(dir_okay=False), help="Write the interface as JSON (one output).")
 @click.option("--reflect-all", is_flag=True, help="With --out-dir: write a .json beside each output.")
 @click.option("--root", type=click.Path(file_okay=False),
@@ -429,6 +430,9 @@ def _parse_uniform(text: str):
 @click.option("--vertex", "vertex_file", type=click.Path(exists=True, dir_okay=False),
               help="Vertex program (default: a full-screen quad feeding TEXCOORDn = (u, v, 0, 1)).")
 @click.option("--vertex-entry", default="main", show_default=True)
+@click.option("--geometry-entry", metavar="ENTRY", help="A geometry program of FILE between vertex and fragment.")
+@click.option("--tess-control-entry", metavar="ENTRY", help="A tessellation control program of FILE.")
+@click.option("--tess-eval-entry", metavar="ENTRY", help="A tessellation evaluation program of FILE.")
 @click.option("--target", "-t", default="330", type=click.Choice(TARGET_NAMES), show_default=True)
 @click.option("--size", default="512x512", show_default=True, help="WIDTHxHEIGHT.")
 @click.option("--uniform", "-u", "uniforms", multiple=True, metavar="NAME=V[,V...]",
@@ -439,9 +443,13 @@ def _parse_uniform(text: str):
 @click.option("-D", "defines", multiple=True, metavar="NAME[=VALUE]")
 @click.option("-I", "include_dirs", multiple=True, type=click.Path(file_okay=False))
 @click.option("-o", "--output", required=True, type=click.Path(dir_okay=False), help="PNG to write.")
-def render(file, entry, vertex_file, vertex_entry, target, size, uniforms, textures, blend, defines,
-           include_dirs, output):
-    """Translate and render a fragment program headless (moderngl, EGL) to a PNG."""
+def render(file, entry, vertex_file, vertex_entry, geometry_entry, tess_control_entry, tess_eval_entry, target,
+           size, uniforms, textures, blend, defines, include_dirs, output):
+    """Translate and render a fragment program headless (moderngl, EGL) to a PNG.
+
+    With --geometry-entry or the tessellation entries, the whole pipeline of FILE is drawn
+    (vertex program from --vertex or FILE): a quad as two triangles, or one patch of control
+    points on a grid over the view."""
     from .render import cli_render
     w, h = _parse_size(size)
     values = dict(_parse_uniform(u) for u in uniforms)
@@ -451,9 +459,15 @@ def render(file, entry, vertex_file, vertex_entry, target, size, uniforms, textu
         if not eq:
             raise click.BadParameter(f"'{t}' is not SAMPLER=IMAGE", param_hint="--texture")
         tex[name] = path
-    code, messages = cli_render.render_command(
-        file, entry, vertex_file, vertex_entry, target, (w, h), values, tex, blend,
-        _defines(defines), list(include_dirs), output)
+    between = {"geometry": geometry_entry, "tess_control": tess_control_entry, "tess_eval": tess_eval_entry}
+    if any(between.values()):
+        code, messages = cli_render.render_pipeline_command(
+            file, entry, vertex_file, vertex_entry, {k: v for k, v in between.items() if v}, target, (w, h),
+            values, _defines(defines), list(include_dirs), output)
+    else:
+        code, messages = cli_render.render_command(
+            file, entry, vertex_file, vertex_entry, target, (w, h), values, tex, blend,
+            _defines(defines), list(include_dirs), output)
     for m in messages:
         click.echo(m, err=True)
     sys.exit(code)

@@ -100,3 +100,67 @@ def render_command(frag_path, entry, vertex_path, vertex_entry, target, size, un
         return e.exit_code, messages + [str(e)]
     messages.append(f"wrote {output} ({size[0]}x{size[1]}, GLSL {target}, {ctx.info.get('GL_RENDERER', '?')})")
     return 0, messages
+
+
+def pipeline_mesh(stages) -> "object":
+    """What `render --geometry-entry/--tess-*-entry` draws: two triangles over the view (as the
+    geometry program's primitive wants them), or one patch of control points on a grid."""
+    from . import harness
+    if "tess_control" in stages or "tess_eval" in stages:
+        n = (stages.get("tess_control") or stages["tess_eval"]).reflection["tessellation"]["patch_vertices"]
+        side = int(round(n ** 0.5))
+        if side * side == n:
+            t = np.linspace(-0.8, 0.8, side)
+            pos = [(x, y, 0.0, 1.0) for y in t for x in t]
+        else:                                   # a fan of control points on a circle
+            a = np.linspace(0, 2 * np.pi, n, endpoint=False)
+            pos = [(0.8 * np.cos(x), 0.8 * np.sin(x), 0.0, 1.0) for x in a]
+        pos = np.asarray(pos, np.float32)
+        return harness.Mesh({"POSITION": pos, "TEXCOORD0": (pos[:, :2] + 1) / 2, "COLOR0": np.ones((n, 4), "f4")})
+    quad = harness.Mesh.quad()
+    idx = np.asarray(quad.indices)
+    gi = stages["geometry"].reflection["geometry"]
+    per = gi["vertices_in"]
+    attrs = {k: np.asarray(v)[idx] for k, v in quad.attributes.items()}
+    if per == 4:                                # lines with adjacency: the quad's corners in order
+        attrs = {k: np.asarray(v)[[0, 1, 3, 2]] for k, v in quad.attributes.items()}
+    else:
+        n = max(per, len(idx) // per * per)
+        attrs = {k: v[:n] for k, v in attrs.items()}
+    attrs["COLOR0"] = np.ones((len(next(iter(attrs.values()))), 4), "f4")
+    return harness.Mesh(attrs)
+
+
+def render_pipeline_command(path, entry, vertex_path, vertex_entry, between, target, size, uniforms,
+                            defines, include_dirs, output):
+    """`cg2glsl render FILE --geometry-entry G` (and tessellation entries): every stage translated on
+    its own, linked, drawn; returns (exit code, messages)."""
+    from . import harness, pipeline
+    from .imgdiff import save_png
+
+    messages: list[str] = []
+    stages = {}
+    wanted = [("vertex", vertex_path or path, vertex_entry)] + \
+        [(st, path, e) for st, e in between.items()] + [("fragment", path, entry)]
+    for st, p, e in wanted:
+        r, msgs = _translate(p, e, target, st, defines, include_dirs)
+        messages += msgs
+        if not r.ok:
+            return 1, messages
+        stages[st] = harness.Program(r.glsl, r.reflection)
+    try:
+        ctx = harness.get_context()
+    except harness.RenderUnavailable as e:
+        return 1, messages + [f"error: no OpenGL context for rendering: {e}"]
+    values = {k: np.asarray(v, dtype=np.float32).reshape(4, 4) if isinstance(v, list) and len(v) == 16
+              else v for k, v in uniforms.items()}
+    try:
+        res = pipeline.render_pipeline(ctx, stages, size=size, mesh=pipeline_mesh(stages), uniforms=values,
+                                       allow_missing=True)
+    except harness.RenderError as e:
+        return 1, messages + [f"error: {e}"]
+    save_png(output, res.rgba8)
+    names = " + ".join(stages)
+    messages.append(f"wrote {output} ({size[0]}x{size[1]}, GLSL {target}, {names}, "
+                    f"{ctx.info.get('GL_RENDERER', '?')})")
+    return 0, messages

@@ -377,6 +377,24 @@ def test_phong_tessellation(ctx, target):
     drawn(ctx, st, mesh, U)
 
 
+def test_render_command_draws_a_pipeline(ctx, tmp_path):
+    from click.testing import CliRunner
+    from cg2glsl.cli import main
+    from cg2glsl.render.imgdiff import load_image
+    out = tmp_path / "p.png"
+    r = CliRunner().invoke(main, ["render", str(EXAMPLES / "advanced/gs_shrinky/gs_shrinky.cg"),
+                                  "--vertex-entry", "vertex_passthru", "--geometry-entry", "triangle_shrinky",
+                                  "--entry", "fragment_passthru", "-u", "shrinkFactor=0.5", "--target", "450",
+                                  "--size", "32x32", "-o", str(out)])
+    assert r.exit_code == 0, r.output
+    assert "vertex + geometry + fragment" in r.output
+    img = load_image(str(out))
+    # the quad's two triangles, each shrunk halfway to its centroid: lit there, dark at the corners and
+    # along the diagonal between them
+    assert img[21, 21, :3].min() > 0.8 and img[10, 10, :3].min() > 0.8
+    assert img[16, 16, :3].max() == 0 and img[0, 0, :3].max() == 0 and img[31, 31, :3].max() == 0
+
+
 def test_cgc_glslg_output_cannot_run_here(ctx):
     exts = set(ctx.extensions)
     if "GL_EXT_geometry_shader4" in exts or "GL_ARB_geometry_shader4" in exts:

@@ -144,9 +144,8 @@ class StageInterface(Interface):
             if not (isinstance(p.type, Array) and isinstance(p.type.elem, Numeric) and p.type.elem.is_scalar):
                 self.w.sink.error(p.span, f"'{p.name}' : {p.semantic.name} must be a float array", code="semantic")
                 raise Unsupported()
-            outer, inner = (4, 2)
             s.kind, s.glsl, s.glsl_type = "tesslevel", TESS_LEVEL_SEMANTICS[sem], "float"
-            s.count = min(p.type.size or 0, outer if sem == "EDGETESS" else inner)
+            s.count = min(p.type.size or 0, 4 if sem == "EDGETESS" else 2)   # gl_TessLevelOuter[4], Inner[2]
             return s
         if isinstance(p.type, Array) or not isinstance(p.type, Numeric) or p.type.is_matrix:
             self.w.sink.error(p.span, f"varying '{p.name}' of type {p.type}: only scalars and vectors can be "

@@ -78,6 +78,12 @@ def compare_source(text: str, path: str, entry: str, stage: str | None = None, t
     if stage is None:
         return Comparison(CANNOT, "the stage is unknown (cg2glsl could not infer it: "
                           f"{_first_error(ours.diagnostics, ours.line_map, path)}); pass --stage", None)
+    if stage == "geometry":
+        return Comparison(CANNOT, "cgc writes geometry programs only as GLSL 1.10 with GL_EXT_geometry_shader4 "
+                          "(-profile glslg), which core contexts and Mesa do not offer", stage)
+    if stage in ("tess_control", "tess_eval"):
+        return Comparison(CANNOT, "cgc has no GLSL profile for tessellation programs (gp5tcp/gp5tep are "
+                          "NVIDIA assembly)", stage)
     if cgc is None:
         if os.path.exists(path):
             # NAME=VALUE spelled out: cgc's bare -DNAME would mean 1 where ours means the value given

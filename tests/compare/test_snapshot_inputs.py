@@ -21,6 +21,10 @@ CANNOT_COMPARE = {
     ("libretro_scanlines", "main_fragment"): "reserved word",
     # a sampler inside a struct that the vertex program never reads: cgc leaves it out
     ("libretro_scanlines", "main_vertex"): "IN.texture",
+    # cgc's geometry GLSL (glslg) needs GL_EXT_geometry_shader4; tests/render/test_stage_pipelines.py
+    # proves these against NumPy instead
+    ("stages_geometry", "gs"): "GL_EXT_geometry_shader4",
+    ("stages_geometry_lines", "gs"): "GL_EXT_geometry_shader4",
 }
 
 

@@ -139,28 +139,11 @@ class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
     def is_entry_uniform(self, f: FuncSym, p: VarSym) -> bool:
         return f is self.prog.entry and p.kind == "uniform"
 
-    def drop_comments_of_other_functions(self):
-        """Comments inside, or just before, a function this program does not use (another entry of
-        the file) are that function's: without this they would drift onto the next function written."""
-        used = {id(f.decl) for f in self.prog.functions}
-        prev_end = -1
-        for item in self.prog.module.items:
-            span = getattr(item, "span", None)
-            if span is None:
-                continue
-            end = item.body.span.end if isinstance(item, ast.Function) and item.body is not None else span.end
-            if isinstance(item, ast.Function) and item.body is not None and id(item) not in used:
-                for i, c in enumerate(self.comments):
-                    if prev_end < c[0] < end:
-                        self.comment_done[i] = True
-            prev_end = end
-
     # ---- top level
     def write(self) -> Output:
         prog = self.prog
         iface = Interface(self) if prog.stage in ("vertex", "fragment") else StageInterface(self)
         self.iface = iface
-        self.drop_comments_of_other_functions()
         iface.plan()
         self.assign_names(iface.reserved_names())
         iface.name_uniforms()

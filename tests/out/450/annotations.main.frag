@@ -5,7 +5,7 @@
 uniform vec4 diffuseColor = vec4(1.0, 0.5, 0.25, 1.0);
 uniform float shininess;
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 // Annotations on uniforms and functions are dropped, the values kept.

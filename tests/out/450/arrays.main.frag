@@ -5,7 +5,7 @@
 uniform sampler2D image;
 uniform vec4 colors[4];
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 // Sized arrays, static const tables, array initializers.

@@ -2,9 +2,9 @@
 
 // Translated from Cg by cg2glsl: fragment program 'main'
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
-in vec4 cg_TexCoord1;  // TEXCOORD1
-in vec4 cg_TexCoord2;  // TEXCOORD2
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 1) in vec4 cg_TexCoord1;  // TEXCOORD1
+layout(location = 2) in vec4 cg_TexCoord2;  // TEXCOORD2
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 vec4 cg_lit(float NdotL, float NdotH, float m)

@@ -2,7 +2,7 @@
 
 // Translated from Cg by cg2glsl: fragment program 'main'
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 // modf (an out parameter) and ldexp.

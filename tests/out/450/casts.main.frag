@@ -4,8 +4,8 @@
 
 uniform mat4 M;
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
-in vec4 cg_TexCoord1;  // TEXCOORD1
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 1) in vec4 cg_TexCoord1;  // TEXCOORD1
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 // Casts between scalar, vector and matrix types; truncation and promotion.

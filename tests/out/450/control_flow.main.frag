@@ -4,7 +4,7 @@
 
 uniform int steps;
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 // if/else, for, while, do-while, break, continue, return, discard.

@@ -10,7 +10,7 @@ struct FragOut
     float depth;  // : DEPTH
 };
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR0
 layout(location = 1) out vec4 cg_FragData1;  // COLOR1
 

@@ -30,8 +30,8 @@ uniform input_ IN;
 uniform prev PREV;
 uniform sampler2D s0;
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
-in vec4 cg_TexCoord1;  // TEXCOORD1
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 1) in vec4 cg_TexCoord1;  // TEXCOORD1
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 vec4 main_fragment(out_vertex VOUT)

@@ -25,8 +25,8 @@ uniform input_ IN;
 
 layout(location = 0) in vec4 position;  // POSITION
 layout(location = 8) in vec2 tex;  // TEXCOORD0
-out vec4 cg_TexCoord0;  // TEXCOORD0
-out vec4 cg_TexCoord1;  // TEXCOORD1
+layout(location = 0) out vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 1) out vec4 cg_TexCoord1;  // TEXCOORD1
 
 out_vertex main_vertex(vec4 position, vec2 tex)
 {

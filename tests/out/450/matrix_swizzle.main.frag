@@ -5,7 +5,7 @@
 uniform mat4 M;
 uniform mat3 N;
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 // Matrix swizzles: zero-based ._mRC and one-based ._RC forms.

@@ -4,8 +4,8 @@
 
 // C operators: arithmetic, comparison, logical, ?:, compound assignment, ++ and --.
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
-in vec4 cg_TexCoord1;  // TEXCOORD1
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 1) in vec4 cg_TexCoord1;  // TEXCOORD1
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 vec4 main_(vec4 a, vec4 b)

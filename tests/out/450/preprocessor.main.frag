@@ -4,7 +4,7 @@
 
 uniform vec3 tint;
 
-in vec4 cg_FrontColor;  // COLOR0
+layout(location = 24) in vec4 cg_FrontColor;  // COLOR0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 // #pragma, #define (object and function-like, # and ##), #if/#elif/#ifdef, (include).

@@ -4,7 +4,7 @@
 
 uniform vec3 tint;
 
-in vec4 cg_FrontColor;  // COLOR0
+layout(location = 24) in vec4 cg_FrontColor;  // COLOR0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 // Qualifiers: const, static, uniform, in, out, inout.

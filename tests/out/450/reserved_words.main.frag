@@ -5,8 +5,8 @@
 uniform sampler2D output_;
 uniform float filter_;
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
-in vec4 cg_FrontColor;  // COLOR0
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 24) in vec4 cg_FrontColor;  // COLOR0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 // GLSL reserved words used as Cg identifiers are renamed.

@@ -7,8 +7,8 @@ uniform sampler2D diffuse;
 uniform sampler3D volume;
 uniform samplerCube env;
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
-in vec4 cg_TexCoord1;  // TEXCOORD1
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 1) in vec4 cg_TexCoord1;  // TEXCOORD1
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 // Samplers 1D, 2D, 3D and CUBE, plain lookups; TEXUNIT bindings.

@@ -7,8 +7,8 @@ uniform sampler2D detail;
 uniform vec4 scale;
 uniform vec4 bias;
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
-in vec4 cg_FrontColor;  // COLOR0
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 24) in vec4 cg_FrontColor;  // COLOR0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 // Semantics on uniforms and parameters: TEXUNITn, register(cN), bare CN.

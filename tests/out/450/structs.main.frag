@@ -18,7 +18,7 @@ struct Layer
 
 uniform Material material;
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 vec3 shade(Material m, float ndotl)

@@ -5,8 +5,8 @@
 uniform sampler2DShadow shadowMap;
 uniform sampler2D projected;
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
-in vec4 cg_TexCoord1;  // TEXCOORD1
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 1) in vec4 cg_TexCoord1;  // TEXCOORD1
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 // Shadow lookups: one coordinate more than the texture has, and the projective form.

@@ -14,7 +14,7 @@ uniform Light lights[2];
 
 layout(location = 0) in vec4 position;  // POSITION
 layout(location = 2) in vec3 normal;  // NORMAL
-out vec4 cg_FrontColor;  // COLOR
+layout(location = 24) out vec4 cg_FrontColor;  // COLOR
 
 void lightContribution(Light light, vec3 P, vec3 N, out vec3 diffuse)
 {

@@ -13,8 +13,8 @@ struct V2F
 uniform sampler2D albedo;
 uniform vec3 lightDir;
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
-in vec4 cg_TexCoord1;  // TEXCOORD1
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 1) in vec4 cg_TexCoord1;  // TEXCOORD1
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 // The fragment program reads the same struct; its POSITION member is not read.

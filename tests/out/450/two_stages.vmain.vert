@@ -15,8 +15,8 @@ uniform mat4 modelViewProj;
 layout(location = 0) in vec4 position;  // POSITION
 layout(location = 2) in vec3 normal;  // NORMAL
 layout(location = 8) in vec2 uv;  // TEXCOORD0
-out vec4 cg_TexCoord0;  // TEXCOORD0
-out vec4 cg_TexCoord1;  // TEXCOORD1
+layout(location = 0) out vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 1) out vec4 cg_TexCoord1;  // TEXCOORD1
 
 V2F vmain(vec4 position, vec3 normal, vec2 uv)
 {

@@ -25,9 +25,9 @@ uniform vec3 lightDir;
 layout(location = 0) in vec4 IN_position;  // POSITION
 layout(location = 2) in vec3 IN_normal;  // NORMAL
 layout(location = 8) in vec2 IN_uv;  // TEXCOORD0
-out vec4 cg_TexCoord0;  // TEXCOORD0
-out vec4 cg_FrontColor;  // COLOR0
-out float cg_FogFragCoord;  // FOG
+layout(location = 0) out vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 24) out vec4 cg_FrontColor;  // COLOR0
+layout(location = 28) out float cg_FogFragCoord;  // FOG
 
 VertexOut main_(VertexIn IN)
 {

@@ -152,6 +152,19 @@ def render(ctx, vertex: Program, fragment: Program, *, size=(64, 64), mesh: Mesh
 _POS_SEMANTIC = "CG2GLSL_HARNESS_CLIPPOS"
 
 
+def _varying_layout(target: str, name: str) -> str:
+    """`layout(location = n) ` where the target locates varyings (the translator's numbers, so the
+    pass-through shader links with a translated fragment program)."""
+    from ..glsl.targets import TARGETS
+    from ..tables.semantics import VARYING_LOCATIONS, VARYINGS
+    tg = TARGETS.get(target)
+    if tg is None or tg.varying_locations != "core":
+        return ""
+    sem = next((s for s, (n, _) in VARYINGS.items() if n == name), None)
+    loc = VARYING_LOCATIONS.get(sem) if sem else None
+    return "" if loc is None else f"layout(location = {loc}) "
+
+
 def fullscreen_vertex_glsl(target: str, varyings: Sequence[str]) -> str:
     """Pass-through vertex shader: gl_Position from attribute 0, each varying (vec4) from
     attribute i+1 named ``cg_h_in<i>``."""
@@ -169,7 +182,7 @@ def fullscreen_vertex_glsl(target: str, varyings: Sequence[str]) -> str:
             lines.append(_ES_PRECISION.strip())
         lines.append("layout(location = 0) in vec4 cg_h_position;")
         lines += [f"layout(location = {i + 1}) in vec4 cg_h_in{i};" for i in range(len(varyings))]
-        lines += [f"out vec4 {v};" for v in varyings]
+        lines += [f"{_varying_layout(target, v)}out vec4 {v};" for v in varyings]
     lines.append("void main()\n{")
     lines.append("    gl_Position = cg_h_position;")
     lines += [f"    {v} = cg_h_in{i};" for i, v in enumerate(varyings)]

@@ -257,13 +257,17 @@ def test_a_hanging_file_times_out_and_the_rest_is_checked(project, tmp_path, mon
     private.mkdir()
     monkeypatch.setattr(tempfile, "tempdir", str(private))
     (project / "shaders" / "bomb.cg").write_text(BOMB)
-    # the bomb now stops on its expansion budget after ~2 s: a shorter limit still catches it first
-    r = run(["--format", "json", "--timeout", "0.5", "--jobs", "2"], project)
+    # Without its expansion budget the bomb runs for minutes (workers are forked, so they see the patch):
+    # the timeout stops it, and a limit of seconds leaves the good files room on a loaded machine.
+    from cg2glsl import preprocess
+    monkeypatch.setattr(preprocess, "MAX_EXPANSION_TOKENS", 10**12)
+    monkeypatch.setattr(preprocess, "MAX_PREPROCESS_SECONDS", 3600.0)
+    r = run(["--format", "json", "--timeout", "6", "--jobs", "2"], project)
     assert r.exit_code == 1
     doc = json.loads(r.output)
     by = {os.path.basename(f["path"]): f for f in doc["files"]}
     (issue,) = by["bomb.cg"]["issues"]
-    assert issue["code"] == "timeout" and "longer than 0.5 s" in issue["message"]
+    assert issue["code"] == "timeout" and "longer than 6 s" in issue["message"]
     assert by["good.cg"]["ok"] and by["pair.cg"]["ok"]
     assert doc["summary"]["timeouts"] == 1
     assert list(private.iterdir()) == []

@@ -81,6 +81,7 @@ def render(diag: Diagnostic, line_map: LineMap | None, *, default_file: str = "<
     if diag.span is not None and line_map is not None:
         chain = line_map.included_from(diag.span.start)
     lines = _include_lines(chain)
+    notes = list(diag.notes)
     if diag.span is not None and line_map is not None:
         loc = line_map.locate(diag.span.start)
         head = f"{loc.file}:{loc.line}:{loc.column}: {diag.severity.value}: {diag.message}"
@@ -89,14 +90,16 @@ def render(diag: Diagnostic, line_map: LineMap | None, *, default_file: str = "<
             text = line_map.preprocessed_line(diag.span.start)
         # binary input: never echo control characters to a terminal (keep columns)
         text = "".join(c if c == "\t" or c.isprintable() else "?" for c in text)
-        # The caret width follows the span on this line only.
-        width = max(1, min(diag.span.end - diag.span.start, len(text) - loc.column + 1))
+        # The caret width follows the span on this line only (or the macro name it came from).
+        width = max(1, loc.width or min(diag.span.end - diag.span.start, len(text) - loc.column + 1))
         gutter = f"{loc.line:5d} | "
         pad = " " * (len(gutter) - 2) + "| "
         caret_col = min(loc.column - 1, len(text))
         prefix = "".join(c if c == "\t" else " " for c in text[:caret_col])
         lines += [head, gutter + text.rstrip("\n"), pad + prefix + "^" + "~" * (width - 1)]
         where = f"{loc.file}:{loc.line}:{loc.column}"
+        if loc.macro:
+            notes.insert(0, f"in expansion of macro '{loc.macro}'")
     elif diag.line is not None:
         where = f"{diag.file or default_file}:{diag.line}"
         head = f"{where}: {diag.severity.value}: {diag.message}"
@@ -108,7 +111,7 @@ def render(diag: Diagnostic, line_map: LineMap | None, *, default_file: str = "<
     else:
         where = diag.file or default_file
         lines.append(f"{where}: {diag.severity.value}: {diag.message}")
-    for note in diag.notes:
+    for note in notes:
         lines.append(f"{where}: note: {note}")
     return "\n".join(lines)
 

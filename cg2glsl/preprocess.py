@@ -29,6 +29,7 @@ MAX_PREPROCESS_SECONDS = 10.0
 MAX_SOURCE_BYTES = 4_000_000
 
 _LINE_MARKER = re.compile(r'^\s*#\s*line\s+(\d+)(?:\s+"((?:\\.|[^"\\])*)")?\s*$')
+_DEFINE = re.compile(r"^[ \t]*#[ \t]*define[ \t]+([A-Za-z_]\w*)", re.M)
 _PRAGMA = re.compile(r"^\s*#\s*pragma\b(.*)$")
 
 
@@ -75,8 +76,9 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
                include_dirs: list[str] | tuple[str, ...] = (), include_root: str | None = None) -> Preprocessed:
     defines = dict(defines or {})
     text = _normalize(text)
-    # Fast path: nothing for a preprocessor to do (no directive, no macro to expand).
-    if "#" not in text and not defines:
+    # Fast path: nothing for a preprocessor to do (no directive, no macro to expand,
+    # no __LINE__ / __FILE__).
+    if "#" not in text and "__" not in text and not defines:
         lm = LineMap.identity(text, path)
         return Preprocessed(text, lm, comments=_comments(lm), header_comments=_header(text))
     try:
@@ -235,7 +237,8 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
         diags.append(Diagnostic(Severity.ERROR, f"preprocessor failed: {e}", code="preprocess", file=path))
     expanded, origins, chains, pragmas = _strip_markers(out.getvalue(), path, shown, events)
     sources = {shown(p): t for p, t in sources.items()}
-    lm = LineMap(expanded, origins, sources, chains)
+    macros = frozenset(defines) | {m.group(1) for t in sources.values() for m in _DEFINE.finditer(t)}
+    lm = LineMap(expanded, origins, sources, chains, macros)
     return Preprocessed(expanded, lm, pragmas, diags, includes, _comments(lm), _header(text))
 
 

@@ -7,6 +7,7 @@ sees. `LineMap` turns an offset back into the original ``file:line:col``
 from __future__ import annotations
 
 import bisect
+import re
 from .records import dataclass
 
 
@@ -27,6 +28,8 @@ class Location:
     line: int      # 1-based, in `file`
     column: int    # 1-based
     text: str      # the whole source line, for the caret display
+    width: int = 0           # when set: the caret's width in `text` (a macro's name)
+    macro: str | None = None  # the offset lies in the expansion of this macro
 
 
 class LineMap:
@@ -40,11 +43,12 @@ class LineMap:
     """
 
     def __init__(self, text: str, origins: list[tuple[str, int]], sources: dict[str, str],
-                 chains: list[tuple] | None = None):
+                 chains: list[tuple] | None = None, macros: frozenset[str] = frozenset()):
         self.text = text
         self.origins = origins
         self.sources = sources
         self.chains = chains
+        self.macros = macros      # every macro name defined: to tell which one an expansion came from
         starts = [0]
         find = text.find
         i = find("\n")
@@ -71,7 +75,12 @@ class LineMap:
         idx = self.line_of(offset)
         column = offset - self._line_starts[idx] + 1
         file, line = self.origins[idx] if idx < len(self.origins) else self.origins[-1]
-        return Location(file, line, column, self.source_line(file, line))
+        text = self.source_line(file, line)
+        pp = self.preprocessed_line(offset)
+        if pp != text and text.strip():
+            col, width, macro = _align(text, pp, column - 1, self.macros)
+            return Location(file, line, col + 1, text, width, macro)
+        return Location(file, line, column, text)
 
     def included_from(self, offset: int) -> tuple:
         """The #include directives ((file, line), ... outermost first) that brought `offset`'s line in."""
@@ -91,3 +100,71 @@ class LineMap:
         idx = self.line_of(offset)
         end = self._line_starts[idx + 1] - 1 if idx + 1 < len(self._line_starts) else len(self.text)
         return self.text[self._line_starts[idx]:end]
+
+
+_TOKEN = re.compile(r"[A-Za-z_]\w*|\d[\w.]*|\"(?:\\.|[^\"\\])*\"|\S")
+_LINE_COMMENT = re.compile(r"//.*|/\*.*?(\*/|$)")
+_DEPTH = {"(": 1, "[": 1, "{": 1, ")": -1, "]": -1, "}": -1}
+
+
+def _align(src: str, pp: str, col: int, macros) -> tuple[int, int, str | None]:
+    """Map column `col` of the preprocessed line `pp` back onto the source line `src`.
+
+    The source line is literal tokens and macro invocations (a name, with its
+    parenthesised arguments when they follow). Literals match the expansion one
+    for one; an invocation's expansion runs up to where the next literals match
+    again, at bracket depth 0. A column inside an expansion maps to the macro's
+    name. -> (column, caret width or 0, macro name or None).
+    """
+    src_code = _LINE_COMMENT.sub(lambda m: " " * len(m.group()), src)
+    a = [(m.start(), m.group()) for m in _TOKEN.finditer(src_code)]
+    b = [(m.start(), m.group()) for m in _TOKEN.finditer(pp)]
+    j = next((k for k, (start, t) in enumerate(b) if start + len(t) > col), None)
+    if j is None:
+        return min(col, len(src)), 0, None
+    items = []                          # ("lit", start, text) | ("mac", start, name)
+    k = 0
+    while k < len(a):
+        start, tok = a[k]
+        if tok in macros:
+            items.append(("mac", start, tok))
+            if k + 1 < len(a) and a[k + 1][1] == "(":
+                depth = 0
+                for k in range(k + 1, len(a)):
+                    depth += _DEPTH.get(a[k][1], 0)
+                    if depth == 0:
+                        break
+        else:
+            items.append(("lit", start, tok))
+        k += 1
+    pi = 0
+    for n, (kind, start, tok) in enumerate(items):
+        if kind == "lit":
+            if pi >= len(b) or b[pi][1] != tok:
+                break                                   # not this line's text: leave the column alone
+            if pi == j:
+                return start + (col - b[pi][0]), 0, None
+            pi += 1
+            continue
+        run = []                                        # the literals up to the next invocation
+        for kind2, _s, t2 in items[n + 1:]:
+            if kind2 != "lit":
+                break
+            run.append(t2)
+        end = len(b) if n + 1 == len(items) else None
+        depth = 0
+        q = pi
+        while end is None and q <= len(b):
+            if run and depth == 0 and [t for _s, t in b[q:q + len(run)]] == run:
+                end = q
+            elif not run and depth == 0 and q > pi:
+                end = q                                 # adjacent invocations: the first takes one token
+            elif q < len(b):
+                depth += _DEPTH.get(b[q][1], 0)
+            q += 1
+        if end is None:
+            break
+        if pi <= j < end:
+            return start, len(tok), tok
+        pi = end
+    return min(col, len(src)), 0, None

@@ -88,6 +88,19 @@ def test_error_inside_macro_expansion_points_at_use():
     assert first.startswith("m.cg:4:") and "undeclared identifier 'nothere'" in first
 
 
+def test_caret_after_an_expansion_keeps_the_source_column():
+    # the expansion is longer than the name: later tokens still point where the user wrote them
+    src = "#define LONG (1.0 + 2.0 + 3.0)\nfloat4 main() : COLOR\n{\n  float a = LONG + oops;\n  return a;\n}\n"
+    out = lines_of(translate(src, path="m.cg"))
+    assert out[0] == "m.cg:4:20: error: undeclared identifier 'oops'" and out[2] == "      | " + " " * 19 + "^~~~"
+
+
+def test_line_and_file_macros_expand_without_any_directive():
+    src = "float4 main() : COLOR\n{\n  float l = __LINE__;\n  return l;\n}\n"
+    r = translate(src, path="m.cg")
+    assert r.ok and "float l = 3.0;" in r.glsl
+
+
 def test_caret_width_is_the_token():
     r = translate("float4 main(float3 n : TEXCOORD0) : COLOR { return n.xyzw; }")
     caret = lines_of(r)[2]

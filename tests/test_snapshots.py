@@ -19,6 +19,7 @@ import pytest
 
 from cg2glsl.compiler import Source
 from cg2glsl.diagnostics import render
+from cg2glsl.preprocess import read_text
 from cg2glsl.tools import glslang
 
 from conftest import needs_glslang
@@ -47,7 +48,7 @@ def cases():
 @needs_glslang
 @pytest.mark.parametrize("cg,entry,stage,target,defines,refused,options", list(cases()))
 def test_snapshot(cg, entry, stage, target, defines, refused, options, update_snapshots):
-    src = Source(cg.read_text(), str(cg.relative_to(HERE.parent)), defines=defines)
+    src = Source(read_text(cg.read_bytes()), str(cg.relative_to(HERE.parent)), defines=defines)
     r = src.translate(entry, stage=stage, target=target, options=options)
     messages = "\n".join(render(d, r.line_map) for d in r.diagnostics)
     if refused is not None:

@@ -47,6 +47,7 @@ _ROWS = [
     Feature("switch", 130, 300, "the switch statement"),
     Feature("double", 400, None, "double precision"),
     Feature("scalar_swizzle", 420, None, "swizzles of scalars"),
+    Feature("utf8_comments", 420, 300, "UTF-8 characters in comments"),   # else an ASCII spelling
     Feature("uniform_buffers", 140, 300, "uniform blocks",
             (("desktop", 110, "#extension GL_ARB_uniform_buffer_object : require"),)),
     Feature("layout_binding", 420, 310, "layout(binding) on uniforms and blocks"),

@@ -15,6 +15,7 @@ from ..diagnostics import Sink
 from ..records import dataclass, field
 from ..sema.check import Program
 from ..source import Span
+from ..tables.charset import ascii_text, utf8_text
 from .features import needs
 from .names import Namer
 from .targets import Target
@@ -113,7 +114,7 @@ class Printer:
                 break
             if len(c) > 2 and c[2] and not self.comment_done[i] and "\n" not in c[1]:
                 self.comment_done[i] = True
-                return "  " + comment_lines(c[1])[0]
+                return "  " + comment_lines(c[1], self.target.has("utf8_comments"))[0]
         return ""
 
     @contextmanager
@@ -164,7 +165,7 @@ class Printer:
                 continue              # it trails the code about to be written on this line
             if pos > lo and not self.comment_done[i]:
                 self.comment_done[i] = True
-                for line in comment_lines(text):
+                for line in comment_lines(text, self.target.has("utf8_comments")):
                     self.emit(line)
 
 
@@ -174,9 +175,10 @@ class Printer:
 _LOADER_DIRECTIVE = re.compile(r"#\s*(include|version|extension)\b")
 
 
-def comment_lines(text: str) -> list[str]:
-    # GLSL's character set is ASCII (before 4.20 even in comments): keep the text, not the bytes
-    text = "".join(c if (32 <= ord(c) < 127 or c in "\n\t") else "?" for c in text.replace("\r\n", "\n"))
+def comment_lines(text: str, utf8: bool = False) -> list[str]:
+    # GLSL's character set is ASCII before 4.20 (ES 3.00), even in comments: there, spell the text in ASCII
+    text = text.replace("\r\n", "\n")
+    text = utf8_text(text) if utf8 else ascii_text(text)
     text = _LOADER_DIRECTIVE.sub(r"(\1)", text)
     if text.startswith("//"):
         # a `\` ending a // comment would continue it onto the next GLSL line: keep it from the end

@@ -224,7 +224,7 @@ class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
         self.emit("")
         if self.header_comments:
             for text in self.header_comments:
-                for line in comment_lines(text):
+                for line in comment_lines(text, self.target.has("utf8_comments")):
                     self.emit(line)
             self.emit("")
         header = self.lines

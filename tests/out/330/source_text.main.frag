@@ -1,0 +1,26 @@
+#version 330 core
+
+// Translated from Cg by cg2glsl: fragment program 'main'
+
+/*
+ * Soft glow (c) 2014 Rene Muller -- "free" to use.
+ * Tab and suss: 1 1/2 x gain <= 2 deg
+ */
+
+uniform sampler2D tex;
+
+in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 0) out vec4 cg_FragColor;  // COLOR
+
+// Zurich blend (alpha = 0.5)
+vec4 main_(vec2 uv)
+{
+    vec4 c = texture(tex, uv);  // naive sample -> colour
+    return c * 0.5;  // 1/2
+}
+
+void main()
+{
+    vec4 cg_result = main_(cg_TexCoord0.xy);
+    cg_FragColor = cg_result;
+}

@@ -144,7 +144,7 @@ class Source:
         try:
             target = naming.target if naming is not None and r.target == naming.target.name else tg.get(r.target)
             out = Writer(prog, target, sink, self.pre.comments, self.pre.header_comments,
-                         self.pre.line_map, naming=naming).write()
+                         self.pre.line_map, naming=naming, parameters=self.pre.parameters).write()
         except (Unsupported, TooManyErrors):
             out = None
         except RecursionError:

@@ -45,6 +45,48 @@ def parse_defines(values) -> dict[str, str]:
 
 
 @dataclass
+class Parameter:
+    """`#pragma parameter NAME "label" default min max [step]`: a tunable constant RetroArch shows in its menu.
+    The numbers keep their spelling (`text`) for the output's own #pragma line."""
+    name: str
+    label: str
+    default: float
+    min: float
+    max: float
+    step: float | None
+    text: str                 # the normalised pragma text: parameter NAME "label" 0.5 0.0 1.0 0.05
+
+    def as_json(self) -> dict:
+        return {"name": self.name, "label": self.label, "default": self.default, "min": self.min,
+                "max": self.max, "step": self.step}
+
+
+_PARAMETER = re.compile(r'^parameter\s+([A-Za-z_]\w*)\s+"([^"]*)"\s*(.*)$')
+_NUMBER = re.compile(r"^[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?[fF]?$")
+
+
+def parameters(pragmas, diags: list[Diagnostic]) -> list[Parameter]:
+    """The `#pragma parameter` lines among `pragmas`; a name's first line wins, as in RetroArch."""
+    out: dict[str, Parameter] = {}
+    for file, line, text in pragmas:
+        if not re.match(r"parameter\b", text):
+            continue
+        m = _PARAMETER.match(text)
+        nums = re.sub(r"//.*|/\*.*?\*/", " ", m.group(3)).split() if m else []
+        if not m or len(nums) not in (3, 4) or not all(_NUMBER.match(n) for n in nums):
+            diags.append(Diagnostic(Severity.WARNING, "malformed #pragma parameter (expected NAME \"label\" "
+                                    "default min max [step]); ignored", code="pragma", file=file, line=line))
+            continue
+        name, label = m.group(1), m.group(2)
+        if name in out:
+            continue
+        vals = [float(n.rstrip("fF")) for n in nums]
+        out[name] = Parameter(name, label, vals[0], vals[1], vals[2], vals[3] if len(vals) > 3 else None,
+                              f'parameter {name} "{label}" ' + " ".join(nums))
+    return list(out.values())
+
+
+@dataclass
 class Preprocessed:
     text: str
     line_map: LineMap
@@ -57,6 +99,8 @@ class Preprocessed:
     # The file's opening comment block (a licence, a description), when a blank line
     # separates it from what follows: it heads the GLSL output rather than the first function.
     header_comments: list[str] = field(default_factory=list)
+    # RetroArch's `#pragma parameter NAME "label" default min max [step]` lines, in order
+    parameters: list["Parameter"] = field(default_factory=list)
 
     @property
     def ok(self) -> bool:
@@ -239,7 +283,8 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
     sources = {shown(p): t for p, t in sources.items()}
     macros = frozenset(defines) | {m.group(1) for t in sources.values() for m in _DEFINE.finditer(t)}
     lm = LineMap(expanded, origins, sources, chains, macros)
-    return Preprocessed(expanded, lm, pragmas, diags, includes, _comments(lm), _header(text))
+    params = parameters(pragmas, diags)
+    return Preprocessed(expanded, lm, pragmas, diags, includes, _comments(lm), _header(text), params)
 
 
 def _normalize(text: str) -> str:
@@ -338,15 +383,14 @@ def _comments(lm: LineMap) -> list[tuple[int, str, bool]]:
             tok = m.group()
             if tok.startswith('"'):
                 continue
+            if lines[line - 1].lstrip().startswith("#"):
+                continue        # a directive's comment goes with it (a #pragma kept in the output included)
             idx = where.get((file, line))
             line_start = text.rfind("\n", 0, m.start()) + 1
             # a comment after code on its line stays at the end of that line in the output
             trailing = idx is not None and text[line_start:m.start()].strip() != ""
             if idx is None:
-                # a comment-only line the preprocessor dropped: it belongs to the
-                # next line that survived (not to a directive, which takes its comment along)
-                if lines[line - 1].lstrip().startswith("#"):
-                    continue
+                # a comment-only line the preprocessor dropped: it belongs to the next line that survived
                 k = bisect.bisect_right(mapped, line)
                 if k == len(mapped):
                     continue

@@ -63,8 +63,9 @@ def fmt_float(v: float) -> str:
 
 class Printer:
     def __init__(self, prog: Program, target: Target, sink: Sink, comments: list | None = None,
-                 header_comments: list | None = None, line_map=None, naming=None):
+                 header_comments: list | None = None, line_map=None, naming=None, parameters=()):
         self.prog = prog
+        self.parameters = list(parameters)   # #pragma parameter lines (preprocess.Parameter), kept in the output
         self.naming = naming          # an interface naming profile for a host (glsl/retroarch.py), or None
         self.target = target
         self.sink = sink

@@ -20,6 +20,7 @@ from .helpers import glsl_vec, helper_source
 from .interface import Interface
 from .stages import StageInterface
 from .names import Namer
+from ..tables.charset import ascii_text
 from .printer import SAMPLER_FEATURES, Output, Printer, Unsupported, comment_lines
 from .statements import StatementWriter
 from .targets import PRECISION
@@ -227,6 +228,11 @@ class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
                 for line in comment_lines(text, self.target.has("utf8_comments")):
                     self.emit(line)
             self.emit("")
+        if self.parameters:
+            # RetroArch reads these from the GLSL too; GLSL compilers ignore a #pragma they do not know
+            for p in self.parameters:
+                self.emit(f"#pragma {ascii_text(p.text)}")
+            self.emit("")
         header = self.lines
 
         sections = [header, struct_lines, interface_lines, global_lines, helper_lines, function_lines, main_lines]
@@ -243,7 +249,9 @@ class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
         spans = [s for _, s in all_lines]
         if self.sink.has_errors:
             raise Unsupported()       # every one is reported; nothing is written
-        return Output(text, spans, iface.reflection(), dict(self.namer.renamed))
+        reflection = iface.reflection()
+        reflection["parameters"] = [p.as_json() for p in self.parameters]
+        return Output(text, spans, reflection, dict(self.namer.renamed))
 
     def write_struct(self, st: StructType):
         sd = next((i.struct for i in self.prog.module.items

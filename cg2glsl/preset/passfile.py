@@ -127,6 +127,8 @@ def split_stage(text: str, header_lines: int) -> tuple[list[str], list[str], lis
     body = lines[i + 1:]
     if header_lines and body and not body[0].strip():
         body = body[1 + header_lines:]
+    # the writer keeps the #pragma parameter lines; the pass file prints them once, on top
+    body = [ln for ln in body if not ln.startswith("#pragma parameter ")]
     while body and not body[0].strip():
         body.pop(0)
     return head, body, exts

@@ -170,7 +170,7 @@ def test_reflect_shape(run, tmp_path):
             "--no-validate")
     assert r.exit_code == 0, r.stderr
     data = json.loads(j.read_text())
-    assert list(data) == ["stage", "entry", "target", "inputs", "outputs", "uniforms"]
+    assert list(data) == ["stage", "entry", "target", "inputs", "outputs", "uniforms", "parameters"]
     assert (data["stage"], data["entry"], data["target"]) == ("fragment", "main", "330")
     for item in data["inputs"] + data["outputs"]:
         assert set(item) == {"name", "semantic", "type", "glsl", "location", "glsl_type", "interpolation"}
@@ -183,6 +183,21 @@ def test_reflect_shape(run, tmp_path):
     assert [i["semantic"] for i in data["inputs"]] == ["TEXCOORD0"]
     assert [o["semantic"] for o in data["outputs"]] == ["COLOR"] or \
         [o["semantic"] for o in data["outputs"]] == ["COLOR0"]
+
+
+def test_reflect_parameters(run, tmp_path):
+    j = tmp_path / "p.json"
+    src = ('#pragma parameter GLOW "Glow (0 = off)" 0.5 0.0 2.0 0.1\n#pragma parameter K "K" 1 0 4\n'
+           '#pragma parameter GLOW "a second line for GLOW is ignored" 9 9 9 9\n#pragma parameter BAD "no numbers"\n'
+           + FRAG)
+    r = run("translate", write(tmp_path / "p.cg", src), "-o", tmp_path / "p.frag", "--reflect", j, "--no-validate")
+    assert r.exit_code == 0, r.stderr
+    assert json.loads(j.read_text())["parameters"] == [
+        {"name": "GLOW", "label": "Glow (0 = off)", "default": 0.5, "min": 0.0, "max": 2.0, "step": 0.1},
+        {"name": "K", "label": "K", "default": 1.0, "min": 0.0, "max": 4.0, "step": None}]
+    out = (tmp_path / "p.frag").read_text()
+    assert '#pragma parameter GLOW "Glow (0 = off)" 0.5 0.0 2.0 0.1\n#pragma parameter K "K" 1 0 4\n' in out
+    assert "p.cg:4: warning: malformed #pragma parameter" in r.stderr
 
 
 def test_reflect_vertex_locations(run, tmp_path):

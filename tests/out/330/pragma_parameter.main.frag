@@ -1,0 +1,28 @@
+#version 330 core
+
+// Translated from Cg by cg2glsl: fragment program 'main'
+
+// RetroArch's tunable parameters: each `#pragma parameter` line is kept in the GLSL (RetroArch's
+// menu reads it there too) and listed in --reflect under "parameters".
+
+#pragma parameter SCANLINE_WEIGHT "Scanline weight" 0.35 0.0 1.0 0.05
+#pragma parameter MASK_TYPE "Mask type (0 = none)" 1.0 0.0 2.0 1.0
+#pragma parameter GAMMA "Gamma" 2.2 1.0 3.0
+
+uniform sampler2D decal;
+
+in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 0) out vec4 cg_FragColor;  // COLOR
+
+vec4 main_(vec2 uv)
+{
+    vec3 c = pow(texture(decal, uv).rgb, vec3(2.2));
+    float scan = 1.0 - 0.35 * step(0.5, fract(uv.y * 240.0));
+    return vec4(c * scan * (1.0 > 0.5 ? 0.9 : 1.0), 1.0);
+}
+
+void main()
+{
+    vec4 cg_result = main_(cg_TexCoord0.xy);
+    cg_FragColor = cg_result;
+}

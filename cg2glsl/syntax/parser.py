@@ -473,7 +473,11 @@ def _parse_tokens(parser: Parser, tokens: list[Token], text: str, sink: Sink) ->
             expected = e.expected
             prev = tokens[live[k - 1]] if not at_end and k > 0 else (tokens[live[-1]] if live and at_end else None)
             errors += 1
-            _report(sink, tok, prev, expected, text, at_end)
+            unknown = None if at_end else _unknown_type([tokens[i] for i in live], k, expected)
+            if unknown is not None:
+                sink.error(_span(unknown), _unknown_type_message(unknown, tokens), code="syntax")
+            else:
+                _report(sink, tok, prev, expected, text, at_end)
             if at_end:
                 opened = _unclosed_braces([tokens[i] for i in live], text)
                 if opened:
@@ -486,6 +490,42 @@ def _parse_tokens(parser: Parser, tokens: list[Token], text: str, sink: Sink) ->
         start, end = _statement_around(tokens, dropped, failed_at)
         for j in range(start, end + 1):
             dropped[j] = True
+
+
+_DECL_START = {"_SEMI", "LBRACE", "RBRACE", "QUALIFIER"}
+
+
+def _unknown_type(toks: list[Token], k: int, expected) -> Token | None:
+    """The name in `Name name ...` where a declaration starts and Name is no type, else None.
+
+    Either the parser wanted a type and got a name followed by another name
+    (`vec5 thing;`, a parameter `mytype q`), or it read Name as an expression
+    at the start of a statement and then met the declared name (`colour3 t = ...`).
+    """
+    tok = toks[k]
+    if tok.type != "IDENT":
+        return None
+    nxt = toks[k + 1] if k + 1 < len(toks) else None
+    if "TYPE_NAME" in expected and "IDENT" not in expected and nxt is not None and nxt.type == "IDENT":
+        return tok
+    prev = toks[k - 1] if k > 0 else None
+    if prev is None or prev.type != "IDENT":
+        return None
+    before = toks[k - 2] if k > 1 else None
+    if before is None or before.type in _DECL_START:
+        return prev
+    if before.type == "_LPAREN" and k > 2 and toks[k - 3].type == "FOR":
+        return prev                                       # for (Name i = 0; ...)
+    return None
+
+
+def _unknown_type_message(tok: Token, tokens: list[Token]) -> str:
+    import difflib
+    from .lexer import BUILTIN_TYPES
+    known = BUILTIN_TYPES | {str(t) for t in tokens if t.type == "TYPE_NAME"}
+    close = [k for k in sorted(known) if k.lower() == str(tok).lower()][:1]
+    close = close or difflib.get_close_matches(str(tok), sorted(known), n=1, cutoff=0.75)
+    return f"unknown type '{tok}'" + (f" (did you mean '{close[0]}'?)" if close else "")
 
 
 def _report(sink, tok, prev, expected, text, at_end):
@@ -515,9 +555,14 @@ def _statement_around(tokens, dropped, i):
     # end: the ';' that closes it at the same depth, a '}' that closes a block it
     # opened, or just before a '}' that closes the enclosing block
     depth = 0
+    parens = 0
+    # a `for (...;...;...)` header's semicolons do not end the statement
+    in_for = start_k < len(live) and tokens[live[start_k]].type == "FOR"
     end_k = None
     for k in range(start_k, len(live)):
         t = tokens[live[k]].type
+        if in_for and t in ("_LPAREN", "_RPAREN"):
+            parens += 1 if t == "_LPAREN" else -1
         if t == "LBRACE":
             depth += 1
         elif t == "RBRACE":
@@ -528,7 +573,7 @@ def _statement_around(tokens, dropped, i):
             if depth < 0:
                 end_k = k - 1
                 break
-        elif t == "_SEMI" and depth == 0:
+        elif t == "_SEMI" and depth == 0 and parens <= 0:
             end_k = k
             break
     if end_k is None:

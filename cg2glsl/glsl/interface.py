@@ -254,7 +254,10 @@ class Interface:
             self.check_es2_limits()
         for u in self.uniforms:
             with w.recovering():
-                self.write_uniform(u)
+                if u.type in w.block_types and tg.has("uniform_buffers"):
+                    self.write_block(u)
+                else:
+                    self.write_uniform(u)
         if self.uniforms:
             w.emit("")
         declared = set()
@@ -441,6 +444,24 @@ class Interface:
             return f"{v}.{'xyzw'[:want]}" if want > 1 else f"{v}.x"
         pad = ["0.0", "0.0", "0.0", "1.0"][have:want]
         return f"{s.glsl_type}({v}, {', '.join(pad)})"
+
+    def write_block(self, u):
+        """A Cg 3.x uniform buffer: a std140 block named as in Cg, its members in order."""
+        w = self.w
+        st = u.type
+        sem = getattr(u.decl, "semantic", None)
+        layout = "std140"
+        if w.lines and w.lines[-1][0] != "":
+            w.emit("")
+        if sem is not None and sem.argument is not None and w.target.has("layout_binding"):
+            layout += f", binding = {sem.argument}"          # BUFFER[n]
+        w.emit(f"layout({layout}) uniform {w.struct_names[st]}", u.span)
+        w.emit("{")
+        w.indent += 1
+        for f in st.fields:
+            w.emit(f"{w.decl(f.type, w.field_names[(st, f.name)])};")
+        w.indent -= 1
+        w.emit(f"}} {u.glsl};")
 
     # ---- reflection (the --reflect JSON)
     def reflection(self) -> dict:

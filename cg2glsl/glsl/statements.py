@@ -110,7 +110,7 @@ class StatementWriter:
         t = sym.type
         const = "const " if sym.is_const and d.init is not None and self.is_constant(d.init) and \
             (self.target.array_constructors or not isinstance(t, Array)) else ""
-        if "precise" in d.qualifiers and self.target.version >= (320 if self.target.es else 400):
+        if "precise" in d.qualifiers and self.target.has("precise"):
             const = "precise " + const      # GLSL 4.00 / ES 3.20: no reassociation, no fused ops
         if d.init is None:
             self.emit(f"{self.decl(t, name, sym)};", d.span)

@@ -143,15 +143,19 @@ class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
     # ---- top level
     def write(self) -> Output:
         prog = self.prog
+        self.block_types = {i.struct.symbol for i in prog.module.items
+                            if isinstance(i, ast.GlobalDecl) and i.struct is not None and i.struct.block}
         iface = Interface(self) if prog.stage in ("vertex", "fragment") else StageInterface(self)
         self.iface = iface
         iface.plan()
         self.assign_names(iface.reserved_names())
         iface.name_uniforms()
 
-        # structs
+        # structs (a uniform buffer's type is its block, written with the uniforms)
         self.lines = []
         for st in prog.structs:
+            if st in self.block_types and self.target.has("uniform_buffers"):
+                continue
             with self.recovering():
                 self.write_struct(st)
         struct_lines = self.lines

@@ -255,6 +255,7 @@ class StructDef:
     span: Span
     symbol: Any = None
     end: int = 0                 # offset just past the closing brace
+    block: bool = False          # a Cg 3.x named uniform buffer's type (`uniform B { ... } b;`)
 
 
 @dataclass(slots=True)

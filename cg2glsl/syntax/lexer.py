@@ -29,7 +29,7 @@ KEYWORDS = {
 }
 QUALIFIERS = {"const", "static", "uniform", "extern", "in", "out", "inout", "varying",
               "inline", "volatile", "shared", "packed", "noinline",
-              "precise",
+              "precise",            # Cg 3.x: no reassociation (GLSL 4.00 `precise`)
               # profile modifiers before an entry: geometry primitives (gp4gp) and
               # tessellation domain, spacing and winding (gp5tcp / gp5tep); PATCH_n below
               "POINT", "LINE", "LINE_ADJ", "TRIANGLE", "TRIANGLE_ADJ",

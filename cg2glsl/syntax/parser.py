@@ -18,6 +18,7 @@ from ..source import Span
 from . import ast
 from .lalr import ParseError, Parser, load_tables
 from .lexer import LexError, Token, tokenize
+from .tokens import EFFECT_BLOCKS, EFFECT_TEXTURE_TYPES, drop_effect_state, merge_precise, merge_unsigned
 
 
 def _span(tok: Token) -> Span:
@@ -170,6 +171,36 @@ class _Build:
     def local_struct(self, c):
         tref = c[0]
         return ast.DeclStmt(tref.span, [], tref.struct)
+
+    def uniform_block(self, c):
+        """`uniform B { fields } b : BUFFER[n];` -> a struct B (marked as a block) and a uniform b of it."""
+        quals, (name, open_, *rest) = _split_quals(c)
+        inst = rest[-1]
+        close = rest[-2]
+        fields = [f for group in rest[:-2] for f in group]
+        sd = ast.StructDef(str(name), fields, _span(name), block=True)
+        sd.end = close.end_pos
+        tref = ast.TypeRef(str(name), _span(name), struct=sd)
+        if "uniform" not in quals:
+            raise _BlockError(_span(name), f"'{name} {{ ... }}' declares a buffer: it needs 'uniform'")
+        if isinstance(inst, _Anonymous):
+            raise _BlockError(_span(name), f"uniform buffer '{name}' needs an instance name "
+                              f"(`uniform {name} {{ ... }} {str(name).lower()}_buffer : BUFFER;`); anonymous "
+                              "buffers are not supported")
+        inst_name, dims, sem = inst
+        if dims:
+            raise _BlockError(_span(inst_name), f"arrays of uniform buffers ('{inst_name}') are not supported")
+        d = ast.VarDecl(span=_join(name, inst_name), qualifiers=quals, type=tref, name=str(inst_name),
+                        name_span=_span(inst_name), dims=[], semantic=sem)
+        return ast.GlobalDecl([d], _join(name, close), sd)
+
+    def block_instance(self, c):
+        dims = [d.expr for d in c[1:] if isinstance(d, _Dim)]
+        sem = next((d for d in c[1:] if isinstance(d, ast.Semantic)), None)
+        return (c[0], dims, sem)
+
+    def anonymous_block(self, c):
+        return _Anonymous()
 
     def typedef(self, c):
         kw = c[0]
@@ -365,6 +396,18 @@ class _VoidParam:
     __slots__ = ()
 
 
+class _Anonymous:
+    __slots__ = ()
+
+
+class _BlockError(Exception):
+    """A uniform buffer form we do not translate; reported at `span`."""
+
+    def __init__(self, span, message):
+        super().__init__(message)
+        self.span = span
+
+
 _PARSER: Parser | None = None
 
 
@@ -424,7 +467,7 @@ def parse(text: str, sink: Sink) -> ast.Module | None:
             module = parser.parse(tokenize(text, comments=comments), Token("$END", "", 0, None, None, None, None, 0))
             module.comments = comments
             return module
-        except (LexError, ParseError):
+        except (LexError, ParseError, _BlockError):
             pass
     # Lex up front: lexical errors get their own message, and the parser then
     # only sees well-formed tokens (interactive recovery needs that).
@@ -434,7 +477,7 @@ def parse(text: str, sink: Sink) -> ast.Module | None:
     except LexError as e:
         sink.error(Span(e.pos, e.pos + e.length), str(e), code="syntax")
         return None
-    tokens = _merge_unsigned(drop_effect_state(tokens))
+    tokens = merge_precise(merge_unsigned(drop_effect_state(tokens)))
     for t in tokens:
         if t.type == "IDENT" and t == "interface":
             sink.error(_span(t), "Cg interfaces are not supported (they have no GLSL equivalent; "
@@ -464,6 +507,9 @@ def _parse_tokens(parser: Parser, tokens: list[Token], text: str, sink: Sink) ->
         try:
             result = parser.parse([tokens[i] for i in live], Token("$END", "", 0, None, None, None, None, 0))
             return None if errors else result
+        except _BlockError as e:
+            sink.error(e.span, str(e), code="unsupported")
+            return None
         except ParseError as e:
             tok = e.token
             k = e.index
@@ -614,83 +660,7 @@ def _unclosed_braces(toks: list[Token], text: str) -> list[Token]:
     return sorted(stack + lost, key=lambda t: t.start_pos)
 
 
-# CgFX effect files (.cgfx) wrap ordinary Cg functions in render state: techniques and
-# passes (`VertexProgram = compile vp40 main_v(...)`), `sampler_state { ... }` initializers
-# and `texture` declarations. None of it is GLSL's business, so the tokens are set aside
-# before parsing and the programs inside translate like any other.
-EFFECT_BLOCKS = {"technique", "technique10", "technique11"}
-EFFECT_TEXTURE_TYPES = {"texture", "texture1D", "texture2D", "texture3D", "textureCUBE", "textureRECT",
-                        # shader arrays: `vertexshader Torus[6] = { compile vp40 f(...), ... };`
-                        "vertexshader", "pixelshader", "geometryshader", "fragmentshader",
-                        "VertexShader", "PixelShader", "GeometryShader"}
-
-
-# Words that make parse() rewrite or check the token list (drop_effect_state, _merge_unsigned,
-# the interface check): a text without any of them is parsed straight from the lexer.
+# Words that make parse() rewrite or check the token list (drop_effect_state, merge_unsigned,
+# merge_precise, the interface check): a text without any of them is parsed straight from the lexer.
 _STREAMABLE = re.compile(r"\b(?:%s)\b" % "|".join(sorted(
-    EFFECT_BLOCKS | EFFECT_TEXTURE_TYPES | {"sampler_state", "unsigned", "interface"})))
-
-
-def drop_effect_state(tokens: list[Token]) -> list[Token]:
-    if not any(t.type == "IDENT" and (t in EFFECT_BLOCKS or t == "sampler_state" or t in EFFECT_TEXTURE_TYPES)
-               for t in tokens):
-        return tokens
-    out: list[Token] = []
-    depth = 0
-    i = 0
-    n = len(tokens)
-    while i < n:
-        t = tokens[i]
-        at_top = depth == 0
-        if at_top and t.type == "IDENT" and t in EFFECT_BLOCKS:
-            i = _after_block(tokens, i)                 # technique NAME <...> { pass ... }
-            continue
-        if at_top and t.type == "IDENT" and t in EFFECT_TEXTURE_TYPES and i + 1 < n and tokens[i + 1].type == "IDENT":
-            inner = 0                                    # texture decalTex <...> = ...;
-            while i < n and not (tokens[i].type == "_SEMI" and inner == 0):
-                inner += {"LBRACE": 1, "RBRACE": -1}.get(tokens[i].type, 0)
-                i += 1
-            i += 1
-            continue
-        if t.type == "EQUALS" and i + 1 < n and tokens[i + 1].type == "IDENT" and tokens[i + 1] == "sampler_state":
-            i = _after_block(tokens, i + 1)              # sampler2D s = sampler_state { ... };
-            continue
-        if t.type == "LBRACE":
-            depth += 1
-        elif t.type == "RBRACE":
-            depth -= 1
-        out.append(t)
-        i += 1
-    return out
-
-
-def _after_block(tokens: list[Token], i: int) -> int:
-    """Index just past the brace block that starts at or after tokens[i]."""
-    n = len(tokens)
-    while i < n and tokens[i].type != "LBRACE":
-        if tokens[i].type == "_SEMI":
-            return i + 1
-        i += 1
-    depth = 0
-    while i < n:
-        if tokens[i].type == "LBRACE":
-            depth += 1
-        elif tokens[i].type == "RBRACE":
-            depth -= 1
-            if depth == 0:
-                return i + 1
-        i += 1
-    return n
-
-
-def _merge_unsigned(tokens: list[Token]) -> list[Token]:
-    """`unsigned int4` is one type: uint4."""
-    out: list[Token] = []
-    for t in tokens:
-        prev = out[-1] if out else None
-        if prev is not None and prev.type == "TYPE_NAME" and prev == "unsigned" and t.type == "TYPE_NAME" \
-                and str(t).startswith("int"):
-            out[-1] = Token("TYPE_NAME", "u" + str(t), prev.start_pos, None, None, None, None, t.end_pos)
-            continue
-        out.append(t)
-    return out
+    EFFECT_BLOCKS | EFFECT_TEXTURE_TYPES | {"sampler_state", "unsigned", "interface", "precise"})))

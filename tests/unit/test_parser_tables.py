@@ -10,6 +10,7 @@ import pytest
 
 from cg2glsl.preprocess import preprocess
 from cg2glsl.syntax import cg_tables, gen_tables, lalr, parser
+from cg2glsl.syntax import tokens as passes
 from cg2glsl.syntax.lexer import LexError, Token, tokenize
 
 TESTS = Path(__file__).resolve().parent.parent
@@ -60,7 +61,7 @@ def _ours(tokens):
 def test_same_tree_as_lark(path, lark_parser):
     text = preprocess(path.read_text(encoding="utf-8", errors="replace"), path.name).text
     try:
-        tokens = parser._merge_unsigned(parser.drop_effect_state(list(tokenize(text))))
+        tokens = passes.merge_precise(passes.merge_unsigned(passes.drop_effect_state(list(tokenize(text)))))
     except LexError:
         pytest.skip("lexical error: the parser never runs")
     assert repr(_ours(tokens)) == repr(_lark_parse(lark_parser, tokens))

@@ -1,0 +1,22 @@
+#version 110
+
+// Translated from Cg by cg2glsl: fragment program 'main'
+
+// The Cg 3.x `precise` qualifier (also spelled `[precise]`): GLSL `precise` on 4.50, dropped where
+// the target has no such qualifier (before GLSL 4.00, OpenGL ES 3.00).
+
+varying vec4 cg_TexCoord0;  // TEXCOORD0
+varying vec4 cg_TexCoord1;  // TEXCOORD1
+
+vec4 main_(vec4 a, vec4 b)
+{
+    vec3 w = a.xyz * b.w + b.xyz * a.w;
+    float len = dot(w, w);
+    return vec4(w / len, 1.0);
+}
+
+void main()
+{
+    vec4 cg_result = main_(cg_TexCoord0, cg_TexCoord1);
+    gl_FragColor = cg_result;
+}

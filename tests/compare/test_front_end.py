@@ -1,0 +1,92 @@
+"""The front end's leniencies, against cgc: what cgc accepts, cg2glsl accepts, and they mean the same.
+
+Source text (BOM, CRLF, Latin-1, __LINE__), RetroArch's #pragma parameter lines, annotations on
+parameters and Cg 3.x's `precise` render the same through both compilers (cg2glsl.compare);
+a Cg 3.x uniform buffer becomes a block of the same name and members in both; what cgc refuses
+(an unknown type name, an undeclared name inside a macro) cg2glsl refuses too.
+Include resolution is compared with cgc in tests/unit/test_includes.py.
+"""
+from __future__ import annotations
+
+import re
+import shutil
+
+import pytest
+
+from cg2glsl.compiler import Source
+from cg2glsl.preprocess import read_text
+
+needs_cgc = pytest.mark.skipif(shutil.which("cgc") is None, reason="cgc (nvidia-cg-toolkit) is not installed")
+
+_LINE_PROG = """float4 main(float2 uv : TEXCOORD0) : COLOR
+{
+  float l = __LINE__;
+  return float4(uv * (l / 8.0), 0.25, 1);
+}
+"""
+
+# name -> source bytes (fragment programs, entry main)
+RENDERED = {
+    "bom_crlf": b"\xef\xbb\xbf" + "// caf\u00e9 \u00a9\nfloat4 main(float2 uv : TEXCOORD0) : COLOR\n{\n"
+    "  return float4(uv, 0.5, 1); // \u00bd\n}\n".replace("\n", "\r\n").encode("utf-8"),
+    "latin1_comment": "// Fran\u00e7ois \u00a9 2011\nfloat4 main(float2 uv : TEXCOORD0) : COLOR\n{\n"
+    "  return float4(uv.yx, 0.25, 1); // \u00e9\n}\n".encode("latin-1"),
+    "line_macro": _LINE_PROG.encode(),
+    "pragma_parameter": b'#pragma parameter GAIN "Gain" 0.5 0.0 1.0 0.05\n#ifndef PARAMETER_UNIFORM\n'
+    b"#define GAIN 0.5\n#endif\nfloat4 main(float2 uv : TEXCOORD0) : COLOR\n{\n  return float4(uv * GAIN, 0, 1);\n}\n",
+    "parameter_annotation": b"float4 main(float2 uv : TEXCOORD0,\n"
+    b'            uniform float4 tint < string UIName = "Tint"; float UIMin = 0.0; >) : COLOR\n'
+    b"{\n  return float4(uv, 0, 1) * tint;\n}\n",
+    "precise": b"float4 main(float4 a : TEXCOORD0, float4 b : TEXCOORD1) : COLOR\n{\n"
+    b"  precise float3 w = a.xyz * b.w + b.xyz * a.w;\n  [precise] float k = dot(w, w) + 1;\n"
+    b"  return float4(w / k, 1);\n}\n",
+}
+
+
+@needs_cgc
+@pytest.mark.render
+@pytest.mark.parametrize("name", sorted(RENDERED))
+def test_renders_like_cgc(name):
+    from cg2glsl.compare.diff import compare_source
+    c = compare_source(read_text(RENDERED[name]), f"<front>/{name}.cg", "main")
+    assert c.agrees, f"{c.status}: {c.reason}\n--- cg2glsl:\n{c.ours_glsl}\n--- cgc:\n{c.cgc_glsl}"
+
+
+UBO = """struct Light { float4 position; float3 color; };
+uniform LightBuffer { Light lights[2]; float3 ambient; } lighting : BUFFER[1];
+float4 main(float3 n : TEXCOORD0) : COLOR
+{
+  float3 c = lighting.ambient;
+  for (int i = 0; i < 2; i++) c += lighting.lights[i].color * max(dot(n, lighting.lights[i].position.xyz), 0);
+  return float4(c, 1);
+}
+"""
+
+
+@needs_cgc
+def test_uniform_buffer_is_the_same_block_as_cgcs():
+    from cg2glsl.compare.cgc import run_cgc_text
+    c = run_cgc_text(UBO, "main", "fragment")
+    assert c.ok, c.messages
+    theirs = re.search(r"uniform (\w+) \{(.*?)\} (\w+);", c.glsl, re.S)
+    r = Source(UBO, "ubo.cg").translate("main", target="330")
+    assert r.ok, [d.message for d in r.diagnostics]
+    ours = re.search(r"layout\(std140\) uniform (\w+)\n\{(.*?)\} (\w+);", r.glsl, re.S)
+    members = lambda body: [m.lstrip("_") for m in re.findall(r"(\w+)(?:\[\d+\])?;", body)]   # noqa: E731
+    assert (ours.group(1), members(ours.group(2)), ours.group(3)) == \
+        (theirs.group(1), members(theirs.group(2)), theirs.group(3).lstrip("_"))
+
+
+REFUSED = {
+    "unknown_type": "float4 main(float4 c : COLOR) : COLOR\n{\n  colour3 t = c.rgb;\n  return c;\n}\n",
+    "unknown_type_global": "vec5 thing;\nfloat4 main(float4 c : COLOR) : COLOR { return c; }\n",
+    "undeclared_in_macro": "#define GAIN (k * 2.0)\nfloat4 main(float4 c : COLOR) : COLOR { return c * GAIN; }\n",
+}
+
+
+@needs_cgc
+@pytest.mark.parametrize("name", sorted(REFUSED))
+def test_refused_by_both(name):
+    from cg2glsl.compare.cgc import run_cgc_text
+    assert not run_cgc_text(REFUSED[name], "main", "fragment").ok
+    assert not Source(REFUSED[name], f"{name}.cg").translate("main").ok

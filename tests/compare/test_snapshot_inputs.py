@@ -43,7 +43,8 @@ def cases():
 @pytest.mark.parametrize("cg,entry,stage,defines", list(cases()))
 def test_snapshot_input_agrees_with_cgc(cg, entry, stage, defines):
     from cg2glsl.compare.diff import compare_source
-    c = compare_source(cg.read_text(), str(cg), entry, stage, defines=defines, include_dirs=[str(IN)])
+    from cg2glsl.preprocess import read_text
+    c = compare_source(read_text(cg.read_bytes()), str(cg), entry, stage, defines=defines, include_dirs=[str(IN)])
     expected = CANNOT_COMPARE.get((cg.stem, entry))
     if expected is not None:
         assert not c.agrees and expected in c.reason, c.reason

@@ -11,7 +11,7 @@
 
 uniform sampler2D decal;
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 vec4 main_(vec2 uv)

@@ -5,8 +5,8 @@
 // The Cg 3.x `precise` qualifier (also spelled `[precise]`): GLSL `precise` on 4.50, dropped where
 // the target has no such qualifier (before GLSL 4.00, OpenGL ES 3.00).
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
-in vec4 cg_TexCoord1;  // TEXCOORD1
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 1) in vec4 cg_TexCoord1;  // TEXCOORD1
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 vec4 main_(vec4 a, vec4 b)

@@ -2,7 +2,7 @@
 
 // Translated from Cg by cg2glsl: fragment program 'main'
 
-in vec4 cg_FrontColor;  // COLOR
+layout(location = 24) in vec4 cg_FrontColor;  // COLOR
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 // Copyright © 2011 François - Latin-1 bytes, not UTF-8

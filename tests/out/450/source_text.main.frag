@@ -9,7 +9,7 @@
 
 uniform sampler2D tex;
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
+layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 // Zürich blend (α = 0.5)

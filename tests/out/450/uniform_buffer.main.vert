@@ -26,7 +26,7 @@ layout(std140, binding = 3) uniform LightBuffer
 
 layout(location = 0) in vec4 position;  // POSITION
 layout(location = 2) in vec3 normal;  // NORMAL
-out vec4 cg_FrontColor;  // COLOR
+layout(location = 24) out vec4 cg_FrontColor;  // COLOR
 
 void main_(vec4 position, vec3 normal, out vec4 oPosition, out vec4 oColor)
 {

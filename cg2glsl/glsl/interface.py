@@ -12,6 +12,7 @@ from ..records import dataclass
 from ..sema.check import VarSym
 from ..sema.types import Array, Numeric, Sampler, StructType
 from ..tables import semantics as S
+from . import free_slots
 from .helpers import glsl_vec
 from .printer import Unsupported
 
@@ -29,6 +30,7 @@ class Slot:
     location: int | None = None
     kind: str = ""            # attribute | varying | builtin | fragout
     interpolation: str = ""   # FLAT | NOPERSPECTIVE | CENTROID (Cg's `: TEXCOORD0.FLAT`)
+    auto: bool = False        # written without a semantic: free_slots.assign gives it one
 
 
 class Interface:
@@ -67,6 +69,7 @@ class Interface:
                     raise Unsupported()
                 self.add_slot(self.outputs, entry.name, sem.name, entry.ret, "cg_result", entry.decl.name_span)
         self.uniforms += [g for g in self.prog.globals if g.kind == "uniform"]
+        free_slots.assign(self)
         self.bind_inputs()
         self.bind_outputs()
 
@@ -85,10 +88,20 @@ class Interface:
                 elif isinstance(f.type, StructType):
                     self.leaves(f.type, f"{path}.{f.name}", None, slots, span, fa, sym)
                 else:
-                    self.w.sink.error(span, f"member '{f.name}' of struct '{t.name}' (in '{path}') has no "
-                                      "binding semantic", code="semantic")
+                    self.add_auto(slots, f"{path}.{f.name}", f.type, fa, span, sym, (t, f.name))
             return
-        self.w.sink.error(span, f"'{path}' has no binding semantic", code="semantic")
+        self.add_auto(slots, path, t, access, span, sym, None)
+
+    def add_auto(self, slots, path, t, access, span, sym, field_of):
+        """A leaf without a binding semantic: free_slots.assign binds it (or leaves it out)."""
+        if isinstance(t, Array) and t.size and isinstance(t.elem, Numeric) and not t.elem.is_matrix:
+            for i in range(t.size):
+                self.add_auto(slots, f"{path}[{i}]", t.elem, f"{access}[{i}]", span, sym, field_of)
+            return
+        slot = Slot(path, "", "", t, access, auto=True)
+        slot.interpolation = ""
+        slot.span, slot.sym, slot.field_of = span, sym, field_of
+        slots.append(slot)
 
     def add_slot(self, slots, path, semantic, t, access, span, sym=None, field_of=None):
         import re
@@ -117,6 +130,8 @@ class Interface:
         used_locations = {}
         self.attribute_names: set[str] = set()
         for s in self.inputs:
+            if s.kind == "unbound":
+                continue
             if self.stage == "vertex":
                 loc = S.ATTRIBUTE_LOCATIONS.get(s.semantic)
                 if loc is None:
@@ -157,6 +172,7 @@ class Interface:
 
     def bind_outputs(self):
         tg = self.w.target
+        self.outputs = [s for s in self.outputs if s.kind != "unbound"]
         if self.stage == "vertex":
             for s in self.outputs:
                 if s.semantic in S.VERTEX_OUT_BUILTINS:
@@ -356,8 +372,8 @@ class Interface:
             if p.kind == "uniform":
                 continue
             name = w.local_name(p)
-            if p.semantic is not None and p.direction == "in" and not isinstance(p.type, Array):
-                slot = next(s for s in self.inputs if s.sym is p)
+            slot = next((s for s in self.inputs if s.sym is p), None)
+            if slot is not None and p.direction == "in" and not isinstance(p.type, (Array, StructType)):
                 args.append(self.read_slot(slot) if slot.kind != "unbound" else
                             f"{w.type_name(p.type, False)}(0.0)")
                 continue
@@ -472,9 +488,12 @@ class Interface:
             interp = None
             if s.kind == "varying":
                 interp = INTERPOLATION[s.interpolation] if s.interpolation else "smooth"
-            return {"name": s.path if not s.path.startswith("cg_result") else prog.entry.name + s.path[9:],
-                    "semantic": s.written_as.upper(), "type": s.type.cg(), "glsl": s.glsl,
-                    "location": s.location, "glsl_type": s.glsl_type or None, "interpolation": interp}
+            out = {"name": s.path if not s.path.startswith("cg_result") else prog.entry.name + s.path[9:],
+                   "semantic": s.written_as.upper(), "type": s.type.cg(), "glsl": s.glsl,
+                   "location": s.location, "glsl_type": s.glsl_type or None, "interpolation": interp}
+            if s.auto:
+                out["assigned"] = True      # no semantic in the source: free_slots chose it
+            return out
 
         uniforms = []
         for u in self.uniforms:
@@ -528,8 +547,14 @@ def _sampler_leaves(t, path, sem):
     if isinstance(t, Sampler):
         yield path, t, sem
     elif isinstance(t, StructType):
+        # `prev PASSPREV4 : TEXUNIT2`: a unit on the struct goes to its samplers
+        # that name none (cgc binds PASSPREV4.texture to unit 2), one unit each
+        unit = S.is_texunit(sem) if sem else None
         for f in t.fields:
-            yield from _sampler_leaves(f.type, f"{path}.{f.name}", f.semantic)
+            own = f.semantic
+            if own is None and unit is not None and _has_sampler(f.type) and isinstance(f.type, Sampler):
+                own, unit = f"TEXUNIT{unit}", unit + 1
+            yield from _sampler_leaves(f.type, f"{path}.{f.name}", own)
     elif isinstance(t, Array) and t.size is not None:
         for i in range(t.size):
             yield from _sampler_leaves(t.elem, f"{path}[{i}]", None)

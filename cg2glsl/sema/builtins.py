@@ -110,6 +110,8 @@ class BuiltinCalls:
             return T.VOID
         if pat in ("F2", "F3", "F4"):
             return Numeric(gbase, int(pat[1]))
+        if pat in ("B2", "B3", "B4"):
+            return Numeric("bool", int(pat[1]))
         if pat == "Mq":
             return Numeric("float", q, q)
         if pat == "M":

@@ -383,18 +383,20 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
 
     # ---- entry interface checks (binding semantics themselves are lowered later)
     def check_entry_signature(self, f: FuncSym):
+        """Parameters that can only be uniforms are uniforms, `uniform` or not.
+
+        A sampler, or a struct holding one (RetroArch's `prev PASSPREV1`, `orig ORIG`),
+        cannot be a varying: cgc takes it as a uniform parameter, and so does cg2glsl.
+        Varyings without a binding semantic are bound later (glsl/free_slots.py).
+        """
         for p in f.params:
-            if p.kind == "uniform":
-                continue
-            if isinstance(p.type, Sampler):
-                p.kind = "uniform"     # a sampler parameter is uniform by nature
-                continue
-            if p.semantic is None and not self.all_fields_bound(p.type):
-                self.error(p.span, f"varying parameter '{p.name}' of entry '{f.name}' has no binding "
-                           "semantic (add e.g. ': TEXCOORD0', or declare it 'uniform')")
+            if p.kind != "uniform" and p.direction == "in" and _holds_sampler(p.type):
+                p.kind = "uniform"
 
-    def all_fields_bound(self, t) -> bool:
-        if isinstance(t, StructType):
-            return all(fl.semantic or self.all_fields_bound(fl.type) for fl in t.fields)
-        return False
 
+def _holds_sampler(t) -> bool:
+    while isinstance(t, Array):
+        t = t.elem
+    if isinstance(t, StructType):
+        return any(_holds_sampler(f.type) for f in t.fields)
+    return isinstance(t, Sampler)

@@ -9,6 +9,8 @@ from __future__ import annotations
 import re
 from ..records import dataclass
 
+from ..tables.glsl_spellings import GLSL_TYPE_ALIASES
+
 # Scalar bases. half/fixed are floats with a precision hint (ES precision
 # qualifiers); int/uint/bool keep their own meaning.
 FLOAT_BASES = ("float", "half", "fixed", "double")
@@ -162,6 +164,7 @@ def builtin_type(name: str) -> Type | None:
 
 
 def _builtin_type(name: str) -> Type | None:
+    name = GLSL_TYPE_ALIASES.get(name, name)
     m = _NUMERIC_NAME.match(name)
     if m:
         base = {"cint": "int", "cfloat": "float"}.get(m.group(1), m.group(1))

@@ -10,6 +10,8 @@ from __future__ import annotations
 import re
 
 
+from ..tables.glsl_spellings import GLSL_TYPE_ALIASES
+
 # Built-in type names: scalars with vector (float4) and matrix (float4x3) forms.
 _NUMERIC_BASES = ("float", "half", "fixed", "int", "uint", "bool", "double", "cint", "cfloat")
 BUILTIN_TYPES = {"void", "string", "sampler", "sampler1D", "sampler2D", "sampler3D", "samplerCUBE",
@@ -21,6 +23,8 @@ for _b in _NUMERIC_BASES:
         BUILTIN_TYPES.add(f"{_b}{_n}")
         for _m in "1234":
             BUILTIN_TYPES.add(f"{_b}{_n}x{_m}")
+
+BUILTIN_TYPES |= set(GLSL_TYPE_ALIASES)   # vec2, mat3...: cgc takes them
 
 KEYWORDS = {
     "typedef": "TYPEDEF", "struct": "STRUCT", "if": "IF", "else": "ELSE", "for": "FOR",

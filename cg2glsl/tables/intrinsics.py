@@ -102,6 +102,20 @@ def _rows():
     add("atan2", "gF gF", "gF", "atan({0}, {1})")
     add("saturate", "gF", "gF", "clamp({0}, 0.0, 1.0)")
 
+    # ---- GLSL spellings cgc accepts (tables/glsl_spellings.py; pinned against cgc)
+    add("fract", "gF", "gF", "fract({0})")
+    add("mod", "gF gF", "gF", "mod({0}, {1})", note="GLSL's x - y * floor(x / y), as cgc computes it")
+    add("mod", "gF F", "gF", "mod({0}, {1})")
+    add("mix", "gF gF gF", "gF", "mix({0}, {1}, {2})")
+    add("mix", "gF gF F", "gF", "mix({0}, {1}, {2})")
+    add("atan", "gF gF", "gF", "atan({0}, {1})")
+    add("inversesqrt", "gF", "gF", "inversesqrt({0})")
+    add("dFdx", "gF", "gF", "dFdx({0})", stages="f")
+    add("dFdy", "gF", "gF", "dFdy({0})", stages="f")
+    for fn in ("lessThan", "lessThanEqual", "greaterThan", "greaterThanEqual", "equal", "notEqual"):
+        for n in "234":
+            add(fn, f"F{n} F{n}", f"B{n}", f"{fn}({{0}}, {{1}})")
+
     # ---- Cg meaning differs from GLSL's nearest function: helpers
     add("fmod", "gF gF", "gF", "cg_fmod({0}, {1})", helper="fmod",
         note="sign of x, like C's fmod; GLSL's mod() takes the sign of y")

@@ -25,6 +25,10 @@ CANNOT_COMPARE = {
     # proves these against NumPy instead
     ("stages_geometry", "gs"): "GL_EXT_geometry_shader4",
     ("stages_geometry_lines", "gs"): "GL_EXT_geometry_shader4",
+    # semantic-less varyings: cgc's GLSL keeps them in globals that carry nothing (we bind TEXCOORDs)
+    ("varyings_unbound", "main_vertex"): "outputs differ",
+    # a sampler struct without `uniform`: cgc's GLSL names `_PASSPREV1` without declaring it
+    ("varyings_unbound", "main_fragment"): "does not build",
 }
 
 

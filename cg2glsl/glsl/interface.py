@@ -232,6 +232,13 @@ class Interface:
         for u in self.uniforms:
             if u.glsl is None or u.kind == "uniform" and u in self.prog.entry.params:
                 u.glsl = self.w._global_unique(u.name, taken) if u.glsl is None else u.glsl
+        # a uniform the program writes: the uniform keeps its name (the host sets it);
+        # the code works on a global copy that main() fills first, as cgc's temporaries do
+        taken |= {f.glsl for f in self.prog.functions} | set(self.w.struct_names.values())
+        for u in self.uniforms:
+            if getattr(u, "written", False):
+                u.uniform_glsl = u.glsl
+                u.glsl = self.w._global_unique(u.name + "_copy", taken)
         # textures: TEXUNITn honoured (on parameters and struct members), the rest
         # numbered in declaration order, per leaf (`IN.texture`, `lights[1].shadow`)
         self.bindings: dict[str, int] = {}
@@ -323,12 +330,14 @@ class Interface:
         init = getattr(u.decl, "init", None) if u.kind == "uniform" else None
         w.cur_span = u.span
         if init is not None and tg.uniform_initializers and w.is_constant(init):
-            w.emit(f"uniform {w.decl(u.type, u.glsl, u)} = {w.init_expr(init, u.type)};", u.span)
-            return
-        if init is not None:
-            w.sink.warning(init.span, f"initializer of uniform '{u.name}' dropped: GLSL {tg.name} has no "
-                           "uniform initializers, so the application must set it", code="dropped")
-        w.emit(f"uniform {w.decl(u.type, u.glsl, u)};", u.span)
+            w.emit(f"uniform {w.decl(u.type, _uniform_name(u), u)} = {w.init_expr(init, u.type)};", u.span)
+        else:
+            if init is not None:
+                w.sink.warning(init.span, f"initializer of uniform '{u.name}' dropped: GLSL {tg.name} has no "
+                               "uniform initializers, so the application must set it", code="dropped")
+            w.emit(f"uniform {w.decl(u.type, _uniform_name(u), u)};", u.span)
+        if getattr(u, "written", False):
+            w.emit(f"{w.decl(u.type, u.glsl, u)};  // the program's own copy: it writes '{u.name}'")
 
     def varying_location(self, s: Slot) -> str:
         """`layout(location = n) ` where the target locates varyings (tables/semantics.py
@@ -360,6 +369,9 @@ class Interface:
         w.emit("void main()")
         w.emit("{")
         w.indent += 1
+        for u in self.uniforms:
+            if getattr(u, "written", False):
+                w.emit(f"{u.glsl} = {u.uniform_glsl};")
         for g in init_globals:
             if isinstance(g.type, Array) and not w.target.array_constructors:
                 for line in w.array_assignments(g.glsl, g.decl.init, g.type):
@@ -499,7 +511,7 @@ class Interface:
         for u in self.uniforms:
             init = getattr(u.decl, "init", None) if u.kind == "uniform" else None
             default = w.constant_components(init, matrices=True) if init is not None else None
-            for path, t, gpath in _uniform_leaves(w, u.type, u.name, u.glsl):
+            for path, t, gpath in _uniform_leaves(w, u.type, u.name, _uniform_name(u)):
                 if isinstance(t, Sampler):
                     gtype = w.sampler_type(t, path == u.name and u in prog.shadow_samplers)
                 else:
@@ -534,6 +546,11 @@ def _interpolation(w, s) -> str:
     if q != "centroid" and not tg.in_out:
         w.require("in_out", s.span, f"'{s.written_as}': {q} interpolation")
     return q + " "
+
+
+def _uniform_name(u) -> str:
+    """The declared uniform (a written uniform's code name is its copy's)."""
+    return getattr(u, "uniform_glsl", None) or u.glsl
 
 
 def _has_sampler(t) -> bool:

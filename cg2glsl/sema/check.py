@@ -390,13 +390,5 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
         Varyings without a binding semantic are bound later (glsl/free_slots.py).
         """
         for p in f.params:
-            if p.kind != "uniform" and p.direction == "in" and _holds_sampler(p.type):
+            if p.kind != "uniform" and p.direction == "in" and T.holds_sampler(p.type):
                 p.kind = "uniform"
-
-
-def _holds_sampler(t) -> bool:
-    while isinstance(t, Array):
-        t = t.elem
-    if isinstance(t, StructType):
-        return any(_holds_sampler(f.type) for f in t.fields)
-    return isinstance(t, Sampler)

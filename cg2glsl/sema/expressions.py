@@ -359,10 +359,15 @@ class ExpressionChecker:
             root = root.base
         if isinstance(root, ast.Name) and isinstance(root.symbol, VarSym):
             sym = root.symbol
-            if sym.kind == "uniform":
-                self.error(e.span, f"{what}: cannot assign to uniform '{sym.name}'")
-                raise Fail()
-            if sym.is_const or sym.kind == "const":
+            if sym.kind == "uniform" and "const" not in getattr(sym.decl, "qualifiers", ()):
+                # Cg: the program works on its own copy of a uniform (cgc keeps the
+                # writes in temporaries); the writer declares that copy
+                if T.holds_sampler(sym.type):
+                    self.error(e.span, f"{what}: cannot assign to uniform '{sym.name}', which holds a sampler")
+                    raise Fail()
+                sym.written = True
+                return
+            if sym.is_const or sym.kind in ("const", "uniform"):
                 self.error(e.span, f"{what}: cannot assign to const '{sym.name}'")
                 raise Fail()
             if sym.kind == "param" and sym.direction == "in":
@@ -557,4 +562,3 @@ class ExpressionChecker:
         if not f.checked:
             self.worklist.append(f)
         return e
-

@@ -187,3 +187,12 @@ def _builtin_type(name: str) -> Type | None:
 
 def is_numeric(t) -> bool:
     return isinstance(t, Numeric)
+
+
+def holds_sampler(t) -> bool:
+    """A sampler, or an array or struct with one inside: only ever a uniform."""
+    while isinstance(t, Array):
+        t = t.elem
+    if isinstance(t, StructType):
+        return any(holds_sampler(f.type) for f in t.fields)
+    return isinstance(t, Sampler)

@@ -125,6 +125,8 @@ def tokenize(text, type_names: set[str] | None = None, comments: list | None = N
     typedef_depth = None       # brace depth at which a `typedef` is open
     depth = 0
     last_ident = None
+    parens = 0
+    shadowed: dict[str, tuple[int, bool]] = {}   # struct name -> (brace depth, declared in parentheses)
     while pos < n:
         m = match(text, pos)
         if m is None:
@@ -148,7 +150,18 @@ def tokenize(text, type_names: set[str] | None = None, comments: list | None = N
             if ttype is None and value[:6] == "PATCH_" and _PATCH.match(value):
                 ttype = "QUALIFIER"             # PATCH_1 ... PATCH_32 (gp5 tessellation)
             if ttype is None:
-                ttype = "TYPE_NAME" if value in user_types else "IDENT"
+                if value in user_types:
+                    # a struct name is also a plain identifier where it cannot be a type,
+                    # as cgc reads it: a member after `.`, a name being declared
+                    # (`float2 prev;`, `blur_coords blur_coords`) and, in that scope, its uses
+                    if prev_type in ("_DOT", "TYPE_NAME") or value in shadowed:
+                        ttype = "IDENT"
+                        if prev_type == "TYPE_NAME" and value not in shadowed:
+                            shadowed[value] = (depth, parens > 0)
+                    else:
+                        ttype = "TYPE_NAME"
+                else:
+                    ttype = "IDENT"
             if prev_type == "STRUCT" and ttype == "IDENT":
                 user_types.add(value)      # `struct Light {` declares a type for what follows
             if ttype == "IDENT":
@@ -164,6 +177,13 @@ def tokenize(text, type_names: set[str] | None = None, comments: list | None = N
                 depth += 1
             elif ttype == "RBRACE":
                 depth -= 1
+                for name, (d, param) in list(shadowed.items()):
+                    if depth < d or (param and depth == d):   # its block (or function body) ended
+                        del shadowed[name]
+            elif ttype == "_LPAREN":
+                parens += 1
+            elif ttype == "_RPAREN":
+                parens = max(0, parens - 1)
             elif ttype == "_SEMI" and typedef_depth is not None and depth == typedef_depth:
                 if last_ident is not None:
                     user_types.add(last_ident[0])

@@ -50,7 +50,7 @@ def pytest_sessionstart(session):
                 f.unlink()
 
 
-def pytest_terminal_summary(terminalreporter, exitstatus, config):
+def _preset_summary(terminalreporter):
     import collections
     import json
     files = sorted(_preset_results_dir().glob("chunk-*.json")) if _preset_results_dir().is_dir() else []
@@ -70,3 +70,24 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):
     for (st, why), n in kinds.most_common():
         tr.write_line(f"  {n:4d}  {st}: {why}")
     tr.write_line(f"per preset: {files[0].parent}/chunk-*.json")
+
+
+# ---- corpus counts: tests record them (record_property), the summary adds them up,
+# under xdist too (user_properties travel with the reports to the controller)
+_CORPUS_COUNTS: dict[str, dict[str, int]] = {}
+
+
+def pytest_runtest_logreport(report):
+    if report.when != "call":
+        return
+    for name, value in getattr(report, "user_properties", ()):
+        if name.endswith("_counts") and isinstance(value, dict):
+            total = _CORPUS_COUNTS.setdefault(name[:-7], {})
+            for k, v in value.items():
+                total[k] = total.get(k, 0) + v
+
+
+def pytest_terminal_summary(terminalreporter, exitstatus, config):
+    _preset_summary(terminalreporter)
+    for name, counts in sorted(_CORPUS_COUNTS.items()):
+        terminalreporter.write_line(f"{name} corpus: " + ", ".join(f"{k} {v}" for k, v in counts.items()))

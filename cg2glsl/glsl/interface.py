@@ -355,6 +355,7 @@ class Interface:
         from ..diagnostics import Sink
         w = self.w
         saved, w.sink = w.sink, Sink()
+        missing = set(w.missing_features)      # a probe reports nothing, so it marks nothing reported
         try:
             w.decl(u.type, u.glsl or u.name, u)
             return True
@@ -362,6 +363,7 @@ class Interface:
             return False
         finally:
             w.sink = saved
+            w.missing_features = missing
 
     def write_main(self, init_globals):
         w = self.w

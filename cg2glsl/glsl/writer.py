@@ -81,6 +81,9 @@ class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
 
     def dims(self, t) -> str:
         out = ""
+        if isinstance(t, Array) and isinstance(t.elem, Array):
+            # Cg's `float2 crd[4][4]`: GLSL has arrays of arrays from 4.30 / ES 3.10 only
+            self.require("arrays_of_arrays", self.cur_span, "an array of arrays")
         while isinstance(t, Array):
             out += f"[{'' if t.size is None else t.size}]"
             t = t.elem

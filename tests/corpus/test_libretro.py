@@ -42,16 +42,15 @@ pytestmark = [pytest.mark.corpus,
 # silent; any other failure fails the test. (pattern of the first error, targets it hits)
 KNOWN_GAPS = {
     "non-square matrices on GLSL 1.10 / ES 1.00 (needs a lowering to arrays of vectors)":
-        (r"non-square matrix \w+ needs GLSL 1.20", ("110", "100es")),
+        (r"non-square matrix \w+ needs GLSL (1\.20|ES 3\.00)", ("110", "100es")),
     "GLSL-style array constructors `float[](...)` are not parsed yet":
         (r"syntax error: unexpected '\['; expected '\('", TARGETS),
     "a sampler global assigned from a uniform (needs alias resolution)":
         (r"cannot assign to uniform '\w+', which holds a sampler", TARGETS),
     "a local struct holding a sampler (GLSL allows samplers only in uniforms and parameters)":
         (r"sampler/image types can only be used in uniform variables", TARGETS),
-    "ES 1.00 lacks trunc() (needs the 1.10 helper)": (r"'trunc' : no matching overloaded function", ("100es",)),
-    "bitwise operators on GLSL 1.10 / ES 1.00": (r"operator '.+' needs GLSL 1.30", ("110", "100es")),
-    "an array of arrays (needs flattening)": (r"'arrays of arrays' : not supported", TARGETS),
+    "bitwise operators on GLSL 1.10 / ES 1.00": (r"operator '.+' needs GLSL (1\.30|ES 3\.00)", ("110", "100es")),
+    "an array of arrays (needs flattening, as cgc does)": (r"an array of arrays needs GLSL", TARGETS),
     "a name cgc resolves in code it reaches that cg2glsl does not (crt-royale headers)":
         (r"error: undeclared identifier '\w+'", TARGETS),
 }

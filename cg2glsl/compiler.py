@@ -115,7 +115,8 @@ class Source:
             if module is not None and not sink.has_errors:
                 prog = analyze(module, entry, stage, sink, options)
             if prog is not None and naming is not None and not sink.has_errors:
-                naming.lower(prog, lambda span, msg: sink.warning(span, msg, code="host"))
+                naming.lower(prog, lambda span, msg: sink.warning(span, msg, code="host"),
+                             lambda span, msg: sink.error(span, msg, code="host"))
         except TooManyErrors:
             sink.items.append(Diagnostic(Severity.ERROR, f"too many errors ({max_errors}); stopping",
                                          code="limit", file=self.path))

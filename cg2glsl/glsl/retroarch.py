@@ -137,7 +137,7 @@ class RetroArchNaming:
         finally:
             self.synthetic, self.attributes, self.reserved = saved[0], saved[1], saved[2]
 
-    def lower(self, prog, warn) -> None:
+    def lower(self, prog, warn, error=None) -> None:
         entry = prog.entry
         self.stage = prog.stage
         uniforms = [p for p in entry.params if p.kind == "uniform"] + [g for g in prog.globals if g.kind == "uniform"]
@@ -183,6 +183,12 @@ class RetroArchNaming:
                                                 if self._leaf(u, f.name, f.type) is None])
                 why = (f"members {', '.join(unmapped)} have no RetroArch GLSL name" if unmapped else
                        "it is used whole and holds a sampler")
+                if error is not None:
+                    # RetroArch sets its uniforms by name only (Texture, Pass1Texture, TextureSize...): a pass
+                    # reading a struct uniform nobody sets renders wrong, so it is refused rather than written
+                    error(u.span, f"uniform '{u.name}' would stay a struct uniform ({why}), which RetroArch "
+                          "never sets: not supported yet")
+                    continue
                 warn(u.span, f"uniform '{u.name}' stays a struct uniform ({why}); RetroArch does not set it")
         first = {n: i for i, n in enumerate(ORDER)}
         synth = sorted(self.synthetic.values(), key=lambda s: first.get(s.name, len(ORDER)))   # stable

@@ -131,14 +131,14 @@ def _members(prog) -> dict:
     return {name: prog[name] for name in prog}
 
 
-def _resolve(members: dict, ref: str):
-    """GLSL reference -> (moderngl member, element offset) or (None, 0)."""
+def resolve_member(members: dict, ref: str):
+    """GLSL reference ('_M1[0]', 'IN.size', 'x') -> (moderngl member, element offset) or (None, 0)."""
     for cand in (ref, ref + "[0]", ref[:-3] if ref.endswith("[0]") else None):
         if cand and cand in members:
             return members[cand], 0
     m = re.match(r"^(.*)\[(\d+)\]$", ref)
     if m:
-        mem, off = _resolve(members, m.group(1))
+        mem, off = resolve_member(members, m.group(1))
         if mem is not None:
             return mem, off + int(m.group(2))
     return None, 0
@@ -151,7 +151,7 @@ def bind_uniforms(prog, it: Interface, values=None, textures=None):
     members = _members(prog)
     bufs = {}
     for u in it.uniforms:
-        mem, off = _resolve(members, u.glsl)
+        mem, off = resolve_member(members, u.glsl)
         if mem is None or not hasattr(mem, "array_length"):
             continue
         val = values.get(u.cgname)

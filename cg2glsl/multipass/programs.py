@@ -27,6 +27,8 @@ import re
 
 import numpy as np
 
+from ..compare.gl import resolve_member
+
 FIELDS = ("Texture", "InputSize", "TextureSize", "TexCoord")
 
 
@@ -56,19 +58,6 @@ def write_uniform(mem, value, offset: int = 0) -> None:
     n = max(0, min(flat.size, buf.size - start))
     buf[start:start + n] = flat[:n]
     mem.write(buf.tobytes())
-
-
-def _resolve(members: dict, ref: str):
-    """GLSL reference ('_M1[0]', 'IN.size', 'x') -> (moderngl member, element offset) or (None, 0)."""
-    for cand in (ref, ref + "[0]", ref[:-3] if ref.endswith("[0]") else None):
-        if cand and cand in members:
-            return members[cand], 0
-    m = re.match(r"^(.*)\[(\d+)\]$", ref)
-    if m:
-        mem, off = _resolve(members, m.group(1))
-        if mem is not None:
-            return mem, off + int(m.group(2))
-    return None, 0
 
 
 class PassProgram:
@@ -295,7 +284,7 @@ class CgcPass(PassProgram):
     def uniform_refs(self, name):
         out = []
         for ref in self._refs.get(name, ()):
-            mem, off = _resolve(self.members, ref)
+            mem, off = resolve_member(self.members, ref)
             if mem is not None:
                 out.append((mem, off))
         return out

@@ -6,7 +6,7 @@ import re
 from ..records import fields, is_record
 from ..sema import types as T
 from ..sema.check import FuncSym, VarSym
-from ..sema.types import Numeric, StructType
+from ..sema.types import Array, Numeric, StructType
 from ..syntax import ast
 from ..tables import intrinsics as itab
 from .features import needs
@@ -225,6 +225,15 @@ class ExpressionWriter:
         return f"{self.type_name(t, False)}({args})", PREC["primary"]
 
     def x_InitList(self, e):
+        if e.ctor and isinstance(e.ty, Array) and not self.target.array_constructors and \
+                self.hoisted is not None and not has_side_effects(e):
+            # `float[](a, b)[i]` on GLSL 1.10 / ES 1.00: a temporary, filled just before the statement
+            name = f"cg_array{self.hoist_count}"
+            self.hoist_count += 1
+            self.hoisted.append(f"{self.decl(e.ty, name)};")
+            lines = self.array_assignments(name, e, e.ty)
+            self.hoisted += lines
+            return name, PREC["primary"]
         return self.init_expr(e, e.ty), PREC["primary"]
 
     def x_Call(self, e):
@@ -373,7 +382,7 @@ class ExpressionWriter:
         t = m.ty
         if not (isinstance(m, ast.Construct) and isinstance(t, Numeric) and t.is_matrix and t.rows != t.cols
                 and len(m.args) == t.rows and all(isinstance(a.ty, Numeric) and a.ty.rows == t.cols and not a.ty.cols
-                                                  for a in m.args) and _pure(v)):
+                                                  for a in m.args) and pure(v)):
             return None
         if mi == 1:
             vt = self.expr(v, PREC["postfix"])
@@ -384,12 +393,12 @@ class ExpressionWriter:
         return f"{glsl_vec(t.rows)}({', '.join(dots)})", PREC["primary"]
 
 
-def _pure(e) -> bool:
+def pure(e) -> bool:
     """An expression that may be evaluated twice: names, members, constant indices, literals."""
     while isinstance(e, (ast.Convert, ast.Member)):
         e = e.operand if isinstance(e, ast.Convert) else e.base
     if isinstance(e, ast.Index):
-        return _pure(e.base) and isinstance(e.index, (ast.Literal, ast.Name))
+        return pure(e.base) and isinstance(e.index, (ast.Literal, ast.Name))
     return isinstance(e, (ast.Name, ast.Literal))
 
 

@@ -38,6 +38,7 @@ _ROWS = [
     Feature("uniform_initializers", 120, None, "uniform initializers"),
     Feature("const_global_arrays", 120, 300, "constant arrays at global scope"),
     Feature("array_constructors", 120, 300, "array constructors"),
+    Feature("array_assignment", 120, 300, "assignment of whole arrays"),
     Feature("arrays_of_arrays", 430, 310, "arrays of arrays"),
     Feature("non_square_matrices", 120, 300, "non-square matrices"),
     Feature("matrix_from_matrix", 120, 300, "matrix-from-matrix constructors"),

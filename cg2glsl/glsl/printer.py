@@ -93,9 +93,17 @@ class Printer:
         self.namer = Namer()
         self.cur_span: Span | None = None     # the construct being written, for errors without a span
         self.raw_helpers: dict[str, str] = {}  # helpers written out whole (ES 1D lookups, texCUBEproj)
+        # lines a statement's expression needs first (an array constructor used as a value where the
+        # target has none: a temporary filled element by element); None where nothing may go first
+        self.hoisted: list[str] | None = None
+        self.hoist_count = 0
 
     # ---- output helpers
     def emit(self, text: str, span: Span | None = None):
+        if self.hoisted:
+            pending, self.hoisted = self.hoisted, []
+            for t in pending:
+                self.lines.append(("    " * self.indent + t, span))
         line = "    " * self.indent + text if text else ""
         if span is not None and text and self.comments:
             line += self.trailing_comment(span.start)

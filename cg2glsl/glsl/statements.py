@@ -5,6 +5,7 @@ from ..sema.types import Array, StructType
 from ..source import Span
 from ..syntax import ast
 from ..tables import intrinsics as itab
+from .expressions import has_side_effects
 from .printer import PREC
 
 
@@ -43,6 +44,16 @@ class StatementWriter:
     def _write_stmt(self, s):
         self.cur_span = s.span
         self.comments_before(s.span.start)
+        # the statements whose expressions run once, before anything else of the statement: an
+        # array constructor used as a value may go into a temporary first (GLSL 1.10, ES 1.00)
+        if isinstance(s, (ast.DeclStmt, ast.ExprStmt, ast.Return, ast.If)) and _no_writes_but_top(s):
+            self.hoisted = []
+        try:
+            self._write_stmt_body(s)
+        finally:
+            self.hoisted = None
+
+    def _write_stmt_body(self, s):
         if isinstance(s, ast.Block):
             self.write_block(s)
         elif isinstance(s, ast.DeclStmt):
@@ -54,9 +65,11 @@ class StatementWriter:
             self.write_expr_stmt(s.expr, s.span)
         elif isinstance(s, ast.If):
             self.emit(f"if ({self.expr(s.cond)})", s.span)
+            self.hoisted = None
             self.write_body(s.then)
             other = s.other
-            while isinstance(other, ast.If):      # `else if` chains stay flat
+            while isinstance(other, ast.If) and (self.target.array_constructors or not _array_value(other.cond)):
+                # `else if` chains stay flat (but for a condition that needs a temporary first)
                 self.comments_before(other.span.start)
                 self.emit(f"else if ({self.expr(other.cond)})", other.span)
                 self.write_body(other.then)
@@ -122,13 +135,24 @@ class StatementWriter:
             self.emit(f"{const}{self.decl(t, name, sym)} = {self.init_expr(d.init, t)};", d.span)
 
     def array_assignments(self, name: str, init, t: Array) -> list[str]:
+        """`name = init` one element at a time, for targets without array constructors and
+        array assignment (GLSL 1.10, ES 1.00): an initializer list or array constructor gives
+        its items, another array value (a name, a member) is copied by index."""
         out = []
         items = init.items if isinstance(init, ast.InitList) else None
         if items is None:
-            return [f"{name} = {self.expr(init)};"]
+            if not self.target.has("array_assignment"):
+                if has_side_effects(init):
+                    self.require("array_assignment", init.span, "assigning an array computed with side effects")
+                src = self.expr(init, PREC["postfix"])
+                items = [_Printed(f"{src}[{i}]") for i in range(t.size or 0)]
+            else:
+                return [f"{name} = {self.expr(init)};"]
         for i, item in enumerate(items):
-            if isinstance(t.elem, Array):
+            if isinstance(t.elem, Array) and not isinstance(item, _Printed):
                 out += self.array_assignments(f"{name}[{i}]", item, t.elem)
+            elif isinstance(item, _Printed):
+                out.append(f"{name}[{i}] = {item.text};")
             else:
                 out.append(f"{name}[{i}] = {self.init_expr(item, t.elem)};")
         return out
@@ -136,7 +160,7 @@ class StatementWriter:
     def init_expr(self, e, t) -> str:
         if isinstance(e, ast.InitList):
             if isinstance(t, Array):
-                self.require("array_constructors", e.span, "an array initializer")
+                self.require("array_constructors", e.span, "an array constructor" if e.ctor else "an array initializer")
                 inner = ", ".join(self.init_expr(i, t.elem) for i in e.items)
                 return f"{self.type_name(t.elem, False)}{self.dims(t.elem)}[{len(e.items)}]({inner})"
             if isinstance(t, StructType):
@@ -167,6 +191,13 @@ class StatementWriter:
             for item in e.items:
                 self.write_expr_stmt(item, span)
             return
+        if isinstance(e, ast.Assign) and e.op == "=" and isinstance(e.ty, Array) and \
+                not self.target.has("array_assignment") and not has_side_effects(e.target):
+            # `a = float[](...)`, `a = b`: GLSL 1.10 and ES 1.00 assign arrays element by element
+            target = self.expr(e.target, PREC["postfix"])
+            for k, line in enumerate(self.array_assignments(target, e.value, e.ty)):
+                self.emit(line, span if k == 0 else None)
+            return
         if isinstance(e, ast.Assign) and isinstance(e.target, ast.Member) and e.target.matrix_swizzle \
                 and len(e.target.matrix_swizzle) > 1:
             # M._m30_m31 = v: GLSL has no matrix swizzles; one element at a time
@@ -181,3 +212,55 @@ class StatementWriter:
             return
         self.emit(f"{self.expr(e)};", span)
 
+
+
+class _Printed:
+    """An element already printed (`b[2]` of a copied array)."""
+    __slots__ = ("text",)
+
+    def __init__(self, text):
+        self.text = text
+
+
+def _writes(e, depth=0) -> bool:
+    """Does evaluating `e` assign anything (=, +=, ++, --)?"""
+    if depth > 64 or isinstance(e, ast.Assign):
+        return True
+    if isinstance(e, ast.Unary) and e.op.startswith(("++", "--")):
+        return True
+    for name in ("operand", "left", "right", "cond", "then", "other", "base", "index", "expr"):
+        x = getattr(e, name, None)
+        if isinstance(x, ast.Expr) and _writes(x, depth + 1):
+            return True
+    for name in ("args", "items"):
+        if any(_writes(x, depth + 1) for x in getattr(e, name, None) or ()):
+            return True
+    return False
+
+
+def _no_writes_but_top(s) -> bool:
+    """A statement whose values are read before it writes anything: `x = v`, `return v`, `T x = v`,
+    `if (c)` with no assignment inside v or c (a temporary filled first reads what the statement would)."""
+    if isinstance(s, ast.DeclStmt):
+        return not any(d.init is not None and _writes(d.init) for d in s.decls)
+    if isinstance(s, ast.ExprStmt):
+        e = s.expr
+        if isinstance(e, ast.Assign):
+            return not _writes(e.target) and not _writes(e.value)
+        return not _writes(e)
+    if isinstance(s, ast.Return):
+        return s.value is None or not _writes(s.value)
+    return not _writes(s.cond)
+
+
+def _array_value(e, depth=0) -> bool:
+    """Does `e` hold an array constructor used as a value?"""
+    if depth > 64:
+        return False
+    if isinstance(e, ast.InitList) and e.ctor:
+        return True
+    for name in ("operand", "left", "right", "cond", "then", "other", "base", "index", "expr", "target", "value"):
+        x = getattr(e, name, None)
+        if isinstance(x, ast.Expr) and _array_value(x, depth + 1):
+            return True
+    return any(_array_value(x, depth + 1) for name in ("args", "items") for x in getattr(e, name, None) or ())

@@ -420,8 +420,10 @@ class ExpressionChecker:
         return self.coerce(v, t, e.span, explicit=True)
 
     def expr_Construct(self, e, scope):
-        t = self.resolve_type(e.type, [])
+        t = self.resolve_type(e.type, e.dims)
         e.args = [self.check_expr(a, scope) for a in e.args]
+        if isinstance(t, Array):
+            return self.array_construct(e, t)
         if isinstance(t, StructType):
             if len(e.args) != len(t.fields):
                 self.error(e.span, f"constructor of '{t.name}' takes {len(t.fields)} arguments")
@@ -433,6 +435,26 @@ class ExpressionChecker:
             self.error(e.span, f"cannot construct a value of type {t}")
             raise Fail()
         return self.finish_construct(e, t)
+
+    def array_construct(self, e, t: Array):
+        """`float[](a, b)`, `float2[3](...)`: one argument per element, as GLSL and cgc have it
+        (a base may convert, a shape may not: cgc refuses `float2[](1, uv)` and `float[](uv)`).
+        It is an array value, as an initializer list is: the writer prints a constructor or, where
+        the target has none, one assignment per element."""
+        size = len(e.args) if t.size is None else t.size
+        if len(e.args) != size:
+            self.error(e.span, f"array constructor {t} has {len(e.args)} element{'s' if len(e.args) != 1 else ''}, "
+                       f"needs {size}")
+            raise Fail()
+        items = []
+        for i, a in enumerate(e.args):
+            s, want = a.ty, t.elem
+            same_shape = isinstance(s, Numeric) and isinstance(want, Numeric) and (s.rows, s.cols) == (want.rows, want.cols)
+            if not same_shape and self.conversion_cost(s, want) != 0:
+                self.error(a.span, f"element {i + 1} of array constructor {t} has type {s}, not {want}")
+                raise Fail()
+            items.append(self.coerce(a, want, a.span))
+        return ast.InitList(e.span, items, ty=Array(t.elem, size), ctor=True)
 
     def finish_construct(self, e, t: Numeric):
         total = 0

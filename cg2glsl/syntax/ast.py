@@ -113,6 +113,7 @@ class Construct(Expr):
     type: TypeRef
     args: list[Expr]
     ty: Any = None
+    dims: list = field(default_factory=list)   # `float[3](...)`: a GLSL-style array constructor
 
 
 @dataclass(slots=True)
@@ -150,6 +151,7 @@ class Comma(Expr):
 class InitList(Expr):
     items: list[Expr]
     ty: Any = None
+    ctor: bool = False           # sema: from an array constructor `float[](...)`, usable as a value
 
 
 @dataclass(slots=True)

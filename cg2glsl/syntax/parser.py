@@ -313,8 +313,14 @@ class _Build:
         return ast.Unary(_join(operand, op), str(op) + "post", operand)
 
     def cast(self, c):
-        tref, *dims, operand = c
-        return ast.Cast(_join(tref, operand), tref, [d.expr for d in dims], operand)
+        tref, operand = c
+        dims = []
+        if isinstance(tref, _ArrayType):
+            tref, dims = tref.tref, tref.dims
+        return ast.Cast(_join(tref, operand), tref, dims, operand)
+
+    def array_type(self, c):
+        return _ArrayType(ast.TypeRef(str(c[0]), _span(c[0])), [d.expr for d in c[1:]])
 
     def index(self, c):
         return ast.Index(_join(c[0], c[1]), c[0], c[1])
@@ -335,6 +341,10 @@ class _Build:
         name, args = c
         tref = ast.TypeRef(str(name), _span(name))
         return ast.Construct(_join(name, *args), tref, args)
+
+    def array_construct(self, c):
+        at, args = c
+        return ast.Construct(_join(at.tref, *args), at.tref, args, dims=at.dims)
 
     def bound_arg(self, c):
         return ast.Bound(_join(c[0], c[1]), c[0], c[1])
@@ -383,6 +393,13 @@ class _Dim:
 
     def __init__(self, expr):
         self.expr = expr
+
+
+class _ArrayType:
+    __slots__ = ("tref", "dims")
+
+    def __init__(self, tref, dims):
+        self.tref, self.dims = tref, dims
 
 
 class _Init:

@@ -43,8 +43,6 @@ pytestmark = [pytest.mark.corpus,
 KNOWN_GAPS = {
     "non-square matrices on GLSL 1.10 / ES 1.00 (needs a lowering to arrays of vectors)":
         (r"non-square matrix \w+ needs GLSL (1\.20|ES 3\.00)", ("110", "100es")),
-    "GLSL-style array constructors `float[](...)` are not parsed yet":
-        (r"syntax error: unexpected '\['; expected '\('", TARGETS),
     "a sampler global assigned from a uniform (needs alias resolution)":
         (r"cannot assign to uniform '\w+', which holds a sampler", TARGETS),
     "a local struct holding a sampler (GLSL allows samplers only in uniforms and parameters)":

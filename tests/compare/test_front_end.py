@@ -81,6 +81,10 @@ REFUSED = {
     "unknown_type": "float4 main(float4 c : COLOR) : COLOR\n{\n  colour3 t = c.rgb;\n  return c;\n}\n",
     "unknown_type_global": "vec5 thing;\nfloat4 main(float4 c : COLOR) : COLOR { return c; }\n",
     "undeclared_in_macro": "#define GAIN (k * 2.0)\nfloat4 main(float4 c : COLOR) : COLOR { return c * GAIN; }\n",
+    # array constructors: one element per argument, each of the element's shape
+    "array_ctor_count": "float4 main(float4 c : COLOR) : COLOR { float a[3] = float[3](1, 2); return a[0]; }\n",
+    "array_ctor_smear": "float4 main(float4 c : COLOR) : COLOR { float2 a[2] = float2[](1, c.xy); return a[0].x; }\n",
+    "array_ctor_truncate": "float4 main(float4 c : COLOR) : COLOR { float a[1] = float[](c.xy); return a[0]; }\n",
 }
 
 

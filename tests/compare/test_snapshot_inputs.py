@@ -39,16 +39,21 @@ def cases():
         if "330" not in cfg.get("targets", ["330"]):
             continue
         for entry, stage in cfg.get("entries", [["main", None]]):
-            yield pytest.param(cg, entry, stage, cfg.get("defines", {}), id=f"{cg.stem}:{entry}")
+            # `compare = ["110"]`: also rendered on those targets (a lowering of 1.10 / 1.20, where
+            # what the GLSL does differs from 330's); cgc's side is its GLSL 3.30 either way
+            for target in ["330"] + cfg.get("compare", []):
+                suffix = "" if target == "330" else f"@{target}"
+                yield pytest.param(cg, entry, stage, cfg.get("defines", {}), target, id=f"{cg.stem}:{entry}{suffix}")
 
 
 @pytest.mark.skipif(shutil.which("cgc") is None, reason="cgc (nvidia-cg-toolkit) is not installed")
 @pytest.mark.render
-@pytest.mark.parametrize("cg,entry,stage,defines", list(cases()))
-def test_snapshot_input_agrees_with_cgc(cg, entry, stage, defines):
+@pytest.mark.parametrize("cg,entry,stage,defines,target", list(cases()))
+def test_snapshot_input_agrees_with_cgc(cg, entry, stage, defines, target):
     from cg2glsl.compare.diff import compare_source
     from cg2glsl.preprocess import read_text
-    c = compare_source(read_text(cg.read_bytes()), str(cg), entry, stage, defines=defines, include_dirs=[str(IN)])
+    c = compare_source(read_text(cg.read_bytes()), str(cg), entry, stage, target=target, defines=defines,
+                       include_dirs=[str(IN)])
     expected = CANNOT_COMPARE.get((cg.stem, entry))
     if expected is not None:
         assert not c.agrees and expected in c.reason, c.reason

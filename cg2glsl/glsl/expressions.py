@@ -78,9 +78,14 @@ class ExpressionWriter:
             return self.expr_p(x)
         if s.is_scalar:
             if t.is_matrix:
+                if isinstance(x, ast.Literal) and x.kind != "bool" and x.value == 0:
+                    return f"{gt}(0.0)", PREC["primary"]    # a diagonal of zeros: all zeros
                 col = glsl_vec(t.cols)
                 v = self.expr(x, PREC["="])
-                inner = self.conversion(x, s, Numeric("float"))[0] if not s.is_float else v
+                if isinstance(x, ast.Literal) and x.kind != "bool":
+                    inner = fmt_float(float(x.value))
+                else:
+                    inner = self.conversion(x, s, Numeric("float"))[0] if not s.is_float else v
                 return f"{gt}({', '.join([f'{col}({inner})'] * t.rows)})", PREC["primary"]
             if isinstance(x, ast.Literal) and not t.is_bool:
                 lit = ast.Literal(x.span, x.kind, x.value, x.text, ty=t.scalar().with_base("float" if t.is_float else t.base))

@@ -375,7 +375,7 @@ class Interface:
             if getattr(u, "written", False):
                 w.emit(f"{u.glsl} = {u.uniform_glsl};")
         for g in init_globals:
-            if isinstance(g.type, Array) and not w.target.array_constructors:
+            if w.elementwise(g.type):
                 for line in w.array_assignments(g.glsl, g.decl.init, g.type):
                     w.emit(line)
             else:

@@ -256,7 +256,7 @@ class StageInterface(Interface):
         w.emit("{")
         w.indent += 1
         for g in init_globals:
-            if isinstance(g.type, Array) and not w.target.array_constructors:
+            if w.elementwise(g.type):
                 for line in w.array_assignments(g.glsl, g.decl.init, g.type):
                     w.emit(line)
             else:

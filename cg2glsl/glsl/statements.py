@@ -127,18 +127,34 @@ class StatementWriter:
             const = "precise " + const      # GLSL 4.00 / ES 3.20: no reassociation, no fused ops
         if d.init is None:
             self.emit(f"{self.decl(t, name, sym)};", d.span)
-        elif isinstance(t, Array) and not self.target.array_constructors:
+        elif self.elementwise(t):
             self.emit(f"{self.decl(t, name)};", d.span)
             for line in self.array_assignments(name, d.init, t):
                 self.emit(line)
         else:
             self.emit(f"{const}{self.decl(t, name, sym)} = {self.init_expr(d.init, t)};", d.span)
 
-    def array_assignments(self, name: str, init, t: Array) -> list[str]:
+    def elementwise(self, t) -> bool:
+        """Is a value of type t filled element by element here? An array, or a struct holding one,
+        on targets without array constructors (GLSL 1.10, ES 1.00)."""
+        return not self.target.array_constructors and _holds_array(t)
+
+    def array_assignments(self, name: str, init, t) -> list[str]:
         """`name = init` one element at a time, for targets without array constructors and
         array assignment (GLSL 1.10, ES 1.00): an initializer list or array constructor gives
-        its items, another array value (a name, a member) is copied by index."""
+        its items, another array value (a name, a member) is copied by index; a struct that holds
+        an array, given by an initializer list, member by member."""
         out = []
+        if isinstance(t, StructType):
+            if not isinstance(init, ast.InitList):
+                return [f"{name} = {self.expr(init)};"]
+            for item, f in zip(init.items, t.fields):
+                member = f"{name}.{self.field_names[(t, f.name)]}"
+                if _holds_array(f.type):
+                    out += self.array_assignments(member, item, f.type)
+                else:
+                    out.append(f"{member} = {self.init_expr(item, f.type)};")
+            return out
         items = init.items if isinstance(init, ast.InitList) else None
         if items is None:
             if not self.target.has("array_assignment"):
@@ -149,7 +165,7 @@ class StatementWriter:
             else:
                 return [f"{name} = {self.expr(init)};"]
         for i, item in enumerate(items):
-            if isinstance(t.elem, Array) and not isinstance(item, _Printed):
+            if _holds_array(t.elem) and not isinstance(item, _Printed):
                 out += self.array_assignments(f"{name}[{i}]", item, t.elem)
             elif isinstance(item, _Printed):
                 out.append(f"{name}[{i}] = {item.text};")
@@ -160,6 +176,8 @@ class StatementWriter:
     def init_expr(self, e, t) -> str:
         if isinstance(e, ast.InitList):
             if isinstance(t, Array):
+                if e.ctor and not self.target.array_constructors and self.hoisted is not None:
+                    return self.x_InitList(e)[0]       # a temporary filled first
                 self.require("array_constructors", e.span, "an array constructor" if e.ctor else "an array initializer")
                 inner = ", ".join(self.init_expr(i, t.elem) for i in e.items)
                 return f"{self.type_name(t.elem, False)}{self.dims(t.elem)}[{len(e.items)}]({inner})"
@@ -191,9 +209,9 @@ class StatementWriter:
             for item in e.items:
                 self.write_expr_stmt(item, span)
             return
-        if isinstance(e, ast.Assign) and e.op == "=" and isinstance(e.ty, Array) and \
-                not self.target.has("array_assignment") and not has_side_effects(e.target):
-            # `a = float[](...)`, `a = b`: GLSL 1.10 and ES 1.00 assign arrays element by element
+        if isinstance(e, ast.Assign) and e.op == "=" and self.elementwise(e.ty) and \
+                (isinstance(e.ty, Array) or isinstance(e.value, ast.InitList)) and not has_side_effects(e.target):
+            # `a = float[](...)`, `a = b`, `s = (S)0`: GLSL 1.10 and ES 1.00 assign arrays element by element
             target = self.expr(e.target, PREC["postfix"])
             for k, line in enumerate(self.array_assignments(target, e.value, e.ty)):
                 self.emit(line, span if k == 0 else None)
@@ -264,3 +282,9 @@ def _array_value(e, depth=0) -> bool:
         if isinstance(x, ast.Expr) and _array_value(x, depth + 1):
             return True
     return any(_array_value(x, depth + 1) for name in ("args", "items") for x in getattr(e, name, None) or ())
+
+
+def _holds_array(t) -> bool:
+    if isinstance(t, Array):
+        return True
+    return isinstance(t, StructType) and any(_holds_array(f.type) for f in t.fields)

@@ -324,6 +324,8 @@ class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
         ret = self.type_name(f.ret) if not isinstance(f.ret, Array) else None
         if ret is None:
             self.unsupported(fn.name_span, "a function returning an array")
+        if isinstance(f.ret, StructType) and self.elementwise(f.ret):
+            self.require("array_assignment", fn.name_span, "a function returning a struct that holds an array")
         head = f"{ret} {f.glsl}("
         kept = [p for p in f.params if not self.is_entry_uniform(f, p)]
         notes = [self.trailing_comment(p.span.start) for p in kept]

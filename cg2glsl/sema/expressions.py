@@ -407,6 +407,9 @@ class ExpressionChecker:
 
     def expr_Cast(self, e, scope):
         t = self.resolve_type(e.type, e.dims)
+        if isinstance(t, (StructType, Array)) and isinstance(e.operand, ast.Literal) and \
+                e.operand.kind in ("int", "float") and e.operand.value == 0:
+            return self.zero_value(t, e.span)          # `(out_vertex)0`: every member zero
         v = self.check_expr(e.operand, scope)
         if isinstance(t, Numeric) and isinstance(v.ty, Numeric):
             s = v.ty

@@ -162,13 +162,57 @@ class StatementChecker:
     def check_init(self, e, t: Type, scope):
         if isinstance(e, ast.InitList):
             return self.check_init_list(e, t, scope)
+        if isinstance(t, (StructType, Array)) and _is_zero(e):
+            return self.zero_value(t, e.span)      # `out_vertex o = 0;`: every member zero
         v = self.check_expr(e, scope)
         return self.coerce(v, t, e.span)
+
+    def zero_value(self, t: Type, span):
+        """The zero of a type, as `(T)0` and `T x = 0` give it: numbers 0, bools false, each member
+        and element zero (an initializer list, so every target writes it as it writes `{ ... }`)."""
+        if isinstance(t, Numeric):
+            return self.convert(ast.Literal(span, "int", 0, "0", ty=T.INT), t)
+        if isinstance(t, StructType):
+            return ast.InitList(span, [self.zero_value(f.type, span) for f in t.fields], ty=t)
+        if isinstance(t, Array) and t.size is not None:
+            return ast.InitList(span, [self.zero_value(t.elem, span) for _ in range(t.size)], ty=t, ctor=True)
+        self.error(span, f"no zero value for {t}" + (" (it holds a sampler)" if T.holds_sampler(t) else ""))
+        raise Fail()
+
+    def flat_array_init(self, e: ast.InitList, t: Array, scope):
+        """`float2 a[2] = {1, 2, 3, 4}`: cgc also takes an array of vectors or matrices initialized by
+        all its scalars, in order, without inner braces (not a mix, and not for structs: cgc refuses
+        those). The regrouped elements, or None where the list is not of that form."""
+        per = _scalar_count(t.elem)
+        if t.size is None or len(e.items) == t.size or any(isinstance(i, ast.InitList) for i in e.items) or \
+                not isinstance(per, int) or per < 2 or len(e.items) != t.size * per:
+            if t.size is not None and isinstance(per, str) and len(e.items) == t.size * _scalar_total(t.elem):
+                self.error(e.span, f"a flat initializer list for an array of {per}: brace each element "
+                           "(cgc refuses it too)")
+                raise Fail()
+            return None
+        values = [self.check_expr(i, scope) for i in e.items]
+        if not all(isinstance(v.ty, Numeric) and v.ty.is_scalar for v in values):
+            return values
+        return self.regroup(values, t, e.span)
+
+    def regroup(self, values: list, t: Type, span):
+        if isinstance(t, Numeric):
+            return self.finish_construct(ast.Construct(span, ast.TypeRef(t.cg(), span), values), t)
+        per = _scalar_count(t.elem)
+        items = [self.regroup(values[i * per:(i + 1) * per], t.elem, span) for i in range(t.size)]
+        return ast.InitList(span, items, ty=t)
 
     def check_init_list(self, e: ast.InitList, t: Type, scope):
         """`{ ... }` initializers: arrays, structs, and vectors/matrices by components."""
         if isinstance(t, Array):
-            items = [self.check_init(i, t.elem, scope) for i in e.items]
+            flat = self.flat_array_init(e, t, scope)
+            if isinstance(flat, ast.InitList):
+                return flat
+            if flat is not None:     # checked already: not all scalars, so one item an element
+                items = [self.coerce(v, t.elem, v.span) for v in flat]
+            else:
+                items = [self.check_init(i, t.elem, scope) for i in e.items]
             size = t.size if t.size is not None else len(items)
             if len(items) != size:
                 self.error(e.span, f"{len(items)} initializers for an array of {size}")
@@ -207,3 +251,31 @@ class StatementChecker:
         self.error(e.span, f"condition has type {t}, not a scalar")
         raise Fail()
 
+
+
+def _is_zero(e) -> bool:
+    """The literal 0 (or 0.0) that `(T)0` and `T x = 0` fill a struct or array with."""
+    return isinstance(e, ast.Literal) and e.kind in ("int", "float") and e.value == 0
+
+
+def _scalar_count(t):
+    """Scalars in a vector, matrix or array of them (int); a struct's name where one is inside (str)."""
+    if isinstance(t, Numeric):
+        return t.components
+    if isinstance(t, Array) and t.size is not None:
+        inner = _scalar_count(t.elem)
+        return inner * t.size if isinstance(inner, int) else inner
+    if isinstance(t, StructType):
+        return f"struct '{t.name}'"
+    return None
+
+
+def _scalar_total(t) -> int:
+    """Scalars in any value (structs counted member by member); 0 for what has none."""
+    if isinstance(t, Numeric):
+        return t.components
+    if isinstance(t, Array) and t.size is not None:
+        return t.size * _scalar_total(t.elem)
+    if isinstance(t, StructType):
+        return sum(_scalar_total(f.type) for f in t.fields)
+    return 0

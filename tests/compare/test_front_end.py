@@ -52,6 +52,32 @@ def test_renders_like_cgc(name):
     assert c.agrees, f"{c.status}: {c.reason}\n--- cg2glsl:\n{c.ours_glsl}\n--- cgc:\n{c.cgc_glsl}"
 
 
+# cg2glsl takes `S s = 0;` (every member zero), which cgc refuses ("invalid initialization"):
+# it must draw what cgc's `S s = (S)0;` draws
+ZERO_FILL = """struct V2F { float4 color : COLOR0; float2 uv : TEXCOORD0; float3x3 m; bool on; };
+float4 main(float2 uv : TEXCOORD0) : COLOR
+{
+  V2F o = ZERO;
+  o.uv = uv;
+  if (uv.x > 0.5) o.on = true;
+  return o.color + float4(o.uv, o.m[2].z, o.on);
+}
+"""
+
+
+@needs_cgc
+@pytest.mark.render
+def test_zero_fill_draws_like_cgcs_cast_of_zero():
+    from cg2glsl.compare.cgc import run_cgc_text
+    from cg2glsl.compare.diff import compare_source
+    assert not run_cgc_text(ZERO_FILL.replace("ZERO", "0"), "main", "fragment").ok
+    theirs = run_cgc_text(ZERO_FILL.replace("ZERO", "(V2F)0"), "main", "fragment")
+    for target in ("330", "110"):
+        c = compare_source(ZERO_FILL.replace("ZERO", "0"), "<front>/zero_fill.cg", "main", "fragment",
+                           target=target, cgc=theirs)
+        assert c.agrees, f"{target}: {c.status}: {c.reason}\n--- cg2glsl:\n{c.ours_glsl}\n--- cgc:\n{c.cgc_glsl}"
+
+
 UBO = """struct Light { float4 position; float3 color; };
 uniform LightBuffer { Light lights[2]; float3 ambient; } lighting : BUFFER[1];
 float4 main(float3 n : TEXCOORD0) : COLOR
@@ -84,6 +110,13 @@ REFUSED = {
     # array constructors: one element per argument, each of the element's shape
     "array_ctor_count": "float4 main(float4 c : COLOR) : COLOR { float a[3] = float[3](1, 2); return a[0]; }\n",
     "array_ctor_smear": "float4 main(float4 c : COLOR) : COLOR { float2 a[2] = float2[](1, c.xy); return a[0].x; }\n",
+    # flat initializer lists: arrays of vectors and matrices only, all scalars, no mix
+    "flat_struct_array": "struct S { float2 a; float b; };\nfloat4 main(float4 c : COLOR) : COLOR\n"
+                         "{ S s[2] = {1, 2, 3, 4, 5, c.x}; return s[1].b; }\n",
+    "flat_mixed": "float4 main(float4 c : COLOR) : COLOR { float2 a[2] = {{1, 2}, 3, c.x}; return a[1].y; }\n",
+    "flat_too_few": "float4 main(float4 c : COLOR) : COLOR { float2 a[2] = {1, 2, c.x}; return a[1].y; }\n",
+    "cast_of_one_to_struct": "struct S { float2 a; float b; };\nfloat4 main(float4 c : COLOR) : COLOR\n"
+                             "{ S s = (S)1; return s.b; }\n",
     "array_ctor_truncate": "float4 main(float4 c : COLOR) : COLOR { float a[1] = float[](c.xy); return a[0]; }\n",
 }
 

@@ -29,6 +29,8 @@ CANNOT_COMPARE = {
     ("varyings_unbound", "main_vertex"): "outputs differ",
     # a sampler struct without `uniform`: cgc's GLSL names `_PASSPREV1` without declaring it
     ("varyings_unbound", "main_fragment"): "does not build",
+    # `T x = 0;`, which cgc refuses; tests/compare/test_front_end.py draws it against cgc's `(T)0`
+    ("zero_fill", "main"): "invalid initialization",
 }
 
 

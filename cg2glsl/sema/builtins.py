@@ -192,6 +192,8 @@ class BuiltinCalls:
         if st.kind not in (kind, ""):
             self.error(args[0].span, f"'{e.name}' needs a sampler{kind}, not {st}")
             raise _Fail()
+        if st.kind == "":
+            self.generic_samplers.lookup(args[0], kind, e.span)
         dims = itab.TEXTURE_DIMS[kind]
         coords = args[1:]
         if not coords:

@@ -20,6 +20,7 @@ from . import stages as ST
 from . import types as T
 from .builtins import BuiltinCalls, Fail
 from .expressions import ExpressionChecker
+from .samplers import GenericSamplers
 from .statements import StatementChecker
 from .symbols import ERROR, FuncSym, Program, Scope, VarSym
 from .types import Array, Numeric, Sampler, StructType, Type
@@ -54,6 +55,7 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
         self.current: FuncSym | None = None
         self.stage = "fragment"
         self.shadow_samplers: set = set()
+        self.generic_samplers = GenericSamplers()   # `sampler` resolved from its lookups
         self.worklist: list[FuncSym] = []
         self.loop_depth = 0
         self.depth = 0          # expression nesting
@@ -110,6 +112,7 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
             if not f.checked:
                 f.checked = True
                 self.check_function(f)
+        self.generic_samplers.resolve(self.error)
         if self.sink.has_errors:
             return None
         used_funcs = self.call_order(entry)

@@ -504,6 +504,12 @@ class ExpressionChecker:
             return self.call_mul(e)
         if e.name in itab.TEXTURE_FUNCS:
             return self.call_texture(e)
+        if e.name in itab.PRECISION_LOOKUPS:
+            # `h3tex2D(s, uv)`: the lookup, then its first components in that base
+            plain, base, n = itab.PRECISION_LOOKUPS[e.name]
+            e.name = plain
+            v = self.call_texture(e)
+            return self.coerce(v, Numeric(base, n if n > 1 else 0), e.span, explicit=True)
         rows = itab.INTRINSICS_BY_NAME.get(e.name)
         if rows:
             return self.call_intrinsic(e, rows)
@@ -577,6 +583,7 @@ class ExpressionChecker:
             raise Fail()
         f = scored[0][1]
         for i, (a, p) in enumerate(zip(e.args, f.params)):
+            self.generic_samplers.passed(a, p)
             if p.direction != "in":
                 self.require_lvalue(a, f"argument {i + 1} of '{e.name}' ('{p.direction}' parameter)")
             else:

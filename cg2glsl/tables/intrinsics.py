@@ -180,6 +180,16 @@ for _kind in ("1D", "2D", "3D", "CUBE", "RECT", "1DARRAY", "2DARRAY"):
     TEXTURE_FUNCS[f"tex{_suffix}size"] = (_kind, "size")
     TEXTURE_FUNCS[f"tex{_suffix}fetch"] = (_kind, "fetch")
 
+# Lookups with the result's precision and size in the name, which cgc takes (probed with cgc 3.1,
+# glslf): h (half), f (float), x (fixed) then 1-4, before tex1D/2D/3D/CUBE/RECT and their proj
+# forms: `h3tex2D(s, uv)` is `(half3)tex2D(s, uv)`. No lod/bias/size/fetch or ARRAY forms, no
+# i/u/b prefixes. name -> (the plain lookup, result base, components)
+PRECISION_LOOKUPS = {
+    f"{p}{n}{base}{form}": (f"{base}{form}", {"h": "half", "f": "float", "x": "fixed"}[p], n)
+    for p in "hfx" for n in (1, 2, 3, 4)
+    for base in ("tex1D", "tex2D", "tex3D", "texCUBE", "texRECT") for form in ("", "proj")
+}
+
 # Legacy (GLSL 1.10) names per sampler kind.
 LEGACY_TEXTURE = {"1D": "texture1D", "2D": "texture2D", "3D": "texture3D", "CUBE": "textureCube",
                   "RECT": "texture2DRect"}
@@ -193,4 +203,4 @@ def by_name() -> dict[str, list[Intrinsic]]:
 
 
 INTRINSICS_BY_NAME = by_name()
-ALL_NAMES = set(INTRINSICS_BY_NAME) | {"mul"} | set(TEXTURE_FUNCS)
+ALL_NAMES = set(INTRINSICS_BY_NAME) | {"mul"} | set(TEXTURE_FUNCS) | set(PRECISION_LOOKUPS)

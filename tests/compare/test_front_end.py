@@ -117,6 +117,11 @@ REFUSED = {
     "flat_too_few": "float4 main(float4 c : COLOR) : COLOR { float2 a[2] = {1, 2, c.x}; return a[1].y; }\n",
     "cast_of_one_to_struct": "struct S { float2 a; float b; };\nfloat4 main(float4 c : COLOR) : COLOR\n"
                              "{ S s = (S)1; return s.b; }\n",
+    # the generic sampler: one kind of lookup only; cgc has no precision-suffixed sampler types
+    "generic_sampler_two_kinds": "uniform sampler s;\nfloat4 main(float3 t : TEXCOORD0) : COLOR\n"
+                                 "{ return tex2D(s, t.xy) + texCUBE(s, t); }\n",
+    "sampler2D_half": "uniform sampler2D_half s;\nfloat4 main(float2 t : TEXCOORD0) : COLOR { return tex2D(s, t); }\n",
+    "sampler2D_float": "float4 main(float2 t : TEXCOORD0, uniform sampler2D_float s) : COLOR { return tex2D(s, t); }\n",
     "array_ctor_truncate": "float4 main(float4 c : COLOR) : COLOR { float a[1] = float[](c.xy); return a[0]; }\n",
 }
 

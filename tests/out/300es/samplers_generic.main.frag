@@ -1,0 +1,36 @@
+#version 300 es
+precision highp float;
+precision highp int;
+
+// Translated from Cg by cg2glsl: fragment program 'main'
+
+uniform sampler2D detail;
+uniform sampler2D image;  // tex2D below: a sampler2D
+uniform samplerCube sky;  // texCUBE in reflect(): a samplerCUBE
+
+in vec4 cg_TexCoord0;  // TEXCOORD0
+in vec4 cg_TexCoord1;  // TEXCOORD1
+layout(location = 0) out vec4 cg_FragColor;  // COLOR
+
+// The generic `sampler` takes its kind from the lookups it reaches, through function
+// parameters too, as cgc resolves it; h/f/x-prefixed lookups (`h3tex2D`) give that
+// many components of the result, in that base.
+// no lookup: left out, as cgc leaves it out
+vec4 reflect_sky(samplerCube env, vec3 dir)
+{
+    return texture(env, dir);
+}
+
+vec4 main_(vec2 uv, vec3 n)
+{
+    mediump vec3 base = texture(image, uv).xyz;
+    float k = texture(detail, uv * 4.0).x;
+    lowp vec2 glow = texture(image, uv.yx).xy;
+    return vec4(base * k, 1.0) * 0.5 + reflect_sky(sky, normalize(n)) * 0.25 + glow.xyxy * 0.25;
+}
+
+void main()
+{
+    vec4 cg_result = main_(cg_TexCoord0.xy, cg_TexCoord1.xyz);
+    cg_FragColor = cg_result;
+}

@@ -13,6 +13,8 @@ from .features import needs
 from .helpers import glsl_vec
 from .printer import COMPARE_FUNCS, PREC, fmt_float
 
+DERIVATIVES = ("ddx", "ddy", "fwidth", "dFdx", "dFdy")   # GLSL ES 1.00: GL_OES_standard_derivatives
+
 
 class ExpressionWriter:
     def expr(self, e, min_prec: int = 0) -> str:
@@ -292,9 +294,9 @@ class ExpressionWriter:
             ht = e.args[row.helper_arg].ty
             # smoothstep(float, float, float): the scalar-edge helper is the plain one
             self.need_helper("smoothstep" if row.helper == "smoothstep_s" and ht.is_scalar else row.helper, ht)
-        if row.name in ("ddx", "ddy", "fwidth") and "derivatives" in self.target.extensions:
+        if row.name in DERIVATIVES and "derivatives" in self.target.extensions:
             self.extensions.add(self.target.extensions["derivatives"])
-        if row.name in ("ddx", "ddy", "fwidth") and self.prog.stage != "fragment":
+        if row.name in DERIVATIVES and self.prog.stage != "fragment":
             self.unsupported(e.span, f"{row.name}() is only available in fragment programs")
         t0 = e.args[0].ty if e.args else None
         fmt = {

@@ -1,6 +1,7 @@
 """GLSL spellings that cgc accepts in Cg source, with the Cg meaning cgc gives them.
 
-Probed with cgc 3.1 (tests/compare/test_glsl_spellings.py pins each against it).
+Probed with cgc 3.1: tests/compare/test_glsl_spellings.py pins each type name against cgc's own
+reflection, tests/in/glsl_spellings.cg draws the functions against cgc.
 Types: vecN, ivecN, uvecN, bvecN, dvecN, matN, matNxM, dmat... are the Cg
 types of the same shape; `matNxM` is Cg's N rows by M columns (`mat2x3` is a
 `float2x3`) and `mat2(1)` smears the scalar like `float2x2(1)`, unlike GLSL's

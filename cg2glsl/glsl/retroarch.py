@@ -19,11 +19,12 @@ from __future__ import annotations
 import copy
 import re
 
-from ..records import fields as record_fields
 from ..sema.symbols import VarSym
-from ..sema.types import Numeric, Sampler, StructType
+from ..sema.types import Array, Numeric, Sampler, StructType
 from ..source import Span
 from ..syntax import ast
+from .retroarch_params import split_sampler_struct_params
+from .retroarch_walk import Holder, children, count, replace, rewrite, roots
 
 # Cg struct variable -> prefix of its RetroArch GLSL names (texture, video_size, texture_size, tex_coord)
 FRAME_PREFIXES = [
@@ -89,6 +90,7 @@ class RetroArchNaming:
         self.notes: list[tuple] = []          # (span, message) warnings for the caller's sink
         self.attributes: dict[str, VarSym] = {}   # vertex inputs reached through uniform structs
         self.stage = None
+        self.unset: dict[str, tuple] = {}     # uniforms for members RetroArch never sets: name -> (struct, member)
 
     # ---- the interface's questions
     def keeps_uniform(self, sym) -> bool:
@@ -131,11 +133,11 @@ class RetroArchNaming:
 
     def _probe(self, fn):
         """fn() without keeping the synthetic names it creates (asking is not using)."""
-        saved = dict(self.synthetic), dict(self.attributes), set(self.reserved)
+        saved = dict(self.synthetic), dict(self.attributes), set(self.reserved), dict(self.unset)
         try:
             return fn()
         finally:
-            self.synthetic, self.attributes, self.reserved = saved[0], saved[1], saved[2]
+            self.synthetic, self.attributes, self.reserved, self.unset = saved
 
     def lower(self, prog, warn, error=None) -> None:
         entry = prog.entry
@@ -154,7 +156,7 @@ class RetroArchNaming:
             if isinstance(e, ast.Member) and isinstance(e.base, ast.Name) and id(e.base.symbol) in structs:
                 rep = self._leaf(e.base.symbol, e.name, e.ty)
                 if rep is not None:
-                    return _replace(rep, span=e.span)
+                    return replace(rep, span=e.span)
             if isinstance(e, ast.Call) and isinstance(e.target, tuple) and e.target[0] == "mul":
                 rep = self._mul(e, mvps, structs)
                 if rep is not None:
@@ -162,13 +164,14 @@ class RetroArchNaming:
             return e
 
         _inline_sampler_locals(prog)
-        for root in _roots(prog):
-            _rewrite(root, member)
+        split_sampler_struct_params(prog, list(roots(prog)))   # f(IN) -> f(IN.texture, IN.video_size)
+        for root in roots(prog):
+            rewrite(root, member)
         # whole uses left: a sampler-free struct whose every member has a RetroArch name is rebuilt
-        for root in _roots(prog):
-            _rewrite(root, lambda e: self._whole(e, structs))
-        for root in _roots(prog):
-            _count(root, remaining)
+        for root in roots(prog):
+            rewrite(root, lambda e: self._whole(e, structs))
+        for root in roots(prog):
+            count(root, remaining)
         for u in tops.values():
             if remaining.get(id(u), 0) == 0:
                 self.dropped.add(id(u))
@@ -190,6 +193,10 @@ class RetroArchNaming:
                           "never sets: not supported yet")
                     continue
                 warn(u.span, f"uniform '{u.name}' stays a struct uniform ({why}); RetroArch does not set it")
+        for glsl, (u, name) in self.unset.items():
+            if glsl in self.synthetic:
+                warn(u.span, f"RetroArch sets no uniform for '{u.name}.{name}' (under its Cg driver it reads 0 too): "
+                     f"it becomes the uniform '{glsl}', which stays 0")
         first = {n: i for i, n in enumerate(ORDER)}
         synth = sorted(self.synthetic.values(), key=lambda s: first.get(s.name, len(ORDER)))   # stable
         prog.globals[:0] = synth
@@ -229,8 +236,12 @@ class RetroArchNaming:
             # RetroArch feeds <frame>.tex_coord as a vertex attribute, however the struct is declared
             gt = Numeric("float", 2)
             return ast.Name(span, prefix + "TexCoord", ty=gt, symbol=self.attribute_input(prefix + "TexCoord", gt))
+        attr = ATTRIBUTES_BY_PATH.get(f"{u.name}.{name}")
+        if attr is not None and self.stage == "vertex" and isinstance(ty, Numeric) and ty.is_float and not ty.cols:
+            # IN.vertex_coord / IN.color / IN.lut_tex_coord: RetroArch's Cg driver feeds them as attributes by name
+            return ast.Name(span, attr, ty=ty, symbol=self.attribute_input(attr, ty))
         if name not in FRAME_MEMBERS:
-            return None
+            return self._unset(u, name, ty, span)
         glsl = prefix + FRAME_MEMBERS[name]
         if name == "texture":
             if not isinstance(ty, Sampler):
@@ -242,6 +253,17 @@ class RetroArchNaming:
         n = ast.Name(span, glsl, ty=gt, symbol=self.uniform(glsl, gt))
         return n if ty == gt else ast.Convert(span, n, ty=ty)
 
+    def _unset(self, u, name, ty, span):
+        """A member RetroArch has no name for (`IN.frame_rotation`): neither of its drivers sets it, so it
+        reads 0 under RetroArch's Cg driver too; it becomes a uniform of its own, `IN_frame_rotation`."""
+        if u.name == "IN" and name == "mvp_matrix" or not _plain(ty):
+            return None
+        glsl = f"{u.name}_{name}"
+        if glsl in self.reserved and glsl not in self.synthetic:
+            return None
+        self.unset.setdefault(glsl, (u, name))
+        return ast.Name(span, glsl, ty=ty, symbol=self.uniform(glsl, ty))
+
     def _mul(self, e, mvps, structs):
         """mul(modelViewProj, v) -> mul(v, MVPMatrix): GLSL's MVPMatrix is Cg's matrix transposed."""
         a, b = e.args
@@ -252,10 +274,10 @@ class RetroArchNaming:
                     and id(x.base.symbol) in structs and x.base.symbol.name == "IN" and _is_mat4(x.ty))
         if e.target[1] == ("matrix", "vector") and is_mvp(a):
             m = ast.Name(a.span, MVP, ty=a.ty, symbol=self.uniform(MVP, a.ty))
-            return _replace(e, args=[b, m], target=("mul", ("vector", "matrix")))
+            return replace(e, args=[b, m], target=("mul", ("vector", "matrix")))
         if e.target[1] == ("vector", "matrix") and is_mvp(b):
             m = ast.Name(b.span, MVP, ty=b.ty, symbol=self.uniform(MVP, b.ty))
-            return _replace(e, args=[m, a], target=("mul", ("matrix", "vector")))
+            return replace(e, args=[m, a], target=("mul", ("matrix", "vector")))
         return None
 
     def _whole(self, e, structs):
@@ -270,6 +292,12 @@ class RetroArchNaming:
         return e
 
 
+def _plain(t) -> bool:
+    while isinstance(t, Array):
+        t = t.elem
+    return isinstance(t, Numeric)
+
+
 def _is_mat4(t) -> bool:
     return isinstance(t, Numeric) and t.rows == 4 and t.cols == 4
 
@@ -280,7 +308,7 @@ def _inline_sampler_locals(prog) -> None:
     alias: dict[int, object] = {}
 
     def collect(node):
-        for _name, v in _children(node):
+        for _name, v in children(node):
             for x in (v if isinstance(v, list) else [v]):
                 if isinstance(x, ast.Block):
                     keep = []
@@ -298,22 +326,14 @@ def _inline_sampler_locals(prog) -> None:
 
     for f in prog.functions:
         if f.decl is not None and getattr(f.decl, "body", None) is not None:
-            collect(_Holder(f.decl.body))
+            collect(Holder(f.decl.body))
     if alias:
         def sub(e):
             while isinstance(e, ast.Name) and id(e.symbol) in alias:
                 e = copy.copy(alias[id(e.symbol)])
             return e
-        for root in _roots(prog):
-            _rewrite(root, sub)
-
-
-class _Holder:
-    """A parent for a function body, so the walkers see the body itself."""
-    __record_fields__ = ("body",)
-
-    def __init__(self, body):
-        self.body = body
+        for root in roots(prog):
+            rewrite(root, sub)
 
 
 def _used_structs(prog, dropped) -> set:
@@ -336,7 +356,7 @@ def _used_structs(prog, dropped) -> set:
         add(g.type)
 
     def walk(node):
-        for _name, v in _children(node):
+        for _name, v in children(node):
             for x in (v if isinstance(v, list) else [v]):
                 if isinstance(x, (ast.Expr, ast.Stmt, ast.VarDecl)):
                     add(getattr(x, "ty", None))
@@ -344,58 +364,9 @@ def _used_structs(prog, dropped) -> set:
                     if sym is not None and hasattr(sym, "type"):
                         add(sym.type)
                     walk(x)
-    for root in _roots(prog):
+    for root in roots(prog):
         walk(root)
     return seen
-
-
-def _roots(prog):
-    for f in prog.functions:
-        if f.decl is not None and getattr(f.decl, "body", None) is not None:
-            yield f.decl.body
-    for g in prog.globals:
-        d = g.decl
-        if d is not None and getattr(d, "init", None) is not None:
-            yield d
-
-
-def _replace(node, **changes):
-    new = copy.copy(node)
-    for k, v in changes.items():
-        setattr(new, k, v)
-    return new
-
-
-def _children(node):
-    for name in record_fields(node):
-        if name in ("ty", "symbol", "target", "span", "name_span", "op_span", "type"):
-            continue
-        yield name, getattr(node, name)
-
-
-def _rewrite(node, fn):
-    """Rewrite every expression below `node` bottom-up with fn (which returns the node or a replacement)."""
-    for name, v in _children(node):
-        if isinstance(v, (ast.Expr, ast.Stmt, ast.VarDecl)):
-            _rewrite(v, fn)
-            if isinstance(v, ast.Expr):
-                setattr(node, name, fn(v))
-        elif isinstance(v, list):
-            for i, x in enumerate(v):
-                if isinstance(x, (ast.Expr, ast.Stmt, ast.VarDecl)):
-                    _rewrite(x, fn)
-                    if isinstance(x, ast.Expr):
-                        v[i] = fn(x)
-
-
-def _count(node, counts):
-    for _name, v in _children(node):
-        items = v if isinstance(v, list) else [v]
-        for x in items:
-            if isinstance(x, ast.Name):
-                counts[id(x.symbol)] = counts.get(id(x.symbol), 0) + 1
-            if isinstance(x, (ast.Expr, ast.Stmt, ast.VarDecl)):
-                _count(x, counts)
 
 
 def _portable_target():

@@ -76,3 +76,60 @@ def test_the_pass_file_compiles_everywhere(tmp_path):
     p = translate_pass(str(tmp_path / "pass.cg"), aliases=("FIRST",), luts=("LUT",))
     validate_pass_files([p])
     assert p.ok, [d.message for d in p.diagnostics]
+
+
+# a frame struct handed whole to helpers: GLSL builds no local struct holding a sampler, so the helpers take
+# the members they read as parameters; a member RetroArch has no name for becomes a uniform of its own
+WHOLE = """
+struct input { float2 video_size; float2 texture_size; float2 output_size; float frame_count;
+               float frame_rotation; sampler2D texture; float4 vertex_coord; };
+float4 blur(input I, float2 uv) { return tex2D(I.texture, uv + 1.0 / I.texture_size); }
+float4 twice(input I, float2 uv) { float2 I_texture = uv; return blur(I, I_texture) + blur(I, uv * 0.5); }
+float rot(input I) { return I.frame_rotation; }
+
+void main_vertex(float2 tex : TEXCOORD0, out float4 oPosition : POSITION, out float2 oTex : TEXCOORD0,
+                 uniform input IN, uniform float4x4 modelViewProj)
+{
+    oPosition = mul(modelViewProj, IN.vertex_coord);
+    oTex = tex;
+}
+
+float4 main_fragment(float2 uv : TEXCOORD0, uniform input IN, uniform input ORIG) : COLOR
+{
+    return twice(IN, uv) + blur(ORIG, uv) * IN.frame_count + rot(IN);
+}
+"""
+
+
+def test_a_struct_with_a_sampler_handed_whole_is_split_into_parameters():
+    r = Source(WHOLE, "whole.cg").translate("main_fragment", stage="fragment", target="retroarch",
+                                           naming=RetroArchNaming())
+    assert r.ok, [d.message for d in r.diagnostics]
+    g = r.glsl
+    for line in ("vec4 blur(vec2 I_texture_size, sampler2D I_texture, vec2 uv)",
+                 "vec4 twice(vec2 I_texture_size, sampler2D I_texture_1, vec2 uv)",     # a local took the name
+                 "return blur(I_texture_size, I_texture_1, I_texture) + blur(I_texture_size, I_texture_1, uv * 0.5);",
+                 "float rot(float I_frame_rotation)",
+                 "return twice(TextureSize, Texture, uv) + blur(OrigTextureSize, OrigTexture, uv) * float(FrameCount)"
+                 " + rot(IN_frame_rotation);",
+                 "uniform float IN_frame_rotation;"):
+        assert line in g, line
+    assert "struct input" not in g and "uniform input_" not in g
+    assert any("IN.frame_rotation" in d.message and "IN_frame_rotation" in d.message for d in r.diagnostics)
+
+
+def test_in_vertex_coord_is_the_vertex_attribute():
+    r = Source(WHOLE, "whole.cg").translate("main_vertex", stage="vertex", target="retroarch",
+                                           naming=RetroArchNaming())
+    assert r.ok, [d.message for d in r.diagnostics]
+    assert "attribute vec4 VertexCoord;" in r.glsl and "oPosition = MVPMatrix * VertexCoord;" in r.glsl
+    assert "IN_vertex_coord" not in r.glsl
+
+
+@needs_glslang
+def test_the_split_pass_compiles_everywhere(tmp_path):
+    from cg2glsl.preset import translate_pass, validate_pass_files
+    (tmp_path / "whole.cg").write_text(WHOLE)
+    p = translate_pass(str(tmp_path / "whole.cg"))
+    validate_pass_files([p])
+    assert p.ok, [d.message for d in p.diagnostics]

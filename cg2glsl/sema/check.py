@@ -18,6 +18,7 @@ from ..diagnostics import Sink
 from ..syntax import ast
 from . import stages as ST
 from . import types as T
+from .aliases import resolve_sampler_aliases
 from .builtins import BuiltinCalls, Fail
 from .expressions import ExpressionChecker
 from .samplers import GenericSamplers
@@ -26,6 +27,11 @@ from .symbols import ERROR, FuncSym, Program, Scope, VarSym
 from .types import Array, Numeric, Sampler, StructType, Type
 
 __all__ = ["FuncSym", "Program", "VarSym", "analyze"]
+
+_FOLD_OPS = {"+": lambda a, b: a + b, "-": lambda a, b: a - b, "*": lambda a, b: a * b, "/": lambda a, b: a / b,
+             "<": lambda a, b: a < b, ">": lambda a, b: a > b, "<=": lambda a, b: a <= b,
+             ">=": lambda a, b: a >= b, "==": lambda a, b: a == b, "!=": lambda a, b: a != b,
+             "&&": lambda a, b: bool(a) and bool(b), "||": lambda a, b: bool(a) or bool(b)}
 
 
 def analyze(module: ast.Module, entry_name: str, stage: str | None, sink: Sink,
@@ -48,6 +54,7 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
         self.sink = sink
         self.structs: dict[str, StructType] = {}
         self.struct_order: list[StructType] = []
+        self.top_structs: dict[str, StructType] = {}
         self.typedefs: dict[str, Type] = {}
         self.globals = Scope()
         self.global_list: list[VarSym] = []
@@ -65,6 +72,10 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
         self.struct_uses: set = set()        # types named inside checked function bodies
         self.calls: dict = {}                 # FuncSym -> [(callee, call span)]
         self.member_reads: set = set()        # (StructType, field) accessed in checked code
+        self.sampler_writes: set = set()      # VarSyms whose sampler-typed parts are assigned
+        self.sampler_locals: set = set()      # locals holding samplers (sema/aliases.py)
+        self.dead = 0                         # > 0 inside a branch a static condition rules out
+        self.unresolved = 0                   # names left unresolved there (not errors: cgc's rule)
 
     # ---- diagnostics
     def error(self, span, msg, notes=None):
@@ -117,6 +128,8 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
             return None
         used_funcs = self.call_order(entry)
         if used_funcs is None:
+            return None
+        if not resolve_sampler_aliases(self, entry, used_funcs):
             return None
         used_globals = [g for g in self.global_list if g.used]
         used_structs = self.used_structs(used_funcs, used_globals)
@@ -298,7 +311,7 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
                     return
         overloads.append(sym)
 
-    def resolve_type(self, tref: ast.TypeRef, dims) -> Type:
+    def resolve_type(self, tref: ast.TypeRef, dims, scope: Scope | None = None) -> Type:
         if tref.struct is not None:
             t = self.declare_struct(tref.struct)
         else:
@@ -318,7 +331,7 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
         for d in reversed(dims):
             size = None
             if d is not None:
-                size = self.const_int(d)
+                size = self.const_int(d, scope)
             t = Array(t, size)
         return t
 
@@ -331,17 +344,26 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
                 self.error(f.span, f"duplicate member '{f.name}' in struct '{sd.name}'")
             names.add(f.name)
             fields.append(T.Field(f.name, ft, f.semantic.name if f.semantic else None))
+        prev = self.top_structs.get(sd.name) if sd.name and self.current is None else None
+        if prev is not None:
+            if prev.fields == tuple(fields):
+                sd.symbol = prev        # cgc: an identical redefinition is the same struct (crt-lottes)
+                return prev
+            self.error(sd.span, f"struct '{sd.name}' is defined again with other members")
         self._struct_uid += 1
         st = StructType(sd.name or f"anon_struct{self._struct_uid}", tuple(fields), self._struct_uid)
         if sd.name:
             self.structs[sd.name] = st
+            if self.current is None:
+                self.top_structs[sd.name] = st
         self.struct_order.append(st)
         sd.symbol = st
         return st
 
-    def const_int(self, e) -> int | None:
+    def const_int(self, e, scope: Scope | None = None) -> int | None:
+        """An array size: in a function, its local `static const` names count (cgc's rule)."""
         try:
-            e2 = self.check_expr(e, Scope(self.globals))
+            e2 = self.check_expr(e, scope or Scope(self.globals))
         except Fail:
             return None
         v = self.fold(e2)
@@ -350,39 +372,43 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
         self.error(e.span, "array size must be a positive integer constant")
         return None
 
-    def fold(self, e):
-        """Value of a constant scalar expression, or None."""
+    def fold(self, e, static_only: bool = False):
+        """Value of a constant scalar expression, or None. `static_only`: only `static const`
+        names count, as in the conditions cgc resolves statically (a plain `const` does not)."""
         if isinstance(e, ast.Literal):
             return e.value
         if isinstance(e, ast.Convert):
-            v = self.fold(e.operand)
+            v = self.fold(e.operand, static_only)
             if v is None:
                 return None
             if isinstance(e.ty, Numeric) and e.ty.is_scalar:
                 return float(v) if e.ty.is_float else int(v) if e.ty.is_int else bool(v)
             return None
-        if isinstance(e, ast.Name) and isinstance(e.symbol, VarSym) and e.symbol.kind == "const":
-            return e.symbol.const_value
-        if isinstance(e, ast.Unary) and e.op in "-+":
-            v = self.fold(e.operand)
-            return None if v is None else (-v if e.op == "-" else v)
-        if isinstance(e, ast.Binary) and e.op in ("+", "-", "*", "/"):
-            a, b = self.fold(e.left), self.fold(e.right)
+        if isinstance(e, ast.Name) and isinstance(e.symbol, VarSym) and e.symbol.const_value is not None:
+            s = e.symbol
+            if s.kind == "local" or (s.kind == "const" and not (static_only and "static" not in s.decl.qualifiers)):
+                return s.const_value       # a local has one only when `static const`
+            return None
+        if isinstance(e, ast.Unary) and e.op in ("-", "+", "!"):
+            v = self.fold(e.operand, static_only)
+            return None if v is None else (not v if e.op == "!" else -v if e.op == "-" else v)
+        if isinstance(e, ast.Binary) and e.op in _FOLD_OPS:
+            a, b = self.fold(e.left, static_only), self.fold(e.right, static_only)
             if a is None or b is None:
                 return None
+            if e.op == "/" and isinstance(a, int) and isinstance(b, int) and b:
+                return int(a / b)
             try:
-                if e.op == "+":
-                    return a + b
-                if e.op == "-":
-                    return a - b
-                if e.op == "*":
-                    return a * b
-                if isinstance(a, int) and isinstance(b, int):
-                    return int(a / b)
-                return a / b
+                return _FOLD_OPS[e.op](a, b)
             except ZeroDivisionError:
                 return None
         return None
+
+    def static_truth(self, cond) -> bool | None:
+        """True/False when a condition is decided at compile time (literals and `static const`
+        names): cgc then drops the other branch unchecked for names (sema/statements.py)."""
+        v = self.fold(cond, static_only=True)
+        return None if v is None else bool(v)
 
     # ---- entry interface checks (binding semantics themselves are lowered later)
     def check_entry_signature(self, f: FuncSym):

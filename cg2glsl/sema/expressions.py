@@ -5,7 +5,7 @@ from ..syntax import ast
 from ..tables import intrinsics as itab
 from . import types as T
 from .builtins import Fail
-from .symbols import ERROR, SWIZZLE_SETS, FuncSym, VarSym
+from .symbols import ERROR, SWIZZLE_SETS, FuncSym, Unresolved, VarSym
 from .types import Array, Numeric, Sampler, StructType, Type
 
 
@@ -98,6 +98,9 @@ class ExpressionChecker:
     def expr_Name(self, e, scope):
         sym = scope.lookup(e.name)
         if sym is None:
+            if self.dead:
+                self.unresolved += 1
+                raise Unresolved()
             if e.name in self.functions or e.name in itab.ALL_NAMES:
                 self.error(e.span, f"'{e.name}' is a function; call it with (...)")
             else:
@@ -346,6 +349,18 @@ class ExpressionChecker:
         e.ty = tt
         return e
 
+    def check_arm_expr(self, e, scope, dead: bool):
+        """One arm of `?:`; None when it is dead and names something undeclared."""
+        if not dead:
+            return self.check_expr(e, scope)
+        self.dead += 1
+        try:
+            return self.check_expr(e, scope)
+        except Unresolved:
+            return None
+        finally:
+            self.dead -= 1
+
     def require_lvalue(self, e, what):
         root = e
         while isinstance(root, (ast.Member, ast.Index)):
@@ -359,6 +374,12 @@ class ExpressionChecker:
             root = root.base
         if isinstance(root, ast.Name) and isinstance(root.symbol, VarSym):
             sym = root.symbol
+            if T.holds_sampler(e.ty) and sym.kind in ("uniform", "local", "param") and \
+                    "const" not in getattr(sym.decl, "qualifiers", ()):
+                # a sampler (or a struct holding one) assigned: an alias, which sema/aliases.py
+                # resolves statically (GLSL has no sampler assignment), as cgc does
+                self.sampler_writes.add(sym)
+                return
             if sym.kind == "uniform" and "const" not in getattr(sym.decl, "qualifiers", ()):
                 # Cg: the program works on its own copy of a uniform (cgc keeps the
                 # writes in temporaries); the writer declares that copy
@@ -378,8 +399,11 @@ class ExpressionChecker:
 
     def expr_Ternary(self, e, scope):
         c = self.check_expr(e.cond, scope)
-        a = self.check_expr(e.then, scope)
-        b = self.check_expr(e.other, scope)
+        live = self.static_truth(c) if isinstance(c.ty, Numeric) and c.ty.is_scalar else None
+        a = self.check_arm_expr(e.then, scope, dead=live is False)
+        b = self.check_arm_expr(e.other, scope, dead=live is True)
+        if a is None or b is None:
+            return b if a is None else a     # the dead arm named what cgc never resolves
         ct = c.ty
         if not isinstance(ct, Numeric) or ct.is_matrix:
             self.error(e.cond.span, f"condition of '?:' has type {ct}")
@@ -515,6 +539,9 @@ class ExpressionChecker:
             return self.call_intrinsic(e, rows)
         if user:
             self.no_overload(e, [self.describe_user(f) for f in user])
+        if self.dead:
+            self.unresolved += 1
+            raise Unresolved()
         self.error(e.name_span, f"undeclared function '{e.name}'")
         raise Fail()
 

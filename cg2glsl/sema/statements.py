@@ -4,7 +4,7 @@ from __future__ import annotations
 from ..syntax import ast
 from . import types as T
 from .builtins import Fail
-from .symbols import Scope, TooDeep, VarSym
+from .symbols import Scope, TooDeep, Unresolved, VarSym
 from .types import Array, Numeric, StructType, Type
 
 
@@ -81,9 +81,10 @@ class StatementChecker:
             s.expr = self.check_expr(s.expr, scope, statement=True)
         elif isinstance(s, ast.If):
             s.cond = self.condition(self.check_expr(s.cond, scope))
-            s.then = self.check_stmt(s.then, Scope(scope))
+            live = self.static_truth(s.cond)
+            s.then = self.check_arm(s.then, scope, dead=live is False)
             if s.other is not None:
-                s.other = self.check_stmt(s.other, Scope(scope))
+                s.other = self.check_arm(s.other, scope, dead=live is True)
         elif isinstance(s, ast.For):
             inner = Scope(scope)
             if s.init is not None:
@@ -98,7 +99,7 @@ class StatementChecker:
         elif isinstance(s, ast.While):
             s.cond = self.condition(self.check_expr(s.cond, scope))
             self.loop_depth += 1
-            s.body = self.check_stmt(s.body, Scope(scope))
+            s.body = self.check_arm(s.body, scope, dead=self.static_truth(s.cond) is False)
             self.loop_depth -= 1
         elif isinstance(s, ast.DoWhile):
             self.loop_depth += 1
@@ -124,8 +125,25 @@ class StatementChecker:
                     s.value = self.coerce(v, ret, s.value.span)
         return s
 
+    def check_arm(self, s, scope, dead: bool):
+        """A branch (or loop body) in its own scope. cgc removes one that a static condition
+        rules out before it resolves names there: undeclared names in it are no error (crt-royale's
+        `static const bool sample_orig_luts = true; if (sample_orig_luts) ... else MASK_RESIZE...`).
+        Such a branch is dropped; one that resolves stays as written. Type errors still count."""
+        if not dead:
+            return self.check_stmt(s, Scope(scope))
+        before = self.unresolved
+        self.dead += 1
+        try:
+            s = self.check_stmt(s, Scope(scope))
+        except Unresolved:
+            pass
+        finally:
+            self.dead -= 1
+        return ast.Block(s.span, []) if self.unresolved != before else s
+
     def declare_local(self, d: ast.VarDecl, scope: Scope):
-        t = self.resolve_type(d.type, d.dims)
+        t = self.resolve_type(d.type, d.dims, scope)
         q = set(d.qualifiers)
         if "uniform" in q:
             self.error(d.name_span, f"local variable '{d.name}' cannot be uniform")
@@ -154,10 +172,12 @@ class StatementChecker:
             sym.semantic = d.semantic     # `float2 uv : TEXCOORD0;` names what emitVertex(uv) writes
         if "static" in q:
             sym.kind = "local"   # function-static: GLSL has none; a local keeps the value per call
-        if is_const and isinstance(t, Numeric) and t.is_scalar and d.init is not None:
-            sym.const_value = self.fold(d.init)
+        if is_const and "static" in q and isinstance(t, Numeric) and t.is_scalar and d.init is not None:
+            sym.const_value = self.fold(d.init)   # cgc folds a local `static const`, not a plain `const`
         d.symbol = sym
         scope.names[d.name] = sym
+        if T.holds_sampler(t):
+            self.sampler_locals.add(sym)
 
     def check_init(self, e, t: Type, scope):
         if isinstance(e, ast.InitList):

@@ -72,6 +72,11 @@ class Scope:
         return None
 
 
+class Unresolved(Fail):
+    """A name left undeclared in a branch that a static condition rules out: cgc reports no
+    error there (it never resolves names in code it removes); the branch is dropped."""
+
+
 class TooDeep(Fail):
     """Nesting beyond MAX_DEPTH: reported once, and the whole function is abandoned."""
 

@@ -43,14 +43,8 @@ pytestmark = [pytest.mark.corpus,
 KNOWN_GAPS = {
     "non-square matrices on GLSL 1.10 / ES 1.00 (needs a lowering to arrays of vectors)":
         (r"non-square matrix \w+ needs GLSL (1\.20|ES 3\.00)", ("110", "100es")),
-    "a sampler global assigned from a uniform (needs alias resolution)":
-        (r"cannot assign to uniform '\w+', which holds a sampler", TARGETS),
-    "a local struct holding a sampler (GLSL allows samplers only in uniforms and parameters)":
-        (r"sampler/image types can only be used in uniform variables", TARGETS),
     "bitwise operators on GLSL 1.10 / ES 1.00": (r"operator '.+' needs GLSL (1\.30|ES 3\.00)", ("110", "100es")),
     "an array of arrays (needs flattening, as cgc does)": (r"an array of arrays needs GLSL", TARGETS),
-    "a name cgc resolves in code it reaches that cg2glsl does not (crt-royale headers)":
-        (r"error: undeclared identifier '\w+'", TARGETS),
 }
 
 

@@ -500,7 +500,7 @@ def compare(file, entry, stage, target, defines, include_dirs, heatmap, input_im
     feedback; agree within 1e-4 relative. A .cgp preset: render-preset --via cgc
     vs render-preset of cg2glsl's .glslp, over --frames frames; agree when >=
     99.5% of pixels are within 2/255 in every frame. Exit 0 agree, 1 disagree or
-    cannot compare (the reason is printed), 2 usage error or cgc not installed.
+    cannot compare (the reason is printed), 2 usage error, 3 cgc or OpenGL missing.
     """
     if file.lower().endswith(".cgp"):
         from .multipass.report import compare_preset_command
@@ -539,7 +539,8 @@ def render_preset(preset, input_image, frames, viewport, params, via, scroll, te
 
     Scale rules, framebuffer formats, filtering, wrap modes, mipmaps, FrameCount and
     frame_count_mod, PREV..PREV6 history, feedback, look-up textures and parameters follow
-    RetroArch's GL driver. Exit 0 written, 1 cannot render (the reason is printed), 2 usage.
+    RetroArch's GL driver. Exit 0 written, 1 cannot render (the reason is printed), 2 usage
+    (a missing preset or input image), 3 no OpenGL context or, with --via cgc, no cgc.
     """
     from .multipass.command import parse_params, render_preset_command
     try:

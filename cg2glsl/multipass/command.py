@@ -5,8 +5,10 @@ A ``.glslp`` renders as RetroArch's GL driver would. A ``.cgp`` is first convert
 cg2glsl (``cg2glsl preset``) into a temporary ``.glslp`` and rendered from that; with
 ``via="cgc"`` its passes are compiled by NVIDIA's cgc instead (the oracle of the tests).
 
-Exit codes: 0 written, 1 the preset cannot be rendered (the reason is printed: a pass that
-does not translate or compile, a missing file ...), 2 usage errors.
+Exit codes (exits.py): 0 written, 1 the preset cannot be rendered (the reason is printed: a pass
+that does not translate or compile, a pass file or look-up texture missing ...), 2 usage (the preset
+or the input image missing or unreadable, an impossible output path), 3 environment (no OpenGL
+context, cgc missing for ``--via cgc``, the system refused to write).
 """
 from __future__ import annotations
 
@@ -26,13 +28,14 @@ def converted(cgp_path: str, cache: dict | None = None):
     """The .cgp converted by cg2glsl (``cg2glsl preset``) into a temporary .glslp: yields its Chain.
 
     ``cache`` is the converter's translation cache (shared across presets that reuse passes)."""
+    from ..outputs import OutputError
     from ..preset import convert, parse_cgp
     with tempfile.TemporaryDirectory(prefix="cg2glsl-preset-") as tmp:
         try:
             preset = parse_cgp(cgp_path)
             conv = convert(preset, tmp, validate=False, cache=cache)
-        except ChainError:
-            raise
+        except (ChainError, OutputError):
+            raise                # the temporary folder could not be written: the system's refusal (exit 3)
         except Exception as e:   # PresetError: file:line: message
             raise ChainError(str(e)) from None
         if not conv.ok:
@@ -87,27 +90,41 @@ def render_preset(path: str, input_path: str, *, frames: int = 1, viewport=None,
 
 def render_preset_command(path, input_path, output, *, frames=1, viewport=None, params=None,
                           via="glsl", scroll=(0, 0), texture_size="pot") -> tuple[int, list[str]]:
+    """(exit status, messages): 0 written, 1 the preset cannot be rendered, 2 usage (a missing or unreadable
+    preset or input image), 3 environment (no OpenGL, cgc missing). The PNG is written through outputs.py
+    (an OutputError propagates: the CLI prints it with its status); on any error nothing is written."""
+    from ..exits import ENVIRONMENT, FAILED, OK, USAGE
+    from ..outputs import Outputs
     from ..render.harness import RenderUnavailable
-    from ..render.imgdiff import save_png
+    from ..render.imgdiff import png_bytes
+    from .render import load_frames
     if not os.path.isfile(path):
-        return 2, [f"error: {path}: no such file"]
+        return USAGE, [f"{path}: error: cannot read: no such file"]
     if os.path.splitext(path)[1].lower() not in (".cgp", ".glslp"):
-        return 2, [f"error: {path}: not a preset (.cgp or .glslp)"]
+        return USAGE, [f"{path}: error: not a preset (.cgp or .glslp)"]
+    try:
+        load_frames(input_path, 1)
+    except ChainError as e:
+        return USAGE, [f"error: {e}"]
+    if via == "cgc":
+        from ..compare.cgc import cgc_path
+        if cgc_path() is None:
+            return ENVIRONMENT, ["error: --via cgc: cgc (NVIDIA Cg Toolkit) is not installed; "
+                                 "install nvidia-cg-toolkit (Debian non-free)"]
     try:
         res = render_preset(path, input_path, frames=frames, viewport=viewport, params=params, via=via,
                             scroll=scroll, texture_size=texture_size)
     except ChainError as e:
-        return 1, [f"error: {e}"]
+        return FAILED, [f"error: {e}"]
     except CannotRender as e:
-        return 1, [f"{path}: cannot render: {e}"]
+        return (ENVIRONMENT if e.environment else FAILED), [f"{path}: cannot render: {e}"]
     except RenderUnavailable as e:
-        return 1, [f"{path}: cannot render: no OpenGL context: {e}"]
-    d = os.path.dirname(os.path.abspath(output))
-    os.makedirs(d, exist_ok=True)
-    save_png(output, res.image)
+        return ENVIRONMENT, [f"{path}: cannot render: no OpenGL context: {e}"]
+    with Outputs() as out:            # a missing folder is an error, as for every -o (README "Writing files")
+        out.add(output, png_bytes(res.image))
     sizes = " -> ".join(f"{w}x{h}" for w, h in res.passes)
     h, w = res.image.shape[:2]
-    return 0, [f"{output}: {w}x{h}, {len(res.frames)} frame(s), {len(res.passes)} pass(es) ({sizes})"] + \
+    return OK, [f"{output}: {w}x{h}, {len(res.frames)} frame(s), {len(res.passes)} pass(es) ({sizes})"] + \
         [f"note: {n}" for n in res.notes]
 
 

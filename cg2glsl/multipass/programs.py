@@ -33,7 +33,13 @@ FIELDS = ("Texture", "InputSize", "TextureSize", "TexCoord")
 
 
 class CannotRender(Exception):
-    """A pass cannot be built or driven (compile error, cgc output that cannot run ...)."""
+    """A pass cannot be built or driven (compile error, cgc output that cannot run ...).
+
+    `environment`: the cause is a tool, not the preset (cgc missing): exit status 3, not 1."""
+
+    def __init__(self, message: str, environment: bool = False):
+        super().__init__(message)
+        self.environment = environment
 
 
 def _members(prog) -> dict:
@@ -383,7 +389,7 @@ def build_cgc_pass(ctx, path: str, aliases=(), cache=None) -> CgcPass:
         rv = run_cgc_cached(path, "main_vertex", "vertex", defines)
         rf = run_cgc_cached(path, "main_fragment", "fragment", defines)
     except CgcMissing as e:
-        raise CannotRender(str(e)) from None
+        raise CannotRender(str(e), environment=True) from None
     for r, entry in ((rv, "main_vertex"), (rf, "main_fragment")):
         if not r.ok:
             msg = r.messages.strip().splitlines()

@@ -13,7 +13,6 @@ import glob
 import html
 import os
 import re
-import shutil
 import sys
 import time
 
@@ -58,13 +57,26 @@ def _reason_kind(reason: str) -> str:
     return r.split("\n")[0][:160]
 
 
-def write_report(rows, out_dir: str, *, title: str = "cg2glsl vs cgc: RetroArch presets",
-                 root: str | None = None, input_path: str | None = None, elapsed: float | None = None) -> str:
-    from ..render.imgdiff import save_png
+def write_report(rows, out_dir: str, **kw) -> str:
+    """Write the page and its images under out_dir, all together or none (outputs.py): the page's path."""
+    from ..outputs import Outputs
+    page, files = report_files(rows, out_dir, **kw)
+    with Outputs(create_under=out_dir) as out:
+        for path, data in files.items():
+            out.add(path, data)
+    return page
+
+
+def report_files(rows, out_dir: str, *, title: str = "cg2glsl vs cgc: RetroArch presets",
+                 root: str | None = None, input_path: str | None = None,
+                 elapsed: float | None = None) -> tuple[str, dict]:
+    """(the page's path, {path: bytes or text} of the page and its images), nothing written."""
+    from ..render.imgdiff import png_bytes
     img_dir = os.path.join(out_dir, "img")
-    os.makedirs(img_dir, exist_ok=True)
     input_path = input_path or default_input()
-    shutil.copyfile(input_path, os.path.join(img_dir, "input.png"))
+    files: dict = {}
+    with open(input_path, "rb") as fh:
+        files[os.path.join(img_dir, "input.png")] = fh.read()
     e = html.escape
     parts = ["<!doctype html><html lang=en><head><meta charset=utf-8>",
              f"<title>{e(title)}</title><link rel=icon href='data:,'>",
@@ -84,7 +96,7 @@ def write_report(rows, out_dir: str, *, title: str = "cg2glsl vs cgc: RetroArch 
         cells = []
         for tag, img in (("cgc", c.cgc_image), ("ours", c.ours_image)):
             if img is not None:
-                save_png(os.path.join(img_dir, f"{slug}.{tag}.png"), img)
+                files[os.path.join(img_dir, f"{slug}.{tag}.png")] = png_bytes(img)
                 cells.append(f"<td><img src='img/{e(slug)}.{tag}.png' width={min(256, img.shape[1])} "
                              f"alt='{tag} output'></td>")
             else:
@@ -92,7 +104,7 @@ def write_report(rows, out_dir: str, *, title: str = "cg2glsl vs cgc: RetroArch 
         h = c.heatmap()
         if h is not None:
             w = h.shape[1] // 3
-            save_png(os.path.join(img_dir, f"{slug}.diff.png"), h[:, -w:])
+            files[os.path.join(img_dir, f"{slug}.diff.png")] = png_bytes(h[:, -w:])
             diff = f"<td><img src='img/{e(slug)}.diff.png' width={min(256, w)} alt='difference'></td>"
         else:
             diff = "<td></td>"
@@ -106,11 +118,8 @@ def write_report(rows, out_dir: str, *, title: str = "cg2glsl vs cgc: RetroArch 
                      + "".join(cells) + diff + f"<td><b>{e(c.status)}</b><br>{e(c.reason)}{per_pass}</td></tr>")
     parts.append("</table></body></html>")
     page = os.path.join(out_dir, "index.html")
-    tmp = page + ".tmp"
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write("\n".join(parts))
-    os.replace(tmp, page)
-    return page
+    files[page] = "\n".join(parts)
+    return page, files
 
 
 def run(root: str = CORPUS, out_dir: str = "build/presets", *, input_path: str | None = None,
@@ -146,36 +155,44 @@ def run(root: str = CORPUS, out_dir: str = "build/presets", *, input_path: str |
 
 def compare_preset_command(path, input_path=None, *, frames=FRAMES, viewport=None, heatmap_path=None,
                            report_dir=None) -> tuple[int, str]:
+    """``cg2glsl compare PRESET.cgp``: (exit status, text). 0 agree, 1 disagree or cannot compare, 2 usage
+    (a missing preset or image), 3 environment (cgc missing, no OpenGL). The heat map and the report are
+    staged together (outputs.py): on an error neither is written (an OutputError propagates to the CLI)."""
     from ..compare.cgc import cgc_path
+    from ..exits import ENVIRONMENT, FAILED, OK, USAGE
+    from ..outputs import Outputs
     from ..render.harness import RenderUnavailable
-    from ..render.imgdiff import save_png
-    if cgc_path() is None:
-        return 2, ("error: cgc (NVIDIA Cg Toolkit) is not installed, so there is nothing to compare with; "
-                   "install nvidia-cg-toolkit (Debian non-free)")
+    from ..render.imgdiff import png_bytes
     if not os.path.isfile(path):
-        return 2, f"error: {path}: no such file"
+        return USAGE, f"{path}: error: cannot read: no such file"
     input_path = input_path or default_input()
     if not os.path.isfile(input_path):
-        return 2, f"error: {input_path}: no such file"
+        return USAGE, f"{input_path}: error: cannot read: no such file"
+    if cgc_path() is None:
+        return ENVIRONMENT, ("error: cgc (NVIDIA Cg Toolkit) is not installed, so there is nothing to compare "
+                             "with; install nvidia-cg-toolkit (Debian non-free)")
     try:
         c = compare_preset(path, input_path, frames=frames, viewport=viewport)
     except RenderUnavailable as e:
-        return 1, f"{path}: cannot compare: no OpenGL context: {e}"
+        return ENVIRONMENT, f"{path}: cannot compare: no OpenGL context: {e}"
     label = {AGREE: "agrees with cgc", DISAGREE: "DISAGREES with cgc", OURS_FAIL: "cg2glsl cannot render it",
              CANNOT: "cannot compare"}[c.status]
     lines = [f"{path}: {c.passes} passes: {label}: {c.reason}"]
-    if heatmap_path:
-        h = c.heatmap(2)
-        if h is not None:
-            os.makedirs(os.path.dirname(os.path.abspath(heatmap_path)), exist_ok=True)
-            save_png(heatmap_path, h)
-            lines.append(f"heat map (cgc | cg2glsl | difference): {heatmap_path}")
-        else:
-            lines.append("no heat map: the preset did not render both ways")
-    if report_dir:
-        page = write_report([c], report_dir, title=f"cg2glsl vs cgc: {os.path.basename(path)}")
-        lines.append(f"report: {page}")
-    return (0 if c.agrees else 1), "\n".join(lines)
+    with Outputs(create_under=report_dir) as out:
+        if heatmap_path:
+            h = c.heatmap(2)
+            if h is not None:
+                out.add(heatmap_path, png_bytes(h))
+                lines.append(f"heat map (cgc | cg2glsl | difference): {heatmap_path}")
+            else:
+                lines.append("no heat map: the preset did not render both ways")
+        if report_dir:
+            page, files = report_files([c], report_dir, title=f"cg2glsl vs cgc: {os.path.basename(path)}",
+                                       input_path=input_path)
+            for p, data in files.items():
+                out.add(p, data)
+            lines.append(f"report: {page}")
+    return (OK if c.agrees else FAILED), "\n".join(lines)
 
 
 def main(argv=None) -> int:

@@ -4,8 +4,10 @@
     cg2glsl preset shaders/ --out-dir glsl-shaders/ --target retroarch
 
 A directory converts every `.cgp` below it, keeping the layout; each preset
-is written whole or not at all. Exit status: 0 all converted, 1 some preset
-failed (malformed, or a pass that does not translate), 2 usage.
+is written whole or not at all. Exit status (exits.py): 0 all converted, 1 some
+preset failed (malformed, or a pass that does not translate or validate), 2
+usage (a bad option, a missing source), 3 environment (glslangValidator missing
+or failing, the system refused to write).
 """
 from __future__ import annotations
 
@@ -44,6 +46,7 @@ def _echo_diag(d, line_map=None, default_file=""):
 @click.option("--quiet", "-q", is_flag=True, help="Errors only, no warnings or summary.")
 def preset(source, out_dir, target, root, no_validate, quiet):
     """Convert RetroArch .cgp presets (a file or a folder of them) to .glslp + GLSL passes."""
+    from ..exits import ENVIRONMENT, FAILED, OK, CommandError
     from ..tools import glslang
     if not no_validate:
         try:
@@ -51,7 +54,7 @@ def preset(source, out_dir, target, root, no_validate, quiet):
                 raise glslang.ValidatorMissing("glslangValidator not found (apt-get install glslang-tools) "
                                                "or pass --no-validate")
         except glslang.ValidatorMissing as e:
-            raise click.UsageError(str(e))
+            raise CommandError(f"error: {e}", ENVIRONMENT)     # the environment's fault, not the command line
     if os.path.isdir(source):
         presets = _find_presets(source)
         base = os.path.abspath(source)
@@ -63,6 +66,7 @@ def preset(source, out_dir, target, root, no_validate, quiet):
     cache: dict = {}
     written: dict[str, object] = {}
     failed = 0
+    tool_failed = False
     shown = set()
     for path in presets:
         try:
@@ -82,6 +86,7 @@ def preset(source, out_dir, target, root, no_validate, quiet):
             for d in p.diagnostics:
                 if d.is_error or not quiet:
                     _echo_diag(d, p.line_map, p.source)
+                tool_failed |= d.is_error and d.code == "validator"      # glslangValidator itself failed
         clash = [f for f, data in conv.files.items() if f in written and written[f] != data]
         if clash:
             click.echo(f"{path}: error: {clash[0]} was already written differently by another preset "
@@ -107,4 +112,4 @@ def preset(source, out_dir, target, root, no_validate, quiet):
         n_pass = sum(1 for p in cache.values() if p.ok)
         click.echo(f"{len(presets) - failed} of {len(presets)} presets converted; {n_pass} of {len(cache)} pass "
                    "programs translated", err=True)
-    raise SystemExit(1 if failed else 0)
+    raise SystemExit((ENVIRONMENT if tool_failed else FAILED) if failed else OK)

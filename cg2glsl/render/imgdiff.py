@@ -165,8 +165,8 @@ def heatmap(a, b, tolerance: float = 2.0) -> np.ndarray:
     return np.clip(np.rint(out * 255), 0, 255).astype(np.uint8)
 
 
-def save_png(path, image) -> None:
-    """Write a float ([0, 1]) or uint8 H x W [x C] array as PNG, atomically."""
+def png_bytes(image) -> bytes:
+    """A float ([0, 1]) or uint8 H x W [x C] array encoded as PNG."""
     from PIL import Image
 
     arr = np.asarray(image)
@@ -179,10 +179,15 @@ def save_png(path, image) -> None:
     if not (arr.ndim == 2 or (arr.ndim == 3 and arr.shape[2] in (3, 4))):
         raise ImageError(f"save_png: unsupported shape {arr.shape}")
     import io
-    from ..outputs import write_all
     buf = io.BytesIO()
     Image.fromarray(np.ascontiguousarray(arr)).save(buf, format="PNG")
-    write_all({os.fspath(path): buf.getvalue()})       # raises outputs.OutputError
+    return buf.getvalue()
+
+
+def save_png(path, image) -> None:
+    """Write a float ([0, 1]) or uint8 H x W [x C] array as PNG, atomically (outputs.py)."""
+    from ..outputs import write_all
+    write_all({os.fspath(path): png_bytes(image)})       # raises outputs.OutputError
 
 
 def diff_command_main(a_path, b_path, tolerance: float = 2.0, max_fraction: float = 0.005,

@@ -21,6 +21,11 @@ GOOD = "float4 main(float2 uv : TEXCOORD0, uniform float4 tint) : COLOR { return
 BROKEN = "float4 main() : COLOR { return undefinedThing; }\n"
 GLSL_OK = "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n"
 GLSL_BAD = "#version 330 core\nout vec4 c;\nvoid main() { c = nope; }\n"
+PASS = ("void main_vertex(float4 p : POSITION, float2 t : TEXCOORD0, uniform float4x4 modelViewProj,\n"
+        "                 out float4 oP : POSITION, out float2 oT : TEXCOORD0) { oP = mul(modelViewProj, p); oT = t; }\n"
+        "float4 main_fragment(float2 t : TEXCOORD0, uniform sampler2D s0 : TEXUNIT0) : COLOR "
+        "{ return tex2D(s0, t); }\n")
+PASS_BAD = PASS.replace("tex2D(s0, t)", "undefinedThing")
 
 needs = {
     "glslang": pytest.mark.skipif(shutil.which("glslangValidator") is None, reason="glslangValidator not installed"),
@@ -48,13 +53,25 @@ def _no_gl(mp, tmp):
 
 
 def _no_cgc(mp, tmp):
+    import cg2glsl.compare.cgc as cgc
     import cg2glsl.compare.command as cmd
     mp.setattr(cmd, "cgc_path", lambda: None)
+    mp.setattr(cgc, "cgc_path", lambda: None)           # where the preset commands ask
 
 
 def _disk_full(mp, tmp):
     def full(fd, data):
         raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+    mp.setattr(outputs, "_write_all", full)
+
+
+def _disk_full_for_png(mp, tmp):
+    real = outputs._write_all
+
+    def full(fd, data):                   # the PNG only: the converted preset's temporary files still fit
+        if data.startswith(b"\x89PNG"):
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+        real(fd, data)
     mp.setattr(outputs, "_write_all", full)
 
 
@@ -98,6 +115,32 @@ CASES = [
     ("compare", 1, ["bad.cg", "--entry", "main"], None, "cgc", "cannot compare"),
     ("compare", 2, ["good.cg", "--entry", "main", "--target", "110"], None, None, "Invalid value for '--target'"),
     ("compare", 3, ["good.cg", "--entry", "main"], _no_cgc, None, "cgc (NVIDIA Cg Toolkit) is not installed"),
+    ("preset", 0, ["good.cgp", "--out-dir", "out"], None, "glslang", "good.cgp -> "),
+    ("preset", 1, ["bad.cgp", "--out-dir", "out"], None, "glslang", "undeclared identifier 'undefinedThing'"),
+    ("preset", 1, ["badkey.cgp", "--out-dir", "out", "--no-validate"], None, None,
+     "badkey.cgp:2: error: scale_type0: unknown scale type 'screen'"),
+    ("preset", 2, ["nope.cgp", "--out-dir", "out"], None, None, "does not exist"),
+    ("preset", 2, ["good.cgp", "--out-dir", "out", "--target", "999"], None, None, "'999' is not one of"),
+    ("preset", 3, ["good.cgp", "--out-dir", "out"], _no_validator, None, "does not exist or is not executable"),
+    ("preset", 3, ["good.cgp", "--out-dir", "out"], _crashing_validator, None,
+     "glslangValidator exited with status 139"),
+    ("preset", 3, ["good.cgp", "--out-dir", "out", "--no-validate"], _disk_full, None,
+     "error: cannot write: No space left on device (ENOSPC)"),
+    ("render-preset", 0, ["good.cgp", "--input", "a.png", "-o", "out.png"], None, "gl", "out.png: 16x16, 1 frame"),
+    ("render-preset", 1, ["bad.cgp", "--input", "a.png", "-o", "out.png"], None, "gl", "undeclared identifier"),
+    ("render-preset", 1, ["badkey.cgp", "--input", "a.png", "-o", "out.png"], None, None, "unknown scale type"),
+    ("render-preset", 2, ["nope.cgp", "--input", "a.png", "-o", "out.png"], None, None,
+     "nope.cgp: error: cannot read: no such file"),
+    ("render-preset", 2, ["good.cgp", "--input", "missing.png", "-o", "out.png"], None, None, "missing.png"),
+    ("render-preset", 2, ["good.cgp", "--input", "a.png", "-o", "nowhere/out.png"], None, "gl",
+     "nowhere/out.png: error: cannot write: folder nowhere does not exist"),
+    ("render-preset", 3, ["good.cgp", "--input", "a.png", "-o", "out.png"], _no_gl, None, "no OpenGL context"),
+    ("render-preset", 3, ["good.cgp", "--input", "a.png", "--via", "cgc", "-o", "out.png"], _no_cgc, None,
+     "cgc (NVIDIA Cg Toolkit) is not installed"),
+    ("render-preset", 3, ["good.cgp", "--input", "a.png", "-o", "out.png"], _disk_full_for_png, "gl",
+     "out.png: error: cannot write: No space left on device (ENOSPC)"),
+    ("render-preset", 3, ["good.cgp", "--input", "a.png", "-o", "out.png"], _disk_full, None,
+     "error: cannot write: No space left on device (ENOSPC)"),       # the temporary .glslp, already
     ("diff", 0, ["a.png", "a.png"], None, None, "PASS"),
     ("diff", 1, ["a.png", "b.png", "--max-fraction", "0"], None, None, "FAIL"),
     ("diff", 2, ["a.png", "nope.png"], None, None, "nope.png"),
@@ -115,6 +158,11 @@ def workdir(tmp_path, monkeypatch):
     (tmp_path / "bad.frag").write_text(GLSL_BAD)
     (tmp_path / "shader.txt").write_text(GLSL_OK)
     (tmp_path / "empty").mkdir()
+    (tmp_path / "pass.cg").write_text(PASS)
+    (tmp_path / "pass_bad.cg").write_text(PASS_BAD)
+    (tmp_path / "good.cgp").write_text("shaders = 1\nshader0 = pass.cg\nfilter_linear0 = false\n")
+    (tmp_path / "bad.cgp").write_text("shaders = 1\nshader0 = pass_bad.cg\n")
+    (tmp_path / "badkey.cgp").write_text("shaders = 1\nscale_type0 = screen\nshader0 = pass.cg\n")
     a = np.zeros((4, 4, 3), np.uint8)
     Image.fromarray(a).save(tmp_path / "a.png")
     a[0, 0] = 255
@@ -146,7 +194,7 @@ def test_every_subcommand_has_each_code():
     table = {}
     for command, code, *_ in CASES:
         table.setdefault(command, set()).add(code)
-    assert set(table) == set(main.list_commands(None)) - {"preset", "render-preset"}
+    assert set(table) == set(main.list_commands(None))
     assert all(codes == {0, 1, 2, 3} for codes in table.values()), table
 
 

@@ -3,7 +3,8 @@ outside the intended outputs changed (helpers.tree before and after).
 
 Read-only folder, a file where a folder should be, a full disk (simulated, and a real small tmpfs
 where mounting is allowed), symlinked outputs, a FIFO and a character device as -o, two `check` runs
-writing one --out-dir at once, and SIGINT in the middle of a batch.
+writing one --out-dir at once, and SIGINT in the middle of a batch; `preset` and `render-preset` too
+(an --out-dir or -o under a file, a missing folder, a symlinked and a FIFO PNG).
 """
 from __future__ import annotations
 
@@ -202,6 +203,59 @@ def test_char_device_output_is_written_not_replaced(work):
     assert r.exit_code == 0, r.output
     assert tree(work) == before
     assert stat.S_ISCHR(os.lstat(work / "null").st_mode)
+
+
+# ---- the preset commands: a converted library and a rendered PNG -------------------------------------
+
+PASS = ("void main_vertex(float4 p : POSITION, float2 t : TEXCOORD0, uniform float4x4 modelViewProj,\n"
+        "    out float4 oP : POSITION, out float2 oT : TEXCOORD0) { oP = mul(modelViewProj, p); oT = t; }\n"
+        "float4 main_fragment(float2 t : TEXCOORD0, uniform sampler2D s0 : TEXUNIT0) : COLOR { return tex2D(s0, t); }\n")
+
+
+@pytest.fixture
+def preset_work(work):
+    (work / "pass.cg").write_text(PASS)
+    (work / "p.cgp").write_text("shaders = 1\nshader0 = pass.cg\nfilter_linear0 = false\n")
+    (work / "in.png").write_bytes((ROOT / "tests" / "data" / "pixelart.png").read_bytes())
+    return work
+
+
+def test_preset_out_dir_under_a_file(preset_work):
+    work = preset_work
+    (work / "afile").write_text("in the way\n")
+    before = tree(work)
+    r = cli("preset", "p.cgp", "--no-validate", "--out-dir", "afile/out")
+    assert r.exit_code == 2, r.output
+    assert r.stderr.strip().splitlines()[-1] == \
+        f"{work / 'afile/out/pass.glsl'}: error: cannot write: Not a directory (ENOTDIR)"
+    assert tree(work) == before
+
+
+def test_render_preset_output_faults(preset_work, ctx):
+    work = preset_work
+    (work / "afile").write_text("in the way\n")
+    before = tree(work)
+    r = cli("render-preset", "p.cgp", "--input", "in.png", "-o", "afile/o.png")
+    assert r.exit_code == 2 and r.stderr.strip() == "afile/o.png: error: cannot write: Not a directory (ENOTDIR)"
+    r = cli("render-preset", "p.cgp", "--input", "in.png", "-o", "nowhere/o.png")
+    assert r.exit_code == 2 and r.stderr.strip() == "nowhere/o.png: error: cannot write: folder nowhere does not exist"
+    assert tree(work) == before and not _temps(work)
+    # a symlink is written through (the link stays), a FIFO is written in place
+    (work / "real").mkdir()
+    os.symlink("real/o.png", work / "link.png")
+    os.mkfifo(work / "pipe.png")
+    got = []
+    reader = threading.Thread(target=lambda: got.append((work / "pipe.png").read_bytes()))
+    reader.start()
+    before = tree(work)
+    r = cli("render-preset", "p.cgp", "--input", "in.png", "-o", "link.png")
+    assert r.exit_code == 0, r.output
+    r = cli("render-preset", "p.cgp", "--input", "in.png", "-o", "pipe.png")
+    reader.join(20)
+    assert r.exit_code == 0, r.output
+    assert changed(before, tree(work)) == {"real/o.png"}
+    assert os.readlink(work / "link.png") == "real/o.png" and stat.S_ISFIFO(os.lstat(work / "pipe.png").st_mode)
+    assert got and got[0] == (work / "real/o.png").read_bytes() and got[0].startswith(b"\x89PNG")
 
 
 # ---- concurrency and interruption (real processes) ----------------------------------------------------

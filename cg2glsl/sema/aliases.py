@@ -18,8 +18,11 @@ from __future__ import annotations
 
 from ..syntax import ast
 from . import types as T
+from .alias_params import parameterize
+from .split_structs import split_locals
 from .symbols import FuncSym, VarSym
 from .types import Array, StructType
+from .walk import EXPR_FIELDS, children, stmt_exprs, stmts
 
 
 class Conflict:
@@ -34,20 +37,33 @@ class _Refused(Exception):
     pass
 
 
+class _Retry(Exception):
+    def __init__(self, sym, span, message):
+        super().__init__(message)
+        self.sym, self.span, self.message = sym, span, message
+
+
 def resolve_sampler_aliases(checker, entry, functions) -> bool:
     """Rewrite the checked bodies of `functions` (entry last); False after reporting errors."""
     roots = set(checker.sampler_writes) | set(checker.sampler_locals)
     if not roots:
         return True
-    r = _Resolver(checker, roots, functions)
-    try:
-        r.run_function(entry, {})
-        for f in functions:          # reached only from code cgc drops: aliases as they start
-            if f in r.relevant and f not in r.ran:
-                r.genv = {}
-                r.run_function(f, {})
-    except _Refused:
-        return False
+    while True:
+        r = _Resolver(checker, roots, functions)
+        try:
+            r.run_function(entry, {})
+            for f in functions:          # reached only from code cgc drops: aliases as they start
+                if f in r.relevant and f not in r.ran:
+                    r.genv = {}
+                    r.run_function(f, {})
+        except _Retry as again:      # a global naming two samplers: a parameter, and once more
+            if not parameterize(checker, again.sym, functions, entry):
+                checker.error(again.span, again.message)
+                return False
+            continue
+        except _Refused:
+            return False
+        break
     if r.failed:
         return False
     r.apply()
@@ -131,10 +147,14 @@ class _Resolver:
         self.uses: dict = {}         # id(node) -> (node, value, fn)
         self.writes: dict = {}       # id(ExprStmt / VarDecl) assigning a sampler holder -> its root
         self.top: set = set()        # id(Assign) that is a whole statement
+        self.samplers_only: set = set()  # id(ExprStmt) assigning a sampler (no struct): always dropped
         self.failed = False
         self.dead_arms: list = []    # (If, "then" | "other") ruled out statically, and unresolved
         self.quiet = 0               # > 0 in such an arm: a failure drops it, no error
-        self.mixed: dict = {}        # sampler-holding struct VarSym -> where another member is written
+        self.mixed = _mixed(functions, roots)   # holder VarSym -> where a member not a sampler is written
+        # local structs so written keep their other members, in a struct without the samplers
+        self.split = {v for v in self.mixed if v in checker.sampler_locals and isinstance(v.type, StructType)}
+        self.split_values: list = []  # (node, field) whose value is given to a split local whole
         self.functions = functions
         self.active = set()
         self.ran = set()
@@ -228,7 +248,9 @@ class _Resolver:
         elif isinstance(s, ast.DeclStmt):
             for d in s.decls:
                 if d.init is not None:
-                    self.expr(d.init, frame)
+                    self.expr(d.init, frame, whole=d.symbol in self.split)
+                    if d.symbol in self.split:
+                        self.split_values.append((d, "init"))
                     if T.holds_sampler(d.symbol.type) and not isinstance(d.init, ast.InitList):
                         self.assign(ast.Name(d.name_span, d.name, ty=d.symbol.type, symbol=d.symbol),
                                     self.value(d.init, frame), frame, d.span)
@@ -237,6 +259,8 @@ class _Resolver:
         elif isinstance(s, ast.ExprStmt):
             if isinstance(s.expr, ast.Assign) and T.holds_sampler(s.expr.target.ty):
                 self.writes[id(s)] = _root(s.expr.target)
+                if _only_samplers(s.expr.target.ty):
+                    self.samplers_only.add(id(s))     # every read after it names what it assigns
                 self.top.add(id(s.expr))
             self.expr(s.expr, frame)
         elif isinstance(s, ast.If):
@@ -284,20 +308,25 @@ class _Resolver:
             self.expr(s.step, frame)
 
     def branches(self, arms, frame, span, loop=False):
-        """Run each arm from the same state; where they end differently, the value is a Conflict."""
+        """Run each arm from the same state; where they end differently, the value is a Conflict.
+        An arm that always returns ends nothing that follows."""
         start = (dict(frame.env), dict(self.genv))
-        ends = []
+        ends, returned = [], []
         for a in arms:
             frame.env, self.genv = dict(start[0]), dict(start[1])
             if a is not None:
                 self.loop_body(a, frame) if loop else self.stmt(a, frame)
-            ends.append((frame.env, self.genv))
+            (returned if a is not None and not loop and self.c.always_returns(a) else ends).append(
+                (frame.env, self.genv))
+        ends = ends or returned
         if len(ends) == 1:
             frame.env, self.genv = ends[0]
             return
         frame.env, self.genv = _join([e[0] for e in ends], span), _join([e[1] for e in ends], span)
 
-    def expr(self, e, frame):
+    def expr(self, e, frame, whole=False):
+        """`whole`: `e` may be a split local as a whole (the base of a member, or its value
+        given to another)."""
         if e is None or isinstance(e, (ast.Literal,)):
             return
         if isinstance(e, ast.Assign) and T.holds_sampler(e.target.ty):
@@ -305,18 +334,32 @@ class _Resolver:
                 self.error(e.span, "a sampler assigned inside an expression: cg2glsl resolves sampler "
                            "assignments only as statements of their own")
                 raise _Refused()
-            self.expr(e.value, frame)
+            split = _root(e.target) in self.split
+            self.expr(e.value, frame, whole=split)
             self.assign(e.target, self.value(e.value, frame), frame, e.span)
+            if split:
+                self.split_values.append((e, "value"))
+                self.expr(e.target, frame, whole=True)
             return
         if isinstance(e, (ast.Name, ast.Member, ast.Index)) and T.holds_sampler(e.ty):
             p = _path(e)
             if p is not None and p[0] in self.roots:
+                if p[0] in self.split and not _only_samplers(e.ty):
+                    if not whole:
+                        self.error(e.span, f"'{p[0].name}' holds a sampler and has other members written, so "
+                                   "it cannot be used as a whole here (GLSL allows samplers only in uniforms "
+                                   "and parameters)")
+                        raise _Refused()
+                    for child in children(e):
+                        self.expr(child, frame, whole=True)
+                    return
                 self.use(e, frame)
                 return
-        if isinstance(e, (ast.Assign, ast.Unary)) and e.op not in ("-", "+", "!", "~"):
-            root = _root(e.target if isinstance(e, ast.Assign) else e.operand)
-            if root in self.roots:
-                self.mixed.setdefault(root, e.span)
+        if isinstance(e, (ast.Member, ast.Index)):
+            self.expr(e.base, frame, whole=True)
+            if isinstance(e, ast.Index):
+                self.expr(e.index, frame)
+            return
         if isinstance(e, ast.Call) and isinstance(e.target, FuncSym):
             for a in e.args:
                 self.expr(a, frame)
@@ -328,7 +371,7 @@ class _Resolver:
                         args[p] = self.globalize(self.value(a, frame), frame)
                 self.run_function(callee, args)
             return
-        for child in _children(e):
+        for child in children(e):
             self.expr(child, frame)
 
     def use(self, e, frame):
@@ -339,12 +382,17 @@ class _Resolver:
                        "or loop whose condition is not a compile-time constant): GLSL cannot choose a sampler "
                        "at run time; sample each texture and choose between the results instead")
             raise _Refused()
-        if p[0] in self.mixed:
+        if p[0] in self.mixed and p[0] not in self.split:
             self.error(self.mixed[p[0]], f"'{p[0].name}' holds a sampler and has other parts written: GLSL "
                        "allows samplers only in uniforms and parameters, and cg2glsl cannot split it yet")
             raise _Refused()
         old = self.uses.get(id(e))
         if old is not None and _key(old[1]) != _key(v):
+            message = (f"sampler '{p[0].name}' names '{_key(old[1]).split('#')[0]}' on one call of "
+                       f"'{frame.fn.name}' and '{_key(v).split('#')[0]}' on another, and is assigned there: "
+                       "cg2glsl gives each use one sampler")
+            if not _frame_local(p[0]) and not self.quiet:
+                raise _Retry(p[0], e.span, message)
             self.error(e.span, f"sampler '{p[0].name}' names '{_key(old[1]).split('#')[0]}' on one call of "
                        f"'{frame.fn.name}' and '{_key(v).split('#')[0]}' on another: cg2glsl gives each "
                        "use one sampler")
@@ -365,13 +413,44 @@ class _Resolver:
         for f in self.functions:
             still.update(_names(f.decl.body, self.roots, skip=self.writes))
         for f in self.functions:
-            _drop_writes(f.decl.body, {k: v for k, v in self.writes.items() if v not in still})
+            _drop_writes(f.decl.body, {k: v for k, v in self.writes.items()
+                                       if v not in still or k in self.samplers_only})
         for sym in self.roots:
             if sym not in still and sym.kind in ("uniform", "global"):
                 sym.used = False            # every use now names its uniform: no uniform of its own
-        for sym in still & self.c.sampler_locals:
+        if self.split and not split_locals(self.c, self.split, self.functions, self.split_values):
+            self.failed = True
+        for sym in (still & self.c.sampler_locals) - self.split:
             self.error(sym.span, f"local variable '{sym.name}' holds a sampler in a way cg2glsl cannot "
                        "resolve: GLSL allows samplers only in uniforms and parameters")
+
+
+def _only_samplers(t) -> bool:
+    while isinstance(t, Array):
+        t = t.elem
+    return isinstance(t, T.Sampler)
+
+
+_INCDEC = ("++pre", "--pre", "++post", "--post")
+
+
+def _mixed(functions, roots) -> dict:
+    """Sampler holders with a part that is no sampler written: VarSym -> the first such write."""
+    out: dict = {}
+    for f in functions:
+        for s in stmts(f.decl.body):
+            stack = [e for e in stmt_exprs(s) if e is not None]
+            while stack:
+                e = stack.pop()
+                stack.extend(c for c in children(e) if c is not None)
+                written = [e.target] if isinstance(e, ast.Assign) else \
+                    [e.operand] if isinstance(e, ast.Unary) and e.op in _INCDEC else []
+                if isinstance(e, ast.Call) and isinstance(e.target, FuncSym):
+                    written += [a for p, a in zip(e.target.params, e.args) if p.direction != "in"]
+                for w in written:
+                    if not T.holds_sampler(w.ty) and _root(w) in roots:
+                        out.setdefault(_root(w), e.span)
+    return out
 
 
 def _join(envs, span):
@@ -387,75 +466,27 @@ def _join(envs, span):
     return out
 
 
-_EXPR_FIELDS = {ast.Binary: ("left", "right"), ast.Unary: ("operand",), ast.Assign: ("target", "value"),
-                ast.Ternary: ("cond", "then", "other"), ast.Member: ("base",), ast.Index: ("base", "index"),
-                ast.Convert: ("operand",), ast.Cast: ("operand",), ast.Bound: ("expr",)}
-
-
-def _children(e):
-    for f in _EXPR_FIELDS.get(type(e), ()):
-        yield getattr(e, f)
-    if isinstance(e, (ast.Call, ast.Construct)):
-        yield from e.args
-        if isinstance(e, ast.Call) and e.method_of is not None:
-            yield e.method_of
-    elif isinstance(e, (ast.Comma, ast.InitList)):
-        yield from e.items
-
-
-def _stmts(s):
-    """Every statement under `s`."""
-    stack = [s]
-    while stack:
-        s = stack.pop()
-        if s is None:
-            continue
-        yield s
-        if isinstance(s, ast.Block):
-            stack.extend(s.body)
-        elif isinstance(s, ast.If):
-            stack += [s.then, s.other]
-        elif isinstance(s, ast.For):
-            stack += [s.init, s.body]
-        elif isinstance(s, (ast.While, ast.DoWhile)):
-            stack.append(s.body)
-
-
-def _stmt_exprs(s):
-    if isinstance(s, ast.DeclStmt):
-        return [d.init for d in s.decls]
-    if isinstance(s, ast.ExprStmt):
-        return [s.expr]
-    if isinstance(s, (ast.If, ast.While, ast.DoWhile)):
-        return [s.cond]
-    if isinstance(s, ast.For):
-        return [s.cond, s.step]
-    if isinstance(s, ast.Return):
-        return [s.value]
-    return []
-
-
 def _names(body, syms, skip=()):
     """The VarSyms of `syms` that `body` names (outside the statements in `skip`)."""
-    for s in _stmts(body):
+    for s in stmts(body):
         if id(s) in skip:
             continue
-        stack = [e for e in _stmt_exprs(s) if e is not None]
+        stack = [e for e in stmt_exprs(s) if e is not None]
         while stack:
             e = stack.pop()
             if isinstance(e, ast.Name) and e.symbol in syms:
                 yield e.symbol
-            stack.extend(c for c in _children(e) if c is not None)
+            stack.extend(c for c in children(e) if c is not None)
 
 
 def _decls(body):
-    for s in _stmts(body):
+    for s in stmts(body):
         if isinstance(s, ast.DeclStmt):
             yield from s.decls
 
 
 def _substitute(body, subst):
-    for s in _stmts(body):
+    for s in stmts(body):
         if isinstance(s, ast.DeclStmt):
             for d in s.decls:
                 d.init = _sub(d.init, subst)
@@ -471,7 +502,7 @@ def _substitute(body, subst):
 
 def _drop_writes(body, writes):
     """The assignments and declarations of aliases nothing names any more are gone."""
-    for s in list(_stmts(body)):
+    for s in list(stmts(body)):
         if isinstance(s, ast.Block):
             s.body = [_drop(x, writes) for x in s.body]
         elif isinstance(s, ast.If):
@@ -500,7 +531,7 @@ def _sub(e, subst):
     got = subst.get(id(e))
     if got is not None:
         return got
-    for f in _EXPR_FIELDS.get(type(e), ()):
+    for f in EXPR_FIELDS.get(type(e), ()):
         setattr(e, f, _sub(getattr(e, f), subst))
     if isinstance(e, (ast.Call, ast.Construct)):
         e.args = [_sub(a, subst) for a in e.args]

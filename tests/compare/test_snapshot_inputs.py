@@ -31,6 +31,9 @@ CANNOT_COMPARE = {
     ("varyings_unbound", "main_fragment"): "does not build",
     # `T x = 0;`, which cgc refuses; tests/compare/test_front_end.py draws it against cgc's `(T)0`
     ("zero_fill", "main"): "invalid initialization",
+    # a local struct with a sampler: cgc's GLSL keeps it so, which GLSL rejects; drawn against cgc's
+    # GLSL of the program written out by hand in tests/unit/test_sampler_aliases.py
+    ("sampler_struct_split", "main"): "does not build",
 }
 
 

@@ -1,8 +1,9 @@
 """Sampler aliases and statically dead code: where cg2glsl refuses, and why (sema/aliases.py).
 
-What resolves is pinned by the snapshots sampler_alias_global, sampler_alias_local,
-sampler_struct_copy and static_dead_code (tests/in), which tests/compare/test_snapshot_inputs.py
-also renders against cgc.
+What resolves is pinned by the snapshots sampler_alias_global, sampler_alias_calls,
+sampler_alias_local, sampler_struct_copy, sampler_struct_split and static_dead_code (tests/in),
+which tests/compare/test_snapshot_inputs.py also renders against cgc (sampler_struct_split here,
+against cgc's GLSL of the program written out by hand, since cgc's own does not compile).
 """
 from __future__ import annotations
 
@@ -60,11 +61,22 @@ def test_a_sampler_read_before_it_is_assigned():
     assert any("'s' is read before anything is assigned to it" in m for m in errs), errs
 
 
-def test_one_use_with_two_samplers():
+def test_one_use_with_two_samplers_becomes_a_parameter():
     src = "sampler2D g;\nfloat4 f(float2 uv) { return tex2D(g, uv); }\n" + HEAD + \
           "{\n  g = a;\n  float4 c = f(uv);\n  g = b;\n  return c + f(uv);\n}\n"
+    r = Source(src, "t.cg").translate("main", target="330")
+    assert r.ok, [d.message for d in r.diagnostics]
+    assert "vec4 f(vec2 uv, sampler2D g)" in r.glsl and "f(uv, a)" in r.glsl and "f(uv, b)" in r.glsl, r.glsl
+    assert "uniform sampler2D g;" not in r.glsl and "g = " not in r.glsl
+
+
+def test_two_samplers_through_a_helper_that_assigns_the_global():
+    # a parameter cannot carry what a helper assigns back out: refused, with the reason
+    src = ("sampler2D g;\nfloat4 f(float2 uv) { return tex2D(g, uv); }\n"
+           "uniform sampler2D c;\nfloat4 h(float2 uv) { float4 r = f(uv); g = c; return r + f(uv); }\n" + HEAD +
+           "{\n  g = a;\n  return h(uv);\n}\n")
     errs = _errors(src)
-    assert any("names 'a' on one call of 'f' and 'b' on another" in m for m in errs), errs
+    assert any("names 'a' on one call of 'f' and 'c' on another" in m for m in errs), errs
 
 
 def test_a_global_used_before_its_assignment_stays_a_uniform():
@@ -75,12 +87,46 @@ def test_a_global_used_before_its_assignment_stays_a_uniform():
     assert "uniform sampler2D g;" in r.glsl and "texture(g, uv)" in r.glsl
 
 
-def test_a_struct_copy_with_other_members_written_is_refused():
+def test_a_split_struct_used_whole_is_refused():
+    # its samplers are split off, so it cannot be passed on as the struct that holds them
     src = ("struct S { sampler2D t; float2 size; };\n"
+           "float4 f(S s, float2 uv) { return tex2D(s.t, uv / s.size); }\n"
            "float4 main(float2 uv : TEXCOORD0, uniform S IN) : COLOR\n"
-           "{\n  S loc = IN;\n  loc.size *= 2;\n  return tex2D(loc.t, uv / loc.size);\n}\n")
+           "{\n  S loc = IN;\n  loc.size *= 2;\n  return f(loc, uv);\n}\n")
     errs = _errors(src)
-    assert any("'loc' holds a sampler and has other parts written" in m for m in errs), errs
+    assert any("'loc' holds a sampler and has other members written, so it cannot be used as a whole" in m
+               for m in errs), errs
+
+
+# sampler_struct_split.cg as cgc would need it: cgc's own GLSL keeps the local struct with its
+# sampler, which GLSL rejects ("opaque variables must be declared uniform"), so ours is drawn
+# against cgc's GLSL of the same program with the copies written out by hand
+SPLIT_BY_HAND = """struct lut { sampler2D texture; float gain; };
+struct orig { float2 texture_size; sampler2D texture; lut look; };
+float4 main(float2 uv : TEXCOORD0, uniform orig ORIG) : COLOR
+{
+    float2 copy_size = ORIG.texture_size * 2.0;
+    float other_gain = ORIG.look.gain + 0.5;
+    float2 other_size = float2(64.0, copy_size.y);
+    float4 a = tex2D(ORIG.texture, uv * other_size / 64.0) * other_gain;
+    float4 b = tex2D(ORIG.look.texture, uv * ORIG.texture_size / 64.0);
+    return a * 0.5 + b * 0.5;
+}
+"""
+
+
+@needs_cgc
+@pytest.mark.render
+@pytest.mark.parametrize("target", ["330", "110"])
+def test_split_struct_draws_like_cgcs_program_written_by_hand(target):
+    from pathlib import Path
+
+    from cg2glsl.compare.cgc import run_cgc_text
+    from cg2glsl.compare.diff import compare_source
+    src = (Path(__file__).resolve().parents[1] / "in" / "sampler_struct_split.cg").read_text()
+    c = compare_source(src, "<split>/sampler_struct_split.cg", "main", target=target,
+                       cgc=run_cgc_text(SPLIT_BY_HAND, "main", "fragment"))
+    assert c.agrees, f"{c.status}: {c.reason}\n--- cg2glsl:\n{c.ours_glsl}"
 
 
 REFUSED_BY_BOTH = {

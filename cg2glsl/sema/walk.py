@@ -1,0 +1,51 @@
+"""Walking the checked syntax tree: the expressions under a node, the statements under a block."""
+from __future__ import annotations
+
+from ..syntax import ast
+
+EXPR_FIELDS = {ast.Binary: ("left", "right"), ast.Unary: ("operand",), ast.Assign: ("target", "value"),
+               ast.Ternary: ("cond", "then", "other"), ast.Member: ("base",), ast.Index: ("base", "index"),
+               ast.Convert: ("operand",), ast.Cast: ("operand",), ast.Bound: ("expr",)}
+
+
+def children(e):
+    for f in EXPR_FIELDS.get(type(e), ()):
+        yield getattr(e, f)
+    if isinstance(e, (ast.Call, ast.Construct)):
+        yield from e.args
+        if isinstance(e, ast.Call) and e.method_of is not None:
+            yield e.method_of
+    elif isinstance(e, (ast.Comma, ast.InitList)):
+        yield from e.items
+
+
+def stmts(s):
+    """Every statement under `s`."""
+    stack = [s]
+    while stack:
+        s = stack.pop()
+        if s is None:
+            continue
+        yield s
+        if isinstance(s, ast.Block):
+            stack.extend(s.body)
+        elif isinstance(s, ast.If):
+            stack += [s.then, s.other]
+        elif isinstance(s, ast.For):
+            stack += [s.init, s.body]
+        elif isinstance(s, (ast.While, ast.DoWhile)):
+            stack.append(s.body)
+
+
+def stmt_exprs(s):
+    if isinstance(s, ast.DeclStmt):
+        return [d.init for d in s.decls]
+    if isinstance(s, ast.ExprStmt):
+        return [s.expr]
+    if isinstance(s, (ast.If, ast.While, ast.DoWhile)):
+        return [s.cond]
+    if isinstance(s, ast.For):
+        return [s.cond, s.step]
+    if isinstance(s, ast.Return):
+        return [s.value]
+    return []

@@ -282,10 +282,11 @@ def run_cgc_cached(path: str, entry: str, stage: str, defines: tuple):
 class CgcPass(PassProgram):
     kind = "cgc"
 
-    def __init__(self, prog, refs: dict, attrs: dict, notes=()):
+    def __init__(self, prog, refs: dict, attrs: dict, notes=(), frame_attrs=None):
         super().__init__(prog, notes)
         self._refs = refs          # Cg name -> [GLSL ref]
         self._attrs = attrs        # canonical semantic -> GLSL attribute name
+        self._frame_attrs = frame_attrs or {}    # Cg struct name (PREV) -> attribute for its tex_coord
 
     def uniform_refs(self, name):
         out = []
@@ -302,8 +303,9 @@ class CgcPass(PassProgram):
         return [f"{_cg_base(slot)}.{_CG_FIELD[field]}"]
 
     def attribute(self, role):
-        if not isinstance(role, str):
-            return []             # X.tex_coord without a semantic: refused at build time
+        if not isinstance(role, str):          # ("frame", slot): X.tex_coord (frame_coords_as_attributes)
+            name = self._frame_attrs.get(_cg_base(role[1]))
+            return [name] if name and name in self.members else []
         for sem in _CG_ATTR_SEM[role]:
             name = self._attrs.get(sem)
             if name and name in self.members:
@@ -394,11 +396,9 @@ def build_cgc_pass(ctx, path: str, aliases=(), cache=None) -> CgcPass:
         if not r.ok:
             msg = r.messages.strip().splitlines()
             raise CannotRender(f"cgc rejects {os.path.basename(path)} ({entry}): {msg[-1] if msg else 'no output'}")
-    for v in rv.vars:
-        if v.direction == "in" and v.referenced and v.glsl.startswith("_"):
-            raise CannotRender(f"cgc's GLSL for {os.path.basename(path)} turns the vertex input "
-                               f"{v.name} (no semantic) into a uniform: it cannot vary per vertex")
-    vtext, ftext = carry_varyings(patch_cgc_glsl(rv.glsl), patch_cgc_glsl(rf.glsl), rv.vars, rf.vars,
+    _check_semantics_cross(rv.vars, rf.vars, os.path.basename(path))
+    vglsl, frame_attrs = frame_coords_as_attributes(rv.glsl, rv.vars, os.path.basename(path))
+    vtext, ftext = carry_varyings(patch_cgc_glsl(vglsl), patch_cgc_glsl(rf.glsl), rv.vars, rf.vars,
                                   os.path.basename(path))
     vs, ren = _rename_vertex_uniforms(vtext)
     fs = ftext
@@ -418,4 +418,48 @@ def build_cgc_pass(ctx, path: str, aliases=(), cache=None) -> CgcPass:
             attrs.setdefault(canon(_CGC_ATTR_NAME.get(d.name, d.name)), d.name)
     outputs = {"cg_FragColor": 0} if "cg_FragColor" in fs else None
     prog = _link(ctx, vs, fs, f"cgc's GLSL for {path}", cache, outputs)
-    return CgcPass(prog, refs, attrs)
+    return CgcPass(prog, refs, attrs, frame_attrs=frame_attrs)
+
+
+def _check_semantics_cross(vvars, fvars, what: str) -> None:
+    """Cg gives a vertex output without a semantic a spare TEXCOORDn, which a fragment input bound to that
+    TEXCOORDn reads; cgc's GLSL profile keeps such outputs in plain globals instead. A fragment input by
+    semantic that the vertex stage fills only that way cannot be rendered through cgc."""
+    def sem_of(v):
+        s = v.binding.split(".", 1)[1].upper() if "." in v.binding else ""
+        return s + "0" if s in ("TEXCOORD", "COLOR") else s        # TEXCOORD is TEXCOORD0
+    unbound = [v.name for v in vvars if v.direction == "out" and v.referenced and v.glsl.startswith("_")]
+    written = {sem_of(v) for v in vvars if v.direction == "out"}
+    for v in fvars:
+        sem = sem_of(v) if v.binding.startswith("$vin.") else ""
+        if unbound and v.referenced and sem and not v.glsl.startswith("_") and sem not in written:
+            raise CannotRender(f"cgc's GLSL for {what}: the fragment input {v.name} ({sem}) is filled by vertex "
+                               f"outputs without a semantic ({', '.join(unbound[:3])}), which cgc's GLSL profile "
+                               "does not pass on")
+
+
+def frame_coords_as_attributes(vs: str, vvars, what: str) -> tuple[str, dict]:
+    """``PREV.tex_coord`` (a frame struct's member, no semantic) as a vertex attribute.
+
+    RetroArch's Cg driver feeds it per vertex by name (cgGLSetParameterPointer), and cgc's own
+    ``//var`` table says it is a vertex input (``$vin._PREV7._tex_coord``), but cgc's GLSL
+    profile declares it inside a uniform struct, where it cannot vary. Its reads become an
+    attribute of their own (``cgx_PREV_tex_coord``), which the renderer feeds as RetroArch
+    would; any other input without a semantic still cannot be rendered through cgc.
+    Returns (the vertex text, {Cg struct name: attribute name})."""
+    found = {}
+    for v in vvars:
+        if v.direction != "in" or not v.referenced or not v.glsl.startswith("_"):
+            continue
+        m = re.fullmatch(r"(\w+)\.tex_coord", v.name)
+        if m is None or _glsl_type(v.cgtype) != "vec2":
+            raise CannotRender(f"cgc's GLSL for {what} turns the vertex input {v.name} (no semantic) into a "
+                               "uniform: it cannot vary per vertex")
+        found[m.group(1)] = (f"cgx_{m.group(1)}_tex_coord", v.glsl)
+    if not found:
+        return vs, {}
+    for name, glsl in found.values():
+        vs = re.sub(rf"(?<![\w.]){re.escape(glsl)}(?!\w)", name, vs)
+    decls = "".join(f"in vec2 {name};\n" for name, _g in found.values())
+    end = vs.index("\n", vs.index("#version")) + 1 if "#version" in vs else 0
+    return vs[:end] + decls + vs[end:], {k: n for k, (n, _g) in found.items()}

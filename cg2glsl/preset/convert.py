@@ -117,10 +117,17 @@ def translate_pass(path: str, *, target: str = PORTABLE, aliases=(), luts=()) ->
     out.append("// RetroArch prepends #version, then #define VERTEX or FRAGMENT, and PARAMETER_UNIFORM.")
     if pragma_lines:
         out += ["", *pragma_lines]
+    parts = {}
+    for _entry, stage in ENTRIES:
+        head, body, exts = pf.split_stage(stages[stage].glsl, len(header_lines))
+        parts[stage] = head, pf.take_parameter_uniforms(body, set(uniform_params)), exts
+    if target == PORTABLE:
+        # a uniform both stages declare must have one precision in both (ES links check it)
+        shared = set.intersection(*(pf.uniform_names(b) for _h, b, _e in parts.values()))
+        for stage, (head, body, exts) in parts.items():
+            parts[stage] = head, pf.qualify_uniforms(body, shared), exts
     for k, (entry, stage) in enumerate(ENTRIES):
-        r = stages[stage]
-        head, body, exts = pf.split_stage(r.glsl, len(header_lines))
-        body = pf.take_parameter_uniforms(body, set(uniform_params))
+        head, body, exts = parts[stage]
         out += ["", "#if defined(VERTEX)" if k == 0 else "#elif defined(FRAGMENT)", ""]
         if target == PORTABLE:
             code, macros = pf.respell("\n".join(body), stage)
@@ -184,6 +191,23 @@ def validate_pass_files(pfiles: list[PassFile]) -> None:
                 notes=[f"generated GLSL line {line}: {text_line}",
                        "cg2glsl produced GLSL that glslangValidator rejects: this is a cg2glsl bug, please "
                        "report it with this input"], file=p.source, code="internal"))
+    # ES links: a uniform both stages declare must have one precision (desktop GLSL ignores precision)
+    for p in todo:
+        if any(d.is_error for d in p.diagnostics):
+            continue
+        units = compile_units(p)
+        for header in HEADERS[p.target]:
+            if not header.startswith("#version 100") and not header.endswith(" es"):
+                continue
+            vs, fs = ([t for st, t, _o, h in units if h == header and st == stage][0] for stage in ("vertex", "fragment"))
+            v = glslang.link(vs, fs)
+            if v.failure or not v.ok:
+                why = v.failure or "; ".join(m.text for m in v.messages if m.severity == "error")
+                p.diagnostics.append(Diagnostic(
+                    Severity.ERROR, f"internal error: the stages do not link under '{header}': {why[:500]}",
+                    notes=["cg2glsl produced GLSL that glslangValidator rejects: this is a cg2glsl bug, please "
+                           "report it with this input"], file=p.source, code="validator" if v.failure else "internal"))
+                break
     for p in todo:
         if any(d.is_error for d in p.diagnostics):
             p.text = None
@@ -197,11 +221,27 @@ def layout_base(pre: Preset) -> str:
 
 
 def convert(pre: Preset, out_dir: str, *, target: str = PORTABLE, base: str | None = None,
-            validate: bool = True, write: bool = True, cache: dict | None = None) -> Conversion:
-    """Translate a preset's passes, build its .glslp; write everything under out_dir unless an error."""
+            validate: bool = True, write: bool = True, cache: dict | None = None,
+            references: bool = True) -> Conversion:
+    """Translate a preset's passes, build its .glslp; write everything under out_dir unless an error.
+
+    The presets it names in `#reference` lines are converted with it (their .glslp beside the
+    .glsl passes), so the written `#reference "x.glslp"` lines name files that exist."""
     if target not in HEADERS:
         raise ValueError(f"unknown target '{target}' (choose from {', '.join(TARGETS)})")
-    base = os.path.abspath(base or layout_base(pre))
+    referenced = []
+    if references:
+        from .model import PresetError, parse_cgp
+        for ref in dict.fromkeys(pre.references):          # nested ones included, each once
+            try:
+                referenced.append(parse_cgp(ref))
+            except PresetError as e:
+                conv = Conversion(pre, "")
+                conv.diagnostics += [e.diagnostic, Diagnostic(
+                    Severity.ERROR, f"preset not converted: the preset it references ({ref}) does not parse on "
+                    "its own", file=pre.path, code="preset")]
+                return conv
+    base = os.path.abspath(base or os.path.commonpath([layout_base(q) for q in [pre, *referenced]]))
     out_dir = os.path.abspath(out_dir)
 
     def out_path(p):
@@ -242,6 +282,21 @@ def convert(pre: Preset, out_dir: str, *, target: str = PORTABLE, base: str | No
             refs[ln.reference] = os.path.relpath(new, os.path.dirname(glslp)).replace(os.sep, "/")
     header = f"# Converted from {os.path.basename(pre.path)} by cg2glsl"
     conv.files[glslp] = write_preset_text(pre, pass_values, refs, header=header)
+    for r in referenced:
+        sub = convert(r, out_dir, target=target, base=base, validate=validate, write=False, cache=cache,
+                      references=False)
+        if not sub.ok:
+            conv.passes += [p for p in sub.passes if p not in conv.passes]
+            conv.diagnostics += sub.diagnostics + [Diagnostic(
+                Severity.ERROR, f"preset not converted: the preset it references ({r.path}) does not convert",
+                file=pre.path, code="preset")]
+            return conv
+        for dest, data in sub.files.items():
+            if conv.files.setdefault(dest, data) != data:
+                conv.diagnostics.append(Diagnostic(
+                    Severity.ERROR, f"{dest} would be written differently for the referenced preset {r.path} "
+                    "(its pass is compiled with other aliases or look-up textures)", file=pre.path, code="preset"))
+                return conv
     for dest in conv.files:
         if os.path.commonpath([dest, out_dir]) != out_dir:      # the layout base guarantees it; stay sure
             conv.diagnostics.append(Diagnostic(Severity.ERROR, f"output {dest} would lie outside {out_dir}",

@@ -98,15 +98,35 @@ def preamble(stage: str, macros: list[str], derivatives: bool) -> list[str]:
     if derivatives:
         out += ["#if defined(GL_ES) && __VERSION__ < 300", "#extension GL_OES_standard_derivatives : enable",
                 "#endif"]
+    # COMPAT_PRECISION: the precision of the uniforms both stages declare (and of the parameters), the
+    # same in both stages: highp where the fragment stage has it (GL_FRAGMENT_PRECISION_HIGH is defined
+    # in both stages' languages), else mediump, the fragment stage's default float precision too
+    out += [""] + COMPAT_PRECISION[:6] + (["precision COMPAT_PRECISION float;"] if stage == "fragment" else []) + \
+        COMPAT_PRECISION[6:]
     if stage == "fragment":
-        out += ["", "#ifdef GL_ES", "#ifdef GL_FRAGMENT_PRECISION_HIGH", "precision highp float;", "#else",
-                "precision mediump float;", "#endif", "#define COMPAT_PRECISION mediump", "#else",
-                "#define COMPAT_PRECISION", "#endif"]
         if "FragColor" in macros:
             out += ["", "#if __VERSION__ >= 130", "out vec4 FragColor;", "#endif"]
-    else:
-        out += ["", "#ifdef GL_ES", "#define COMPAT_PRECISION mediump", "#else", "#define COMPAT_PRECISION",
-                "#endif"]
+    return out
+
+
+COMPAT_PRECISION = ["#ifdef GL_ES", "#ifdef GL_FRAGMENT_PRECISION_HIGH", "#define COMPAT_PRECISION highp", "#else",
+                    "#define COMPAT_PRECISION mediump", "#endif", "#else", "#define COMPAT_PRECISION", "#endif"]
+# a global uniform declaration of a type that takes a precision (not a sampler, bool or struct)
+_UNIFORM = re.compile(r"^uniform (?!(?:highp|mediump|lowp|COMPAT_PRECISION) )((?:[iu]?vec[234]|mat[234]|float|int)) (\w+)")
+
+
+def uniform_names(body: list[str]) -> set[str]:
+    return {m.group(2) for m in map(_UNIFORM.match, body) if m}
+
+
+def qualify_uniforms(body: list[str], names: set[str]) -> list[str]:
+    """`uniform vec2 InputSize;` -> `uniform COMPAT_PRECISION vec2 InputSize;` for the names given."""
+    out = []
+    for ln in body:
+        m = _UNIFORM.match(ln)
+        if m and m.group(2) in names:
+            ln = f"uniform COMPAT_PRECISION {ln[len('uniform '):]}"
+        out.append(ln)
     return out
 
 

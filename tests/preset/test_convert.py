@@ -108,3 +108,26 @@ def test_cli_pass_that_does_not_translate(tmp_path):
     assert r.exit_code == 1
     assert "p.cg" in r.output and "error" in r.output
     assert not (tmp_path / "out").exists()
+
+
+def test_reference_lines_in_single_file_mode(tmp_path):
+    """One preset that #references another: the referenced one is converted with it, so the written
+    `#reference "..glslp"` names a file that exists, and both parse back to the original settings."""
+    lib = tmp_path / "lib"
+    shutil.copytree(LIB, lib)
+    (lib / "variants").mkdir()
+    (lib / "variants" / "sharp.cgp").write_text('# a variant\n#reference "../demo.cgp"\nfilter_linear0 = false\n')
+    r = CliRunner().invoke(main, ["preset", str(lib / "variants" / "sharp.cgp"), "--out-dir", str(tmp_path / "out"),
+                                  "--no-validate"])
+    assert r.exit_code == 0, r.output
+    out = tmp_path / "out"
+    assert sorted(str(p.relative_to(out)) for p in out.rglob("*") if p.is_file()) == [
+        "demo.glslp", "mask.png", "shaders/demo.glsl", "variants/sharp.glslp"]
+    assert '#reference "../demo.glslp"' in (out / "variants" / "sharp.glslp").read_text()
+    same_settings(str(lib / "variants" / "sharp.cgp"), str(out / "variants" / "sharp.glslp"))
+    same_settings(str(lib / "demo.cgp"), str(out / "demo.glslp"))
+    # a referenced preset that does not parse on its own: an error, nothing written
+    (lib / "demo.cgp").write_text((lib / "demo.cgp").read_text() + "scale_type0 = huge\n")
+    r = CliRunner().invoke(main, ["preset", str(lib / "variants" / "sharp.cgp"), "--out-dir", str(tmp_path / "o2"),
+                                  "--no-validate"])
+    assert r.exit_code == 1 and "unknown scale type 'huge'" in r.output and not (tmp_path / "o2").exists()

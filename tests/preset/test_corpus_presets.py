@@ -32,6 +32,7 @@ CORPUS = Path(os.environ.get("CG2GLSL_LIBRETRO", Path(__file__).resolve().parent
 if not CORPUS.is_dir():
     CORPUS = Path("/work/shared/corpora/libretro-dev")
 CHUNKS = 8
+LONG = 8            # test_render_corpus.py renders presets of up to 8 passes; the longer ones are counted here
 PRESETS = sorted(str(p) for p in CORPUS.rglob("*.cgp")) if CORPUS.is_dir() else []
 
 
@@ -93,7 +94,7 @@ def cgc_compiles(path: str, aliases=()) -> bool:
 
 @needs_glslang
 @pytest.mark.parametrize("chunk", range(CHUNKS))
-def test_presets_convert(chunk, tmp_path):
+def test_presets_convert(chunk, tmp_path, record_property):
     presets = CHUNKED[chunk]
     parsed = [parse_cgp(p, root=str(CORPUS)) for p in presets]     # every preset parses
     cache = {}
@@ -111,10 +112,13 @@ def test_presets_convert(chunk, tmp_path):
     assert not internal, internal
 
     converted, gaps, upstream = 0, [], 0
+    long_ones = long_converted = 0                # more than 8 passes: converted here, not rendered elsewhere
     cgc_ok: dict[tuple, bool] = {}
     for pre in parsed:
         passes = [cache[pass_key(p.path, "retroarch", pre.aliases, luts(pre))] for p in pre.passes]
+        long_ones += len(passes) > LONG
         if all(pf.ok for pf in passes):
+            long_converted += len(passes) > LONG
             out = tmp_path / str(len(os.listdir(tmp_path)))
             conv = convert(pre, str(out), base=str(CORPUS), cache=cache)
             assert conv.ok, (pre.path, [d.message for d in conv.diagnostics])
@@ -136,7 +140,11 @@ def test_presets_convert(chunk, tmp_path):
             upstream += 1
     lines = [f"chunk {chunk}: {converted} of {len(presets)} presets converted; "
              f"{len(translated)} of {len(cache)} pass programs translated, every stage valid under 4 headers; "
-             f"{len(gaps)} presets cgc compiles but cg2glsl does not yet; {upstream} broken upstream (cgc fails too)"]
+             f"{len(gaps)} presets cgc compiles but cg2glsl does not yet; {upstream} broken upstream (cgc fails too); "
+             f"{long_converted} of {long_ones} presets of more than {LONG} passes converted"]
+    record_property("preset_convert_counts", {"presets": len(presets), "converted": converted, "gaps": len(gaps),
+                                              "broken upstream": upstream, f"over {LONG} passes": long_ones,
+                                              f"over {LONG} passes converted": long_converted})
     lines += [f"  gap: {g}" for g in gaps]
     report = Path("build/presets")
     report.mkdir(parents=True, exist_ok=True)

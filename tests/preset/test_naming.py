@@ -133,3 +133,34 @@ def test_the_split_pass_compiles_everywhere(tmp_path):
     p = translate_pass(str(tmp_path / "whole.cg"))
     validate_pass_files([p])
     assert p.ok, [d.message for d in p.diagnostics]
+
+
+SHARED = """
+struct input { float2 video_size; float2 texture_size; float frame_count; };
+void main_vertex(float4 p : POSITION, float2 t : TEXCOORD0, uniform input IN, uniform float4x4 modelViewProj,
+                 out float4 oP : POSITION, out float2 oT : TEXCOORD0)
+{ oP = mul(modelViewProj, p); oT = t * IN.video_size / IN.texture_size + IN.frame_count; }
+float4 main_fragment(float2 t : TEXCOORD0, uniform sampler2D s0 : TEXUNIT0, uniform input IN) : COLOR
+{ return tex2D(s0, t * IN.video_size) * fmod(IN.frame_count, 2.0); }
+"""
+
+
+@needs_glslang
+def test_uniforms_of_both_stages_share_one_precision(tmp_path):
+    """ES links require a uniform's precision to match in both stages (vertex defaults to highp, fragment to
+    what the pass sets): the shared ones take COMPAT_PRECISION in both, the vertex-only MVPMatrix keeps highp."""
+    from cg2glsl.preset import translate_pass, validate_pass_files
+    from cg2glsl.preset.convert import compile_units
+    from cg2glsl.tools import glslang
+    (tmp_path / "shared.cg").write_text(SHARED)
+    p = translate_pass(str(tmp_path / "shared.cg"))
+    vs, fs = p.text.split("#elif defined(FRAGMENT)")
+    for stage in (vs, fs):
+        assert "uniform COMPAT_PRECISION vec2 InputSize;" in stage and "uniform COMPAT_PRECISION int FrameCount;" in stage
+    assert "uniform mat4 MVPMatrix;" in vs and "uniform vec2 TextureSize;" in vs        # vertex only: as declared
+    validate_pass_files([p])
+    assert p.ok, [d.message for d in p.diagnostics]
+    # without the qualifiers the ES 1.00 program does not link: what the check above guards against
+    bare = {st: t.replace("uniform COMPAT_PRECISION ", "uniform ") for st, t, _o, h in compile_units(p)
+            if h == "#version 100"}
+    assert not glslang.link(bare["vertex"], bare["fragment"]).ok

@@ -227,3 +227,17 @@ def test_render_preset_cli(tmp_path):
     assert diff_images(load_image(out)[..., :3], input_image()[..., :3], tolerance=1, max_fraction=0).passed
     r = CliRunner().invoke(main, ["render-preset", p, "--input", str(PIXELART), "--param", "GAIN", "-o", str(out)])
     assert r.exit_code == 2
+
+
+@pytest.mark.skipif(shutil.which("cgc") is None, reason="cgc (nvidia-cg-toolkit) is not installed")
+def test_prev_tex_coord_without_a_semantic_through_cgc(ctx, tmp_path):
+    """PREV.tex_coord, fed per vertex by name: cgc's GLSL turns it into a uniform struct member, which the
+    renderer makes an attribute again, so cgc's passes and cg2glsl's .glslp both show the previous frame."""
+    p = preset(tmp_path, "shaders = 1\nshader0 = prevcoord.cg\nfilter_linear0 = false\n", "h.cgp")
+    img = input_image()
+    h, w = img.shape[:2]
+    got = {via: render_preset(p, str(PIXELART), frames=3, viewport=(w, h), via=via, ctx=ctx, scroll=(1, 0))
+           for via in ("cgc", "glsl")}
+    for via, res in got.items():
+        assert np.array_equal(res.frames[2][:, :, 0], np.roll(img, 2, 1)[:, :, 0]), via      # this frame
+        assert np.array_equal(res.frames[2][:, :, 1], np.roll(img, 1, 1)[:, :, 1]), via      # PREV: frame 1

@@ -96,7 +96,9 @@ def _classify(rel: str, ctx) -> dict:
     except ChainError as e:
         return {"preset": rel, "status": CANNOT, "reason": f"the preset does not parse: {e}"}
     if n > MAX_PASSES:
-        return {"preset": rel, "status": "excluded", "reason": f"more than {MAX_PASSES} passes", "passes": n}
+        return {"preset": rel, "status": "excluded", "passes": n,
+                "reason": f"more than {MAX_PASSES} passes: not rendered (test_corpus_presets.py converts and "
+                          "validates them)"}
     worst = None
     for img in IMAGES:
         c = compare_preset(path, str(img), viewport=VIEWPORT, ctx=ctx, program_cache=_cache, convert_cache=_converted)

@@ -19,7 +19,11 @@
 #endif
 
 #ifdef GL_ES
+#ifdef GL_FRAGMENT_PRECISION_HIGH
+#define COMPAT_PRECISION highp
+#else
 #define COMPAT_PRECISION mediump
+#endif
 #else
 #define COMPAT_PRECISION
 #endif
@@ -66,11 +70,11 @@ void main()
 
 #ifdef GL_ES
 #ifdef GL_FRAGMENT_PRECISION_HIGH
-precision highp float;
+#define COMPAT_PRECISION highp
 #else
-precision mediump float;
-#endif
 #define COMPAT_PRECISION mediump
+#endif
+precision COMPAT_PRECISION float;
 #else
 #define COMPAT_PRECISION
 #endif

@@ -20,6 +20,7 @@ from . import stages as ST
 from . import types as T
 from .aliases import resolve_sampler_aliases
 from .builtins import BuiltinCalls, Fail
+from .dead_uniforms import unread_uniforms_to_globals
 from .expressions import ExpressionChecker
 from .samplers import GenericSamplers
 from .statements import StatementChecker
@@ -131,6 +132,7 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
             return None
         if not resolve_sampler_aliases(self, entry, used_funcs):
             return None
+        unread_uniforms_to_globals(self, entry, used_funcs)
         used_globals = [g for g in self.global_list if g.used]
         used_structs = self.used_structs(used_funcs, used_globals)
         if self.stage == "geometry" and not ST.max_vertices(self, entry):

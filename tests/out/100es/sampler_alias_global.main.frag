@@ -18,14 +18,14 @@ struct prev
 
 uniform sampler2D s0;
 uniform prev PREV;
-uniform vec2 size_global;
-vec2 size_global_copy;  // the program's own copy: it writes 'size_global'
 
 varying vec4 cg_TexCoord0;  // TEXCOORD0
 
+vec2 size_global;
+
 vec3 fetch(vec2 uv, vec2 off)
 {
-    return texture2D(PREV.texture_, uv + off / size_global_copy).rgb;
+    return texture2D(PREV.texture_, uv + off / size_global).rgb;
 }
 
 vec3 blur(vec2 uv)
@@ -35,13 +35,12 @@ vec3 blur(vec2 uv)
 
 vec4 main_(vec2 uv)
 {
-    size_global_copy = PREV.texture_size;
+    size_global = PREV.texture_size;
     return vec4(blur(uv), 1.0) * 0.5 + texture2D(s0, uv) * 0.5;
 }
 
 void main()
 {
-    size_global_copy = size_global;
     vec4 cg_result = main_(cg_TexCoord0.xy);
     gl_FragColor = cg_result;
 }

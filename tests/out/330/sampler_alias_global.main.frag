@@ -11,15 +11,15 @@ struct prev
 
 uniform sampler2D s0;
 uniform prev PREV;
-uniform vec2 size_global;
-vec2 size_global_copy;  // the program's own copy: it writes 'size_global'
 
 in vec4 cg_TexCoord0;  // TEXCOORD0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
+vec2 size_global;
+
 vec3 fetch(vec2 uv, vec2 off)
 {
-    return texture(PREV.texture_, uv + off / size_global_copy).rgb;
+    return texture(PREV.texture_, uv + off / size_global).rgb;
 }
 
 vec3 blur(vec2 uv)
@@ -29,13 +29,12 @@ vec3 blur(vec2 uv)
 
 vec4 main_(vec2 uv)
 {
-    size_global_copy = PREV.texture_size;
+    size_global = PREV.texture_size;
     return vec4(blur(uv), 1.0) * 0.5 + texture(s0, uv) * 0.5;
 }
 
 void main()
 {
-    size_global_copy = size_global;
     vec4 cg_result = main_(cg_TexCoord0.xy);
     cg_FragColor = cg_result;
 }

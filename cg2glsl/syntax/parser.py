@@ -154,6 +154,10 @@ class _Build:
 
     def _decls(self, c):
         quals, (tref, *decls) = _split_quals(c)
+        if isinstance(tref, _ArrayType):            # `float[3] a[2]`: two arrays of three
+            for d in decls:
+                d.dims = d.dims + tref.dims
+            tref = tref.tref
         for d in decls:
             d.qualifiers = quals
             d.type = tref
@@ -221,6 +225,8 @@ class _Build:
     def param(self, c):
         quals, (tref, name, *rest) = _split_quals(c)
         dims = [d.expr for d in rest if isinstance(d, _Dim)]
+        if isinstance(tref, _ArrayType):
+            dims, tref = dims + tref.dims, tref.tref
         sem = next((d for d in rest if isinstance(d, ast.Semantic)), None)
         default = next((d.value for d in rest if isinstance(d, _Init)), None)
         return ast.Param(quals, tref, str(name), _span(name), dims, sem, default)

@@ -2,7 +2,8 @@
 
 // Translated from Cg by cg2glsl: fragment program 'main'
 
-// GLSL-style array constructors, which cgc accepts: `float[](...)`, `float2[3](...)`.
+// GLSL-style array constructors, which cgc accepts: `float[](...)`, `float2[3](...)`, and
+// GLSL's `float[3] w` for `float w[3]`.
 // Targets without them (GLSL 1.10, ES 1.00) fill the array element by element, as an
 // initializer list is; one used as a value goes into a temporary first.
 struct Tap
@@ -55,11 +56,17 @@ vec4 main_(vec2 uv)
     cg_array0[1] = 0.6;
     cg_array0[2] = uv.y;
     float g = cg_array0[i > 2 ? 2 : i];
+    float pair[2];
+    pair[0] = uv.y;
+    pair[1] = 0.5;
+    float other[2];
+    other[0] = pair[0];
+    other[1] = pair[1];
     float cg_array1[3];
     cg_array1[0] = taps[0].weight;
     cg_array1[1] = taps[1].weight;
     cg_array1[2] = uv.x;
-    return sum + vec4(g, picked[1], total(cg_array1) * 0.5, taps[1].offset.x);
+    return sum + vec4(g, picked[1], total(cg_array1) * 0.5, taps[1].offset.x + other[0]);
 }
 
 void main()

@@ -2,7 +2,8 @@
 
 // Translated from Cg by cg2glsl: fragment program 'main'
 
-// GLSL-style array constructors, which cgc accepts: `float[](...)`, `float2[3](...)`.
+// GLSL-style array constructors, which cgc accepts: `float[](...)`, `float2[3](...)`, and
+// GLSL's `float[3] w` for `float w[3]`.
 // Targets without them (GLSL 1.10, ES 1.00) fill the array element by element, as an
 // initializer list is; one used as a value goes into a temporary first.
 struct Tap
@@ -41,7 +42,10 @@ vec4 main_(vec2 uv)
     float picked[3];
     picked = float[3](uv.x, levels[i] * 0.25, 0.75);
     float g = float[3](0.1, 0.6, uv.y)[i > 2 ? 2 : i];
-    return sum + vec4(g, picked[1], total(float[3](taps[0].weight, taps[1].weight, uv.x)) * 0.5, taps[1].offset.x);
+    float pair[2] = float[2](uv.y, 0.5);
+    float other[2];
+    other = pair;
+    return sum + vec4(g, picked[1], total(float[3](taps[0].weight, taps[1].weight, uv.x)) * 0.5, taps[1].offset.x + other[0]);
 }
 
 void main()

@@ -73,7 +73,8 @@ def render(t: dict) -> str:
              f"END = {t['end']}",
              "# (origin, length, callback, expand single child, children kept: ((index, inline), ...) or None)",
              "RULES = ("]
-    lines += [f"    {r!r}," for r in t["rules"]]
+    rules = [f"{r!r}," for r in t["rules"]]
+    lines += ["    " + " ".join(rules[i:i + 4]) for i in range(0, len(rules), 4)]   # four a line: the file stays short
     lines += [")", "# per state: symbol -> next state (shift/goto) or ~rule (reduce)", "STATES = ("]
     lines += [f"    {s!r}," for s in t["states"]]
     lines += [")", ""]

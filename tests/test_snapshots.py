@@ -6,6 +6,7 @@ Each input may have a <name>.toml beside it:
     defines = {NAME = "1"}
     unsupported = {100es = "sampler3D"}   # targets that must refuse it, with a piece of the diagnostic
     options = ["Vertices=8"]                                 # cgc profile options (geometry, tessellation)
+    compare = ["110"]         # also drawn against cgc on these targets (tests/compare/test_snapshot_inputs.py)
 Every snapshot is also run through glslangValidator. `pytest --update-snapshots`
 rewrites them; CG2GLSL_SNAPSHOT=<substring> runs only matching inputs.
 """

@@ -79,12 +79,16 @@ class StatementWriter:
                 self.write_body(other)
         elif isinstance(s, ast.For):
             init = self.for_init(s.init)
+            self.hoisted = [] if self.loop_invariant_arrays(s.cond, s.step) else None
             cond = self.expr(s.cond) if s.cond is not None else ""
             step = self.expr(s.step) if s.step is not None else ""
             self.emit(f"for ({init}; {cond}; {step})", s.span)
+            self.hoisted = None
             self.write_body(s.body)
         elif isinstance(s, ast.While):
+            self.hoisted = [] if self.loop_invariant_arrays(s.cond) else None
             self.emit(f"while ({self.expr(s.cond)})", s.span)
+            self.hoisted = None
             self.write_body(s.body)
         elif isinstance(s, ast.DoWhile):
             self.emit("do", s.span)
@@ -133,6 +137,17 @@ class StatementWriter:
                 self.emit(line)
         else:
             self.emit(f"{const}{self.decl(t, name, sym)} = {self.init_expr(d.init, t)};", d.span)
+
+    def loop_invariant_arrays(self, *exprs) -> bool:
+        """A loop header whose array constructors have constant elements only: on GLSL 1.10 / ES 1.00
+        their temporaries may be filled once, before the loop (one with a changing element may not)."""
+        found = []
+        for e in exprs:
+            if e is not None and not _writes(e):
+                _collect_ctors(e, found)
+            elif e is not None and _array_value(e):
+                return False
+        return bool(found) and all(self.is_constant(c) for c in found)
 
     def elementwise(self, t) -> bool:
         """Is a value of type t filled element by element here? An array, or a struct holding one,
@@ -288,3 +303,19 @@ def _holds_array(t) -> bool:
     if isinstance(t, Array):
         return True
     return isinstance(t, StructType) and any(_holds_array(f.type) for f in t.fields)
+
+
+def _collect_ctors(e, out: list, depth=0):
+    """The array constructors used as values inside `e`."""
+    if depth > 64:
+        return
+    if isinstance(e, ast.InitList) and e.ctor:
+        out.append(e)
+        return
+    for name in ("operand", "left", "right", "cond", "then", "other", "base", "index", "expr", "target", "value"):
+        x = getattr(e, name, None)
+        if isinstance(x, ast.Expr):
+            _collect_ctors(x, out, depth + 1)
+    for name in ("args", "items"):
+        for x in getattr(e, name, None) or ():
+            _collect_ctors(x, out, depth + 1)

@@ -36,7 +36,11 @@ vec4 main_(vec2 uv)
     levels[3] = 1.55;
     int i = int(uv.x * 3.99);
     vec4 sum = vec4(0.0);
-    for (int k = 0; k < 3; k++)
+    float cg_array0[3];
+    cg_array0[0] = 0.5;
+    cg_array0[1] = 0.25;
+    cg_array0[2] = 1.0;
+    for (int k = 0; k < 3 && cg_array0[k] > 0.1; k++)  // constant: filled before the loop
     {
         sum += texture2D(image, uv + offsets[k]) * weights[k];
     }
@@ -51,22 +55,22 @@ vec4 main_(vec2 uv)
     picked[0] = uv.x;
     picked[1] = levels[i] * 0.25;
     picked[2] = 0.75;
-    float cg_array0[3];
-    cg_array0[0] = 0.1;
-    cg_array0[1] = 0.6;
-    cg_array0[2] = uv.y;
-    float g = cg_array0[i > 2 ? 2 : i];
+    float cg_array1[3];
+    cg_array1[0] = 0.1;
+    cg_array1[1] = 0.6;
+    cg_array1[2] = uv.y;
+    float g = cg_array1[i > 2 ? 2 : i];
     float pair[2];
     pair[0] = uv.y;
     pair[1] = 0.5;
     float other[2];
     other[0] = pair[0];
     other[1] = pair[1];
-    float cg_array1[3];
-    cg_array1[0] = taps[0].weight;
-    cg_array1[1] = taps[1].weight;
-    cg_array1[2] = uv.x;
-    return sum + vec4(g, picked[1], total(cg_array1) * 0.5, taps[1].offset.x + other[0]);
+    float cg_array2[3];
+    cg_array2[0] = taps[0].weight;
+    cg_array2[1] = taps[1].weight;
+    cg_array2[2] = uv.x;
+    return sum + vec4(g, picked[1], total(cg_array2) * 0.5, taps[1].offset.x + other[0]);
 }
 
 void main()

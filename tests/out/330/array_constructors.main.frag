@@ -30,7 +30,7 @@ vec4 main_(vec2 uv)
     float levels[4] = float[4](0.35, 0.518, 0.962, 1.55);
     int i = int(uv.x * 3.99);
     vec4 sum = vec4(0.0);
-    for (int k = 0; k < 3; k++)
+    for (int k = 0; k < 3 && float[3](0.5, 0.25, 1.0)[k] > 0.1; k++)  // constant: filled before the loop
     {
         sum += texture(image, uv + offsets[k]) * weights[k];
     }

@@ -477,6 +477,8 @@ def render(file, entry, vertex_file, vertex_entry, geometry_entry, tess_control_
 @click.argument("file", type=click.Path(dir_okay=False))
 @click.option("--entry", "-e", help="Entry function (a .cg file; not for a .cgp preset).")
 @click.option("--stage", "-s", type=click.Choice(STAGES), help="Stage (inferred when omitted).")
+@click.option("--vertex-entry", help="Compare the vertex + fragment pair: this vertex entry with --entry "
+              "as the fragment program, linked and drawn like a RetroArch pass.")
 @click.option("--target", "-t", default="330", type=click.Choice(["330", "450"]), show_default=True,
               help="cg2glsl's target; cgc runs with -po version=330.")
 @click.option("-D", "defines", multiple=True, metavar="NAME[=VALUE]")
@@ -490,14 +492,17 @@ def render(file, entry, vertex_file, vertex_entry, geometry_entry, tess_control_
 @click.option("--viewport", "--size", "viewport", help="A .cgp preset: WIDTHxHEIGHT of the output.")
 @click.option("--report", "report_dir", type=click.Path(file_okay=False),
               help="A .cgp preset: write an HTML page with the images there (index.html).")
-def compare(file, entry, stage, target, defines, include_dirs, heatmap, input_image, frames, viewport,
-            report_dir):
+def compare(file, entry, stage, vertex_entry, target, defines, include_dirs, heatmap, input_image, frames,
+            viewport, report_dir):
     """Render cgc's and cg2glsl's translations on identical inputs and compare them.
 
     Fragment programs: a 64x64 full-screen quad, every varying fed by semantic,
     uniforms and textures derived from their names; agree when >= 99% of pixels
     are within 2/255. Vertex programs: every output captured by transform
-    feedback; agree within 1e-4 relative. A .cgp preset: render-preset --via cgc
+    feedback; agree within 1e-4 relative. With --vertex-entry, the pair (that
+    vertex entry, --entry as the fragment) is linked and drawn over a quad like a
+    RetroArch pass (MVP, video/texture/output sizes, a texture); agree when >= 99%
+    of pixels are within 2/255. A .cgp preset: render-preset --via cgc
     vs render-preset of cg2glsl's .glslp, over --frames frames; agree when >=
     99.5% of pixels are within 2/255 in every frame. Exit 0 agree, 1 disagree or
     cannot compare (the reason is printed), 2 usage error, 3 cgc or OpenGL missing.
@@ -512,7 +517,8 @@ def compare(file, entry, stage, target, defines, include_dirs, heatmap, input_im
     if not entry:
         raise click.UsageError("--entry is required for a Cg program")
     from .compare.command import compare_command
-    code, text = compare_command(file, entry, stage, target, list(defines), list(include_dirs), heatmap)
+    code, text = compare_command(file, entry, stage, target, list(defines), list(include_dirs), heatmap,
+                                 vertex_entry=vertex_entry)
     click.echo(text, err=code == 2)
     sys.exit(code)
 

@@ -90,4 +90,9 @@ def pytest_runtest_logreport(report):
 def pytest_terminal_summary(terminalreporter, exitstatus, config):
     _preset_summary(terminalreporter)
     for name, counts in sorted(_CORPUS_COUNTS.items()):
-        terminalreporter.write_line(f"{name} corpus: " + ", ".join(f"{k} {v}" for k, v in counts.items()))
+        # "kind: reason" keys (a counted list: cgc faults, known gaps) get a line each
+        plain = {k: v for k, v in counts.items() if ": " not in k}
+        terminalreporter.write_line(f"{name} corpus: " + ", ".join(f"{k} {v}" for k, v in plain.items()))
+        for k, v in sorted(counts.items()):
+            if ": " in k:
+                terminalreporter.write_line(f"  {v:4d}  {k}")

@@ -1,5 +1,6 @@
-"""``cg2glsl compare FILE.cg --entry E [--stage S] [--target T] [-D ...] [-I ...] [--heatmap PNG]``
-as a function; the CLI wires it.
+"""``cg2glsl compare FILE.cg --entry E [--stage S] [--vertex-entry V] [--target T] [-D ...] [-I ...]
+[--heatmap PNG]`` as a function; the CLI wires it. With ``--vertex-entry`` the pair V + E is
+linked and drawn (compare/pair.py).
 
 Exit codes: 0 the two compilers agree, 1 they disagree or the program cannot be compared
 (the text says precisely why), 2 usage errors, 3 cgc not installed or no OpenGL context (exits.py).
@@ -23,7 +24,7 @@ def _defines(defines) -> dict:
 
 
 def compare_command(path, entry, stage=None, target="330", defines=(), include_dirs=(),
-                    heatmap_path=None) -> tuple[int, str]:
+                    heatmap_path=None, vertex_entry=None) -> tuple[int, str]:
     from ..exits import ENVIRONMENT
     if cgc_path() is None:
         return ENVIRONMENT, ("error: cgc (NVIDIA Cg Toolkit) is not installed, so there is nothing to compare with; "
@@ -32,6 +33,8 @@ def compare_command(path, entry, stage=None, target="330", defines=(), include_d
         return 2, f"error: {path}: no such file"
     if stage not in (None, "vertex", "fragment"):
         return 2, f"error: --stage must be vertex or fragment, not {stage!r}"
+    if vertex_entry and stage not in (None, "fragment"):
+        return 2, "error: with --vertex-entry, --entry is the fragment program (--stage fragment or none)"
     target = str(target or "330")
     if target not in SUPPORTED_TARGETS:
         return 2, (f"error: compare runs cgc with -po version=330 and renders both on a desktop GL 3.3 core "
@@ -42,6 +45,8 @@ def compare_command(path, entry, stage=None, target="330", defines=(), include_d
         return 2, f"error: -D {e}"
     from ..inputs import read_source
     text = read_source(path)               # exits.CommandError (2) when unreadable
+    if vertex_entry:
+        return _pair(text, path, vertex_entry, entry, target, defs, tuple(include_dirs or ()), heatmap_path)
     try:
         c = compare_source(text, path, entry, stage, target, defs, tuple(include_dirs or ()))
     except Exception as e:  # no GL context, driver trouble
@@ -67,3 +72,35 @@ def compare_command(path, entry, stage=None, target="330", defines=(), include_d
     elif heatmap_path:
         lines.append("no heat map: only fragment comparisons that ran produce one")
     return (0 if c.status == AGREE else 1), "\n".join(lines)
+
+
+def _pair(text, path, vertex_entry, entry, target, defs, include_dirs, heatmap_path) -> tuple[int, str]:
+    from ..exits import ENVIRONMENT
+    from ..render.harness import RenderUnavailable
+    from .pair import AGREE as PAIR_AGREE, CGC_FAULT, compare_pair
+    try:
+        c = compare_pair(text, path, vertex_entry, entry, target, defs, include_dirs)
+    except RenderUnavailable as e:
+        return ENVIRONMENT, f"{path}: {vertex_entry} + {entry}: cannot compare: no OpenGL context: {e}"
+    head = f"{path}: {vertex_entry} + {entry} (vertex + fragment pair, target {target}): "
+    link = {True: "cg2glsl's pair links; ", False: "", None: ""}[c.linked]
+    if c.status == PAIR_AGREE:
+        lines = [head + link + "agrees with cgc's pair: " + c.reason]
+    elif c.status == CGC_FAULT:
+        lines = [head + link + "cannot compare: cgc's pair is at fault: " + c.reason]
+    elif c.status == "cannot compare":
+        lines = [head + "cannot compare: " + c.reason]
+    else:
+        lines = [head + link + "DISAGREES with cgc's pair: " + c.reason]
+    lines += [f"note: {n}" for n in c.notes]
+    if heatmap_path and c.heatmap is not None:
+        from ..outputs import OutputError
+        from ..render.imgdiff import save_png
+        try:
+            save_png(heatmap_path, c.heatmap)
+        except OutputError as e:
+            return e.exit_code, "\n".join(lines + [str(e)])
+        lines.append(f"heat map (cgc | cg2glsl | difference): {heatmap_path}")
+    elif heatmap_path:
+        lines.append("no heat map: only pairs that both drew produce one")
+    return (0 if c.status == PAIR_AGREE else 1), "\n".join(lines)

@@ -7,6 +7,8 @@ in pytest's cache, keyed by the file and its includes) translates for 330,
 one that cgc rejects gets a clear error from cg2glsl (never an internal one).
 Read in place, never copied into this repository; skipped where it is absent.
 The counts print in the terminal summary ("libretro corpus: ...").
+Each file whose two programs cgc compiles is also a pair: its 330 translations must link and
+draw like cgc's pair (libretro_pairs.py; "libretro_pairs corpus: ...").
 """
 from __future__ import annotations
 
@@ -24,6 +26,7 @@ from cg2glsl.preprocess import read_text
 from cg2glsl.tools import glslang
 
 from conftest import needs_glslang
+from libretro_pairs import check_pairs, pair_context
 
 CORPUS = Path(os.environ.get("CG2GLSL_LIBRETRO", Path(__file__).resolve().parents[2].parent / "shared" / "corpora"
                              / "libretro-dev"))
@@ -66,9 +69,9 @@ def _digest(path: str, src: Source) -> str:
     return h.hexdigest()[:24]
 
 
-def cgc_verdict(cache, path: str, src: Source, entry: str, stage: str) -> tuple[bool, str]:
+def cgc_verdict(cache, path: str, src: Source, entry: str, stage: str, digest: str = "") -> tuple[bool, str]:
     """(cgc compiles it, cgc's first message): cgc -profile glslv|glslf -entry E, no other option."""
-    key = f"cg2glsl/libretro-cgc/{_digest(path, src)}-{entry}"
+    key = f"cg2glsl/libretro-cgc/{digest or _digest(path, src)}-{entry}"
     got = cache.get(key, None) if cache is not None else None
     if got is None:
         r = cgcmod.run_cgc(path, entry, stage, version="")
@@ -91,18 +94,22 @@ def test_libretro_programs(chunk, request, record_property):
     programs = cgc_rejects = 0
     translated, failures = [], []
     gaps: Counter = Counter()
+    pairs = []
     for path in files:
         src = Source(read_text(Path(path).read_bytes()), path)
         rel = os.path.relpath(path, CORPUS)
+        digest = _digest(path, src)
+        pair = {}
         for entry, stage in ENTRIES:
             programs += 1
-            ok, why = cgc_verdict(cache, path, src, entry, stage)
+            ok, why = cgc_verdict(cache, path, src, entry, stage, digest)
             results = src.translate_targets(entry, TARGETS)
             if not ok:
                 cgc_rejects += 1
                 if any(r.ok for r in results) or not all(_clear(r.diagnostics) for r in results):
                     failures.append(f"{rel}:{entry}: cgc rejects it ({why}) but cg2glsl does not say why clearly")
                 continue
+            pair[entry] = results[TARGETS.index("330")]
             for r in results:
                 if not r.ok:
                     first = next((render(d, r.line_map) for d in r.diagnostics if d.is_error), "no GLSL")
@@ -116,6 +123,8 @@ def test_libretro_programs(chunk, request, record_property):
                     failures.append(f"{rel}:{entry} [{r.target}]: inferred stage {r.stage}, not {stage}")
                 else:
                     translated.append((rel, entry, r))
+        if len(pair) == len(ENTRIES):
+            pairs.append((rel, path, digest, *pair.values(), src))
     for (rel, entry, r), v in zip(translated, glslang.validate_many([(r.stage, r.glsl) for _, _, r in translated])):
         attach_validation(r, v)
         if not r.ok:
@@ -136,3 +145,8 @@ def test_libretro_programs(chunk, request, record_property):
     print(f"libretro chunk {chunk}: {programs} programs; cgc compiles {compiled}, of which {passed} translate "
           f"for {', '.join(TARGETS)} and validate; cgc rejects {cgc_rejects}, each with a clear cg2glsl error")
     assert not failures, "\n".join(failures[:40])
+    ctx = pair_context()                   # skips (after the checks above) without an OpenGL context
+    counts, pair_failures = check_pairs(pairs, cache, _gap, ctx)
+    record_property("libretro_pairs_counts", counts)
+    print(f"libretro chunk {chunk} pairs: " + ", ".join(f"{k} {v}" for k, v in counts.items()))
+    assert not pair_failures, "\n".join(pair_failures[:40])

@@ -114,3 +114,61 @@ def test_most_cgfx_programs_translate():
     # measured: 157 of 171 (57 programs x 3 targets); the rest are Cg interfaces (cgfx_interfaces),
     # texture arrays on 110 and interpolation modifiers on targets without them
     assert ok / total >= 0.85, f"{ok}/{total}"
+
+
+# ---- every vertex and fragment program of every .cg file of the OpenGL examples, found as
+# `cg2glsl check` finds entry points (the manifest's basic/advanced/tessellation programs and
+# buffers/, whose ubo_lighting uses named uniform buffers; files that also hold geometry or
+# tessellation programs included): each translates and validates for 330, 450 and 300es.
+
+VF_TARGETS = ["330", "450", "300es"]
+# nvidia-cg-doc 3.1: the .cg files of examples/OpenGL that hold a vertex or fragment program (48 in
+# basic/, 21 in advanced/, 7 in tessellation/, 2 in buffers/; issue 9's "78 programs")
+OPENGL_VF_FILES = 78
+
+
+def opengl_vertex_fragment_programs():
+    """[(file relative to EXAMPLES, entry, stage)], stages as the translator infers them."""
+    from cg2glsl.check.discover import entry_points
+    from cg2glsl.diagnostics import Sink
+    from cg2glsl.syntax.parser import parse
+    found = []
+    for f in sorted(EXAMPLES.rglob("*.cg")):
+        src = Source(f.read_text(errors="replace"), str(f))
+        module = parse(src.pre.text, Sink(20)) if src.pre is not None else None
+        assert module is not None, f"{f} does not parse"
+        for entry, stage in entry_points(module):
+            if stage in (None, "vertex", "fragment"):
+                r = src.translate(entry, target=VF_TARGETS[0], stage=stage)
+                assert r.stage is not None, f"{f}:{entry}: stage not inferred"
+                if r.stage in ("vertex", "fragment"):
+                    found.append((str(f.relative_to(EXAMPLES)), entry, r.stage))
+    return found
+
+
+@needs_glslang
+def test_every_opengl_vertex_fragment_program(record_property):
+    if not EXAMPLES.is_dir():
+        pytest.skip("examples not installed")
+    found = opengl_vertex_fragment_programs()
+    listed = {(p["file"], p["entry"], p["stage"]) for p in MANIFEST["program"]
+              if p["kind"] == "cg" and p["stage"] in ("vertex", "fragment")}
+    assert listed <= set(found), f"discovery misses manifest programs: {sorted(listed - set(found))}"
+    results = []
+    for file, entry, stage in found:
+        src = Source((EXAMPLES / file).read_text(errors="replace"), str(EXAMPLES / file))
+        results += [((file, entry), r) for r in src.translate_targets(entry, VF_TARGETS, stage=stage)]
+    ok = [r for _k, r in results if r.ok]
+    for r, v in zip(ok, glslang.validate_many([(r.stage, r.glsl) for r in ok])):
+        attach_validation(r, v)
+    failures = [f"{file}:{entry} [{r.target}]: " + next((render(d, r.line_map) for d in r.diagnostics if d.is_error), "?")
+                for (file, entry), r in results if not r.ok]
+    passed = {k for k, _r in results} - {k for k, r in results if not r.ok}
+    files = {f for f, _e, _s in found}
+    record_property("nvidia_opengl_counts", {"files": len(files), "vertex_fragment_programs": len(found),
+                                             f"valid_on_{'_'.join(VF_TARGETS)}": len(passed)})
+    print(f"NVIDIA OpenGL examples: {len(files)} .cg files hold {len(found)} vertex/fragment programs; "
+          f"{len(passed)} translate and validate on {', '.join(VF_TARGETS)}")
+    assert not failures, "\n".join(failures)
+    assert len(passed) == len(found) == len(set(found))
+    assert len(files) == OPENGL_VF_FILES, f"{len(files)} files hold vertex/fragment programs, not {OPENGL_VF_FILES}"

@@ -54,12 +54,17 @@ class Source:
             self.pre_diags.append(Diagnostic(Severity.ERROR, f"source is larger than {MAX_SOURCE_BYTES} bytes",
                                              code="limit", file=path))
             return
+        gc_was_on = gc.isenabled()
+        gc.disable()          # see _GC_NOTE: pcpp's tokens all stay alive until it ends too
         try:
             self.pre = preprocess(text, path, defines=defines, include_dirs=include_dirs,
                                   include_root=include_root)
             self.pre_diags = list(self.pre.diagnostics)
         except Exception as e:  # pragma: no cover - defensive
             self.pre_diags.append(_internal(e, path))
+        finally:
+            if gc_was_on:
+                gc.enable()
 
     @property
     def line_map(self) -> LineMap | None:

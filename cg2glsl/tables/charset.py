@@ -8,7 +8,11 @@ knows becomes `?`.
 """
 from __future__ import annotations
 
+import re
 import unicodedata
+
+# anything but printable ASCII, tab and newline (a regex scan: comment text is checked per target)
+_NOT_PLAIN = re.compile(r"[^\x20-\x7e\t\n]")
 
 # Characters NFKD leaves alone (or turns into something unhelpful), spelled in ASCII.
 ASCII_SPELLING = {
@@ -28,7 +32,7 @@ ASCII_SPELLING = {
 
 def ascii_text(text: str) -> str:
     """`text` in printable ASCII (tabs and newlines kept)."""
-    if text.isascii() and all(c.isprintable() or c in "\t\n" for c in text):
+    if _NOT_PLAIN.search(text) is None:
         return text
     out = []
     for c in text:
@@ -57,7 +61,7 @@ def _greek(c: str) -> str:
 def utf8_text(text: str) -> str:
     """`text` for a UTF-8 comment: every printable character kept; controls and invisible format
     characters (bidirectional overrides could make the comment read differently from the code) as `?`."""
-    if text.isascii() and all(c.isprintable() or c in "\t\n" for c in text):
+    if _NOT_PLAIN.search(text) is None:
         return text
     return "".join(c if c.isprintable() or c in "\t\n" else " " if unicodedata.category(c) == "Zs" else "?"
                    for c in text)

@@ -36,10 +36,16 @@ def cgc330(cache, key: str, path: str, entry: str, stage: str) -> cgcmod.CgcResu
 
 
 def fold(reason: str) -> str:
-    """A reason with its names and numbers folded, for the summary's counts."""
+    """A reason with the names in it folded, for the summary's counts."""
     r = _FOLD[0].sub(r"X.\1", reason)
-    r = _FOLD[1].sub("`NAME'", r)
-    return re.sub(r"(?<![\w.])\d+(\.\d+)?\b", "N", r)[:160]
+    return _FOLD[1].sub("`NAME'", r)[:160]
+
+
+def first_error(r) -> str:
+    """The first error as the compiler prints it (`file:line:col: error: ...`), as the program test reads it."""
+    from cg2glsl.diagnostics import render
+    text = next((render(d, r.line_map) for d in r.diagnostics if d.is_error), "no GLSL")
+    return next((line for line in text.splitlines() if "error:" in line), text.splitlines()[0])
 
 
 def pair_context():
@@ -63,7 +69,7 @@ def check_pairs(items, cache, gap_of, ctx=None):
         counts["pairs"] += 1
         bad = next((r for r in (rv, rf) if not r.ok), None)
         if bad is not None:
-            message = next((d.message for d in bad.diagnostics if d.is_error), "")
+            message = first_error(bad)
             gap = gap_of(message, bad.target)
             if gap is None:
                 failures.append(f"{rel}: pair: {bad.entry} does not translate: {message}")

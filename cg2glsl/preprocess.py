@@ -127,6 +127,7 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
         return Preprocessed(text, lm, comments=_comments(lm), header_comments=_header(text))
     try:
         from pcpp import Preprocessor, OutputDirective, Action
+        _speed_up_pcpp()
     except ImportError as e:  # pragma: no cover - a dependency of the package
         lm = LineMap.identity(text, path)
         return Preprocessed(text, lm, diagnostics=[Diagnostic(Severity.ERROR, f"preprocessor unavailable: {e}")])
@@ -302,11 +303,27 @@ class _TooLarge(Exception):
 
 class _BudgetedOutput(io.StringIO):
     """pcpp's write() target that stops a runaway expansion."""
+    written = 0
 
     def write(self, s):
-        if self.tell() + len(s) > MAX_EXPANDED_CHARS:
+        self.written += len(s)
+        if self.written > MAX_EXPANDED_CHARS:
             raise _TooLarge()
         return super().write(s)
+
+
+def _copy_token(tok):
+    """pcpp copies every token of every macro expansion with copy.copy; without a __copy__ that
+    takes copy's generic reduce path, three times slower than copying the attributes."""
+    new = object.__new__(type(tok))
+    new.__dict__.update(tok.__dict__)
+    return new
+
+
+def _speed_up_pcpp():
+    from pcpp.ply.ply.lex import LexToken
+    if getattr(LexToken, "__copy__", None) is not _copy_token:
+        LexToken.__copy__ = _copy_token
 
 
 def _strip_markers(text: str, path: str, shown, events):

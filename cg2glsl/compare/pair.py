@@ -20,10 +20,10 @@ cgc's GLSL is patched only where it cannot run at all (multipass/programs.py: a 
 word as a struct name; its vertex uniforms renamed so the stages' differing copies of one
 struct do not clash) and where a Cg profile with interpolants would carry a varying that cgc's
 GLSL drops: semantic-less struct members, which cgc keeps in plain globals, are passed across
-by name (``carry_varyings``). What cannot be mended makes cgc's pair the one at fault
-(``CGC_FAULT``), with the reason: a vertex input without a semantic that cgc turns into a
-uniform, a fragment input without a semantic that no vertex output fills, cgc's GLSL that the
-GL driver rejects.
+by name (``carry_varyings``). Where cgc's pair is wrong by a general rule it is the one at fault
+(``CGC_FAULT``), with the reason: a vertex input without a semantic that cgc turns into a uniform
+or a saturate through int (both still drawn, the outcome noted), a fragment input without a
+semantic that no vertex output fills, GLSL of cgc's that the GL driver rejects.
 """
 from __future__ import annotations
 
@@ -163,24 +163,34 @@ _INT_SATURATE = re.compile(r"\bmax\(\s*(?:ivec[234]\(\s*0(?:\s*,\s*0)*\s*\)|0)\s
 
 
 def cgc_fault(rv: CgcResult, rf: CgcResult) -> str | None:
-    """Why cgc's pair cannot mean what the Cg program means, before any repair; None if it can."""
+    """Why cgc's pair cannot mean what the Cg program means (every rule that applies); None if it can."""
+    why = []
     for v in rv.vars:
         if v.direction == "in" and v.referenced and v.glsl.startswith("_"):
-            return (f"cgc turns the vertex input {v.name} (no semantic) into a uniform: "
-                    "it cannot vary per vertex")
+            why.append(f"cgc turns the vertex input {v.name} (no semantic) into a uniform: "
+                       "it cannot vary per vertex")
+            break
+    dropped = [v.name for v in rv.vars if v.direction == "out" and v.referenced and v.glsl.startswith("_")]
+    if dropped:
+        from .iface import varying_semantic
+        written = {d.name for d in declarations(rv.glsl) if d.storage in ("out", "varying")}
+        for d in declarations(rf.glsl):
+            if d.storage in ("in", "varying") and varying_semantic(d.name) and d.name not in written:
+                why.append(f"cgc's vertex GLSL keeps its outputs without a semantic ({', '.join(dropped[:3])}"
+                           f"{' ...' if len(dropped) > 3 else ''}) in globals, so nothing writes the fragment "
+                           f"input {varying_semantic(d.name)} (cg2glsl gives them the free TEXCOORDn)")
+                break
     for r in (rv, rf):
         if _INT_SATURATE.search(r.glsl):
-            return ("cgc's GLSL saturates a half value through int (max(ivecN(0), ivecN(int(x)))): "
-                    "every value becomes 0 or 1")
-    return None
+            why.append("cgc's GLSL saturates a half value through int (max(ivecN(0), ivecN(int(x)))): "
+                       "every value becomes 0 or 1")
+            break
+    return "; ".join(why) or None
 
 
 def _cgc(rv: CgcResult, rf: CgcResult, what: str):
     """cgc's pair, mended where its GLSL profile drops what Cg means; (None, fault) if it cannot be."""
     from ..multipass.programs import CannotRender, _rename_vertex_uniforms, carry_varyings, patch_cgc_glsl
-    fault = cgc_fault(rv, rf)
-    if fault:
-        return None, fault
     notes = []
     try:
         vtext, ftext = carry_varyings(patch_cgc_glsl(rv.glsl), patch_cgc_glsl(rf.glsl), rv.vars, rf.vars, what)
@@ -193,7 +203,9 @@ def _cgc(rv: CgcResult, rf: CgcResult, what: str):
     st = {d.name: d.type for d in declarations(vs) + declarations(ftext) if d.storage == "uniform"}
     for r, rename in ((rv, ren), (rf, {})):
         for v in r.vars:
-            if v.direction != "uniform" or not v.glsl:
+            # a semantic-less vertex input that cgc made a uniform (cgc_fault) is fed as one
+            made_uniform = v.direction == "in" and v.glsl.startswith("_")
+            if (v.direction != "uniform" and not made_uniform) or not v.glsl:
                 continue
             head = re.match(r"\w+", v.glsl)
             ref = v.glsl
@@ -345,9 +357,12 @@ def compare_pair(text: str, path: str, vertex_entry: str, fragment_entry: str, t
     except _BuildError as e:
         linked = False if str(e).startswith("cg2glsl's pair does not link") else None
         return PairComparison(DISAGREE, str(e), linked, cgc_glsl=cglsl, ours_glsl=oglsl)
-    side_a, fault = _cgc(rv, rf, os.path.basename(path))
+    # a fault of cgc's is reported as such; the pair is still drawn where it can be (cg2glsl, too,
+    # makes a semantic-less vertex input of a struct parameter a uniform, as cgc does)
+    fault = cgc_fault(rv, rf)
+    side_a, unmendable = _cgc(rv, rf, os.path.basename(path))
     if side_a is None:
-        return PairComparison(CGC_FAULT, fault, True, cgc_glsl=cglsl, ours_glsl=oglsl)
+        return PairComparison(CGC_FAULT, unmendable, True, cgc_glsl=cglsl, ours_glsl=oglsl)
     cglsl = (side_a.vs, side_a.fs)
     try:
         a = draw(ctx, side_a, params)
@@ -373,6 +388,9 @@ def compare_pair(text: str, path: str, vertex_entry: str, fragment_entry: str, t
     ok = all(m["within"] >= PIXEL_FRACTION for m in metrics.values())
     summary = "; ".join(f"{k}: {100 * m['within']:.2f}% of pixels within 2/255, max diff "
                         f"{255 * m['max_diff']:.1f}/255" for k, m in metrics.items())
+    if fault:
+        notes = side_a.notes + [f"drawn anyway, the pairs {'agree' if ok else 'differ'}: {summary}"]
+        return PairComparison(CGC_FAULT, fault, True, notes, metrics, heat, cglsl, oglsl)
     return PairComparison(AGREE if ok else DISAGREE, summary, True, side_a.notes, metrics, heat, cglsl, oglsl)
 
 

@@ -104,6 +104,8 @@ def test_cgc_at_fault_where_it_makes_a_vertex_input_a_uniform(tmp_path):
     c = _pair(tmp_path, NO_SEMANTIC_INPUT)
     assert c.status == "cgc at fault" and c.linked, c.reason
     assert "ORIG.tex_coord (no semantic) into a uniform" in c.reason
+    # cg2glsl makes it a uniform too (as cgc does): drawn anyway, the two agree
+    assert any(n.startswith("drawn anyway, the pairs agree") for n in c.notes), c.notes
 
 
 def test_command(tmp_path):

@@ -20,7 +20,8 @@ from cg2glsl.compare import cgc as cgcmod
 from cg2glsl.compare import pair
 
 # the tolerance lines of the summary: reasons with file names and numbers folded
-_FOLD = (re.compile(r"\b[A-Za-z_]\w*\.(tex_coord|texture)\b"), re.compile(r"`[^']*'"))
+_FOLD = (re.compile(r"\b[A-Za-z_]\w*\.(tex_coord|texture)\b"), re.compile(r"`[^']*'"),
+         re.compile(r"\((?:[\w.]+, )*[\w.]+(?: \.\.\.)?\)"), re.compile(r"\binput (TEXCOORD|COLOR)\d\b"))
 
 
 def cgc330(cache, key: str, path: str, entry: str, stage: str) -> cgcmod.CgcResult:
@@ -38,7 +39,8 @@ def cgc330(cache, key: str, path: str, entry: str, stage: str) -> cgcmod.CgcResu
 def fold(reason: str) -> str:
     """A reason with the names in it folded, for the summary's counts."""
     r = _FOLD[0].sub(r"X.\1", reason)
-    return _FOLD[1].sub("`NAME'", r)[:160]
+    r = _FOLD[2].sub("(...)", _FOLD[3].sub(r"input \1n", r))
+    return _FOLD[1].sub("`NAME'", r)[:300]
 
 
 def first_error(r) -> str:
@@ -86,7 +88,13 @@ def check_pairs(items, cache, gap_of, ctx=None):
             counts["agree_after_carrying_varyings"] += bool(c.notes)
         elif c.status == pair.CGC_FAULT:
             counts["cgc_at_fault"] += 1
-            faults[fold(c.reason)] += 1
+            drawn = next((n for n in c.notes if n.startswith("drawn anyway")), "")
+            # cg2glsl too makes a semantic-less vertex input of a struct a uniform: that fault alone
+            # does not explain a different picture
+            if "pairs differ" in drawn and all(w.startswith("cgc turns the vertex input") for w in c.reason.split("; ")):
+                failures.append(f"{rel}: pair: cgc at fault ({c.reason}), but that does not explain: {drawn}")
+            faults[fold(c.reason) + (" (drawn anyway: the pairs agree)" if "pairs agree" in drawn else
+                                     " (drawn anyway: the pairs differ)" if drawn else "")] += 1
         else:
             failures.append(f"{rel}: pair main_vertex + main_fragment: {c.status}: {c.reason[:600]}")
     out = dict(counts)

@@ -21,7 +21,7 @@ from cg2glsl.compare import pair
 
 # the tolerance lines of the summary: reasons with file names and numbers folded
 _FOLD = (re.compile(r"\b[A-Za-z_]\w*\.(tex_coord|texture)\b"), re.compile(r"`[^']*'"),
-         re.compile(r"\((?:[\w.]+, )*[\w.]+(?: \.\.\.)?\)"), re.compile(r"\binput (TEXCOORD|COLOR)\d\b"))
+         re.compile(r"\((?:\w+\.[\w.]+, )*\w+\.[\w.]+(?: \.\.\.)?\)"), re.compile(r"\binput (TEXCOORD|COLOR)\d\b"))
 
 
 def cgc330(cache, key: str, path: str, entry: str, stage: str) -> cgcmod.CgcResult:

@@ -30,7 +30,7 @@ from libretro_pairs import check_pairs, pair_context
 
 CORPUS = Path(os.environ.get("CG2GLSL_LIBRETRO", Path(__file__).resolve().parents[2].parent / "shared" / "corpora"
                              / "libretro-dev"))
-CHUNKS = 8
+CHUNKS = 16
 TARGETS = ["330", "300es", "110", "100es"]
 ENTRIES = (("main_vertex", "vertex"), ("main_fragment", "fragment"))
 FILES = sorted(str(p) for p in CORPUS.rglob("*.cg")) if CORPUS.is_dir() else []

@@ -251,9 +251,9 @@ class _Resolver:
                     self.expr(d.init, frame, whole=d.symbol in self.split)
                     if d.symbol in self.split:
                         self.split_values.append((d, "init"))
-                    if T.holds_sampler(d.symbol.type) and not isinstance(d.init, ast.InitList):
-                        self.assign(ast.Name(d.name_span, d.name, ty=d.symbol.type, symbol=d.symbol),
-                                    self.value(d.init, frame), frame, d.span)
+                    if T.holds_sampler(d.symbol.type):
+                        self.init(ast.Name(d.name_span, d.name, ty=d.symbol.type, symbol=d.symbol), d.init,
+                                  frame, d.span)
                 if T.holds_sampler(d.symbol.type):
                     self.writes[id(d)] = d.symbol
         elif isinstance(s, ast.ExprStmt):
@@ -282,6 +282,19 @@ class _Resolver:
                 self.branches([None, s], frame, s.span, loop=True)
         elif isinstance(s, ast.Return) and s.value is not None:
             self.expr(s.value, frame)
+
+    def init(self, target, value, frame, span):
+        """`= value`, or `= {a, b}` element by element for an array of samplers."""
+        if not isinstance(value, ast.InitList):
+            self.assign(target, self.value(value, frame), frame, span)
+        elif isinstance(target.ty, Array):
+            for i, item in enumerate(value.items):
+                lit = ast.Literal(item.span, "int", i, str(i), ty=T.INT)
+                self.init(ast.Index(item.span, target, lit, ty=target.ty.elem), item, frame, span)
+        else:
+            self.error(value.span, "a struct holding a sampler given by an initializer list: cg2glsl "
+                       "resolves its samplers only from a variable or member")
+            raise _Refused()
 
     def dead_arm(self, s, name, frame):
         """An arm a static condition rules out: its uses are resolved as it would run, and what it

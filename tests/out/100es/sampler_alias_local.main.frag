@@ -10,7 +10,7 @@ precision mediump int;
 // Translated from Cg by cg2glsl: fragment program 'main'
 
 // Local samplers that name a uniform (crt-royale's `const sampler2D texture = ORIG.texture;`),
-// one assigned after its declaration, and one passed on to a sampler parameter
+// one assigned after its declaration, an array of them, and one passed on to a sampler parameter
 struct orig
 {
     vec2 texture_size;
@@ -33,7 +33,8 @@ vec4 main_(vec2 uv)
     vec2 texel = 1.0 / ORIG.texture_size;
     vec3 a = sample_twice(ORIG.texture_, uv, texel);
     vec3 b = texture2D(lut, uv.yx).rgb;
-    return vec4(a * 0.75 + b * 0.25, 1.0);
+    vec3 c = texture2D(ORIG.texture_, uv * 0.5).rgb;
+    return vec4(a * 0.5 + b * 0.25 + c * 0.25, 1.0);
 }
 
 void main()

@@ -224,6 +224,8 @@ _CG_FIELD = {"Texture": "texture", "InputSize": "video_size", "TextureSize": "te
              "TexCoord": "tex_coord"}
 # shader_gl_cg.c's set_program_base_attrib: vertex inputs found by semantic
 _CG_ATTR_SEM = {"vertex": ("POSITION",), "tex": ("TEXCOORD0",), "color": ("COLOR0",), "lut": ("TEXCOORD1",)}
+# ... and by name (cgGetNamedParameter): the roles of IN's vertex inputs
+_CG_IN_ATTRS = {"IN.vertex_coord": "vertex", "IN.tex_coord": "tex", "IN.color": "color", "IN.lut_tex_coord": "lut"}
 
 
 def _cg_base(slot) -> str:
@@ -306,6 +308,8 @@ class CgcPass(PassProgram):
         if not isinstance(role, str):          # ("frame", slot): X.tex_coord (frame_coords_as_attributes)
             name = self._frame_attrs.get(_cg_base(role[1]))
             return [name] if name and name in self.members else []
+        if role in self._frame_attrs and self._frame_attrs[role] in self.members:
+            return [self._frame_attrs[role]]       # IN.vertex_coord ... without a semantic
         for sem in _CG_ATTR_SEM[role]:
             name = self._attrs.get(sem)
             if name and name in self.members:
@@ -445,21 +449,26 @@ def frame_coords_as_attributes(vs: str, vvars, what: str) -> tuple[str, dict]:
     ``//var`` table says it is a vertex input (``$vin._PREV7._tex_coord``), but cgc's GLSL
     profile declares it inside a uniform struct, where it cannot vary. Its reads become an
     attribute of their own (``cgx_PREV_tex_coord``), which the renderer feeds as RetroArch
-    would; any other input without a semantic still cannot be rendered through cgc.
-    Returns (the vertex text, {Cg struct name: attribute name})."""
+    would; so do IN's own vertex inputs read by name (``IN.vertex_coord``, ``IN.color``...). Any other
+    input without a semantic still cannot be rendered through cgc.
+    Returns (the vertex text, {Cg struct name or attribute role: attribute name})."""
     found = {}
     for v in vvars:
         if v.direction != "in" or not v.referenced or not v.glsl.startswith("_"):
             continue
         m = re.fullmatch(r"(\w+)\.tex_coord", v.name)
-        if m is None or _glsl_type(v.cgtype) != "vec2":
+        ty = _glsl_type(v.cgtype)
+        if v.name in _CG_IN_ATTRS and ty in ("vec2", "vec3", "vec4"):     # IN.vertex_coord, IN.color ...
+            found[_CG_IN_ATTRS[v.name]] = (f"cgx_{v.name.replace('.', '_')}", v.glsl, ty)
+            continue
+        if m is None or ty != "vec2":
             raise CannotRender(f"cgc's GLSL for {what} turns the vertex input {v.name} (no semantic) into a "
                                "uniform: it cannot vary per vertex")
-        found[m.group(1)] = (f"cgx_{m.group(1)}_tex_coord", v.glsl)
+        found[m.group(1)] = (f"cgx_{m.group(1)}_tex_coord", v.glsl, ty)
     if not found:
         return vs, {}
-    for name, glsl in found.values():
+    for name, glsl, _t in found.values():
         vs = re.sub(rf"(?<![\w.]){re.escape(glsl)}(?!\w)", name, vs)
-    decls = "".join(f"in vec2 {name};\n" for name, _g in found.values())
+    decls = "".join(f"in {t} {name};\n" for name, _g, t in found.values())
     end = vs.index("\n", vs.index("#version")) + 1 if "#version" in vs else 0
-    return vs[:end] + decls + vs[end:], {k: n for k, (n, _g) in found.items()}
+    return vs[:end] + decls + vs[end:], {k: n for k, (n, _g, _t) in found.items()}

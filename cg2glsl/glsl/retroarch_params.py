@@ -83,10 +83,6 @@ def split_sampler_struct_params(prog, bodies) -> None:
                 if not fields[q] <= fields[pid]:
                     fields[pid] |= fields[q]
                     changed = True
-        for pid in cand:
-            if pid not in whole and any(q in whole for q in passes[pid]):
-                whole.add(pid)
-                changed = True
     split = {pid: p for pid, p in cand.items() if pid not in whole}
     if not split:
         return

@@ -163,6 +163,13 @@ class _Group(click.Group):
             sys.exit(1)
 
 
+UNIFORM_DEFAULTS = ("const", "uniform")
+UNIFORM_DEFAULTS_HELP = ("A global with an initializer is a uniform with a default in Cg. On targets without "
+                         "uniform initializers (110, 300es, 320es, 100es): 'const' makes a global one a constant "
+                         "(a host that never sets it still gets the default; entry parameters and #pragma "
+                         "parameters stay uniforms), 'uniform' keeps it a uniform the host must set (its "
+                         "default is in --reflect).")
+
 EXIT_HELP = "\b\n" + TABLE       # \b: click prints the table as it is, unwrapped
 
 
@@ -207,9 +214,12 @@ def main():
               help="Geometry programs: most vertices one invocation emits (when the program does not bound it).")
 @click.option("--po", "--profile-option", "profile_options", multiple=True, metavar="OPTION",
               help="A cgc profile option for geometry/tessellation entries: TRIANGLE_OUT, Vertices=6, PATCH_4...")
+@click.option("--uniform-defaults", type=click.Choice(UNIFORM_DEFAULTS), default="const", show_default=True,
+              help=UNIFORM_DEFAULTS_HELP)
 @_diag_options
 def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_all, root, defines, include_dirs,
-              include_root, no_validate, max_errors, quiet, jobs, max_vertices, profile_options, diag_format, color):
+              include_root, no_validate, max_errors, quiet, jobs, max_vertices, profile_options, uniform_defaults,
+              diag_format, color):
     """Translate Cg FILES to GLSL.
 
     Every file and target is translated and its diagnostics printed; the
@@ -233,7 +243,7 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
     rel = mirrored_paths(files, root) if out_dir else {}
 
     opts = _profile_options(profile_options, max_vertices)
-    work = [(path, entry, stage, tlist, defs, list(include_dirs), include_root, max_errors, opts)
+    work = [(path, entry, stage, tlist, defs, list(include_dirs), include_root, max_errors, opts, uniform_defaults)
             for path in files]
     if jobs > 1 and len(files) > 1:
         from concurrent.futures import ProcessPoolExecutor
@@ -296,7 +306,7 @@ def _translate_one(job):
     """Translate one file for every target (a process-pool work item: plain data in and out)."""
     from .compiler import Result, Source
     from .diagnostics import Diagnostic, Severity
-    path, entry, stage, tlist, defs, include_dirs, include_root, max_errors, opts = job
+    path, entry, stage, tlist, defs, include_dirs, include_root, max_errors, opts, udef = job
     try:
         text = _read_source(path)
     except CommandError as e:
@@ -306,7 +316,8 @@ def _translate_one(job):
     src = Source(text, path if path != "-" else "<stdin>", defines=defs, include_dirs=include_dirs,
                  include_root=include_root)
     if entry != "auto":
-        return src.translate_targets(entry, tlist, stage=stage, max_errors=max_errors, options=opts)
+        return src.translate_targets(entry, tlist, stage=stage, max_errors=max_errors, options=opts,
+                                     uniform_defaults=udef)
     entries = _discover_entries(src)
     if isinstance(entries, list) and not entries:
         return [Result(path, "auto", t, line_map=src.line_map, diagnostics=[Diagnostic(
@@ -315,7 +326,8 @@ def _translate_one(job):
     if not isinstance(entries, list):        # the file does not even parse: report that once
         return src.translate_targets("main", tlist[:1], stage=stage, max_errors=max_errors)
     return [r for e, st in entries for r in src.translate_targets(e, tlist, stage=stage or st,
-                                                                  max_errors=max_errors, options=opts)]
+                                                                  max_errors=max_errors, options=opts,
+                                                                  uniform_defaults=udef)]
 
 
 def _profile_options(profile_options, max_vertices) -> list[str]:

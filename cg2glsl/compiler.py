@@ -71,18 +71,21 @@ class Source:
         return self.pre.line_map if self.pre else None
 
     def translate(self, entry: str, *, stage: str | None = None, target: str = "330",
-                  max_errors: int = 20, naming=None, options=None) -> Result:
+                  max_errors: int = 20, naming=None, options=None, uniform_defaults: str = "const") -> Result:
         return self.translate_targets(entry, [target], stage=stage, max_errors=max_errors, naming=naming,
-                                      options=options)[0]
+                                      options=options, uniform_defaults=uniform_defaults)[0]
 
     def translate_targets(self, entry: str, targets: list[str], *, stage: str | None = None,
-                          max_errors: int = 20, naming=None, options=None) -> list[Result]:
+                          max_errors: int = 20, naming=None, options=None,
+                          uniform_defaults: str = "const") -> list[Result]:
         """Parse and check once, then write each target.
 
         `naming`: an interface naming profile (glsl.retroarch.RetroArchNaming) that renames the
         entry point's interface for a host; it lowers the checked program once, before writing.
         `options`: cgc-style profile options of geometry and tessellation programs (`TRIANGLE_OUT`,
         `Vertices=6`; sema/stages.py).
+        `uniform_defaults`: "const" or "uniform", what a global uniform with a default becomes on a
+        target without uniform initializers (interface.Interface.global_uniforms).
 
         Checking and writing recurse over the syntax tree. A program nested deeper than
         Python's default recursion allows (a flat sum of thousands of terms, a thousand
@@ -91,15 +94,17 @@ class Source:
         gc_was_on = gc.isenabled()
         gc.disable()          # see _GC_NOTE
         try:
-            return self._translate_targets(entry, targets, stage, max_errors, naming, deep=False, options=options)
+            return self._translate_targets(entry, targets, stage, max_errors, naming, deep=False, options=options,
+                                           uniform_defaults=uniform_defaults)
         except _TooDeepForDefaults:
             return deep_call(self._translate_targets, entry, targets, stage, max_errors, naming, deep=True,
-                             options=options)
+                             options=options, uniform_defaults=uniform_defaults)
         finally:
             if gc_was_on:
                 gc.enable()
 
-    def _translate_targets(self, entry, targets, stage, max_errors, naming, deep: bool, options=None) -> list[Result]:
+    def _translate_targets(self, entry, targets, stage, max_errors, naming, deep: bool, options=None,
+                           uniform_defaults: str = "const") -> list[Result]:
         results = [Result(self.path, entry, t, line_map=self.line_map) for t in targets]
         if self.pre is None or any(d.is_error for d in self.pre_diags):
             for r in results:
@@ -140,17 +145,19 @@ class Source:
             if prog is None or any(d.is_error for d in front):
                 continue
             r.stage = prog.stage
-            self._write(prog, r, max_errors, naming, deep)
+            self._write(prog, r, max_errors, naming, deep, uniform_defaults)
         return results
 
-    def _write(self, prog, r: Result, max_errors: int, naming=None, deep: bool = True):
+    def _write(self, prog, r: Result, max_errors: int, naming=None, deep: bool = True,
+               uniform_defaults: str = "const"):
         from .glsl import targets as tg
         from .glsl.writer import Unsupported, Writer
         sink = Sink(max_errors)
         try:
             target = naming.target if naming is not None and r.target == naming.target.name else tg.get(r.target)
             out = Writer(prog, target, sink, self.pre.comments, self.pre.header_comments,
-                         self.pre.line_map, naming=naming, parameters=self.pre.parameters).write()
+                         self.pre.line_map, naming=naming, parameters=self.pre.parameters,
+                         uniform_defaults=uniform_defaults).write()
         except (Unsupported, TooManyErrors):
             out = None
         except RecursionError:

@@ -6,6 +6,7 @@ Each input may have a <name>.toml beside it:
     defines = {NAME = "1"}
     unsupported = {100es = "sampler3D"}   # targets that must refuse it, with a piece of the diagnostic
     options = ["Vertices=8"]                                 # cgc profile options (geometry, tessellation)
+    uniform_defaults = "uniform"                             # --uniform-defaults (default: const)
     compare = ["110"]         # also drawn against cgc on these targets (tests/compare/test_snapshot_inputs.py)
 Every snapshot is also run through glslangValidator. `pytest --update-snapshots`
 rewrites them; CG2GLSL_SNAPSHOT=<substring> runs only matching inputs.
@@ -43,14 +44,15 @@ def cases():
         for entry, stage in cfg.get("entries", [["main", None]]):
             for target in cfg.get("targets", DEFAULT_TARGETS):
                 yield pytest.param(cg, entry, stage, target, cfg.get("defines", {}), refused.get(target),
-                                   cfg.get("options", []), id=f"{cg.stem}.{entry}.{target}")
+                                   cfg.get("options", []), cfg.get("uniform_defaults", "const"),
+                                   id=f"{cg.stem}.{entry}.{target}")
 
 
 @needs_glslang
-@pytest.mark.parametrize("cg,entry,stage,target,defines,refused,options", list(cases()))
-def test_snapshot(cg, entry, stage, target, defines, refused, options, update_snapshots):
+@pytest.mark.parametrize("cg,entry,stage,target,defines,refused,options,udefaults", list(cases()))
+def test_snapshot(cg, entry, stage, target, defines, refused, options, udefaults, update_snapshots):
     src = Source(read_text(cg.read_bytes()), str(cg.relative_to(HERE.parent)), defines=defines)
-    r = src.translate(entry, stage=stage, target=target, options=options)
+    r = src.translate(entry, stage=stage, target=target, options=options, uniform_defaults=udefaults)
     messages = "\n".join(render(d, r.line_map) for d in r.diagnostics)
     if refused is not None:
         # a target that cannot express the program says so, at the construct

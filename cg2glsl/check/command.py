@@ -60,7 +60,7 @@ def _validator_problem() -> str | None:
 
 
 def build_jobs(files, cfg: cfgmod.Config, *, targets, entries, defines, include_dirs, validate, link, render,
-               max_errors, include_root=None) -> list[Job]:
+               max_errors, include_root=None, uniform_defaults=None) -> list[Job]:
     jobs = []
     for path in files:
         job = Job(path, list(targets or cfg.targets or DEFAULT_TARGETS), validate=validate, link=link,
@@ -68,6 +68,7 @@ def build_jobs(files, cfg: cfgmod.Config, *, targets, entries, defines, include_
         job.defines = {**cfg.defines}
         job.include_dirs = list(cfg.include_dirs)
         job.include_root = include_root or cfg.include_root
+        job.uniform_defaults = cfg.uniform_defaults
         skip = False
         for rule in cfg.rules:
             if not matches(path, rule.match, cfg.root):
@@ -82,12 +83,16 @@ def build_jobs(files, cfg: cfgmod.Config, *, targets, entries, defines, include_
             job.include_dirs = rule.include_dirs + job.include_dirs
             if rule.link is not None:
                 job.link_pairs = list(rule.link)
+            if rule.uniform_defaults is not None:
+                job.uniform_defaults = rule.uniform_defaults
         if skip:
             continue
         if entries:
             job.entries = list(entries)
         job.defines.update(defines)
         job.include_dirs = list(include_dirs) + job.include_dirs
+        if uniform_defaults:
+            job.uniform_defaults = uniform_defaults
         jobs.append(job)
     return jobs
 
@@ -105,6 +110,8 @@ def build_jobs(files, cfg: cfgmod.Config, *, targets, entries, defines, include_
 @click.option("--config", "config_path", type=click.Path(exists=True, dir_okay=False),
               help="cg2glsl.toml or pyproject.toml (default: the one in the working directory).")
 @click.option("--no-config", is_flag=True, help="Ignore any configuration file.")
+@click.option("--uniform-defaults", type=click.Choice(cfgmod.UNIFORM_DEFAULTS), default=None,
+              help="As translate's (default: the config's uniform-defaults, else const).")
 @click.option("--link", is_flag=True, help="Link each file's vertex/fragment pair (glslang and OpenGL).")
 @click.option("--render", is_flag=True, help="Render a small smoke frame of each fragment program (OpenGL).")
 @click.option("--no-validate", is_flag=True, help="Skip glslangValidator.")
@@ -125,7 +132,7 @@ def build_jobs(files, cfg: cfgmod.Config, *, targets, entries, defines, include_
               help="Errors reported per translation before it stops.")
 @click.option("--quiet", "-q", is_flag=True, help="Errors only: no warnings or notes.")
 @click.option("--verbose", "-v", is_flag=True, help="Also list every check that passed (text format).")
-def check(paths, targets, entries, defines, include_dirs, include_root, config_path, no_config, link, render,
+def check(paths, targets, entries, defines, include_dirs, include_root, config_path, no_config, uniform_defaults, link, render,
           no_validate, fmt, color, output, out_dir, root, jobs, timeout, max_errors, quiet, verbose):
     """Translate and validate every Cg program (.cg, .cgfx) under PATHS (default: .), for CI and pre-commit.
 
@@ -159,7 +166,7 @@ def check(paths, targets, entries, defines, include_dirs, include_root, config_p
         raise click.UsageError("--root needs --out-dir")
     job_list = build_jobs(files, cfg, targets=tlist, entries=_split(entries), defines=_defines(defines),
                           include_dirs=include_dirs, validate=not no_validate, link=link, render=render,
-                          max_errors=max_errors, include_root=include_root)
+                          max_errors=max_errors, include_root=include_root, uniform_defaults=uniform_defaults)
     if out_dir:
         from ..inputs import mirrored_paths
         try:

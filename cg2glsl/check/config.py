@@ -10,6 +10,7 @@ a file. Paths and globs are relative to the configuration file's folder::
     defines = { QUALITY = "2" }
     include-dirs = ["shaders/include"]
     include-root = "shaders"              # refuse any #include that resolves outside it
+    uniform-defaults = "const"            # or "uniform": as translate's --uniform-defaults
 
     [[file]]                              # [[tool.cg2glsl.file]] in pyproject.toml
     match = "shaders/water*.cg"           # a glob; later tables override earlier ones
@@ -37,8 +38,9 @@ except ImportError:  # Python 3.10
 from ..glsl.targets import TARGETS
 
 STAGES = ("vertex", "fragment")
-TOP_KEYS = {"targets", "paths", "exclude", "defines", "include-dirs", "include-root", "file"}
-FILE_KEYS = {"match", "entries", "stages", "targets", "defines", "include-dirs", "link", "skip"}
+TOP_KEYS = {"targets", "paths", "exclude", "defines", "include-dirs", "include-root", "uniform-defaults", "file"}
+FILE_KEYS = {"match", "entries", "stages", "targets", "defines", "include-dirs", "uniform-defaults", "link", "skip"}
+UNIFORM_DEFAULTS = ("const", "uniform")     # translate's --uniform-defaults
 
 
 class ConfigError(Exception):
@@ -54,6 +56,7 @@ class FileRule:
     defines: dict[str, str] = field(default_factory=dict)
     include_dirs: list[str] = field(default_factory=list)
     link: list[tuple[str, str]] | None = None
+    uniform_defaults: str | None = None
     skip: bool = False
 
 
@@ -67,6 +70,7 @@ class Config:
     defines: dict[str, str] = field(default_factory=dict)
     include_dirs: list[str] = field(default_factory=list)
     include_root: str | None = None
+    uniform_defaults: str = "const"
     rules: list[FileRule] = field(default_factory=list)
 
 
@@ -116,6 +120,7 @@ def parse(data: dict, where: str = "<config>", root: str = ".", path: str | None
         if not isinstance(data["include-root"], str):
             raise ConfigError(f"{where}: 'include-root' must be a string (a folder)")
         cfg.include_root = os.path.join(root, data["include-root"])
+    cfg.uniform_defaults = _uniform_defaults(data, where) or "const"
     files = data.get("file", [])
     if not isinstance(files, list):
         raise ConfigError(f"{where}: 'file' must be an array of tables ([[file]])")
@@ -137,6 +142,7 @@ def parse(data: dict, where: str = "<config>", root: str = ".", path: str | None
         rule.targets = _targets(t.get("targets"), w)
         rule.defines = _defines(t.get("defines", {}), w)
         rule.include_dirs = [os.path.join(root, d) for d in _strings(t.get("include-dirs", []), "include-dirs", w)]
+        rule.uniform_defaults = _uniform_defaults(t, w)
         if "link" in t:
             pairs = t["link"]
             if not isinstance(pairs, list) or not all(
@@ -177,3 +183,10 @@ def _defines(v, where: str) -> dict[str, str]:
     if not isinstance(v, dict):
         raise ConfigError(f"{where}: 'defines' must be a table of NAME = VALUE")
     return {str(k): ("1" if val is True else str(val)) for k, val in v.items()}
+
+
+def _uniform_defaults(t: dict, where: str) -> str | None:
+    v = t.get("uniform-defaults")
+    if v is not None and v not in UNIFORM_DEFAULTS:
+        raise ConfigError(f"{where}: 'uniform-defaults' must be \"const\" or \"uniform\"")
+    return v

@@ -35,6 +35,7 @@ class Job:
     link: bool = False
     render: bool = False
     max_errors: int = 20
+    uniform_defaults: str = "const"               # translate's --uniform-defaults
     keep_glsl: bool = False                       # --out-dir: bring the GLSL back in FileReport.glsl
     # Validation left to run_jobs, which validates the GLSL of many files in one
     # glslangValidator process (starting one per file costs more than the check itself).
@@ -186,7 +187,8 @@ def _check(job: Job, rep: FileReport) -> None:
     results = []
     for entry, stage in entries:
         t = time.perf_counter()
-        rs = src.translate_targets(entry, stage_targets(job.targets, stage), stage=stage, max_errors=job.max_errors)
+        rs = src.translate_targets(entry, stage_targets(job.targets, stage), stage=stage, max_errors=job.max_errors,
+                                   uniform_defaults=job.uniform_defaults)
         dt = (time.perf_counter() - t) / max(1, len(rs))
         results.extend((r, dt) for r in rs)
 

@@ -7,6 +7,7 @@ their Cg names. The same facts become the `--reflect` JSON.
 """
 from __future__ import annotations
 
+from ..diagnostics import Diagnostic, Severity
 from ..records import dataclass
 
 from ..sema.check import VarSym
@@ -68,10 +69,36 @@ class Interface:
                                       "a binding semantic (add ': COLOR' or ': POSITION')", code="semantic")
                     raise Unsupported()
                 self.add_slot(self.outputs, entry.name, sem.name, entry.ret, "cg_result", entry.decl.name_span)
-        self.uniforms += [g for g in self.prog.globals if g.kind == "uniform"]
+        self.uniforms += self.global_uniforms()
         free_slots.assign(self)
         self.bind_inputs()
         self.bind_outputs()
+
+    def global_uniforms(self) -> list:
+        """The global uniforms that stay uniforms. A global with an initializer is a uniform with a
+        default in Cg; where the target has no uniform initializers (110, ES) and
+        `--uniform-defaults const` (the default), one the host is not expected to set (a global, not
+        an entry parameter nor a #pragma parameter) becomes a constant, so a host that never sets it
+        (RetroArch does not) still gets its default rather than zero (Writer.default_constants)."""
+        w = self.w
+        tg = w.target
+        params = {p.name for p in w.parameters}
+        keep = []
+        for g in self.prog.globals:
+            if g.kind != "uniform":
+                continue
+            init = getattr(g.decl, "init", None)
+            if (init is not None and w.uniform_defaults == "const" and not tg.uniform_initializers
+                    and g.name not in params and not _has_sampler(g.type) and w.is_constant(init)):
+                w.default_constants.add(g)
+                what = "a global variable" if getattr(g, "written", False) else "a constant"
+                w.sink.add(Diagnostic(
+                    Severity.NOTE, f"uniform '{g.name}' with a default becomes {what}: GLSL {tg.name} has no "
+                    "uniform initializers (--uniform-defaults uniform keeps it a uniform the host must set)",
+                    init.span, code="uniform-default"))
+            else:
+                keep.append(g)
+        return keep
 
     def collect(self, p: VarSym, slots, direction):
         if p.semantic is not None:
@@ -334,7 +361,8 @@ class Interface:
         else:
             if init is not None:
                 w.sink.warning(init.span, f"initializer of uniform '{u.name}' dropped: GLSL {tg.name} has no "
-                               "uniform initializers, so the application must set it", code="dropped")
+                               "uniform initializers, so the application must set it (its default is in "
+                               "--reflect)", code="dropped")
             w.emit(f"uniform {w.decl(u.type, _uniform_name(u), u)};", u.span)
         if getattr(u, "written", False):
             w.emit(f"{w.decl(u.type, u.glsl, u)};  // the program's own copy: it writes '{u.name}'")

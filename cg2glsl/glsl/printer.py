@@ -63,8 +63,11 @@ def fmt_float(v: float) -> str:
 
 class Printer:
     def __init__(self, prog: Program, target: Target, sink: Sink, comments: list | None = None,
-                 header_comments: list | None = None, line_map=None, naming=None, parameters=()):
+                 header_comments: list | None = None, line_map=None, naming=None, parameters=(),
+                 uniform_defaults: str = "const"):
         self.prog = prog
+        self.uniform_defaults = uniform_defaults   # "const" | "uniform" (Interface.global_uniforms)
+        self.default_constants: set = set()         # uniforms with a default written as globals
         self.parameters = list(parameters)   # #pragma parameter lines (preprocess.Parameter), kept in the output
         self.naming = naming          # an interface naming profile for a host (glsl/retroarch.py), or None
         self.target = target

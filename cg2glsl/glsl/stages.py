@@ -90,7 +90,7 @@ class StageInterface(Interface):
                                  "with emitVertex()", code="semantic")
                     raise Unsupported()
                 self.outputs.append(self.output_slot(p, sem))
-        self.uniforms += [g for g in self.prog.globals if g.kind == "uniform"]
+        self.uniforms += self.global_uniforms()
         for canon, (written, t) in self.info.emitted.items():
             s = Slot(canon, canon, written, t, "")
             s.span, s.sym, s.field_of = entry.decl.name_span, None, None

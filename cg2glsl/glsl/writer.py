@@ -173,7 +173,7 @@ class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
         self.lines = []
         init_globals = []
         for g in prog.globals:
-            if g.kind == "uniform":
+            if g.kind == "uniform" and g not in self.default_constants:
                 continue
             with self.recovering():
                 self.write_global(g, init_globals)
@@ -285,9 +285,12 @@ class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
         self.comments_before(d.span.start)
         init = d.init
         constant = init is not None and self.is_constant(init)
-        if g.kind == "const" and constant and (self.target.const_global_arrays or not isinstance(g.type, Array)):
+        kind = g.kind
+        if g in self.default_constants:      # a uniform with a default the target cannot declare
+            kind = "static" if getattr(g, "written", False) else "const"
+        if kind == "const" and constant and (self.target.const_global_arrays or not isinstance(g.type, Array)):
             self.emit(f"const {self.decl(g.type, g.glsl)} = {self.init_expr(init, g.type)};", d.span)
-        elif init is not None and constant and not isinstance(g.type, Array) and g.kind != "const":
+        elif init is not None and constant and not isinstance(g.type, Array) and kind != "const":
             self.emit(f"{self.decl(g.type, g.glsl)} = {self.init_expr(init, g.type)};", d.span)
         else:
             self.emit(f"{self.decl(g.type, g.glsl)};", d.span)

@@ -190,6 +190,22 @@ def test_include_root_in_config_and_on_the_command_line(project):
     assert r.exit_code == 0, r.output
 
 
+def test_uniform_defaults_in_config_and_on_the_command_line(project):
+    (project / "shaders" / "d.cg").write_text("float4 tint = { 1, 0.5, 0.25, 1 };\n"
+                                              "float4 main() : COLOR { return tint; }\n")
+    opts = ["--no-validate", "-t", "300es", "shaders/d.cg"]
+    r = run(opts, project)
+    assert r.exit_code == 0 and "uniform 'tint' with a default becomes a constant" in r.output, r.output
+    (project / "cg2glsl.toml").write_text('uniform-defaults = "uniform"\n')
+    r = run(opts, project)
+    assert "initializer of uniform 'tint' dropped" in r.output, r.output
+    r = run(opts + ["--uniform-defaults", "const"], project)
+    assert "becomes a constant" in r.output and "dropped" not in r.output, r.output
+    (project / "cg2glsl.toml").write_text('uniform-defaults = "zero"\n')
+    r = run(opts, project)
+    assert r.exit_code == 2 and "'uniform-defaults' must be" in r.output
+
+
 def test_bad_config_is_a_usage_error(project):
     (project / "cg2glsl.toml").write_text('targets = ["330"]\ntargetz = 1\n')
     r = run([], project)

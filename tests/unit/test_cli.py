@@ -350,3 +350,24 @@ def test_a_warning_shared_by_several_targets_prints_once(tmp_path):
     assert r.exit_code == 0, r.output
     assert r.output.count("implicit truncation from float4 to float3") == 1
     assert len(list((tmp_path / "o").rglob("*.frag"))) == 3
+
+
+def test_uniform_defaults_option(tmp_path):
+    """--uniform-defaults: a global with a default is a constant on 300es unless 'uniform' is asked;
+    reflection lists only what stays a uniform, with its default."""
+    src = tmp_path / "d.cg"
+    src.write_text("float4 tint = { 1, 0.5, 0.25, 1 };\nfloat4 main(uniform float k) : COLOR { return tint * k; }\n")
+    runner = CliRunner()
+    out, refl = tmp_path / "d.frag", tmp_path / "d.json"
+    base = ["translate", str(src), "-t", "300es", "--no-validate", "-o", str(out), "--reflect", str(refl)]
+    r = runner.invoke(main, base)
+    assert r.exit_code == 0 and "becomes a constant" in r.output, r.output
+    assert "const vec4 tint = vec4(1.0, 0.5, 0.25, 1.0);" in out.read_text()
+    assert [u["name"] for u in json.loads(refl.read_text())["uniforms"]] == ["k"]
+    r = runner.invoke(main, base + ["--uniform-defaults", "uniform"])
+    assert r.exit_code == 0 and "initializer of uniform 'tint' dropped" in r.output, r.output
+    assert "uniform vec4 tint;" in out.read_text()
+    assert [u.get("default") for u in json.loads(refl.read_text())["uniforms"]] == [None, [1, 0.5, 0.25, 1]]
+    r = runner.invoke(main, base + ["--uniform-defaults", "zero"])
+    assert r.exit_code == 2
+    assert "--uniform-defaults" in runner.invoke(main, ["translate", "--help"]).output

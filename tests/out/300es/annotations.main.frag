@@ -4,13 +4,14 @@ precision highp int;
 
 // Translated from Cg by cg2glsl: fragment program 'main'
 
-uniform vec4 diffuseColor;
 uniform float shininess;
 
 in vec4 cg_TexCoord0;  // TEXCOORD0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 // Annotations on uniforms and functions are dropped, the values kept.
+const vec4 diffuseColor = vec4(1.0, 0.5, 0.25, 1.0);
+
 vec4 main_(vec3 n)
 {
     return diffuseColor * pow(clamp(n.z, 0.0, 1.0), shininess);

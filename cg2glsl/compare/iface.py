@@ -11,6 +11,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from ..tables import cg_type_names
 from ..tables.semantics import host_semantic
 from .cgc import CgcResult
 
@@ -55,10 +56,9 @@ _GLSL_WIDTH = {"float": 1, "vec2": 2, "vec3": 3, "vec4": 4, "int": 1, "ivec2": 2
 
 
 def cg_width(cgtype: str) -> int:
-    m = re.match(r"^[a-z]+?(\d)?(?:x(\d))?$", (cgtype or "").strip())
-    if not m:
-        return 4
-    return int(m.group(1) or 1) * int(m.group(2) or 1)
+    """Scalars in one element of a numeric Cg type (`float3` -> 3); 4 for anything else."""
+    n = cg_type_names.parse(cgtype)
+    return 4 if n is None else n.width
 
 
 @dataclass

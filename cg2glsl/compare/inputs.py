@@ -11,23 +11,20 @@ import zlib
 
 import numpy as np
 
+from ..tables import cg_type_names
+
 
 def rng(*key) -> np.random.Generator:
     return np.random.default_rng(zlib.crc32("/".join(map(str, key)).encode()))
 
 
-_SCALAR_RE = re.compile(r"^(float|half|fixed|double|int|uint|bool|short|long)(\d)?(?:x(\d))?$")
-
-
 def parse_cgtype(cgtype: str):
-    """'float3x4[2]' -> ('float', 3, 4, [2]); vectors have cols None; None if not numeric."""
-    t = cgtype.strip()
-    dims = [int(d) for d in re.findall(r"\[(\d+)\]", t)]
-    t = re.sub(r"\[\d+\]", "", t).strip()
-    m = _SCALAR_RE.match(t)
-    if not m:
+    """'float3x4[2]' -> ('float', 3, 4, [2]); vectors have cols None; None if not numeric
+    (tables/cg_type_names.py parses it)."""
+    n = cg_type_names.parse(cgtype)
+    if n is None:
         return None
-    return m.group(1), int(m.group(2) or 1), (int(m.group(3)) if m.group(3) else None), dims
+    return n.base, max(n.rows, 1), (n.cols or None), list(n.dims)
 
 
 def _range_for(name: str):

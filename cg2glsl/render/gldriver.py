@@ -12,27 +12,17 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
+from ..tables import cg_type_names
 from ..tables.semantics import host_semantic
 from .context import BindingError, ShaderError
 from .model import Mesh, Program, Texture
 
 # ----------------------------------------------------------------------------- helpers
 
-_CG_SCALAR = r"(?:float|half|fixed|double|int|uint|bool|short|long|unsigned int)"
-_CG_TYPE_RE = re.compile(rf"^\s*({_CG_SCALAR})([1-4])?(?:x([1-4]))?\s*((?:\[\s*\d+\s*\])*)\s*$")
-
-
 def _cg_component_count(cgtype: str) -> int | None:
     """Number of scalars in a Cg type ('float3x4[2]' -> 24); None if not a numeric type."""
-    m = _CG_TYPE_RE.match(cgtype or "")
-    if not m:
-        return None
-    rows = int(m.group(2) or 1)
-    cols = int(m.group(3) or 1)
-    n = rows * cols
-    for dim in re.findall(r"\d+", m.group(4) or ""):
-        n *= int(dim)
-    return n
+    n = cg_type_names.parse(cgtype)
+    return None if n is None else n.components
 
 
 def _is_sampler_type(cgtype: str) -> bool:

@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 from ..records import dataclass
 
+from ..tables import cg_type_names
 from ..tables.glsl_spellings import GLSL_TYPE_ALIASES
 
 # Scalar bases. half/fixed are floats with a precision hint (ES precision
@@ -147,7 +148,6 @@ HALF = Numeric("half")
 INT = Numeric("int")
 BOOL = Numeric("bool")
 
-_NUMERIC_NAME = re.compile(r"^(float|half|fixed|int|uint|bool|double|cint|cfloat)([1-4])?(?:x([1-4]))?$")
 _SAMPLER_NAME = re.compile(r"^sampler(|1D|2D|3D|CUBE|RECT|1DARRAY|2DARRAY|CUBEARRAY|BUF)$")
 
 
@@ -165,14 +165,10 @@ def builtin_type(name: str) -> Type | None:
 
 def _builtin_type(name: str) -> Type | None:
     name = GLSL_TYPE_ALIASES.get(name, name)
-    m = _NUMERIC_NAME.match(name)
-    if m:
-        base = {"cint": "int", "cfloat": "float"}.get(m.group(1), m.group(1))
-        rows = int(m.group(2)) if m.group(2) else 0
-        cols = int(m.group(3)) if m.group(3) else 0
-        if cols == 0 and rows == 1:
-            rows = 0      # float1 behaves as float (GLSL has no 1-vectors)
-        return Numeric(base, rows, cols)
+    n = cg_type_names.parse(name, source=True)
+    if n is not None:
+        rows = 0 if n.cols == 0 and n.rows == 1 else n.rows   # float1 behaves as float (GLSL has no 1-vectors)
+        return Numeric(n.base, rows, n.cols)
     m = _SAMPLER_NAME.match(name)
     if m:
         return Sampler(m.group(1))

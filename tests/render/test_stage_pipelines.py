@@ -21,6 +21,7 @@ import pytest
 
 from cg2glsl.compiler import Source
 from cg2glsl.render import harness, pipeline
+from cg2glsl.render.context import BindingError
 
 EXAMPLES = Path("/usr/share/doc/nvidia-cg-doc/examples/OpenGL")
 pytestmark = [pytest.mark.render,
@@ -59,10 +60,12 @@ def mul(m, v):
     return np.asarray(v) @ np.asarray(m).T
 
 
-def drawn(ctx, st, mesh, uniforms):
-    """The whole pipeline, fragment stage included, draws something (fragment uniforms left at 0)."""
-    img = pipeline.render_pipeline(ctx, st, size=(32, 32), mesh=mesh, uniforms=uniforms, allow_missing=True)
-    assert np.abs(img.raw - np.array([0, 0, 0, 1.0])).max() > 0.01, "nothing was drawn"
+def drawn(ctx, st, mesh, uniforms, textures=None):
+    """The whole pipeline, fragment stage included, draws something (fragment uniforms not given are 0;
+    a NaN pixel, as pow() of a negative number gives, counts as nothing)."""
+    img = pipeline.render_pipeline(ctx, st, size=(32, 32), mesh=mesh, uniforms=uniforms, textures=textures,
+                                   allow_missing=True)
+    assert (np.abs(img.raw - np.array([0, 0, 0, 1.0])).max(axis=2) > 0.01).any(), "nothing was drawn"
 
 
 def strip_to_triangles(vertices):
@@ -179,6 +182,10 @@ def test_interpolated_quad(ctx, target):
     drawn(ctx, st, harness.Mesh({"POSITION": pos, "COLOR": rgb}), {})
 
 
+def _normalize(x):
+    return x / np.linalg.norm(x, axis=-1, keepdims=True)
+
+
 def _det3(a, b, c):
     return np.linalg.det(np.stack([a, b, c], 1))
 
@@ -212,6 +219,64 @@ def test_shadow_volume_silhouette(ctx, target):
     close(out["cg_FrontColor"], np.array(want_c), "edge colours")
     drawn(ctx, st, harness.Mesh({"POSITION": a, "TEXCOORD1": b}),
           {"keyFrameBlend": blend, "lightPosition": light, "modelViewProj": mvp})
+
+
+@pytest.mark.parametrize("target", GEOMETRY_TARGETS)
+def test_md2_bump_texture_space(ctx, target):
+    """gs_md2bump: keyframe blending in the vertex program, a per-triangle texture-space basis in the
+    geometry program, light and view vectors leaving it in texture space."""
+    f = "advanced/gs_md2render/gs_md2bump.cg"
+    st = {"vertex": stage(f, "md2bump_vertex", "vertex", target),
+          "geometry": stage(f, "md2bump_geometry", "geometry", target),
+          "fragment": stage(f, "md2bump_fragment", "fragment", target)}
+    rng = np.random.default_rng(31)
+    n = 3 * 4
+    pa, pb = rng.uniform(-0.8, 0.8, (n, 3)), rng.uniform(-0.8, 0.8, (n, 3))
+    na, nb = rng.normal(size=(n, 3)), rng.normal(size=(n, 3))
+    tc = rng.uniform(0, 200, (n, 2))
+    blend, eye, light, scale = 0.35, np.array([0.3, 0.2, 4.0]), np.array([-2.0, 3.0, 2.5]), np.array([1 / 256, 1 / 200])
+    mvp = np.diag([0.7, 0.6, 0.5, 1.0])
+    mvp[0, 3], mvp[3, 2] = 0.1, 0.05
+    U = {"keyFrameBlend": blend, "eyePosition": eye, "lightPosition": light, "scaleFactor": scale,
+         "modelViewProj": mvp.astype("f4"), "ambient": 0.3, "shininess": 40.2, "shineColor": [1, 1, 1],
+         "geometricSelfShadowDiffuseFallOffRange": [-0.05, 0.1]}
+    mesh = harness.Mesh({"POSITION": pa.astype("f4"), "NORMAL": na.astype("f4"), "TEXCOORD0": tc.astype("f4"),
+                         "TEXCOORD1": pb.astype("f4"), "TEXCOORD2": nb.astype("f4")})
+    out = pipeline.capture_pipeline(ctx, st, mesh, U)
+    p = pa + blend * (pb - pa)                                  # md2bump_vertex
+    nrm = _normalize(na + blend * (nb - na))
+    clip = mul(mvp, np.hstack([p, np.ones((n, 1))]))
+    uv = tc * scale
+    view, lvec = _normalize(eye - p), _normalize(light - p)
+    want_l, want_v = [], []
+    for t in range(n // 3):                                     # md2bump_geometry
+        P0, P1, P2 = p[3 * t:3 * t + 3]
+        (s0, t0), (s1, t1), (s2, t2) = uv[3 * t:3 * t + 3]
+        Cn = _normalize(t0 * P1 - t0 * P2 - t1 * P0 + t1 * P2 - t2 * P1 + t2 * P0)
+        Dn = _normalize(-s1 * P0 + s1 * P2 + s0 * P1 - s0 * P2 - s2 * P1 + s2 * P0)
+        for i in range(3 * t, 3 * t + 3):
+            basis = np.array([np.cross(Dn, nrm[i]), np.cross(Cn, nrm[i]), nrm[i]])   # rows: tangent, binormal, N
+            want_l.append(basis @ lvec[i])
+            want_v.append(basis @ view[i])
+    close(out["gl_Position"], clip, "POSITION")
+    close(out["cg_TexCoord0"], vec4(uv), "texCoord : TEXCOORD0")
+    close(out["cg_TexCoord1"], vec4(np.array(want_l)), "surfaceLightVector : TEXCOORD1")
+    close(out["cg_TexCoord2"], vec4(np.array(want_v)), "surfaceViewVector : TEXCOORD2")
+    maps = {"decalGlossMap": harness.Texture(rng.random((8, 8, 4)).astype("f4")),
+            "normalMap": harness.Texture(np.tile([0.5, 0.5, 1.0, 1.0], (8, 8, 1)).astype("f4"))}
+    if target == "150":
+        drawn(ctx, st, mesh, U, maps)
+        return
+    # md2bump_fragment takes `color : COLOR` and never uses it; the geometry program emits no COLOR. cgc
+    # drops the unused input; cg2glsl declares it, and a statically used input with no matching output is a
+    # link error (GL 4.5 7.4.1), which Mesa reports where the input has an explicit location.
+    try:
+        drawn(ctx, st, mesh, U, maps)
+    except BindingError as e:
+        assert "has no matching output" in str(e), e
+        pytest.xfail("known gap: an unused varying parameter of a fragment entry is still declared as an input "
+                     "(cg_FrontColor), so VS+GS+FS at 450 does not link where the geometry program emits no COLOR")
+    pytest.fail("md2bump's whole pipeline links at 450 now: make this an ordinary drawn() check")
 
 
 # ---------------------------------------------------------------- tessellation
@@ -272,10 +337,6 @@ def _tri_mesh(n=2):
     nrm /= np.linalg.norm(nrm, axis=1, keepdims=True)
     col = RNG.random((3 * n, 4))
     return pos, nrm, col
-
-
-def _normalize(x):
-    return x / np.linalg.norm(x, axis=-1, keepdims=True)
 
 
 def _eye(pos, nrm, mv):

@@ -2,128 +2,338 @@
 
 Alternates generated programs (fragment and vertex) with mutated real
 shaders (NVIDIA's examples, original_cg/ and libretro's shader library in
-../shared/corpora/libretro-dev) until the time is up, in --jobs worker
-processes, then prints the counts of cases, crashes, internal errors, hangs
-and temporary files left behind (the run uses a private temporary folder, so
-the count is exact however busy the machine is). Every bad input is saved
-under build/fuzz/ as NAME.cg with NAME.txt (what happened and how to replay
-it); generated programs the compiler rejects are saved too (they are valid
-Cg, so a rejection is a compiler or generator bug). Exit status 1 when
-anything bad was found. Deterministic for a given --seed: case i uses seed
-(seed, i), whatever the number of workers.
+../shared/corpora/libretro-dev) until the time is up, in --jobs long-lived
+worker processes (default: one per core) that run the compiler in-process.
+
+Checked for every case:
+  - the compiler (preprocess .. write, targets 110, 330 and 300es) returns within --budget seconds of
+    CPU time, else a "hang": the worker's own CPU timer stops it, and where that cannot (a loop in C,
+    such as a regular expression), the parent, which watches each worker's CPU time, kills the worker,
+    counts the case as a hang and starts a new worker for the rest of the batch;
+  - no exception escapes the compiler's diagnostic path (a "crash", with its traceback), and no worker
+    dies (a crash too);
+  - no "internal" diagnostic, no output line a GLSL loader acts on (#include, #version, #extension
+    in a comment), and every target that translated passes glslangValidator: the GLSL of a batch of
+    cases goes to one glslangValidator process (each shader again alone where the tool failed);
+  - the outputs of the targets that translated (GLSL and reflection JSON) are written as
+    `translate -o` writes them (cg2glsl.outputs: temporary file, fsync, rename) into the worker's
+    output folder, which must then hold exactly those files: a temporary file left there is a leak;
+  - generated programs are valid Cg: a rejection is a compiler or generator bug.
+At the end every temporary file left in the run's private temporary folder (the workers' TMPDIR and
+output folders; on /dev/shm where there is one) is counted: the count is exact however busy the machine
+is. Files left by a worker that was killed are counted apart (the kill left them, not the compiler).
+
+Every bad input is saved under build/fuzz/ as NAME.cg with NAME.txt (what happened and how to
+replay it). Exit status 1 when anything bad was found. Deterministic for a given --seed: case i
+uses seed (seed, i), whatever the number of workers.
 """
 from __future__ import annotations
 
 import argparse
 import hashlib
+import json
 import multiprocessing
 import os
 import random
 import shutil
+import signal
 import sys
 import tempfile
 import time
+import traceback
 from collections import Counter
+from dataclasses import dataclass
+from multiprocessing.connection import wait
 from pathlib import Path
 
 from .gen import RandomChooser, program
 from .mutate import mutate, seeds
-from .oracle import run_case
+from .oracle import Verdict, classify, to_validate, translate, validate_all
 
 OUT = Path(__file__).resolve().parents[2] / "build" / "fuzz"
-_CORPUS: list = []
-_ARGS = None
+BATCH = 48              # cases per batch: their GLSL goes to one glslangValidator process
+GRACE = 0.2             # the parent kills a worker this share of --budget (at least 1 s) past it
+_TICK = os.sysconf("SC_CLK_TCK")
 
 
-def save(kind: str, text: str, info: str) -> Path:
-    OUT.mkdir(parents=True, exist_ok=True)
+def save(folder: Path, kind: str, text: str, info: str) -> Path:
+    folder.mkdir(parents=True, exist_ok=True)
     name = f"{kind}-{hashlib.sha1(text.encode('utf-8', 'surrogatepass')).hexdigest()[:10]}"
-    (OUT / f"{name}.cg").write_text(text, encoding="utf-8", errors="surrogatepass")
-    (OUT / f"{name}.txt").write_text(info, encoding="utf-8", errors="replace")
-    return OUT / f"{name}.cg"
+    (folder / f"{name}.cg").write_text(text, encoding="utf-8", errors="surrogatepass")
+    (folder / f"{name}.txt").write_text(info, encoding="utf-8", errors="replace")
+    return folder / f"{name}.cg"
 
 
-def case(i: int):
-    """Case i -> (mode, verdict kind, seconds, messages, text, entry, stage, path); plain data for a pool."""
-    rng = random.Random(f"{_ARGS.seed}:{i}")
-    mode = "generated" if i % 2 == 0 else "mutated"
-    if mode == "generated":
+def make_case(seed: int, i: int, corpus: list):
+    """Case i -> (mode, text, entry, stage, path)."""
+    rng = random.Random(f"{seed}:{i}")
+    if i % 2 == 0:
         stage = "fragment" if i % 4 == 0 else "vertex"
-        text, entry, path = program(RandomChooser(f"{_ARGS.seed}:{i}"), stage), "main", f"gen{i}.cg"
-    else:
-        path, entry, stage, base = _CORPUS[rng.randrange(len(_CORPUS))]
-        text = mutate(base, rng)
-    v = run_case(text, entry, stage, path=path, budget=_ARGS.budget, validate=not _ARGS.no_validate)
-    bad = v.bad or (mode == "generated" and v.kind == "rejected")
-    return i, mode, v.kind, v.seconds, v.messages[:5] if bad else [], text if bad else "", entry, stage, path
+        return "generated", program(RandomChooser(f"{seed}:{i}"), stage), "main", stage, f"gen{i}.cg"
+    path, entry, stage, base = corpus[rng.randrange(len(corpus))]
+    return "mutated", mutate(base, rng), entry, stage, path
 
 
-def _run(jobs: int, t_end: float):
-    """Results of cases 0, 1, 2, ... until t_end, `jobs` at a time; the cases in flight at the end finish
-    (killing a worker mid-case would leave its temporary files and count as a leak)."""
-    if jobs <= 1:
-        i = 0
-        while time.monotonic() < t_end:
-            yield case(i)
-            i += 1
-        return
-    with multiprocessing.get_context("fork").Pool(jobs) as pool:
-        pending, i = [], 0
-        while pending or time.monotonic() < t_end:
-            while time.monotonic() < t_end and len(pending) < 2 * jobs:
-                pending.append(pool.apply_async(case, (i,)))
-                i += 1
-            head = pending.pop(0)
-            yield head.get()
+# ---------------------------------------------------------------- worker side
+
+def _write_outputs(results, out_dir: str) -> list[str]:
+    """Write what translated as the CLI does; return the files the folder holds beyond those (leaks)."""
+    from cg2glsl.outputs import write_all
+    from cg2glsl.tools.glslang import STAGE_EXT
+    files = {}
+    for r in results:
+        if r.ok:
+            base = os.path.join(out_dir, f"case.{r.target}")
+            files[f"{base}.{STAGE_EXT.get(r.stage, 'glsl')}"] = r.glsl
+            files[f"{base}.json"] = json.dumps(r.reflection, indent=2) + "\n"
+    if files:
+        write_all(files)
+    left = sorted(set(os.listdir(out_dir)) - {os.path.basename(f) for f in files})
+    for f in files:
+        os.unlink(f)
+    return left
+
+
+def _inject(kind: str):
+    """Test hooks (--inject I:KIND): make the compiler misbehave on case I, to prove the harness sees it."""
+
+    def spin(*_a, **_k):
+        if kind == "loop":
+            while True:
+                pass
+        if kind == "c":                                      # a loop in C: no Python signal handler runs
+            sum(range(1 << 62))
+        if kind == "raise":
+            raise ValueError("injected")
+        if kind == "exit":
+            os._exit(7)
+        raise SystemExit(f"unknown --inject kind {kind}")
+    return spin
+
+
+def _worker(conn, args, corpus, tmp: str, out_dir: str):
+    os.environ["TMPDIR"] = tempfile.tempdir = tmp
+    signal.signal(signal.SIGINT, signal.SIG_IGN)           # the parent stops the workers on Ctrl-C
+    from cg2glsl.compiler import Source
+    real = Source.translate_targets
+    while True:
+        batch = conn.recv()
+        if batch is None:
+            return
+        cases = []
+        for i in batch:
+            conn.send(("start", i))
+            mode, text, entry, stage, path = make_case(args.seed, i, corpus)
+            Source.translate_targets = _inject(args.inject[i]) if i in args.inject else real
+            results, bad, seconds = translate(text, entry, stage, path=path, budget=args.budget)
+            Source.translate_targets = real
+            leaks = []
+            if results is not None:
+                try:
+                    leaks = _write_outputs(results, out_dir)
+                except BaseException as e:  # noqa: BLE001 - writing what translated must not fail either
+                    bad = Verdict("crash", seconds, ["writing the outputs: " + "".join(traceback.format_exception(e))])
+            cases.append((i, mode, text, entry, stage, path, results, bad, seconds, leaks))
+        conn.send(("validating", None))
+        items, owner = [], []
+        for k, c in enumerate(cases):
+            if c[6] is not None and c[7] is None and not args.no_validate:
+                for r in to_validate(c[6]):
+                    items.append((r.stage, r.glsl))
+                    owner.append(k)
+        per_case: list[list] = [[] for _ in cases]
+        for k, v in zip(owner, validate_all(items)):
+            per_case[k].append(v)
+        report = []
+        for k, (i, mode, text, entry, stage, path, results, bad, seconds, leaks) in enumerate(cases):
+            v = bad or classify(results, per_case[k], seconds, path)
+            if leaks:
+                v = Verdict("leak", v.seconds, [f"left in the output folder: {leaks[:5]}"] + v.messages)
+            bad_case = v.bad or v.kind == "leak" or (mode == "generated" and v.kind == "rejected")
+            report.append((i, mode, v.kind, v.seconds, v.messages[:5] if bad_case else [],
+                           text if bad_case else "", entry, stage, path))
+        conn.send(("done", report))
+
+
+# ---------------------------------------------------------------- parent side
+
+@dataclass
+class _Worker:
+    wid: int
+    proc: object
+    conn: object
+    tmp: str
+    out: str
+    batch: list | None = None
+    current: int | None = None
+    cpu0: float = 0.0
+
+
+def _cpu(pid: int) -> float:
+    """CPU seconds a process has used (user + system), from /proc."""
+    try:
+        with open(f"/proc/{pid}/stat") as fh:
+            fields = fh.read().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / _TICK
+    except (OSError, IndexError, ValueError):
+        return 0.0
+
+
+def _files_under(folder: str) -> list[str]:
+    return [os.path.join(d, f) for d, dirs, files in os.walk(folder) for f in dirs + files]
+
+
+def _private_tmp() -> str:
+    shm = "/dev/shm"
+    base = shm if os.path.isdir(shm) and os.access(shm, os.W_OK) else None   # fsync costs nothing there
+    return tempfile.mkdtemp(prefix="cg2glsl-fuzz-", dir=base)
 
 
 def main(argv=None) -> int:
-    global _ARGS, _CORPUS
     ap = argparse.ArgumentParser(prog="python -m tests.fuzz.run", description=__doc__.split("\n\n")[0])
     ap.add_argument("--minutes", type=float, default=10.0)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--budget", type=float, default=10.0, help="CPU seconds per case before it counts as a hang")
     ap.add_argument("--no-validate", action="store_true")
     ap.add_argument("--jobs", "-j", type=int, default=os.cpu_count() or 1, help="worker processes")
-    _ARGS = args = ap.parse_args(argv)
+    ap.add_argument("--save-dir", type=Path, default=OUT, help="where bad inputs are saved")
+    ap.add_argument("--batch", type=int, default=BATCH, help="cases per batch (one glslangValidator run)")
+    ap.add_argument("--inject", action="append", default=[], metavar="I:KIND",
+                    help="test hook: case I misbehaves (KIND loop, c, raise or exit)")
+    args = ap.parse_args(argv)
+    args.inject = {int(i): k for i, k in (s.split(":", 1) for s in args.inject)}
+    if not args.no_validate:
+        from cg2glsl.tools.glslang import find_validator
+        if find_validator() is None:
+            print("fuzz: glslangValidator not found (apt-get install glslang-tools), or pass --no-validate",
+                  file=sys.stderr)
+            return 3
 
-    _CORPUS = seeds()
-    private_tmp = tempfile.mkdtemp(prefix="cg2glsl-fuzz-")
-    os.environ["TMPDIR"] = tempfile.tempdir = private_tmp     # workers inherit it: leaks are ours alone
+    corpus = seeds()
+    private = _private_tmp()
+    from cg2glsl.syntax.parser import get_parser
+    get_parser()                                   # loaded once, shared by the forked workers
+    ctx = multiprocessing.get_context("fork")
     counts: Counter = Counter()
     per_mode: dict[str, Counter] = {"generated": Counter(), "mutated": Counter()}
     saved: list[Path] = []
+    killed_left = 0
+    retry: list[int] = []
+    next_i = 0
     t0 = time.monotonic()
     t_end = t0 + args.minutes * 60
     last_report = t0
-    from cg2glsl.syntax.parser import get_parser
-    get_parser()                                   # loaded once, shared by the forked workers
-    for i, mode, kind, seconds, messages, text, entry, stage, path in _run(args.jobs, t_end):
+
+    def spawn(wid: int) -> _Worker:
+        tmp, out = os.path.join(private, f"w{wid}", "tmp"), os.path.join(private, f"w{wid}", "out")
+        os.makedirs(tmp, exist_ok=True)
+        os.makedirs(out, exist_ok=True)
+        parent, child = ctx.Pipe()
+        proc = ctx.Process(target=_worker, args=(child, args, corpus, tmp, out), daemon=True)
+        proc.start()
+        child.close()
+        return _Worker(wid, proc, parent, tmp, out)
+
+    def give(w: _Worker):
+        nonlocal next_i
+        w.batch, w.current = None, None
+        if retry:
+            w.batch = retry[:args.batch]
+            del retry[:args.batch]
+        elif time.monotonic() < t_end:
+            w.batch = list(range(next_i, next_i + args.batch))
+            next_i += args.batch
+        if w.batch:
+            w.conn.send(w.batch)
+
+    def record(i, mode, kind, seconds, messages, text, entry, stage, path):
         counts["cases"] += 1
         counts[kind] += 1
         per_mode[mode][kind] += 1
         if text:
             info = (f"verdict: {kind} ({mode}, case {i}, seed {args.seed}, {seconds:.2f} s)\n"
-                    f"entry: {entry}  stage: {stage}  original: {path}\n\n" + "\n\n".join(messages) + "\n")
-            saved.append(save(kind if kind in ("internal", "crash", "hang") else "rejected-generated",
-                              text, info))
-        if time.monotonic() - last_report > 60:
-            last_report = time.monotonic()
-            print(f"[{(last_report - t0) / 60:4.1f} min] {counts['cases']} cases, {counts['crash']} crashes, "
-                  f"{counts['internal']} internal errors, {counts['hang']} hangs", flush=True)
-    leaked = [os.path.join(d, f) for d, dirs, files in os.walk(private_tmp) for f in dirs + files]
-    shutil.rmtree(private_tmp, ignore_errors=True)
+                    f"entry: {entry}  stage: {stage}  original: {path}\n"
+                    f"replay: python -m tests.fuzz.run --seed {args.seed} (case {i})\n\n"
+                    + "\n\n".join(messages) + "\n")
+            saved.append(save(args.save_dir, kind if kind in ("internal", "crash", "hang", "leak")
+                              else "rejected-generated", text, info))
+
+    def replace(w: _Worker, kind: str, why: str) -> _Worker:
+        """The worker hung or died on its current case: count that case, clean up, start another."""
+        nonlocal killed_left
+        if w.proc.is_alive():
+            os.kill(w.proc.pid, signal.SIGKILL)
+        w.proc.join()
+        w.conn.close()
+        i = w.current
+        if i is not None:
+            mode, text, entry, stage, path = make_case(args.seed, i, corpus)
+            record(i, mode, kind, 0.0, [why.format(exit=w.proc.exitcode)], text, entry, stage, path)
+        retry.extend(j for j in (w.batch or []) if j != i)     # the rest of its batch again, elsewhere
+        for d in (w.tmp, w.out):
+            killed_left += len(_files_under(d))
+            shutil.rmtree(d, ignore_errors=True)
+        new = spawn(w.wid)
+        give(new)
+        return new
+
+    workers = [spawn(k) for k in range(max(1, args.jobs))]
+    try:
+        for w in workers:
+            give(w)
+        while any(w.batch for w in workers):
+            busy = {w.conn: w for w in workers if w.batch}
+            for conn in wait(list(busy), timeout=0.2):
+                w = busy[conn]
+                try:
+                    what, data = conn.recv()
+                except (EOFError, OSError):
+                    workers[workers.index(w)] = replace(
+                        w, "crash", "the worker process died (exit status {exit}) on this case")
+                    continue
+                if what == "start":
+                    w.current, w.cpu0 = data, _cpu(w.proc.pid)
+                elif what == "validating":
+                    w.current = None
+                else:
+                    for row in data:
+                        record(*row)
+                    give(w)
+            limit = args.budget + max(1.0, GRACE * args.budget)
+            for k, w in enumerate(workers):
+                if w.batch and w.current is not None and _cpu(w.proc.pid) - w.cpu0 > limit:
+                    workers[k] = replace(w, "hang", f"no result within {limit:g} s of CPU time (the worker's "
+                                                    "timer could not stop it): the worker was killed")
+            if time.monotonic() - last_report > 60:
+                last_report = time.monotonic()
+                print(f"[{(last_report - t0) / 60:4.1f} min] {counts['cases']} cases, {counts['crash']} crashes, "
+                      f"{counts['internal']} internal errors, {counts['hang']} hangs", flush=True)
+        for w in workers:
+            w.conn.send(None)
+        for w in workers:
+            w.proc.join(30)
+    finally:
+        for w in workers:
+            if w.proc.is_alive():
+                os.kill(w.proc.pid, signal.SIGKILL)
+                w.proc.join()
+        leaked = [f for w in workers for d in (w.tmp, w.out) for f in _files_under(d)]
+        shutil.rmtree(private, ignore_errors=True)
     dur = time.monotonic() - t0
-    print(f"fuzz: {dur / 60:.1f} min, {counts['cases']} cases ({counts['cases'] / max(dur, 1e-9):.1f}/s, "
-          f"{args.jobs} worker{'s' * (args.jobs != 1)}; {sum(per_mode['generated'].values())} generated, "
-          f"{sum(per_mode['mutated'].values())} mutated, {len(_CORPUS)} real shaders to mutate)")
+    rate = counts["cases"] / max(dur, 1e-9)
+    print(f"fuzz: {dur / 60:.1f} min, {counts['cases']} cases ({rate:.1f}/s, {rate * 600:.0f} per 10 min, "
+          f"{len(workers)} worker{'s' * (len(workers) != 1)}; {sum(per_mode['generated'].values())} generated, "
+          f"{sum(per_mode['mutated'].values())} mutated, {len(corpus)} real shaders to mutate)")
     for mode, c in per_mode.items():
         print(f"  {mode:9s}: " + ", ".join(f"{k} {n}" for k, n in sorted(c.items())))
     print(f"  crashes {counts['crash']}, internal errors {counts['internal']}, hangs {counts['hang']}, "
-          f"generated programs rejected {per_mode['generated']['rejected']}, temp files left {len(leaked)}")
+          f"generated programs rejected {per_mode['generated']['rejected']}, "
+          f"temp files left {len(leaked) + counts['leak']}"
+          + (f" (and {killed_left} by killed workers)" if killed_left else ""))
     if saved:
-        print(f"  {len(saved)} inputs saved under {OUT}/")
-    bad = counts["crash"] + counts["internal"] + counts["hang"] + per_mode["generated"]["rejected"] + len(leaked)
+        print(f"  {len(saved)} inputs saved under {args.save_dir}/")
+    bad = (counts["crash"] + counts["internal"] + counts["hang"] + counts["leak"] + per_mode["generated"]["rejected"]
+           + len(leaked))
     return 1 if bad else 0
 
 

@@ -72,6 +72,28 @@ def test_mutated_libretro_shaders_never_crash_or_hang(seed):
     _mutated(LIBRETRO, seed)
 
 
+@needs_glslang
+def test_long_run_counts_every_kind_of_failure(tmp_path):
+    """`make fuzz`'s harness (run.py), a few seconds of it with faults injected: a loop in Python (stopped
+    by the worker's CPU timer), a loop in C (the worker is killed and replaced), a traceback and a worker
+    that dies are each counted once and saved; nothing else is bad and no temporary file is left."""
+    import subprocess
+    import sys
+    from pathlib import Path
+    root = Path(__file__).resolve().parents[2]
+    r = subprocess.run([sys.executable, "-m", "tests.fuzz.run", "--minutes", "0.02", "--jobs", "2", "--budget", "1",
+                        "--batch", "6", "--save-dir", str(tmp_path), "--inject", "3:loop", "--inject", "5:c",
+                        "--inject", "7:raise", "--inject", "9:exit"],
+                       capture_output=True, text=True, cwd=root, timeout=300)
+    out = r.stdout + r.stderr
+    assert r.returncode == 1, out
+    assert "crashes 2, internal errors 0, hangs 2, generated programs rejected 0, temp files left 0" in out, out
+    saved = sorted(p.name.split("-")[0] for p in tmp_path.glob("*.cg"))
+    assert saved == ["crash", "crash", "hang", "hang"], out
+    infos = "".join(p.read_text() for p in tmp_path.glob("*.txt"))
+    assert "ValueError: injected" in infos and "the worker was killed" in infos and "died" in infos, infos
+
+
 def test_mutation_is_deterministic():
     base = CORPUS[0][3]
     assert mutate(base, random.Random(7)) == mutate(base, random.Random(7))

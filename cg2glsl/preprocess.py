@@ -19,6 +19,7 @@ import re
 import time
 from .records import dataclass, field
 
+from . import include_cache
 from .diagnostics import Diagnostic, Severity
 from .source import LineMap
 
@@ -149,6 +150,9 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
             return path
         return display.get(os.path.realpath(file), file)
 
+    recorders: list[include_cache.Recorder] = []     # the headers being recorded, outermost first
+    config = (tuple(include_dirs), root)
+
     class _Cpp(Preprocessor):
         def on_error(self, file, line, msg):
             m = re.match(r"Could not evaluate expression due to (\w+)\((.*)\) \(passed to evaluator: '(.*)'\)$", msg)
@@ -179,6 +183,16 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
                 self.temp_path = saved
 
         def on_file_open(self, is_system_include, includepath):
+            try:
+                data, real, name = self._open(is_system_include, includepath)
+            except BaseException:
+                self._note(include_cache.Opened(includepath, include_cache._stat(includepath)), None)
+                raise
+            self._note(include_cache.Opened(includepath, include_cache._stat(includepath), data, real, name),
+                       tuple(self.chain))
+            return io.StringIO(data)
+
+        def _open(self, is_system_include, includepath):
             real = os.path.realpath(includepath)
             if self._outside is not None:
                 raise IOError("resolves outside the include root")   # the first match decides, as in C
@@ -194,11 +208,84 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
                 raise IOError("file too large")
             with open(includepath, "rb") as fh:
                 data = _normalize(read_text(fh.read()))
-            display.setdefault(real, self._display_name(includepath))
-            sources[includepath] = data
-            includes.append(includepath)
-            events.append((real, tuple(self.chain)))
-            return io.StringIO(data)
+            return data, real, self._display_name(includepath)
+
+        def _note(self, o, chain):
+            """A file an #include opened (chain: its include chain) or tried to (chain None): its effects
+            on what preprocess() returns, and a note for every header being recorded for the cache."""
+            if chain is not None:
+                display.setdefault(o.real, o.display)
+                sources[o.includepath] = o.data
+                includes.append(o.includepath)
+                events.append((o.real, chain))
+            for rec in recorders:
+                rec.opened.append(include_cache.Opened(o.includepath, o.stat, o.data, o.real, o.display,
+                                                       (chain or ())[rec.chain_len:]))
+                if o.data is not None and include_cache.volatile(o.data):
+                    rec.clean = False
+
+        # ---- headers seen before in the same state are replayed (include_cache.py says when)
+        def parsegen(self, input, source=None, abssource=None):
+            # only headers #included by the main file are recorded (theirs are recorded as part of them)
+            if self.include_depth != 1 or not include_cache.enabled() or include_cache.volatile(input):
+                return super().parsegen(input, source, abssource)
+            return self._cached(input, source, abssource)
+
+        def _cached(self, input, source, abssource):
+            k = include_cache.key(self, input, source, abssource, shown(abssource), config)
+            hit = include_cache.lookup(k, self.macros, self.include_once)
+            if hit is not None and self.expanded_tokens + hit.expanded <= self.token_budget:
+                yield from self._replay(hit)
+                return
+            rec = include_cache.Recorder(len(self.chain))
+            if not recorders:              # look-ups are noted only while some header is being recorded
+                self.macros = include_cache.logged(self.macros, recorders, "macros")
+                self.include_once = include_cache.logged(self.include_once, recorders, "once")
+            recorders.append(rec)
+            macros0, once0 = dict(self.macros), dict(self.include_once)
+            n_diags, rc, exp0, counter0 = len(diags), self.return_code, self.expanded_tokens, self.countermacro
+            toks, proto, finished = [], None, False
+            try:
+                for tok in super().parsegen(input, source, abssource):
+                    proto = type(tok)
+                    toks.append(include_cache.pack(tok))
+                    yield tok
+                finished = True
+            finally:
+                recorders.remove(rec)
+                if not recorders:
+                    self.macros, self.include_once = dict(self.macros), dict(self.include_once)
+            if not (finished and rec.clean and len(diags) == n_diags and self.return_code == rc
+                    and self.countermacro == counter0):
+                return
+            last = self.lastdirective
+            include_cache.store(k, include_cache.Entry(
+                rec.macro_deps, rec.once_deps, (proto, toks),
+                {n: m for n, m in self.macros.items() if dict.get(macros0, n) is not m},
+                [n for n in macros0 if not dict.__contains__(self.macros, n)],
+                {p: g for p, g in self.include_once.items() if not dict.__contains__(once0, p)
+                 or dict.get(once0, p) != g}, rec.opened,
+                self.expanded_tokens - exp0, (type(last), include_cache.pack(last)) if last is not None else None))
+
+        def _replay(self, e):
+            for rec in recorders:          # a header being recorded depends on what this one looked up
+                for n, sig in e.macro_deps.items():
+                    rec.macro_deps.setdefault(n, sig)
+                for n, dep in e.once_deps.items():
+                    rec.once_deps.setdefault(n, dep)
+            for n in e.removed:
+                self.macros.pop(n, None)
+            self.macros.update(e.defined)
+            self.include_once.update(e.once)
+            self.expanded_tokens += e.expanded
+            here = tuple(self.chain)
+            for o in e.opened:
+                self._note(o, here + o.chain if o.data is not None else None)
+            proto, toks = e.tokens
+            for packed in toks:
+                yield include_cache.unpack(proto, packed)
+            if e.lastdirective is not None:
+                self.lastdirective = include_cache.unpack(*e.lastdirective)
 
         def _display_name(self, found):
             """The include as the user would spell it: the folder it was found in, joined with its name."""

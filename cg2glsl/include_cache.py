@@ -1,0 +1,215 @@
+"""Memoised #include processing: a header seen before in the same state is replayed, not re-preprocessed.
+
+pcpp spends nearly all of its time on headers (libretro's shaders pull in
+the same few hundred lines each), so `check` over a shader library and the
+fuzzer gain most from not lexing and expanding them again. A header's
+processing is a pure function of its text, the include depth and search
+folder, the name it is shown by, the macros and `#pragma once` entries it
+looks up before it sets them itself (each one's definition, or its absence), and
+the files its own #includes open. The key holds the first few; the names it
+looked up are compared on every hit, and so are the files it opened (their
+stat: size, mtime, inode). A hit replays what the header did: the tokens it
+produced (fresh copies), the macros it defined or removed, the `#pragma
+once` entries it added, the files it opened (for the line map and the
+"In file included from" chains), and its share of the macro-expansion budget.
+
+Only clean runs are stored: no diagnostic, no include that failed, no
+__COUNTER__, __DATE__ or __TIME__ in the text, not cut short. Anything else
+is processed afresh every time. `CG2GLSL_NO_INCLUDE_CACHE=1` turns the cache
+off (tests compare both ways).
+"""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+
+MAX_KEYS = 256
+MAX_PER_KEY = 8                  # states a header is kept for (different macros looked up)
+MAX_TOKENS = 2_000_000           # tokens held in all (about 100 bytes each)
+_CACHE: dict = {}
+_held = [0]
+_KEYS: dict = {}                 # each distinct tuple of token attribute names, shared
+_VOLATILE = ("__COUNTER__", "__DATE__", "__TIME__")
+
+
+def enabled() -> bool:
+    return not os.environ.get("CG2GLSL_NO_INCLUDE_CACHE")
+
+
+def clear() -> None:
+    _CACHE.clear()
+    _held[0] = 0
+
+
+def pack(tok) -> tuple:
+    """A token's attributes, compactly: (names, values), the names tuple shared. Its lexer is left out
+    (nothing reads it once lexed) and its macro-expansion history kept as a tuple (only ever searched
+    once a token is output), so the values are atoms and the garbage collector need not walk them."""
+    d = tok.__dict__
+    names = tuple(n for n in d if n != "lexer")
+    values = tuple(tuple(v) if type(v) is list else v for n, v in d.items() if n != "lexer")
+    return _KEYS.setdefault(names, names), values
+
+
+def unpack(proto, packed):
+    t = object.__new__(proto)
+    t.__dict__.update(zip(*packed))
+    return t
+
+
+def _macro_sig(m):
+    if m is None:
+        return None
+    sig = getattr(m, "_cg2glsl_sig", None)
+    if sig is None:
+        sig = (tuple((t.type, t.value, t.lineno, t.source) for t in m.value), tuple(m.arglist or ()),
+               bool(m.variadic))
+        m._cg2glsl_sig = sig          # pcpp never changes a macro once defined
+    return sig
+
+
+def key(cpp, text: str, source, abssource, shown: str, config) -> tuple:
+    # only the first search folder reaches the header's own quoted #includes (preprocess.include)
+    return (text, source, abssource, shown, config, cpp.include_depth, tuple(cpp.temp_path[:1]), tuple(cpp.path))
+
+
+class ReadLog(dict):
+    """The macro table (or #pragma once set) while headers are recorded: every name looked up is noted."""
+    __slots__ = ("recs", "kind")
+
+    def __contains__(self, name):
+        for r in self.recs:
+            r.read(self.kind, name, self)
+        return dict.__contains__(self, name)
+
+    def __getitem__(self, name):
+        for r in self.recs:
+            r.read(self.kind, name, self)
+        return dict.__getitem__(self, name)
+
+    def get(self, name, default=None):
+        for r in self.recs:
+            r.read(self.kind, name, self)
+        return dict.get(self, name, default)
+
+    def __setitem__(self, name, value):
+        for r in self.recs:
+            r.wrote(self.kind, name)
+        dict.__setitem__(self, name, value)
+
+    def __delitem__(self, name):
+        for r in self.recs:
+            r.wrote(self.kind, name)
+        dict.__delitem__(self, name)
+
+    def pop(self, name, *default):
+        for r in self.recs:
+            r.wrote(self.kind, name)
+        return dict.pop(self, name, *default)
+
+
+def logged(table: dict, recs: list, kind: str) -> ReadLog:
+    d = ReadLog(table)
+    d.recs, d.kind = recs, kind
+    return d
+
+
+def _stat(path: str):
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None
+    return (st.st_size, st.st_mtime_ns, st.st_ino)
+
+
+@dataclass
+class Opened:
+    """A file the header's own #includes opened (or tried to: data None), as on_file_open saw it."""
+    includepath: str
+    stat: tuple | None
+    data: str | None = None
+    real: str = ""
+    display: str | None = None
+    chain: tuple = ()                 # the include chain below the header's own
+
+
+@dataclass
+class Entry:
+    macro_deps: dict                   # name -> _macro_sig when first looked up (None: not defined)
+    once_deps: dict                    # path -> (listed, guard) when first looked up
+    tokens: tuple                      # (token class, [each token's attributes])
+    defined: dict                      # macro name -> Macro the header left (defined or redefined)
+    removed: list
+    once: dict                         # #pragma once entries added
+    opened: list                       # Opened, in order
+    expanded: int                      # tokens it pushed through macro expansion
+    lastdirective: dict | None
+
+
+@dataclass
+class Recorder:
+    chain_len: int
+    clean: bool = True
+    opened: list = field(default_factory=list)
+    macro_deps: dict = field(default_factory=dict)
+    once_deps: dict = field(default_factory=dict)
+    written: set = field(default_factory=set)      # (kind, name): what it reads from then on is its own
+
+    def wrote(self, kind: str, name) -> None:
+        self.written.add((kind, name))
+
+    def read(self, kind: str, name, table: dict) -> None:
+        if (kind, name) in self.written:
+            return
+        if kind == "macros":
+            # __FILE__ is the header's own from its first line on (pcpp's include timing reads the old one)
+            if name not in self.macro_deps and name != "__FILE__":
+                self.macro_deps[name] = _macro_sig(dict.get(table, name))
+        elif name not in self.once_deps:
+            self.once_deps[name] = (dict.__contains__(table, name), dict.get(table, name))
+
+
+def _matches(e: Entry, macros: dict, once: dict) -> bool:
+    mget, oget = dict.get, dict.get
+    for name, sig in e.macro_deps.items():
+        if _macro_sig(mget(macros, name)) != sig:
+            return False
+    for name, (listed, guard) in e.once_deps.items():
+        if dict.__contains__(once, name) != listed or oget(once, name) != guard:
+            return False
+    return True
+
+
+def lookup(k, macros: dict, once: dict):
+    entries = _CACHE.get(k)
+    if not entries:
+        return None
+    for e in entries:
+        if _matches(e, macros, once):
+            if any(_stat(o.includepath) != o.stat for o in e.opened):
+                entries.remove(e)      # a file it opened has changed (or appeared, or gone)
+                _held[0] -= _size(e)
+                return None
+            return e
+    return None
+
+
+def _size(e: Entry) -> int:
+    return len(e.tokens[1])
+
+
+def store(k, e: Entry) -> None:
+    if _size(e) > MAX_TOKENS // 4:
+        return
+    while _CACHE and (len(_CACHE) >= MAX_KEYS or _held[0] + _size(e) > MAX_TOKENS):
+        _held[0] -= sum(_size(x) for x in _CACHE.pop(next(iter(_CACHE))))     # the oldest header goes
+    entries = _CACHE.setdefault(k, [])
+    if len(entries) >= MAX_PER_KEY:
+        _held[0] -= _size(entries.pop(0))
+    entries.append(e)
+    _held[0] += _size(e)
+
+
+def volatile(text: str) -> bool:
+    return any(v in text for v in _VOLATILE)
+

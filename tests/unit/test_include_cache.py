@@ -1,0 +1,120 @@
+"""The #include cache (cg2glsl/include_cache.py) changes nothing but speed: every result, with the cache
+on (cold and warm), is the one the cache-less preprocessor gives."""
+from __future__ import annotations
+
+import os
+import random
+from pathlib import Path
+
+import pytest
+
+from cg2glsl import include_cache
+from cg2glsl.preprocess import preprocess
+
+LIBRETRO = Path(__file__).resolve().parents[2].parent / "shared" / "corpora" / "libretro-dev"
+
+
+def _sig(r):
+    lm = r.line_map
+    return (r.text, [(d.severity, d.message, d.file, d.line, d.included_from) for d in r.diagnostics],
+            r.includes, r.pragmas, [(p.name, p.default) for p in r.parameters], r.comments, r.header_comments,
+            lm.origins, lm.chains, sorted(lm.sources.items()), lm.macros)
+
+
+def _all_ways(monkeypatch, text, path, **kw):
+    """(without the cache, with it cold, with it warm)"""
+    monkeypatch.setenv("CG2GLSL_NO_INCLUDE_CACHE", "1")
+    off = _sig(preprocess(text, path, **kw))
+    monkeypatch.delenv("CG2GLSL_NO_INCLUDE_CACHE")
+    return off, _sig(preprocess(text, path, **kw)), _sig(preprocess(text, path, **kw))
+
+
+@pytest.fixture(autouse=True)
+def _fresh_cache():
+    include_cache.clear()
+    yield
+    include_cache.clear()
+
+
+def _tree(tmp_path):
+    inc = tmp_path / "include"
+    inc.mkdir()
+    (inc / "guarded.h").write_text("#ifndef GUARDED_H\n#define GUARDED_H\n#include \"nested.h\"\n"
+                                   "float4 helper(float4 x) { return x * SCALE; }\n#endif\n")
+    (inc / "nested.h").write_text("#ifdef FAST\n#define SCALE 2.0\n#else\n#define SCALE 0.5\n#endif\n"
+                                  "// a comment kept with the code\nfloat nested_value() { return SCALE; }\n")
+    (inc / "once.h").write_text("#pragma once\nuniform float4 once_only;\n")
+    (inc / "broken.h").write_text("#error stop here\nfloat4 f() { return 1; }\n#if\n#endif\n")
+    (inc / "params.h").write_text('#pragma parameter GAMMA "Gamma" 2.2 1.0 3.0 0.1\n#define USE_GAMMA GAMMA\n')
+    (tmp_path / "sub").mkdir()
+    return inc
+
+
+MAIN = ("{pre}#include \"{inc}guarded.h\"\n#include \"{inc}guarded.h\"\n#include \"{inc}once.h\"\n"
+        "#include \"{inc}once.h\"\n#include \"{inc}params.h\"\n"
+        "float4 main(float4 c : COLOR) : COLOR {{ return helper(c) * nested_value() * USE_GAMMA; }}\n")
+
+
+@pytest.mark.parametrize("pre", ["", "#define FAST\n", "#define SCALE 9.0\n", "\n\n#define FAST 1\n"])
+def test_same_results_whatever_the_state_before(monkeypatch, tmp_path, pre):
+    _tree(tmp_path)
+    for folder, inc in ((tmp_path, "include/"), (tmp_path / "sub", "../include/")):
+        main = folder / "main.cg"
+        text = MAIN.format(pre=pre, inc=inc)
+        off, cold, warm = _all_ways(monkeypatch, text, str(main))
+        assert off == cold == warm
+
+
+def test_states_do_not_leak_into_each_other(monkeypatch, tmp_path):
+    """One header, entered with FAST and without it, in any order: each gets its own SCALE."""
+    _tree(tmp_path)
+    main = str(tmp_path / "main.cg")
+    texts = [MAIN.format(pre=p, inc="include/") for p in ("", "#define FAST\n", "", "#define FAST\n")]
+    monkeypatch.setenv("CG2GLSL_NO_INCLUDE_CACHE", "1")
+    want = [_sig(preprocess(t, main)) for t in texts]
+    monkeypatch.delenv("CG2GLSL_NO_INCLUDE_CACHE")
+    got = [_sig(preprocess(t, main)) for t in texts]
+    assert got == want
+    assert "2.0" in got[1][0] and "0.5" in got[0][0]
+
+
+def test_a_changed_header_is_read_again(monkeypatch, tmp_path):
+    inc = _tree(tmp_path)
+    main = str(tmp_path / "main.cg")
+    text = MAIN.format(pre="", inc="include/")
+    first = _sig(preprocess(text, main))
+    (inc / "nested.h").write_text("#define SCALE 7.0\nfloat nested_value() { return SCALE; }\n// longer now\n")
+    os.utime(inc / "nested.h", ns=(1, 1))
+    off, cold, warm = _all_ways(monkeypatch, text, main)
+    assert off == cold == warm != first
+    assert "7.0" in warm[0]
+
+
+def test_headers_with_errors_report_them_every_time(monkeypatch, tmp_path):
+    _tree(tmp_path)
+    text = '#include "include/broken.h"\nfloat4 main() : COLOR { return f(); }\n'
+    off, cold, warm = _all_ways(monkeypatch, text, str(tmp_path / "main.cg"))
+    assert off == cold == warm
+    assert any("#error stop here" in d[1] for d in warm[1])
+
+
+def test_volatile_macros_are_never_replayed(monkeypatch, tmp_path):
+    (tmp_path / "c.h").write_text("int counter_a = __COUNTER__;\n")
+    text = '#include "c.h"\n#include "c.h"\n'
+    off, cold, warm = _all_ways(monkeypatch, text, str(tmp_path / "main.cg"))
+    assert off == cold == warm
+
+
+@pytest.mark.skipif(not LIBRETRO.is_dir(), reason=f"libretro corpus not found at {LIBRETRO}")
+def test_libretro_sample_and_mutations(monkeypatch):
+    """Real headers shared by many shaders (and mutated main files, as the fuzzer makes them)."""
+    from tests.fuzz.mutate import mutate
+    files = sorted(LIBRETRO.rglob("*.cg"))
+    rng = random.Random(12)
+    sample = [files[rng.randrange(len(files))] for _ in range(4)]
+    cases = [(str(f), f.read_text(errors="replace")) for f in sample]
+    cases += [(p, mutate(t, rng)) for p, t in cases]
+    monkeypatch.setenv("CG2GLSL_NO_INCLUDE_CACHE", "1")
+    want = [_sig(preprocess(t, p)) for p, t in cases]
+    monkeypatch.delenv("CG2GLSL_NO_INCLUDE_CACHE")
+    assert [_sig(preprocess(t, p)) for p, t in cases] == want

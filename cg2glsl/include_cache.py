@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 
 MAX_KEYS = 256
 MAX_PER_KEY = 8                  # states a header is kept for (different macros looked up)
-MAX_TOKENS = 2_000_000           # tokens held in all (about 100 bytes each)
+MAX_TOKENS = 1_000_000           # tokens held in all (some 150 bytes each)
 _CACHE: dict = {}
 _held = [0]
 _KEYS: dict = {}                 # each distinct tuple of token attribute names, shared

@@ -186,6 +186,27 @@ def _normalize(x):
     return x / np.linalg.norm(x, axis=-1, keepdims=True)
 
 
+@pytest.mark.parametrize("target", GEOMETRY_TARGETS)
+def test_quad_to_triangle_pair(ctx, target):
+    """gs_interp_quad's conventional technique: a QUAD (4 vertices) out as a two-triangle strip 0, 1, 3, 2."""
+    f = "advanced/gs_interp_quad/gs_interp_quad.cgfx"
+    st = {"vertex": stage(f, "vertexPassThru", "vertex", target),
+          "geometry": stage(f, "quadToTrianglePair", "geometry", target),
+          "fragment": stage(f, "interpolateColor", "fragment", target)}
+    rng = np.random.default_rng(32)
+    quads = np.array([[-0.8, -0.8], [-0.8, 0.7], [0.6, 0.8], [0.9, -0.6]] * 2) * np.repeat([[1.0], [0.5]], 4, 0)
+    pos = np.hstack([quads, np.zeros((8, 1)), np.ones((8, 1))]).astype("f4")
+    rgb = rng.random((8, 4)).astype("f4")
+    mesh = harness.Mesh({"POSITION": pos, "COLOR": rgb})
+    out = pipeline.capture_pipeline(ctx, st, mesh, {})
+    order = [4 * q + i for q in range(2) for i in (0, 1, 3, 2)]
+    want_p = np.vstack([strip_to_triangles(pos[order[4 * q:4 * q + 4]]) for q in range(2)])
+    want_c = np.vstack([strip_to_triangles(vec4(rgb[order[4 * q:4 * q + 4], :3])) for q in range(2)])
+    close(out["gl_Position"], want_p, "strip positions")
+    close(out["cg_FrontColor"], want_c, "rgb : COLOR")
+    drawn(ctx, st, mesh, {})
+
+
 def _det3(a, b, c):
     return np.linalg.det(np.stack([a, b, c], 1))
 

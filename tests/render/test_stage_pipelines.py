@@ -243,6 +243,50 @@ def test_shadow_volume_silhouette(ctx, target):
 
 
 @pytest.mark.parametrize("target", GEOMETRY_TARGETS)
+def test_shadow_volume_extrusion(ctx, target):
+    """md2shadowvol_geometry: each triangle (with adjacency) becomes a strip of its near or far cap and
+    the sides of its silhouette edges, vertices at the clip position or projected to infinity."""
+    f = "advanced/gs_md2render/gs_md2shadowvol.cg"
+    st = {"vertex": stage(f, "md2shadowvol_vertex", "vertex", target),
+          "geometry": stage(f, "md2shadowvol_geometry", "geometry", target),
+          "fragment": stage(f, "md2shadowvol_fragment", "fragment", target)}
+    rng = np.random.default_rng(33)
+    a = rng.uniform(-1, 1, (6 * 10, 3)).astype("f4")
+    b = rng.uniform(-1, 1, (6 * 10, 3)).astype("f4")
+    light, blend = np.array([0.2, -0.1, 3.0]), 0.4
+    mvp = np.diag([0.5, 0.5, 0.5, 1]).astype("f4")
+    mvp[3, 2] = 0.1
+    U = {"keyFrameBlend": blend, "lightPosition": light, "modelViewProj": mvp}
+    mesh = harness.Mesh({"POSITION": a, "TEXCOORD1": b})
+    out = pipeline.capture_pipeline(ctx, st, mesh, U)
+    pos = a + blend * (b - a)
+    ls = pos - light
+    clip = mul(mvp.astype(np.float64), np.hstack([pos, np.ones((len(pos), 1))]))
+    inf = mul(mvp.astype(np.float64), np.hstack([ls, np.zeros((len(pos), 1))]))
+    c1, c2 = np.array([0, 0.2, 0.2, 0]), np.array([0, 0.2, 0.6, 0])
+    want_p, want_c = [], []
+    for t in range(len(pos) // 6):
+        L, P, I = ls[6 * t:6 * t + 6], clip[6 * t:6 * t + 6], inf[6 * t:6 * t + 6]
+        x, y, z, w = _det3(L[0], L[1], L[2]), _det3(L[2], L[3], L[4]), _det3(L[4], L[5], L[0]), _det3(L[0], L[2], L[4])
+        lit = w < 0
+        near_far = lambda i, cond: P[i] if cond else I[i]  # noqa: E731
+        col = 2 * np.sin(P[0] * 0.1) - 1
+        strip = [near_far(0, x < 0), near_far(2, lit), near_far(0, lit), near_far(4, lit)]
+        colors = [col] * 4
+        if w * z < 0:
+            strip.append(near_far(4, not lit))
+            colors.append(c2)
+        want_p += list(strip_to_triangles(strip))
+        want_c += list(strip_to_triangles(colors))
+        if w * y < 0:
+            want_p += [near_far(2, lit), near_far(2, not lit), near_far(4, lit)]
+            want_c += [c1, c2, c1]
+    close(out["gl_Position"], np.array(want_p), "shadow volume strip vertices")
+    close(out["cg_FrontColor"], np.array(want_c), "visualisation colours")
+    drawn(ctx, st, mesh, U)
+
+
+@pytest.mark.parametrize("target", GEOMETRY_TARGETS)
 def test_md2_bump_texture_space(ctx, target):
     """gs_md2bump: keyframe blending in the vertex program, a per-triangle texture-space basis in the
     geometry program, light and view vectors leaving it in texture space."""

@@ -1,4 +1,4 @@
-"""Proof by rendering, continued: NVIDIA's quad_tri_bezier and terrain_tess tessellation examples.
+"""Proof by rendering, continued: NVIDIA's quad_tri_bezier, terrain_tess and cgfx_tessellation examples.
 
 As in test_stage_pipelines.py: the whole pipeline is drawn on llvmpipe, the
 evaluation program's outputs are captured with transform feedback, and NumPy
@@ -391,3 +391,73 @@ def test_terrain_level_of_detail(ctx, technique):
     want = [_spaced(lv, "fractional_odd") for lv in levels]
     assert max(want) > 1, levels
     assert _segments(coords, QUAD_EDGES) == want, f"levels {levels}"
+
+
+# ---------------------------------------------------------------- cgfx_tessellation
+
+CGFX_TESS = "tessellation/cgfx_tessellation/cgfx_tessellation.cgfx"
+# the effect's tessellation passes have no vertex program (fixed function passes the patch through):
+# this Cg pass-through stands in for it
+PASS_THROUGH = """void vp(float4 p : POSITION, float2 t : TEXCOORD0, out float4 op : POSITION, out float2 ot : TEXCOORD0)
+{ op = p; ot = t; }
+"""
+
+
+def _bernstein(t):
+    return np.hstack([(1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t * t * (1 - t), t ** 3])
+
+
+def _bernstein_d(t):
+    return np.hstack([-3 * (1 - t) ** 2, -6 * t * (1 - t) + 3 * (1 - t) ** 2, -3 * t * t + 6 * t * (1 - t), 3 * t * t])
+
+
+@pytest.mark.parametrize("target", TESS_TARGETS)
+def test_cgfx_bezier_patch(ctx, target):
+    """cgfx_tessellation's main/main: a bicubic Bezier patch with its partial derivatives and normal.
+    Drawn with fragmentNormal: fragmentLighting (the Lighting technique) reads TEXCOORD0, which its
+    evaluation program never writes, and GLSL does not link an input without an output."""
+    from test_stage_pipelines import stage
+    from cg2glsl.compiler import Source
+    vs = Source(PASS_THROUGH, "pass_through.cg").translate("vp", stage="vertex", target=target)
+    assert vs.ok
+    st = {"vertex": harness.Program(vs.glsl, vs.reflection),
+          "tess_control": stage(CGFX_TESS, "main", "tess_control", target),
+          "tess_eval": stage(CGFX_TESS, "main", "tess_eval", target),
+          "fragment": stage(CGFX_TESS, "fragmentNormal", "fragment", target)}
+    rng = np.random.default_rng(26)
+    g = np.linspace(-0.7, 0.7, 4)
+    cps = [np.array([[x + 0.9 * k - 0.45, y, 0.3 * np.sin(2 * x + y + k)] for y in g for x in g]) * 0.6
+           + rng.uniform(-0.03, 0.03, (16, 3)) for k in range(2)]
+    cp = np.vstack(cps)
+    mv = np.eye(4)
+    mv[:3, 3] = [0.05, -0.1, -2.5]
+    proj = _proj()
+    U = {"innerTess": [3.5, 4], "outerTess": [3, 4, 2, 5], "modelView": mv.astype("f4"),
+         "projection": proj.astype("f4")}
+    mesh = harness.Mesh({"POSITION": np.hstack([cp, np.ones((32, 1))]).astype("f4"),
+                         "TEXCOORD0": rng.random((32, 2)).astype("f4")})
+    out = pipeline.capture_pipeline(ctx, st, mesh, U)
+    coords = pipeline.tess_coords(ctx, st, mesh, U).astype(np.float64)
+    assert len(coords) == len(out["gl_Position"]) > 3 * 20
+    per_patch = len(coords) // 2
+    eye = mul(mv, np.hstack([cp, np.ones((32, 1))]))[:, :3]      # the control program's mul(modelView, p)
+    want = {k: [] for k in ("pos", "gu", "gv", "n", "uv")}
+    for t in range(2):
+        q = coords[t * per_patch:(t + 1) * per_patch, :2]
+        P = eye[16 * t:16 * t + 16].reshape(4, 4, 3)              # P[k, j] = position[4 k + j]
+        Bu, Bv, dBu, dBv = _bernstein(q[:, :1]), _bernstein(q[:, 1:]), _bernstein_d(q[:, :1]), _bernstein_d(q[:, 1:])
+        pos = np.einsum("nj,nk,kjc->nc", Bv, Bu, P)              # sum_j Bv[j] w_j, w_j = sum_k Bu[k] P[k, j]
+        gu = np.einsum("nj,nk,kjc->nc", Bv, dBu, P)
+        gv = np.einsum("nk,nj,kjc->nc", Bu, dBv, P)              # sum_k Bu[k] vw_k, vw_k = sum_j dBv[j] P[k, j]
+        want["pos"].append(mul(proj, np.hstack([pos, np.ones((len(pos), 1))])))
+        want["gu"].append(gu)
+        want["gv"].append(gv)
+        want["n"].append(np.cross(gv, gu))
+        want["uv"].append(q)
+    close(out["gl_Position"], np.vstack(want["pos"]), "Bezier patch points")
+    close(out["cg_TexCoord3"], vec4(np.vstack(want["gu"])), "oGradU : TEXCOORD3")
+    close(out["cg_TexCoord4"], vec4(np.vstack(want["gv"])), "oGradV : TEXCOORD4")
+    close(out["cg_TexCoord1"], vec4(np.vstack(want["n"])), "oNormal : TEXCOORD1")
+    close(out["cg_TexCoord2"], vec4(np.vstack(want["uv"])), "oUV : TEXCOORD2")
+    close(out["cg_TexCoord5"], np.tile([1, 1, 0, 0], (len(coords), 1)), "oTexCoord : TEXCOORD5")
+    drawn(ctx, st, mesh, U)

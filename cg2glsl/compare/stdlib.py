@@ -366,6 +366,8 @@ def run_probe(p: Probe, ctx=None, *, sampler: tuple | None = None, mutate=None) 
     for k, j, lane in zip(*np.nonzero(~ok)):
         label = p.variants[k][0]
         why = known_deviation(p.name, label, float(x[k, j, lane]))
+        if p.name == "int / %" and "%" in label:
+            why = _c_remainder(data, k, j, lane, float(y[k, j, lane]))
         if why:
             known.append((label, why))
             continue
@@ -411,6 +413,16 @@ def known_deviation(name: str, label: str, cgc_value: float = 0.0) -> str | None
         if fn == name and sub in label:
             return why
     return None
+
+
+def _c_remainder(data, k, j, lane, ours: float) -> str | None:
+    """`(int)i % (int)b` where cgc's differs: cgc writes GLSL's '%', undefined for negative
+    operands (Mesa's llvmpipe computes it unsigned: -7 % 3 = 0); cg2glsl's cg_imod is C's, which
+    Cg's reference manual names. Known only where ours is exactly C's remainder."""
+    a, b = int(data[4][k, j, lane]), int(data[1][k, j, lane])
+    if b == 0 or ours != a - b * int(a / b):
+        return None
+    return "cgc writes GLSL's '%', undefined for negative operands; cg2glsl gives C's remainder (Cg's meaning)"
 
 
 _ctx = None

@@ -167,14 +167,13 @@ class ExpressionWriter:
         if op in ("&", "|", "^", "<<", ">>"):
             self.require("integer_ops", e.op_span or e.span, f"operator '{op}'")
         if op == "%":
+            a, b = self.splat(e.left, t), self.splat(e.right, t)    # the helpers take one type
             if t.is_float:
                 self.need_helper("fmod", t)
-                return f"cg_fmod({self.expr(e.left)}, {self.expr(e.right)})", PREC["primary"]
-            if not self.target.integer_ops:
-                # GLSL 1.x has no '%': C's a - b * (a / b) (truncating), in a helper so that each
-                # operand is evaluated once (`i++ % 3`)
+                return f"cg_fmod({a}, {b})", PREC["primary"]
+            if self.c_remainder(t):
                 self.need_helper("imod", t, keep_base=True)
-                return f"cg_imod({self.expr(e.left, PREC['='])}, {self.expr(e.right, PREC['='])})", PREC["primary"]
+                return f"cg_imod({a}, {b})", PREC["primary"]
         if op == "*" and lt.is_matrix and rt.is_matrix:
             return f"matrixCompMult({self.expr(e.left)}, {self.expr(e.right)})", PREC["primary"]
         if op == "/" and t.is_int and not self.target.integer_ops:
@@ -194,13 +193,13 @@ class ExpressionWriter:
         bop = op[:-1]
         if bop == "*" and isinstance(tt, Numeric) and tt.is_matrix and e.value.ty.is_matrix:
             return f"{target} = matrixCompMult({target}, {self.expr(e.value)})", PREC["="]
-        if bop == "%" and (tt.is_float or not self.target.integer_ops):
+        if bop == "%" and (tt.is_float or self.c_remainder(tt)):
             if has_side_effects(e.target):
                 # `a[i++] %= 3`: the target is evaluated once, as an inout argument
                 fn = "fmod" if tt.is_float else "imod"
                 self.need_helper(fn, tt, keep_base=True)
                 self.need_helper(fn + "_to", tt, keep_base=True)
-                return f"cg_{fn}_to({target}, {self.expr(e.value, PREC['='])})", PREC["primary"]
+                return f"cg_{fn}_to({target}, {self.splat(e.value, tt)})", PREC["primary"]
             fake = ast.Binary(e.span, "%", e.target, e.value, ty=tt)
             return f"{target} = {self.expr(fake, PREC['='])}", PREC["="]
         if bop in ("&", "|", "^", "<<", ">>"):
@@ -256,6 +255,20 @@ class ExpressionWriter:
             return self.intrinsic(e, tgt)
         raise AssertionError(f"unresolved call {e.name}")
 
+    def c_remainder(self, t) -> bool:
+        """Integer '%' through cg_imod (C's a - b * (a / b), truncating; each operand evaluated once,
+        `i++ % 3`): GLSL 1.x has no '%', and GLSL's is undefined for negative operands (Mesa gives
+        -7 % 3 = 0, Cg -1: tests/render/test_int_remainder.py). Unsigned '%' is defined: native."""
+        return not self.target.integer_ops or t.base != "uint"
+
+    def splat(self, operand, t) -> str:
+        """`operand` as type t's shape: a scalar operand of a vector operation becomes a vector."""
+        code = self.expr(operand, PREC["="])
+        ot = operand.ty
+        if isinstance(t, Numeric) and t.is_vector and isinstance(ot, Numeric) and not ot.is_vector:
+            return f"{self.type_name(t, False)}({code})"
+        return code
+
     def need_helper(self, name, t, keep_base=False):
         """Emit helper `name` for type t (its float form unless keep_base: one helper serves
         float, half and fixed)."""
@@ -263,6 +276,8 @@ class ExpressionWriter:
             t = t.with_base("float")
         elif isinstance(t, Numeric) and t.base not in ("int", "uint", "bool"):
             t = t.with_base("float" if t.is_float else "int")
+        if isinstance(t, Numeric) and t.base == "uint" and not self.target.integer_ops:
+            t = t.with_base("int")       # uint is written int there: one helper for both
         self.helpers_needed.setdefault(name, set()).add(t)
 
     def intrinsic(self, e, row: itab.Intrinsic):

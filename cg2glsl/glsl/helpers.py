@@ -158,7 +158,7 @@ def _componentwise(name: str, t: Numeric) -> str:
         return f"{V}(" + ", ".join(fmt.format(s="." + c) for c in comps) + ")"
     if name == "imod":
         return (f"{V} cg_imod({V} a, {V} b)\n{{\n"
-                "    // C's remainder (sign of a); GLSL 1.x has no '%'\n"
+                "    // C's remainder (sign of a): GLSL's '%' is undefined for negative operands\n"
                 "    return a - b * (a / b);\n}")
     if name == "select":
         return f"{V} cg_select({B} c, {V} a, {V} b)\n{{\n    return {each('c{s} ? a{s} : b{s}')};\n}}"

@@ -125,7 +125,8 @@ float4 main(float4 a : TEXCOORD0) : COLOR
   int i = (int)(a.x * 10);
   float3 t = (float3)a;
   float k = a.y > 0.5 ? 1 : -1;
-  return float4(t * k, (float)(i % 3) / 3 + fmod(-a.z * 5, 2) * 0.1);
+  // abs: cgc writes GLSL's '%', undefined for negative operands (tests/render/test_int_remainder.py)
+  return float4(t * k, (float)(abs(i) % 3) / 3 + fmod(-a.z * 5, 2) * 0.1);
 }""",
 }
 

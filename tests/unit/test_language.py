@@ -79,7 +79,10 @@ ROWS = [
     ("p && q", "bool", same("p && q")),
     ("p ^ q", "bool", same("p ^^ q")),
     ("!p", "bool", same("!p")),
-    ("i % j", "int", {"330": "i % j", "300es": "i % j"}),
+    # GLSL's '%' is undefined for negative operands (Cg's is C's): a helper on every target
+    ("i % j", "int", {"110": "cg_imod(i, j)", "330": "cg_imod(i, j)", "300es": "cg_imod(i, j)"}),
+    ("(uint)i % 3u", "uint", {"330": "uint(i) % 3u", "300es": "uint(i) % 3u"}),     # defined: native
+    ("k4 % j", "int4", same("cg_imod(k4, ivec4(j))")),       # the helper takes one type
     ("~i", "int", {"110": Error("operator '~' needs GLSL 1.30 or later"), "330": "~i", "300es": "~i"}),
     ("i << 2", "int", {"110": Error("operator '<<' needs GLSL 1.30 or later"), "330": "i << 2",
                        "300es": "i << 2"}),

@@ -16,7 +16,7 @@ varying out vec4 cg_TexCoord2;  // TEXCOORD2
 
 int cg_imod(int a, int b)
 {
-    // C's remainder (sign of a); GLSL 1.x has no '%'
+    // C's remainder (sign of a): GLSL's '%' is undefined for negative operands
     return a - b * (a / b);
 }
 

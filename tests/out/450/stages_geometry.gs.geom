@@ -14,6 +14,12 @@ layout(location = 1) out vec4 cg_TexCoord1;  // TEXCOORD1
 layout(location = 0) out vec4 cg_TexCoord0;  // TEXCOORD0
 layout(location = 2) out vec4 cg_TexCoord2;  // TEXCOORD2
 
+int cg_imod(int a, int b)
+{
+    // C's remainder (sign of a): GLSL's '%' is undefined for negative operands
+    return a - b * (a / b);
+}
+
 // the centre of the primitive: AttribArray<T> parameters take the entry's primitive size
 vec4 centre(vec4 p[3])
 {
@@ -32,7 +38,7 @@ void gs(vec4 position[3], vec3 normal[3], vec2 uv[3])
     float edge;  // a local with a semantic: what emitVertex(edge) writes
     for (int i = 0; i < 3; i++)
     {
-        int j = (i + 1) % 3;
+        int j = cg_imod(i + 1, 3);
         edge = float(i);
         gl_Position = position[i];
         cg_TexCoord1 = vec4(normal[i], 1.0);

@@ -10,6 +10,12 @@ layout(vertices = 3) out;
 layout(location = 0) in vec4 cg_TexCoord0In[];  // TEXCOORD0
 layout(location = 0) out vec4 cg_TexCoord0[];  // TEXCOORD0
 
+int cg_imod(int a, int b)
+{
+    // C's remainder (sign of a): GLSL's '%' is undefined for negative operands
+    return a - b * (a / b);
+}
+
 void tcs(int id, vec3 position[3], vec3 normal[3], out vec3 oPosition, out vec3 oNormal, out float oEdge[3], out float oInner[2])
 {
     oPosition = position[id];
@@ -17,7 +23,7 @@ void tcs(int id, vec3 position[3], vec3 normal[3], out vec3 oPosition, out vec3 
     // per patch: every invocation writes the same levels
     for (int e = 0; e < 3; e++)
     {
-        oEdge[e] = detail * distance(position[(e + 1) % 3], position[(e + 2) % 3]);
+        oEdge[e] = detail * distance(position[cg_imod(e + 1, 3)], position[cg_imod(e + 2, 3)]);
     }
     oInner[0] = max(oEdge[0], max(oEdge[1], oEdge[2]));
 }

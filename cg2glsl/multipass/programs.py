@@ -106,6 +106,9 @@ class PassProgram:
             write_uniform(mem, value, off)
         return bool(refs)
 
+    def apply_defaults(self) -> None:
+        """Uniforms the program initializes (`float w[4] = {...}`) that the host must upload: none here."""
+
     def set_sampler(self, names, unit: int) -> bool:
         refs = self.first(names)
         for mem, _off in refs:
@@ -284,8 +287,9 @@ def run_cgc_cached(path: str, entry: str, stage: str, defines: tuple):
 class CgcPass(PassProgram):
     kind = "cgc"
 
-    def __init__(self, prog, refs: dict, attrs: dict, notes=(), frame_attrs=None):
+    def __init__(self, prog, refs: dict, attrs: dict, notes=(), frame_attrs=None, defaults=None):
         super().__init__(prog, notes)
+        self._defaults = defaults or {}        # Cg name -> initializer values, flat, Cg order
         self._refs = refs          # Cg name -> [GLSL ref]
         self._attrs = attrs        # canonical semantic -> GLSL attribute name
         self._frame_attrs = frame_attrs or {}    # Cg struct name (PREV) -> attribute for its tex_coord
@@ -297,6 +301,17 @@ class CgcPass(PassProgram):
             if mem is not None:
                 out.append((mem, off))
         return out
+
+    def apply_defaults(self) -> None:
+        """The Cg runtime uploads each initialized uniform's value when it loads a program (RetroArch's Cg
+        driver never sets them); cgc's GLSL carries no initializer, so they are uploaded here."""
+        for name, flat in self._defaults.items():
+            if self.set([name], flat):
+                continue
+            n = sum(1 for k in self._refs if k.startswith(name + "["))       # an array: one //var an element
+            per = len(flat) // n if n else 0
+            for i in range(n if per else 0):
+                self.set([f"{name}[{i}]"], flat[i * per:(i + 1) * per])
 
     def top_names(self, role):
         return _CG_TOP[role]
@@ -422,7 +437,35 @@ def build_cgc_pass(ctx, path: str, aliases=(), cache=None) -> CgcPass:
             attrs.setdefault(canon(_CGC_ATTR_NAME.get(d.name, d.name)), d.name)
     outputs = {"cg_FragColor": 0} if "cg_FragColor" in fs else None
     prog = _link(ctx, vs, fs, f"cgc's GLSL for {path}", cache, outputs)
-    return CgcPass(prog, refs, attrs, frame_attrs=frame_attrs)
+    return CgcPass(prog, refs, attrs, frame_attrs=frame_attrs, defaults=_uniform_defaults(path, defines, rv.vars + rf.vars))
+
+
+_KNOWN_CG = re.compile(r"^(IN|ORIG|FEEDBACK|PREV\d*|PASS\d+|PASSPREV\d+|modelViewProj)\b")
+
+
+def _uniform_defaults(path: str, defines, cgvars) -> dict:
+    """{Cg name: initializer values} of the program's initialized uniforms, read by cg2glsl's front end
+    (cgc's GLSL drops them); asked only where cgc lists a numeric uniform that RetroArch does not set
+    (not IN, ORIG, PASSn..., modelViewProj or a #pragma parameter)."""
+    from ..compiler import Source
+    from .chain import pragma_parameters
+    try:
+        with open(path, encoding="utf-8", errors="replace") as fh:
+            text = fh.read()
+    except OSError:
+        return {}
+    params = set(pragma_parameters(text))
+    if not any(v.direction == "uniform" and not v.cgtype.startswith("sampler") and not _KNOWN_CG.match(v.name)
+               and v.name.split("[")[0] not in params for v in cgvars):
+        return {}
+    src = Source(text, path, defines={d: "1" for d in defines})
+    out = {}
+    for entry, stage in (("main_vertex", "vertex"), ("main_fragment", "fragment")):
+        r = src.translate(entry, stage=stage, target="330")
+        for u in (r.reflection or {}).get("uniforms", []) if r.ok else []:
+            if u.get("default") is not None and u["name"] not in params:
+                out.setdefault(u["name"], [float(x) for x in u["default"]])
+    return out
 
 
 def _check_semantics_cross(vvars, fvars, what: str) -> None:

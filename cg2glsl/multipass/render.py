@@ -208,6 +208,7 @@ class ChainRenderer:
         extra_attrs = []
 
         prog.set_sampler(prog.top_names("Texture"), 0)
+        prog.apply_defaults()
         prog.set(prog.top_names("MVP"), MVP.T.reshape(-1) if isinstance(prog, GlslPass) else MVP.reshape(-1))
         prog.set(prog.top_names("InputSize"), src.size)
         prog.set(prog.top_names("TextureSize"), src.tex_size)

@@ -241,3 +241,13 @@ def test_prev_tex_coord_without_a_semantic_through_cgc(ctx, tmp_path):
     for via, res in got.items():
         assert np.array_equal(res.frames[2][:, :, 0], np.roll(img, 2, 1)[:, :, 0]), via      # this frame
         assert np.array_equal(res.frames[2][:, :, 1], np.roll(img, 1, 1)[:, :, 1]), via      # PREV: frame 1
+
+
+@pytest.mark.skipif(shutil.which("cgc") is None, reason="cgc (nvidia-cg-toolkit) is not installed")
+def test_initialized_uniforms_have_their_values_both_ways(ctx, tmp_path):
+    """cgc's GLSL drops a uniform's initializer (the Cg runtime uploads it), so the cgc side uploads it;
+    cg2glsl's pass makes it a constant (ES 1.00 has no uniform initializers, RetroArch sets none)."""
+    p = preset(tmp_path, "shaders = 1\nshader0 = initialized.cg\nfilter_linear0 = false\n", "i.cgp")
+    for via in ("cgc", "glsl"):
+        res = render_preset(p, str(PIXELART), viewport=(8, 8), via=via, ctx=ctx)
+        assert np.allclose(res.image[0, 0], [0.1875, 0.375, 0.5625, 0.75], atol=1 / 255), via

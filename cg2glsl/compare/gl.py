@@ -194,16 +194,28 @@ def bind_uniforms(prog, it: Interface, values=None, textures=None):
 _CONV = {1: ".x", 2: ".xy", 3: ".xyz", 4: ""}
 
 
+def _vs_header(it: Interface) -> tuple[str, bool]:
+    """The vertex shader's #version line, and whether it has in/out: the fragment program's
+    own version (ES pairs only with ES, 1.x with 1.x); cgc's GLSL runs beside a 3.30 one."""
+    m = re.search(r"^\s*#version\s+(\d+)(\s+es)?", it.glsl or "", re.M)
+    if it.compiler == "cgc" or m is None:
+        return "#version 330", True
+    version, es = int(m.group(1)), bool(m.group(2))
+    return f"#version {version}{' es' if es else ''}", version >= (300 if es else 130)
+
+
 def _vs_for(it: Interface) -> str:
-    lines = ["#version 330", "in vec4 h_pos;"]
+    header, in_out = _vs_header(it)
+    attr, out = ("in", "out") if in_out else ("attribute", "varying")
+    lines = [header, f"{attr} vec4 h_pos;"]
     body = ["    gl_Position = h_pos;"]
     for i, v in enumerate(it.varyings):
-        lines.append(f"in vec4 h_v{i};")
+        lines.append(f"{attr} vec4 h_v{i};")
         w = {"float": 1, "vec2": 2, "vec3": 3, "vec4": 4, "int": 1, "ivec2": 2, "ivec3": 3, "ivec4": 4}.get(v.gltype, 4)
         q = v.qualifiers
         if v.gltype.startswith(("int", "ivec")) and "flat" not in q:
             q = (q + " flat").strip()
-        lines.append(f"{q + ' ' if q else ''}out {v.gltype} {v.glsl};")
+        lines.append(f"{q + ' ' if q else ''}{out} {v.gltype} {v.glsl};")
         body.append(f"    {v.glsl} = {v.gltype}(h_v{i}{_CONV[w]});")
     return "\n".join(lines + ["void main()", "{"] + body + ["}"]) + "\n"
 

@@ -8,7 +8,7 @@ centres; each variant's result is padded to a float4 and written to an RGBA32F t
 that is read back raw. cgc's GLSL and cg2glsl's run through the same driver
 (compare/gl.py) on the same GL context, so a difference is a difference in translation.
 
-    python -m cg2glsl.compare.stdlib [NAME ...]      # prints a table, exit 1 on disagreement
+    python -m cg2glsl.compare.stdlib [--target T] [NAME ...]   # a table; exit 1 on disagreement
 """
 from __future__ import annotations
 
@@ -311,8 +311,9 @@ class ProbeResult:
     seconds: float = 0.0
 
 
-def run_probe(p: Probe, ctx=None, *, sampler: tuple | None = None, mutate=None) -> ProbeResult:
-    """Compile p with both compilers, render, compare. `mutate(glsl) -> glsl` (tests) damages ours."""
+def run_probe(p: Probe, ctx=None, *, sampler: tuple | None = None, mutate=None, target: str = "330") -> ProbeResult:
+    """Compile p with both compilers (ours for `target`), render, compare. `mutate(glsl) -> glsl`
+    (tests) damages ours."""
     from ..compiler import Source
     t0 = time.time()
     ctx = ctx or _context()
@@ -324,7 +325,7 @@ def run_probe(p: Probe, ctx=None, *, sampler: tuple | None = None, mutate=None) 
     cg = run_cgc_text(text, "main", "fragment")
     if not cg.ok:
         return ProbeResult(p, "cannot compare", "cgc rejects it: " + cg.messages.strip().splitlines()[-1], seconds=time.time() - t0)
-    ours = Source(text, "<stdlib>").translate("main", stage="fragment", target="330")
+    ours = Source(text, "<stdlib>").translate("main", stage="fragment", target=target)
     if not ours.ok:
         from ..diagnostics import render
         msg = render(ours.errors[0], ours.line_map, default_file="<stdlib>").splitlines()[0]
@@ -436,23 +437,29 @@ def _context():
     return _ctx
 
 
-def run_all(names=None):
+def run_all(names=None, target: str = "330"):
     results = []
     for p in probes():
         if names and p.name not in names:
             continue
-        results.append(run_probe(p))
+        results.append(run_probe(p, target=target))
     for p, (k, (stype, _v)) in zip(texture_probes(), TEX_KINDS.items()):
         if names and p.name not in names and "tex" not in names:
             continue
-        results.append(run_probe(p, sampler=(stype, k)))
+        results.append(run_probe(p, sampler=(stype, k), target=target))
     return results
 
 
 def main(argv=None):
-    names = set(argv if argv is not None else sys.argv[1:])
+    args = list(argv if argv is not None else sys.argv[1:])
+    target = "330"
+    if "--target" in args:                       # python -m cg2glsl.compare.stdlib --target 100es [NAME ...]
+        i = args.index("--target")
+        target = args[i + 1]
+        del args[i:i + 2]
+    names = set(args)
     t = time.time()
-    res = run_all(names or None)
+    res = run_all(names or None, target)
     n_var = 0
     for r in res:
         n_var += len(r.probe.variants)

@@ -10,6 +10,7 @@ from ..sema.types import Array, Numeric, StructType
 from ..syntax import ast
 from ..tables import intrinsics as itab
 from .features import needs
+from . import bitwise
 from .helpers import glsl_vec
 from .printer import COMPARE_FUNCS, PREC, fmt_float
 
@@ -120,7 +121,10 @@ class ExpressionWriter:
                 return f"not({self.expr(e.operand)})", PREC["primary"]
             return f"!{self.expr(e.operand, PREC['unary'])}", PREC["unary"]
         if op == "~":
-            self.require("integer_ops", e.span, "operator '~'")
+            if not self.target.has("integer_ops"):
+                # two's complement: ~x == -x - 1 (GLSL 1.x has no '~')
+                x = self.expr(e.operand, PREC['unary'])
+                return f"-{f'({x})' if x.startswith('-') else x} - 1", PREC["-"]
             return f"~{self.expr(e.operand, PREC['unary'])}", PREC["unary"]
         inner = self.expr(e.operand, PREC["unary"])
         if op == "+":
@@ -137,6 +141,8 @@ class ExpressionWriter:
                 return f"{COMPARE_FUNCS[op]}({self.expr(e.left)}, {self.expr(e.right)})", PREC["primary"]
             p = PREC[op]
             return f"{self.expr(e.left, p)} {op} {self.expr(e.right, p + 1)}", p
+        if op in bitwise.BINARY and not t.is_bool and not self.target.has("integer_ops"):
+            return self.bitwise_call(bitwise.BINARY[op], e.left, e.right, t), PREC["primary"]
         if op in ("||", "|", "^"):
             # keep the parentheses a reader expects around && in ||, & in | and ^
             p = PREC[op]
@@ -202,6 +208,14 @@ class ExpressionWriter:
                 return f"cg_{fn}_to({target}, {self.splat(e.value, tt)})", PREC["primary"]
             fake = ast.Binary(e.span, "%", e.target, e.value, ty=tt)
             return f"{target} = {self.expr(fake, PREC['='])}", PREC["="]
+        if bop in bitwise.BINARY and not tt.is_bool and not self.target.has("integer_ops"):
+            fn = bitwise.BINARY[bop]
+            if has_side_effects(e.target):
+                # `a[i++] &= 3`: the target is evaluated once, as an inout argument
+                self.bitwise_call(fn, e.target, e.value, tt)
+                self.need_helper(fn + "_to", tt, keep_base=True)
+                return f"cg_{fn}_to({target}, {self.expr(e.value, PREC['='])})", PREC["primary"]
+            return f"{target} = {self.bitwise_call(fn, e.target, e.value, tt)}", PREC["="]
         if bop in ("&", "|", "^", "<<", ">>"):
             self.require("integer_ops", e.span, f"operator '{op}'")
         return f"{target} {op} {self.expr(e.value, PREC['='])}", PREC["="]
@@ -268,6 +282,17 @@ class ExpressionWriter:
         if isinstance(t, Numeric) and t.is_vector and isinstance(ot, Numeric) and not ot.is_vector:
             return f"{self.type_name(t, False)}({code})"
         return code
+
+    def bitwise_call(self, fn, left, right, t) -> str:
+        """`cg_bitand(a, b)` (bitwise.py): the operator as arithmetic, each operand evaluated once."""
+        t = t.with_base("int")
+        self.need_helper(fn, t, keep_base=True)
+        if t.size > 1:
+            self.need_helper(fn, t.scalar(), keep_base=True)     # the vector form calls the scalar one
+        b = self.expr(right, PREC["="])
+        if t.size > 1 and right.ty.is_scalar:
+            b = f"{glsl_vec(t.size, 'int')}({b})"                 # `v << 2`: the count in each component
+        return f"cg_{fn}({self.expr(left, PREC['='])}, {b})"
 
     def need_helper(self, name, t, keep_base=False):
         """Emit helper `name` for type t (its float form unless keep_base: one helper serves

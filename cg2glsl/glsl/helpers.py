@@ -7,6 +7,7 @@ the namer keeps free of user identifiers.
 from __future__ import annotations
 
 from ..sema.types import Numeric
+from . import bitwise
 
 
 def glsl_vec(n: int, kind: str = "float") -> str:
@@ -41,11 +42,14 @@ def helper_source(name: str, t: Numeric, target) -> str:
                 "    return t * t * (3.0 - 2.0 * t);\n}")
     if name in ("imod", "select", "and", "or"):
         return _componentwise(name, t)
-    if name in ("fmod_to", "imod_to"):
+    if name.endswith("_to"):
         V = _glsl_type(t)
         fn = name[:-3]
+        op = {v: k for k, v in bitwise.BINARY.items()}.get(fn, "%")
         return (f"{V} cg_{fn}_to(inout {V} x, {V} y)\n{{\n"
-                f"    // x %= y with x evaluated once\n    x = cg_{fn}(x, y);\n    return x;\n}}")
+                f"    // x {op}= y with x evaluated once\n    x = cg_{fn}(x, y);\n    return x;\n}}")
+    if name in bitwise.BINARY.values():
+        return bitwise.helper(name, t)
     if name == "trunc":
         return f"{T} cg_trunc({T} x)\n{{\n    return sign(x) * floor(abs(x));\n}}"
     if name == "lit":

@@ -56,7 +56,8 @@ def _scalar(name: str) -> str:
                 "    // floor(a / 2^n): an arithmetic shift, ones shifted in below zero (GLSL 1.x has no '>>')\n"
                 "    for (int i = 0; i < 31; i++) {\n"
                 "        if (i >= n) break;\n"
-                "        a = (a < 0 ? a - 1 : a) / 2;\n"
+                "        int h = a / 2;\n"
+                "        a = h * 2 > a ? h - 1 : h;     // a / 2 truncates: one less below zero\n"
                 "    }\n"
                 "    return a;\n}")
     raise KeyError(name)

@@ -68,6 +68,9 @@ class ExpressionWriter:
         return f"{self.expr(base, PREC['postfix'])}.{e.name}", PREC["postfix"]
 
     def x_Index(self, e):
+        flat = self.flat_index(e)
+        if flat is not None:
+            return flat
         return f"{self.expr(e.base, PREC['postfix'])}[{self.expr(e.index)}]", PREC["postfix"]
 
     def x_Convert(self, e):

@@ -6,6 +6,7 @@ from ..source import Span
 from ..syntax import ast
 from ..tables import intrinsics as itab
 from .expressions import has_side_effects
+from .flatten import flat_type
 from .printer import PREC
 
 
@@ -171,6 +172,12 @@ class StatementWriter:
                     out.append(f"{member} = {self.init_expr(item, f.type)};")
             return out
         items = init.items if isinstance(init, ast.InitList) else None
+        if self.flattens(t):
+            if items is not None:
+                init, t = self.flat_init(init, t)
+                items = init.items
+            else:
+                t = flat_type(t)       # a flattened array copied element by element
         if items is None:
             if not self.target.has("array_assignment"):
                 if has_side_effects(init):
@@ -190,6 +197,8 @@ class StatementWriter:
 
     def init_expr(self, e, t) -> str:
         if isinstance(e, ast.InitList):
+            if self.flattens(t):
+                e, t = self.flat_init(e, t)
             if isinstance(t, Array):
                 if e.ctor and not self.target.array_constructors and self.hoisted is not None:
                     return self.x_InitList(e)[0]       # a temporary filled first

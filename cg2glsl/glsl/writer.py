@@ -16,6 +16,7 @@ from ..sema.types import Array, Numeric, Sampler, StructType
 from ..source import Span
 from ..syntax import ast
 from .expressions import ExpressionWriter
+from .flatten import ArrayFlattening, flat_type
 from .helpers import glsl_vec, helper_source
 from .interface import Interface
 from .stages import StageInterface
@@ -29,7 +30,7 @@ from .textures import TextureWriter
 __all__ = ["Output", "Unsupported", "Writer"]
 
 
-class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
+class Writer(StatementWriter, ExpressionWriter, ArrayFlattening, TextureWriter, Printer):
     """Types, names and top-level declarations; the parts are mixed in."""
     # ---- types
     def type_name(self, t, precision=True) -> str:
@@ -81,9 +82,8 @@ class Writer(StatementWriter, ExpressionWriter, TextureWriter, Printer):
 
     def dims(self, t) -> str:
         out = ""
-        if isinstance(t, Array) and isinstance(t.elem, Array):
-            # Cg's `float2 crd[4][4]`: GLSL has arrays of arrays from 4.30 / ES 3.10 only
-            self.require("arrays_of_arrays", self.cur_span, "an array of arrays")
+        if self.flattens(t):
+            t = flat_type(t)           # `float2 crd[4][4]` -> `vec2 crd[16]` (flatten.py)
         while isinstance(t, Array):
             out += f"[{'' if t.size is None else t.size}]"
             t = t.elem

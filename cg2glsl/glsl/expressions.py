@@ -44,6 +44,10 @@ class ExpressionWriter:
 
     def x_Name(self, e):
         sym = e.symbol
+        if self.lowers(e.ty) or isinstance(sym, VarSym) and isinstance(sym.type, T.Array) and self.row_uniform(sym):
+            whole = self.matrix_name(e)
+            if whole is not None:
+                return whole
         return self.local_name(sym) if sym.glsl is None else sym.glsl, PREC["primary"]
 
     def x_Comma(self, e):
@@ -55,8 +59,7 @@ class ExpressionWriter:
         if isinstance(bt, StructType):
             return f"{self.expr(base, PREC['postfix'])}.{self.field_names[(bt, e.name)]}", PREC["postfix"]
         if e.matrix_swizzle is not None:
-            b = self.expr(base, PREC["postfix"])
-            parts = [f"{b}[{r}][{c}]" for r, c in e.matrix_swizzle]
+            parts = [self.element(base, r, c) for r, c in e.matrix_swizzle]
             if len(parts) == 1:
                 return parts[0], PREC["postfix"]
             return f"{self.type_name(e.ty, False)}({', '.join(parts)})", PREC["primary"]
@@ -68,7 +71,7 @@ class ExpressionWriter:
         return f"{self.expr(base, PREC['postfix'])}.{e.name}", PREC["postfix"]
 
     def x_Index(self, e):
-        flat = self.flat_index(e)
+        flat = self.flat_index(e) or self.matrix_index(e)
         if flat is not None:
             return flat
         return f"{self.expr(e.base, PREC['postfix'])}[{self.expr(e.index)}]", PREC["postfix"]
@@ -79,6 +82,9 @@ class ExpressionWriter:
     def conversion(self, x, s, t) -> tuple[str, int]:
         if not (isinstance(s, Numeric) and isinstance(t, Numeric)):
             return self.expr_p(x)
+        lowered = self.matrix_conversion(x, s, t)
+        if lowered is not None:
+            return lowered
         gs, gt = self.type_name(s, False), self.type_name(t, False)
         if gs == gt:
             return self.expr_p(x)
@@ -115,6 +121,8 @@ class ExpressionWriter:
     def x_Unary(self, e):
         op = e.op
         t = e.ty
+        if op[:2] in ("++", "--") and self.lowers(t):
+            self.unsupported(e.span, f"'{op[:2]}' on a non-square matrix needs {needs('non_square_matrices', self.target.es)}")
         if op in ("++pre", "--pre"):
             return f"{op[:2]}{self.expr(e.operand, PREC['unary'])}", PREC["unary"]
         if op in ("++post", "--post"):
@@ -129,6 +137,8 @@ class ExpressionWriter:
                 x = self.expr(e.operand, PREC['unary'])
                 return f"-{f'({x})' if x.startswith('-') else x} - 1", PREC["-"]
             return f"~{self.expr(e.operand, PREC['unary'])}", PREC["unary"]
+        if op == "-" and self.lowers(t):
+            return self.matrix_negate(e)
         inner = self.expr(e.operand, PREC["unary"])
         if op == "+":
             return inner, self.expr_p(e.operand)[1]
@@ -139,6 +149,8 @@ class ExpressionWriter:
     def x_Binary(self, e):
         op = e.op
         lt, rt, t = e.left.ty, e.right.ty, e.ty
+        if self.lowers(t) or self.lowers(lt) or self.lowers(rt):
+            return self.matrix_binary(e)
         if op in COMPARE_FUNCS:
             if lt.is_vector or rt.is_vector:
                 return f"{COMPARE_FUNCS[op]}({self.expr(e.left)}, {self.expr(e.right)})", PREC["primary"]
@@ -195,6 +207,9 @@ class ExpressionWriter:
         if isinstance(e.target, ast.Member) and e.target.matrix_swizzle and len(e.target.matrix_swizzle) > 1:
             self.unsupported(e.span, f"assignment through matrix swizzle '.{e.target.name}' inside an expression "
                              "(write it as a statement of its own)")
+        lowered = self.matrix_assign(e)
+        if lowered is not None:
+            return lowered
         target = self.expr(e.target, PREC["unary"])
         tt = e.target.ty
         if op == "=":
@@ -242,6 +257,8 @@ class ExpressionWriter:
 
     def x_Construct(self, e):
         t = e.ty
+        if self.lowers(t):
+            return self.matrix_construct(e)
         args = ", ".join(self.expr(a, PREC["="]) for a in e.args)
         if isinstance(t, StructType):
             return f"{self.struct_names[t]}({args})", PREC["primary"]
@@ -321,8 +338,11 @@ class ExpressionWriter:
             return f"{row.name}({inner})", PREC["primary"]
         if row.name == "clip":
             self.unsupported(e.span, "clip() is a statement; it cannot be used inside an expression")
-        if row.name == "transpose" and e.args[0].ty.rows != e.args[0].ty.cols:
-            self.require("non_square_matrices", e.span, "transpose of a non-square matrix")
+        lowered = self.matrix_transpose(e) if row.name == "transpose" else None
+        if lowered is not None:
+            return lowered
+        if any(self.lowers(a.ty) for a in e.args):
+            self.unsupported(e.span, f"{row.name}() of a non-square matrix needs {needs('non_square_matrices', self.target.es)}")
         template = row.emit
         lo, hi = row.bounds
         if row.unordered is not None and not self.constants_in_order(e.args[lo], e.args[hi], row.name == "smoothstep"):
@@ -410,6 +430,9 @@ class ExpressionWriter:
             expanded = self.mul_rows(e, form)
             if expanded is not None:
                 return expanded
+        lowered = self.matrix_mul(e, form)
+        if lowered is not None:
+            return lowered
         template = itab.MUL_FORMS[form]
         if template.startswith("dot"):
             text = re.sub(r"\{(\d)\}", lambda m: self.template_arg(e.args[int(m.group(1))], template, m), template)

@@ -107,6 +107,8 @@ def helper_source(name: str, t: Numeric, target) -> str:
         return _determinant(t.rows)
     if name == "transpose":
         return _transpose(t)
+    if name == "inverse":
+        return _inverse(t.rows)
     raise KeyError(name)
 
 
@@ -132,6 +134,46 @@ def _determinant(n: int) -> str:
             "    float b10 = m[2][1] * m[3][3] - m[2][3] * m[3][1];\n"
             "    float b11 = m[2][2] * m[3][3] - m[2][3] * m[3][2];\n"
             "    return b00 * b11 - b01 * b10 + b02 * b09 + b03 * b08 - b04 * b07 + b05 * b06;\n}")
+
+
+def _inverse(n: int) -> str:
+    """The adjugate over the determinant, as cgc computes it (GLSL has inverse() from 1.40 / ES 3.00).
+    The GLSL matrix holds the transpose of the Cg one, and inverse(M^T) = inverse(M)^T."""
+    if n == 2:
+        return ("mat2 cg_inverse(mat2 m)\n{\n"
+                "    return mat2(m[1][1], -m[0][1], -m[1][0], m[0][0]) / (m[0][0] * m[1][1] - m[0][1] * m[1][0]);\n}")
+    if n == 3:
+        return ("mat3 cg_inverse(mat3 m)\n{\n"
+                "    // row i of the inverse: the cross product of the other two columns, over the determinant\n"
+                "    vec3 r0 = cross(m[1], m[2]);\n"
+                "    vec3 r1 = cross(m[2], m[0]);\n"
+                "    vec3 r2 = cross(m[0], m[1]);\n"
+                "    return mat3(r0.x, r1.x, r2.x, r0.y, r1.y, r2.y, r0.z, r1.z, r2.z) / dot(m[0], r0);\n}")
+    a = "\n".join(f"    float a{i}{j} = m[{i}][{j}];" for i in range(4) for j in range(4))
+    return ("mat4 cg_inverse(mat4 m)\n{\n"
+            "    // cofactors from the 2x2 minors of the first two and the last two columns\n"
+            f"{a}\n"
+            "    float b00 = a00 * a11 - a01 * a10;\n"
+            "    float b01 = a00 * a12 - a02 * a10;\n"
+            "    float b02 = a00 * a13 - a03 * a10;\n"
+            "    float b03 = a01 * a12 - a02 * a11;\n"
+            "    float b04 = a01 * a13 - a03 * a11;\n"
+            "    float b05 = a02 * a13 - a03 * a12;\n"
+            "    float b06 = a20 * a31 - a21 * a30;\n"
+            "    float b07 = a20 * a32 - a22 * a30;\n"
+            "    float b08 = a20 * a33 - a23 * a30;\n"
+            "    float b09 = a21 * a32 - a22 * a31;\n"
+            "    float b10 = a21 * a33 - a23 * a31;\n"
+            "    float b11 = a22 * a33 - a23 * a32;\n"
+            "    float det = b00 * b11 - b01 * b10 + b02 * b09 + b03 * b08 - b04 * b07 + b05 * b06;\n"
+            "    return mat4(a11 * b11 - a12 * b10 + a13 * b09, a02 * b10 - a01 * b11 - a03 * b09,\n"
+            "                a31 * b05 - a32 * b04 + a33 * b03, a22 * b04 - a21 * b05 - a23 * b03,\n"
+            "                a12 * b08 - a10 * b11 - a13 * b07, a00 * b11 - a02 * b08 + a03 * b07,\n"
+            "                a32 * b02 - a30 * b05 - a33 * b01, a20 * b05 - a22 * b02 + a23 * b01,\n"
+            "                a10 * b10 - a11 * b08 + a13 * b06, a01 * b08 - a00 * b10 - a03 * b06,\n"
+            "                a30 * b04 - a31 * b02 + a33 * b00, a21 * b02 - a20 * b04 - a23 * b00,\n"
+            "                a11 * b07 - a10 * b09 - a12 * b06, a00 * b09 - a01 * b07 + a02 * b06,\n"
+            "                a31 * b01 - a30 * b03 - a32 * b00, a20 * b03 - a21 * b01 + a22 * b00) / det;\n}")
 
 
 def _transpose(t: Numeric) -> str:

@@ -357,13 +357,13 @@ class Interface:
         init = getattr(u.decl, "init", None) if u.kind == "uniform" else None
         w.cur_span = u.span
         if init is not None and tg.uniform_initializers and w.is_constant(init):
-            w.emit(f"uniform {w.decl(u.type, _uniform_name(u), u)} = {w.init_expr(init, u.type)};", u.span)
+            w.emit(f"uniform {w.uniform_decl(u.type, _uniform_name(u), u)} = {w.init_expr(init, u.type)};", u.span)
         else:
             if init is not None:
                 w.sink.warning(init.span, f"initializer of uniform '{u.name}' dropped: GLSL {tg.name} has no "
                                "uniform initializers, so the application must set it (its default is in "
                                "--reflect)", code="dropped")
-            w.emit(f"uniform {w.decl(u.type, _uniform_name(u), u)};", u.span)
+            w.emit(f"uniform {w.uniform_decl(u.type, _uniform_name(u), u)};", u.span)
         if getattr(u, "written", False):
             w.emit(f"{w.decl(u.type, u.glsl, u)};  // the program's own copy: it writes '{u.name}'")
 
@@ -401,7 +401,7 @@ class Interface:
         w.indent += 1
         for u in self.uniforms:
             if getattr(u, "written", False):
-                w.emit(f"{u.glsl} = {u.uniform_glsl};")
+                w.emit(f"{u.glsl} = {w.uniform_value(u)};")
         for g in init_globals:
             if w.elementwise(g.type):
                 for line in w.array_assignments(g.glsl, g.decl.init, g.type):
@@ -545,7 +545,7 @@ class Interface:
                 if isinstance(t, Sampler):
                     gtype = w.sampler_type(t, path == u.name and u in prog.shadow_samplers)
                 else:
-                    gtype = w.type_name(t, False) + w.dims(t)
+                    gtype = w.uniform_glsl_type(t, u if path == u.name else None)
                 entry = {"name": path, "type": t.cg(), "glsl": gpath,
                          "binding": self.bindings.get(path) if isinstance(t, Sampler) else None,
                          "glsl_type": gtype}

@@ -100,6 +100,7 @@ class Printer:
         # target has none: a temporary filled element by element); None where nothing may go first
         self.hoisted: list[str] | None = None
         self.hoist_count = 0
+        self.matrix_structs: set[tuple] = set()  # (rows, cols) of non-square matrices written as rows
 
     # ---- output helpers
     def emit(self, text: str, span: Span | None = None):

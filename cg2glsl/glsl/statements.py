@@ -243,12 +243,11 @@ class StatementWriter:
         if isinstance(e, ast.Assign) and isinstance(e.target, ast.Member) and e.target.matrix_swizzle \
                 and len(e.target.matrix_swizzle) > 1:
             # M._m30_m31 = v: GLSL has no matrix swizzles; one element at a time
-            m = self.expr(e.target.base, PREC["postfix"])
             self.emit("{", span)
             self.indent += 1
             self.emit(f"{self.type_name(e.target.ty, False)} cg_swizzle = {self.expr(e.value, PREC['='])};")
             for k, (r, c) in enumerate(e.target.matrix_swizzle):
-                self.emit(f"{m}[{r}][{c}] {e.op} cg_swizzle.{'xyzw'[k]};")
+                self.emit(f"{self.element(e.target.base, r, c)} {e.op} cg_swizzle.{'xyzw'[k]};")
             self.indent -= 1
             self.emit("}")
             return

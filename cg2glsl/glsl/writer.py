@@ -17,6 +17,7 @@ from ..source import Span
 from ..syntax import ast
 from .expressions import ExpressionWriter
 from .flatten import ArrayFlattening, flat_type
+from .matrices import MatrixLowering
 from .helpers import glsl_vec, helper_source
 from .interface import Interface
 from .stages import StageInterface
@@ -30,7 +31,7 @@ from .textures import TextureWriter
 __all__ = ["Output", "Unsupported", "Writer"]
 
 
-class Writer(StatementWriter, ExpressionWriter, ArrayFlattening, TextureWriter, Printer):
+class Writer(StatementWriter, ExpressionWriter, ArrayFlattening, MatrixLowering, TextureWriter, Printer):
     """Types, names and top-level declarations; the parts are mixed in."""
     # ---- types
     def type_name(self, t, precision=True) -> str:
@@ -38,6 +39,8 @@ class Writer(StatementWriter, ExpressionWriter, ArrayFlattening, TextureWriter, 
             if t.is_matrix:
                 if t.rows == t.cols:
                     name = f"mat{t.rows}"
+                elif self.lowers(t):
+                    return self.matrix_struct(t)      # rows of vectors (matrices.py)
                 else:
                     self.require("non_square_matrices", None, f"non-square matrix {t.cg()}")
                     name = f"mat{t.rows}x{t.cols}"
@@ -242,7 +245,7 @@ class Writer(StatementWriter, ExpressionWriter, ArrayFlattening, TextureWriter, 
             self.emit("")
         header = self.lines
 
-        sections = [header, struct_lines, interface_lines, global_lines, helper_lines, function_lines, main_lines]
+        sections = [header, self.matrix_struct_lines(), struct_lines, interface_lines, global_lines, helper_lines, function_lines, main_lines]
         all_lines: list[tuple[str, Span | None]] = []
         for sec in sections:
             if not sec:
@@ -347,6 +350,8 @@ class Writer(StatementWriter, ExpressionWriter, ArrayFlattening, TextureWriter, 
         self.emit("")
 
     def zero_value(self, t) -> str:
+        if self.lowers(t):
+            return self.matrix_zero(t)
         if isinstance(t, Numeric):
             if t.is_bool:
                 return "false" if t.is_scalar else f"{self.type_name(t, False)}(false)"

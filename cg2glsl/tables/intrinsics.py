@@ -147,7 +147,7 @@ def _rows():
     add("determinant", "Mq", "F", {"determinant": "determinant({0})", "*": "cg_determinant({0})"}, helper="determinant")
     add("transpose", "M", "Mt", {"transpose": "transpose({0})", "*": "cg_transpose({0})"}, helper="transpose")
     # inverse(M^T) == inverse(M)^T, so GLSL's inverse of the column-stored Cg rows is the Cg inverse
-    add("inverse", "Mq", "Mq", {"inverse": "inverse({0})", "*": None})
+    add("inverse", "Mq", "Mq", {"inverse": "inverse({0})", "*": "cg_inverse({0})"}, helper="inverse")
     return R
 
 

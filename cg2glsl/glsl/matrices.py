@@ -138,7 +138,7 @@ class MatrixLowering:
         ref = self._uniform_ref(e)
         if ref is not None and self.lowers(e.ty):
             k = ref[1]
-            if not _pure(k):
+            if has_side_effects(k):
                 self.unsupported(e.index.span, f"a computed index with side effects into the uniform array "
                                  f"'{e.base.symbol.name}' of non-square matrices needs {self._needs()}")
             self.matrix_structs.add((e.ty.rows, e.ty.cols))
@@ -224,6 +224,17 @@ class MatrixLowering:
         if not any(self.lowers(x) for x in (a.ty, b.ty, e.ty)):
             return None
         ta, tb = a.ty.with_base("float"), b.ty.with_base("float")
+        if form in (("matrix", "vector"), ("vector", "matrix")):
+            m, v = (a, b) if form[0] == "matrix" else (b, a)
+            ref = self._uniform_ref(m)
+            if ref is not None and _pure(v) and (ref[1] is None or not has_side_effects(ref[1])):
+                # a uniform's rows straight from the array, as cgc writes it: dot products or a weighted sum
+                rows = [self._uniform_row(ref[0], m.ty, ref[1], i) for i in range(m.ty.rows)]
+                if form[0] == "matrix":
+                    vt = self.expr(v, PREC["="])
+                    return f"{_vec(m.ty.rows)}({', '.join(f'dot({r}, {vt})' for r in rows)})", PREC["primary"]
+                vt = self.expr(v, PREC["postfix"])
+                return " + ".join(f"{vt}.{XYZW[i]} * {r}" for i, r in enumerate(rows)), PREC["+"]
         A, B, Rt = self._type(ta), self._type(tb), self._type(e.ty)
         if form == ("matrix", "vector"):
             body = f"{_vec(ta.rows)}({', '.join(f'dot({r}, v)' for r in self._rows_of(ta, 'm'))})"
@@ -283,7 +294,7 @@ class MatrixLowering:
             return None
         if isinstance(s, Numeric) and s.is_scalar:
             v = self.expr(x, PREC["="])
-            if not _pure(x):
+            if has_side_effects(x):
                 self.unsupported(x.span, f"a scalar with side effects cast to a non-square matrix needs {self._needs()}")
             row = v if t.cols <= 1 else f"{_vec(t.cols)}({v})"
             self.matrix_structs.add((t.rows, t.cols))

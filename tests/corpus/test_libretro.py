@@ -43,12 +43,7 @@ pytestmark = [pytest.mark.corpus,
 
 # What cg2glsl cannot do yet on programs cgc compiles: each is counted and printed, never
 # silent; any other failure fails the test. (pattern of the first error, targets it hits)
-KNOWN_GAPS = {
-    "non-square matrices on GLSL 1.10 / ES 1.00 (needs a lowering to arrays of vectors)":
-        (r"non-square matrix \w+ needs GLSL (1\.20|ES 3\.00)", ("110", "100es")),
-    "bitwise operators on GLSL 1.10 / ES 1.00": (r"operator '.+' needs GLSL (1\.30|ES 3\.00)", ("110", "100es")),
-    "an array of arrays (needs flattening, as cgc does)": (r"an array of arrays needs GLSL", TARGETS),
-}
+KNOWN_GAPS: dict[str, tuple] = {}
 
 
 def _gap(message: str, target: str) -> str | None:

@@ -1,9 +1,14 @@
 """What GLSL 1.10 / ES 1.00 lack, lowered, computes what Cg computes: rendered on every target.
 
 Bitwise operators become arithmetic helpers (glsl/bitwise.py), arrays of arrays one flat array
-(glsl/flatten.py); the same program runs natively where the target has the feature, and every
-result is checked against a reference computed here (Python's integers, NumPy).
+(glsl/flatten.py), non-square matrices structs of rows and uniform vector arrays (glsl/matrices.py);
+the same program runs natively where the target has the feature, and every result is checked
+against a reference computed here (Python's integers, NumPy) and, for the snapshot inputs and the
+matrix built-ins, against cgc's own GLSL 1.10 rendered on the same inputs (compare).
 """
+import shutil
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -11,6 +16,7 @@ from cg2glsl.compiler import Source
 from cg2glsl.glsl.targets import TARGETS
 
 pytestmark = pytest.mark.render
+IN = Path(__file__).resolve().parents[1] / "in"
 
 A = [0, 1, 0x5a5a, -1, -12345, 2147483647, -2147483647 - 1, 0x0f0f0f0f]
 B = [0, 3, 0x0ff0, 7, 0x3039, -2, 0x55555555, -0x10101]
@@ -126,3 +132,78 @@ def test_arrays_of_arrays_flattened_index_as_cg(ctx, target):
         c = crd[i, 3 - i] + [0, 100]
         want.append(np.concatenate([c, q[i // 2, 1]]) + w[i // 2, i % 2 + 1])
     assert np.allclose(got[0], np.array(want), atol=1e-3), (got[0], want)
+
+
+MATRICES = """
+uniform float3x4 bones[2];
+uniform float4x3 tint;
+
+float3x4 twice(float3x4 m) { return m * 2.0; }
+
+float4 main(float4 k : TEXCOORD0) : COLOR
+{
+    int i = (int)k.x;                            // 0 or 1 across the image
+    int row = 3 - (int)(k.y * 4);
+    float4 v = float4(1.0, -2.0, 0.5, k.z);
+    if (row == 0) return float4(mul(bones[i], v), bones[i][2][i]);
+    if (row == 1) return float4(mul(v, tint), tint._m31);
+    float3x4 b = twice(bones[1 - i]) - bones[i];
+    if (row == 2) return float4(mul(transpose(tint), v) + mul(v.xyz, b).xyz, b[2][3]);
+    float4x3 t = float4x3(v.xyz, v.yzw, v.zwx, v.wxy);
+    t[i + 1] = t[3 - i] * 3.0;
+    t._m01_m32 = float2(7, 9);
+    return float4(t[i + 1], t[3][2]);
+}
+"""
+
+
+def _matrices_expected(bones, tint, z) -> np.ndarray:
+    out = np.zeros((4, 2, 4))
+    for i in range(2):
+        v = np.array([1.0, -2.0, 0.5, z])
+        out[0, i] = np.append(bones[i] @ v, bones[i][2][i])
+        out[1, i] = np.append(v @ tint, tint[3, 1])
+        b = 2 * bones[1 - i] - bones[i]
+        out[2, i] = np.append(tint.T @ v + (v[:3] @ b)[:3], b[2, 3])
+        t = np.array([v[[0, 1, 2]], v[[1, 2, 3]], v[[2, 3, 0]], v[[3, 0, 1]]])
+        t[i + 1] = t[3 - i] * 3
+        t[0, 1], t[3, 2] = 7, 9
+        out[3, i] = np.append(t[i + 1], t[3, 2])
+    return out
+
+
+@pytest.mark.parametrize("target", sorted(TARGETS))
+def test_non_square_matrices_compute_as_cg(ctx, target):
+    rng = np.random.default_rng(7)
+    bones = rng.uniform(-1, 1, (2, 3, 4))
+    tint = rng.uniform(-1, 1, (4, 3))
+    # the host uploads Cg's floats row by row on every target (mat3x4 columns on 1.20+, vec4 rows on 1.x)
+    got, glsl = _render(ctx, MATRICES, target, (2, 4), uniforms={"bones": bones.reshape(-1), "tint": tint.reshape(-1)},
+                        varyings={"TEXCOORD0": lambda u, v: (u * 2, v, 0.75)})
+    if target in ("110", "100es"):
+        assert "uniform vec4 bones[6];" in glsl and "uniform vec3 tint[4];" in glsl and "struct cg_float4x3" in glsl
+    want = _matrices_expected(bones, tint, 0.75)
+    assert np.allclose(got, want, atol=1e-5), (got, want)
+
+
+@pytest.mark.skipif(shutil.which("cgc") is None, reason="cgc (nvidia-cg-toolkit) is not installed")
+@pytest.mark.parametrize("name", ["matrices_1x", "arrays_of_arrays", "bitwise"])
+@pytest.mark.parametrize("target", ["110", "120"])
+def test_lowered_snapshot_inputs_agree_with_cgc(name, target):
+    # cgc's own GLSL 1.10 against ours on the target that lowers them (compare: same inputs, rendered)
+    from cg2glsl.compare.diff import compare_source
+    from cg2glsl.preprocess import read_text
+    cg = IN / f"{name}.cg"
+    c = compare_source(read_text(cg.read_bytes()), str(cg), "main", target=target)
+    assert c.agrees, f"{c.status}: {c.reason}"
+
+
+@pytest.mark.skipif(shutil.which("cgc") is None, reason="cgc (nvidia-cg-toolkit) is not installed")
+@pytest.mark.parametrize("target", ["110", "120"])
+def test_matrix_builtins_agree_with_cgc_on_1x(target):
+    # every overload of mul, transpose (non-square ones too), inverse and determinant, cgc against ours
+    from cg2glsl.compare import stdlib
+    probes = [p for p in stdlib.probes() if p.name in ("mul", "transpose", "inverse", "determinant")]
+    assert len(probes) == 4
+    bad = [(p.name, r.reason) for p in probes for r in [stdlib.run_probe(p, target=target)] if r.status != "agree"]
+    assert not bad, bad

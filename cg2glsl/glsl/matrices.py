@@ -19,7 +19,7 @@ from __future__ import annotations
 from ..sema.check import VarSym
 from ..sema.types import Array, Numeric
 from ..syntax import ast
-from .expressions import _pure, has_side_effects
+from .expressions import has_side_effects, pure
 from .printer import PREC
 
 XYZW = "xyzw"
@@ -227,7 +227,7 @@ class MatrixLowering:
         if form in (("matrix", "vector"), ("vector", "matrix")):
             m, v = (a, b) if form[0] == "matrix" else (b, a)
             ref = self._uniform_ref(m)
-            if ref is not None and _pure(v) and (ref[1] is None or not has_side_effects(ref[1])):
+            if ref is not None and pure(v) and (ref[1] is None or not has_side_effects(ref[1])):
                 # a uniform's rows straight from the array, as cgc writes it: dot products or a weighted sum
                 rows = [self._uniform_row(ref[0], m.ty, ref[1], i) for i in range(m.ty.rows)]
                 if form[0] == "matrix":
@@ -338,7 +338,7 @@ class MatrixLowering:
                 if take == n:
                     texts.append(self.expr(a, PREC["="]))
                     continue
-                if not _pure(a):
+                if not pure(a):
                     self.unsupported(a.span, "an argument with side effects that spans two rows of a non-square "
                                      f"matrix constructor needs {self._needs()}")
                 texts.append(f"{self.expr(a, PREC['postfix'])}.{XYZW[start:start + take]}")

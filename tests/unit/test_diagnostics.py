@@ -133,16 +133,19 @@ def test_malformed_if_message():
     assert "SyntaxError" not in text and "evaluator" not in text
 
 
-def test_unsupported_operator_caret_on_operator():
-    r = translate("float4 main(uniform int i) : COLOR\n{\n  int b = (i + 1) << 2;\n  return b;\n}\n",
+def test_unsupported_operator_caret_on_its_operand():
+    # 1.10 lowers non-square matrices to structs of rows, which have no ++
+    r = translate("float4 main(uniform float2x3 m) : COLOR\n{\n  float2x3 a = m;\n  a++;\n  return a[0].xyxy;\n}\n",
                   target="110")
-    assert lines_of(r)[0].startswith("t.cg:3:19:"), lines_of(r)[0]
+    assert lines_of(r)[0].startswith("t.cg:4:3: error: '++' on a non-square matrix needs GLSL 1.20"), lines_of(r)[0]
 
 
 def test_non_square_matrix_error_has_position():
-    r = translate("uniform float2x3 m;\nfloat4 main(float3 v : TEXCOORD0) : COLOR { return mul(m, v).xyxy; }",
-                  target="110")
-    assert lines_of(r)[0].startswith("t.cg:1:"), lines_of(r)[0]
+    # a uniform array of them is rows of vectors on 1.10 (cgc's layout): it cannot be passed whole
+    r = translate("uniform float2x3 m[2];\nfloat2 f(float2x3 a[2]) { return a[1][0].xy; }\n"
+                  "float4 main(float3 v : TEXCOORD0) : COLOR { return f(m).xyxy; }", target="110")
+    assert lines_of(r)[0].startswith("t.cg:3:54: error: the uniform array 'm' of non-square matrices used whole"), \
+        lines_of(r)[0]
 
 
 def test_unclosed_brace_names_opening():

@@ -65,11 +65,12 @@ def test_every_feature_the_code_asks_for_is_a_row():
 
 FRAG = """
 uniform sampler2DARRAY layers;
+uniform sampler2D image;
 float4 main(float2 uv : TEXCOORD0, uniform int k) : COLOR
 {
     float4 a = tex2DARRAY(layers, float3(uv, 0));
     float4 b = tex2DARRAY(layers, float3(uv, 1));
-    int m = k << 1;
+    int m = tex2Dsize(image, 0).x + tex2Dsize(image, 1).y;
     return a + b + (k % 3) + m;
 }
 """
@@ -81,7 +82,7 @@ def test_every_missing_feature_once_at_its_first_construct():
     assert not r.ok and r.glsl is None
     assert [d.code for d in errs] == ["unsupported", "unsupported"], [d.message for d in errs]
     assert "sampler2DARRAY needs GLSL 1.30" in errs[0].message
-    assert "operator '<<' needs GLSL 1.30" in errs[1].message
+    assert "tex2Dsize() needs GLSL 1.30" in errs[1].message
 
 
 @pytest.mark.parametrize("target", sorted(TARGETS))

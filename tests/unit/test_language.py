@@ -83,10 +83,11 @@ ROWS = [
     ("i % j", "int", {"110": "cg_imod(i, j)", "330": "cg_imod(i, j)", "300es": "cg_imod(i, j)"}),
     ("(uint)i % 3u", "uint", {"330": "uint(i) % 3u", "300es": "uint(i) % 3u"}),     # defined: native
     ("k4 % j", "int4", same("cg_imod(k4, ivec4(j))")),       # the helper takes one type
-    ("~i", "int", {"110": Error("operator '~' needs GLSL 1.30 or later"), "330": "~i", "300es": "~i"}),
-    ("i << 2", "int", {"110": Error("operator '<<' needs GLSL 1.30 or later"), "330": "i << 2",
-                       "300es": "i << 2"}),
-    ("i & j", "int", {"110": Error("operator '&' needs GLSL 1.30 or later"), "330": "i & j", "300es": "i & j"}),
+    # GLSL 1.10 has no bitwise operators: two's complement as arithmetic (~), helpers (glsl/bitwise.py)
+    ("~i", "int", {"110": "-i - 1", "330": "~i", "300es": "~i"}),
+    ("~-i", "int", {"110": "-(-i) - 1", "330": "~-i", "300es": "~-i"}),
+    ("i << 2", "int", {"110": "cg_shl(i, 2)", "330": "i << 2", "300es": "i << 2"}),
+    ("i & j", "int", {"110": "cg_bitand(i, j)", "330": "i & j", "300es": "i & j"}),
     # ---- names
     ("brightness", "float", same(Error("undeclared identifier 'brightness'"))),
 ]

@@ -27,7 +27,9 @@ def test_rows_expand(target):
     assert "vec4 dots = vec4(dot(a, sum), dot(b, sum), dot(c, sum), dot(d, sum));" in r.glsl
 
 
-def test_impure_vector_still_needs_the_matrix():
+def test_impure_vector_goes_through_the_helper():
+    # w * 2.0 would be computed once per row: the matrix is built (rows) and cg_mul takes both once
     src = SRC.replace("mul(w, float4x3", "mul(w * 2.0, float4x3")
     r = compile(src, target="110")
-    assert not r.ok and any("non-square matrix float4x3" in d.message for d in r.diagnostics)
+    assert r.ok, [d.message for d in r.diagnostics]
+    assert "vec3 sum = cg_mul(w * 2.0, cg_float4x3(a, b, c, d));" in r.glsl

@@ -95,7 +95,8 @@ int cg_shr(int a, int n)
     // floor(a / 2^n): an arithmetic shift, ones shifted in below zero (GLSL 1.x has no '>>')
     for (int i = 0; i < 31; i++) {
         if (i >= n) break;
-        a = (a < 0 ? a - 1 : a) / 2;
+        int h = a / 2;
+        a = h * 2 > a ? h - 1 : h;     // a / 2 truncates: one less below zero
     }
     return a;
 }

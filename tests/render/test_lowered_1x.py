@@ -3,11 +3,11 @@
 Bitwise operators become arithmetic helpers (glsl/bitwise.py), arrays of arrays one flat array
 (glsl/flatten.py), non-square matrices structs of rows and uniform vector arrays (glsl/matrices.py);
 the same program runs natively where the target has the feature, and every result is checked
-against a reference computed here (Python's integers, NumPy) and, for the snapshot inputs and the
-matrix built-ins, against cgc's own GLSL 1.10 rendered on the same inputs (compare).
+against a reference computed here (Python's integers, NumPy), and the matrix built-ins against
+cgc's GLSL (compare.stdlib). The snapshot inputs (tests/in/matrices_1x, arrays_of_arrays, bitwise) are
+rendered against cgc on 110 and 120 by tests/compare/test_snapshot_inputs.py (their `compare` key).
 """
 import shutil
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -16,7 +16,6 @@ from cg2glsl.compiler import Source
 from cg2glsl.glsl.targets import TARGETS
 
 pytestmark = pytest.mark.render
-IN = Path(__file__).resolve().parents[1] / "in"
 
 A = [0, 1, 0x5a5a, -1, -12345, 2147483647, -2147483647 - 1, 0x0f0f0f0f]
 B = [0, 3, 0x0ff0, 7, 0x3039, -2, 0x55555555, -0x10101]
@@ -184,18 +183,6 @@ def test_non_square_matrices_compute_as_cg(ctx, target):
         assert "uniform vec4 bones[6];" in glsl and "uniform vec3 tint[4];" in glsl and "struct cg_float4x3" in glsl
     want = _matrices_expected(bones, tint, 0.75)
     assert np.allclose(got, want, atol=1e-5), (got, want)
-
-
-@pytest.mark.skipif(shutil.which("cgc") is None, reason="cgc (nvidia-cg-toolkit) is not installed")
-@pytest.mark.parametrize("name", ["matrices_1x", "arrays_of_arrays", "bitwise"])
-@pytest.mark.parametrize("target", ["110", "120"])
-def test_lowered_snapshot_inputs_agree_with_cgc(name, target):
-    # cgc's own GLSL 1.10 against ours on the target that lowers them (compare: same inputs, rendered)
-    from cg2glsl.compare.diff import compare_source
-    from cg2glsl.preprocess import read_text
-    cg = IN / f"{name}.cg"
-    c = compare_source(read_text(cg.read_bytes()), str(cg), "main", target=target)
-    assert c.agrees, f"{c.status}: {c.reason}"
 
 
 @pytest.mark.skipif(shutil.which("cgc") is None, reason="cgc (nvidia-cg-toolkit) is not installed")

@@ -93,10 +93,13 @@ ROWS = [
     ("mul(a, M)", "float4", same("M * a")),
     ("mul(M, M)", "float4x4", same("M * M")),
     ("mul(a, b)", "float", same("dot(a, b)")),
-    ("mul(A, u3)", "float2", {"110": Error("non-square matrix float2x3 needs GLSL 1.20"), "120": "u3 * A",
+    # 1.10: a non-square uniform is cgc's rows of vectors, multiplied by dot products or a weighted sum
+    ("mul(A, u3)", "float2", {"110": "vec2(dot(A[0], u3), dot(A[1], u3))", "120": "u3 * A",
                               "330": "u3 * A", "300es": "u3 * A"}),
-    ("mul(u2, A)", "float3", {"120": "A * u2", "330": "A * u2", "300es": "A * u2"}),
-    ("mul(A, B)", "float2x2", {"120": "B * A", "330": "B * A", "300es": "B * A"}),
+    ("mul(u2, A)", "float3", {"110": "u2.x * A[0] + u2.y * A[1]", "120": "A * u2", "330": "A * u2",
+                              "300es": "A * u2"}),
+    ("mul(A, B)", "float2x2", {"110": "cg_mul(cg_float2x3(A[0], A[1]), cg_float3x2(B[0], B[1], B[2]))",
+                               "120": "B * A", "330": "B * A", "300es": "B * A"}),
     ("M * M", "float4x4", same("matrixCompMult(M, M)")),        # Cg's * is component-wise
     ("M * 2", "float4x4", same("M * 2.0")),
     ("determinant(N)", "float", split("cg_determinant(N)", "determinant(N)")),

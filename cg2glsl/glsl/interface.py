@@ -187,6 +187,11 @@ class Interface:
                         raise Unsupported()
                     s.kind = "unbound"
                     continue
+                if s.semantic in S.VARYINGS and not free_slots.used(self, s):
+                    # cgc drops an input the program never reads; declaring one that no earlier stage
+                    # writes (an unused `color : COLOR`) would be a link error where locations are explicit
+                    s.kind = "unbound"
+                    continue
                 if s.semantic in S.FRAGMENT_IN_BUILTINS:
                     b = S.FRAGMENT_IN_BUILTINS[s.semantic]
                     s.kind, s.glsl, s.glsl_type = "builtin", b.glsl, b.glsl_type

@@ -21,7 +21,6 @@ import pytest
 
 from cg2glsl.compiler import Source
 from cg2glsl.render import harness, pipeline
-from cg2glsl.render.context import BindingError
 
 EXAMPLES = Path("/usr/share/doc/nvidia-cg-doc/examples/OpenGL")
 pytestmark = [pytest.mark.render,
@@ -329,19 +328,9 @@ def test_md2_bump_texture_space(ctx, target):
     close(out["cg_TexCoord2"], vec4(np.array(want_v)), "surfaceViewVector : TEXCOORD2")
     maps = {"decalGlossMap": harness.Texture(rng.random((8, 8, 4)).astype("f4")),
             "normalMap": harness.Texture(np.tile([0.5, 0.5, 1.0, 1.0], (8, 8, 1)).astype("f4"))}
-    if target == "150":
-        drawn(ctx, st, mesh, U, maps)
-        return
-    # md2bump_fragment takes `color : COLOR` and never uses it; the geometry program emits no COLOR. cgc
-    # drops the unused input; cg2glsl declares it, and a statically used input with no matching output is a
-    # link error (GL 4.5 7.4.1), which Mesa reports where the input has an explicit location.
-    try:
-        drawn(ctx, st, mesh, U, maps)
-    except BindingError as e:
-        assert "has no matching output" in str(e), e
-        pytest.xfail("known gap: an unused varying parameter of a fragment entry is still declared as an input "
-                     "(cg_FrontColor), so VS+GS+FS at 450 does not link where the geometry program emits no COLOR")
-    pytest.fail("md2bump's whole pipeline links at 450 now: make this an ordinary drawn() check")
+    # md2bump_fragment takes `color : COLOR` and never reads it, and the geometry program emits no COLOR:
+    # the unread input is left out (as cgc does), or VS+GS+FS would not link where locations are explicit
+    drawn(ctx, st, mesh, U, maps)
 
 
 # ---------------------------------------------------------------- tessellation

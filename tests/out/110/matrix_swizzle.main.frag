@@ -5,8 +5,6 @@
 uniform mat4 M;
 uniform mat3 N;
 
-varying vec4 cg_TexCoord0;  // TEXCOORD0
-
 // Matrix swizzles: zero-based ._mRC and one-based ._RC forms.
 vec4 main_(vec4 v)
 {
@@ -19,6 +17,6 @@ vec4 main_(vec4 v)
 
 void main()
 {
-    vec4 cg_result = main_(cg_TexCoord0);
+    vec4 cg_result = main_(vec4(0.0));
     gl_FragColor = cg_result;
 }

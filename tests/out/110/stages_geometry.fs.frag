@@ -5,7 +5,6 @@
 // A vertex, a geometry and a fragment program in one file, as NVIDIA's gs_* examples hold them.
 
 varying vec4 cg_TexCoord1;  // TEXCOORD1
-varying vec4 cg_TexCoord0;  // TEXCOORD0
 varying vec4 cg_TexCoord2;  // TEXCOORD2
 
 // the centre of the primitive: AttribArray<T> parameters take the entry's primitive size
@@ -18,6 +17,6 @@ vec4 fs(vec3 normal, vec2 uv, float edge)
 
 void main()
 {
-    vec4 cg_result = fs(cg_TexCoord1.xyz, cg_TexCoord0.xy, cg_TexCoord2.x);
+    vec4 cg_result = fs(cg_TexCoord1.xyz, vec2(0.0), cg_TexCoord2.x);
     gl_FragColor = cg_result;
 }

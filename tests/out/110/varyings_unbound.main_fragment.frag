@@ -27,7 +27,6 @@ uniform sampler2D decal;
 
 varying vec4 cg_TexCoord0;  // TEXCOORD0
 varying vec4 cg_TexCoord1;  // TEXCOORD1
-varying vec4 cg_FrontColor;  // COLOR
 varying vec4 cg_TexCoord2;  // TEXCOORD2
 
 vec4 main_fragment(out_vertex VOUT)
@@ -42,7 +41,6 @@ void main()
     out_vertex VOUT;
     VOUT.texCoord = cg_TexCoord0.xy;
     VOUT.t1 = cg_TexCoord1.xy;
-    VOUT.Color = cg_FrontColor;
     VOUT.scale = cg_TexCoord2.x;
     vec4 cg_result = main_fragment(VOUT);
     gl_FragColor = cg_result;

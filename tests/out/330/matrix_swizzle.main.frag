@@ -5,7 +5,6 @@
 uniform mat4 M;
 uniform mat3 N;
 
-in vec4 cg_TexCoord0;  // TEXCOORD0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
 // Matrix swizzles: zero-based ._mRC and one-based ._RC forms.
@@ -20,6 +19,6 @@ vec4 main_(vec4 v)
 
 void main()
 {
-    vec4 cg_result = main_(cg_TexCoord0);
+    vec4 cg_result = main_(vec4(0.0));
     cg_FragColor = cg_result;
 }

@@ -27,7 +27,6 @@ uniform sampler2D decal;
 
 in vec4 cg_TexCoord0;  // TEXCOORD0
 in vec4 cg_TexCoord1;  // TEXCOORD1
-in vec4 cg_FrontColor;  // COLOR
 in vec4 cg_TexCoord2;  // TEXCOORD2
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
@@ -43,7 +42,6 @@ void main()
     out_vertex VOUT;
     VOUT.texCoord = cg_TexCoord0.xy;
     VOUT.t1 = cg_TexCoord1.xy;
-    VOUT.Color = cg_FrontColor;
     VOUT.scale = cg_TexCoord2.x;
     vec4 cg_result = main_fragment(VOUT);
     cg_FragColor = cg_result;

@@ -6,7 +6,6 @@
 // A vertex, a geometry and a fragment program in one file, as NVIDIA's gs_* examples hold them.
 
 layout(location = 1) in vec4 cg_TexCoord1;  // TEXCOORD1
-layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
 layout(location = 2) in vec4 cg_TexCoord2;  // TEXCOORD2
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
@@ -20,6 +19,6 @@ vec4 fs(vec3 normal, vec2 uv, float edge)
 
 void main()
 {
-    vec4 cg_result = fs(cg_TexCoord1.xyz, cg_TexCoord0.xy, cg_TexCoord2.x);
+    vec4 cg_result = fs(cg_TexCoord1.xyz, vec2(0.0), cg_TexCoord2.x);
     cg_FragColor = cg_result;
 }

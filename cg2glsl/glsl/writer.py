@@ -79,7 +79,7 @@ class Writer(StatementWriter, ExpressionWriter, ArrayFlattening, MatrixLowering,
                 "CUBEARRAY": "samplerCubeArray", "BUF": "samplerBuffer"}[kind]
         if shadow:
             name += "Shadow"
-        if self.target.precision and name not in ("sampler2D", "samplerCube"):
+        if self.target.precision:
             self.precision_samplers.add(name)
         return name
 
@@ -219,17 +219,17 @@ class Writer(StatementWriter, ExpressionWriter, ArrayFlattening, MatrixLowering,
         if self.target.precision and self.target.version == 100 and prog.stage == "fragment":
             # highp is optional in ES 2.0 fragment shaders
             self.emit("#ifdef GL_FRAGMENT_PRECISION_HIGH")
-            self.emit("precision highp float;")
-            self.emit("precision highp int;")
+            for q in ("float", "int", *sorted(self.precision_samplers)):
+                self.emit(f"precision highp {q};")
             self.emit("#else")
-            self.emit("precision mediump float;")
-            self.emit("precision mediump int;")
+            for q in ("float", "int", *sorted(self.precision_samplers)):
+                self.emit(f"precision mediump {q};")
             self.emit("#endif")
         elif self.target.precision:
-            self.emit("precision highp float;")
-            self.emit("precision highp int;")
-            for s in sorted(self.precision_samplers):
-                self.emit(f"precision highp {s};")
+            # samplers too: ES defaults them to lowp, and a lookup returns its sampler's precision, so
+            # a float texture (a float framebuffer pass) would be read at 8-10 bits where Cg reads floats
+            for q in ("float", "int", *sorted(self.precision_samplers)):
+                self.emit(f"precision highp {q};")
         self.emit("")
         self.emit(f"// Translated from Cg by cg2glsl: {prog.stage} program '{prog.entry.name}'")
         self.emit("")

@@ -46,11 +46,12 @@ def test_stdlib_suite_catches_glsl_clamp_for_unordered_bounds():
 # Other targets: the same probes through a vertex shader of the fragment program's own version
 # (compare/gl.py). A sample, to keep `make test` short: `python -m cg2glsl.compare.stdlib --target T`
 # runs them all (450: all agree; 110/120: only the constructs they refuse, and 2D shadow lookups,
-# differ; ES: texture reads through the default lowp sampler2D lose precision, docs/stdlib.md).
+# differ; 300es: only what ES lacks; 100es: Mesa runs its fragment floats at mediump; docs/stdlib.md).
+# 300es proves the highp sampler precision: through ES's default lowp sampler2D the reads lost bits.
 SAMPLE = ("abs", "fmod", "int / %", "clamp", "smoothstep", "lerp", "pow", "atan2", "dot", "saturate")
 
 
-@pytest.mark.parametrize("target", ["110", "120", "450"])
+@pytest.mark.parametrize("target", ["110", "120", "450", "300es"])
 def test_stdlib_sample_agrees_on_other_targets(target):
     from cg2glsl.compare import stdlib
     res = [stdlib.run_probe(p, target=target) for p in stdlib.probes() if p.name in SAMPLE]

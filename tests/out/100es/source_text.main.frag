@@ -2,9 +2,11 @@
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
 precision highp int;
+precision highp sampler2D;
 #else
 precision mediump float;
 precision mediump int;
+precision mediump sampler2D;
 #endif
 
 // Translated from Cg by cg2glsl: fragment program 'main'

@@ -1,6 +1,7 @@
 #version 300 es
 precision highp float;
 precision highp int;
+precision highp sampler2D;
 
 // Translated from Cg by cg2glsl: fragment program 'main_fragment'
 

@@ -1,7 +1,9 @@
 #version 300 es
 precision highp float;
 precision highp int;
+precision highp sampler2D;
 precision highp sampler3D;
+precision highp samplerCube;
 
 // Translated from Cg by cg2glsl: fragment program 'main'
 

@@ -1,6 +1,8 @@
 #version 300 es
 precision highp float;
 precision highp int;
+precision highp sampler2D;
+precision highp samplerCube;
 
 // Translated from Cg by cg2glsl: fragment program 'main'
 

@@ -68,6 +68,7 @@ class Probe:
     atol: float = 1e-6
     extra_decl: str = ""
     note: str = ""
+    part: str = ""                 # which overloads, where a probe runs as several programs
 
 
 def _gen_n(fn, nargs, types=FLOATS, result_scalar=False, letters="abc", bool_result=False):
@@ -302,10 +303,13 @@ def source(p: Probe, sampler_decl: str = "") -> str:
     return "\n".join(lines)
 
 
+LACKS = "target lacks it"             # refused with a diagnostic that says the target lacks the construct
+
+
 @dataclass
 class ProbeResult:
     probe: Probe
-    status: str                          # agree | disagree | cannot compare
+    status: str                          # agree | disagree | cannot compare | LACKS
     reason: str = ""
     bad: list = field(default_factory=list)    # (variant label, case column, lane, inputs, cgc, ours)
     seconds: float = 0.0
@@ -328,8 +332,12 @@ def run_probe(p: Probe, ctx=None, *, sampler: tuple | None = None, mutate=None, 
     ours = Source(text, "<stdlib>").translate("main", stage="fragment", target=target)
     if not ours.ok:
         from ..diagnostics import render
-        msg = render(ours.errors[0], ours.line_map, default_file="<stdlib>").splitlines()[0]
-        return ProbeResult(p, "disagree", "cg2glsl rejects it: " + msg, seconds=time.time() - t0)
+        msgs = [render(d, ours.line_map, default_file="<stdlib>").splitlines()[0] for d in ours.errors]
+        # an expected refusal: every error says the target lacks the construct (the writer's
+        # "unsupported" diagnostics end in "(target T)"); any other error is a real disagreement
+        lacks = all(d.code == "unsupported" and d.message.endswith(f"(target {target})") for d in ours.errors)
+        return ProbeResult(p, LACKS if lacks else "disagree", "cg2glsl refuses it: " + "; ".join(msgs),
+                           seconds=time.time() - t0)
     glsl = mutate(ours.glsl) if mutate else ours.glsl
     h = len(p.variants)
     data = _inputs(p.domains, h)
@@ -437,17 +445,45 @@ def _context():
     return _ctx
 
 
+def _by_precision(p: Probe) -> list[Probe]:
+    """ES 1.00: a probe's float/int overloads and its half/fixed (mediump/lowp) ones as two programs.
+    Mesa 22.3's llvmpipe computes a highp branch at fp16 when another branch of the same if/else
+    chain calls the same helper (sign/abs inside it) from mediump code, although the program
+    defines GL_FRAGMENT_PRECISION_HIGH and declares the helper highp (docs/stdlib.md has the
+    8-line reproducer): apart, each overload is still compared at its own tolerance."""
+    low = [v for v in p.variants if "half" in v[0] or "fixed" in v[0]]
+    high = [v for v in p.variants if v not in low]
+    if not low or not high:
+        return [p]
+    return [Probe(p.name, high, p.domains, p.rtol, p.atol, p.extra_decl, p.note, "float/int"),
+            Probe(p.name, low, p.domains, p.rtol, p.atol, p.extra_decl, p.note, "half/fixed")]
+
+
 def run_all(names=None, target: str = "330"):
     results = []
     for p in probes():
         if names and p.name not in names:
             continue
-        results.append(run_probe(p, target=target))
+        for q in (_by_precision(p) if target == "100es" else [p]):
+            results.append(run_probe(q, target=target))
     for p, (k, (stype, _v)) in zip(texture_probes(), TEX_KINDS.items()):
         if names and p.name not in names and "tex" not in names:
             continue
         results.append(run_probe(p, sampler=(stype, k), target=target))
     return results
+
+
+def summary(res, target: str) -> tuple[str, list]:
+    """(the verdict line, the real disagreements): refusals where the target lacks the construct
+    are counted and listed apart; anything else that does not agree is a disagreement."""
+    lacks = sorted({r.probe.name for r in res if r.status == LACKS})
+    bad = [r for r in res if r.status not in ("agree", LACKS)]
+    n_var = sum(len(r.probe.variants) for r in res)
+    n_lacks = sum(r.status == LACKS for r in res)
+    listed = f" ({', '.join(lacks)})" if lacks else ""
+    return (f"target {target}: {len(res)} programs, {n_var} overload variants, "
+            f"{len(res) - n_lacks - len(bad)} agree, {n_lacks} refused as the target lacks them{listed}, "
+            f"{len(bad)} disagree"), bad
 
 
 def main(argv=None):
@@ -460,14 +496,13 @@ def main(argv=None):
     names = set(args)
     t = time.time()
     res = run_all(names or None, target)
-    n_var = 0
     for r in res:
-        n_var += len(r.probe.variants)
-        print(f"{r.probe.name:14s} {r.status:15s} {r.reason} ({r.seconds:.2f} s)")
+        name = r.probe.name + (f" [{r.probe.part}]" if r.probe.part else "")
+        print(f"{name:14s} {r.status:15s} {r.reason} ({r.seconds:.2f} s)")
         for b in r.bad[:6]:
             print(f"      {b[0]} case {b[1]}.{b[2]} inputs {b[3]}: cgc {b[4]!r} cg2glsl {b[5]!r}")
-    bad = [r for r in res if r.status != "agree"]
-    print(f"{len(res)} programs, {n_var} overload variants, {len(res) - len(bad)} agree, {time.time() - t:.1f} s")
+    line, bad = summary(res, target)
+    print(f"{line}, {time.time() - t:.1f} s")
     return 1 if bad else 0
 
 

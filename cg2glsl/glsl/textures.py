@@ -61,21 +61,28 @@ class TextureWriter:
         if base is None:
             self.unsupported(e.span, f"{e.name}() has no GLSL {tg.name} equivalent")
         if form == "plain":
-            return f"{base}({s}, {coord})", PREC["primary"]
-        if form == "grad":
+            text = f"{base}({s}, {coord})"
+        elif form == "grad":
             self.require_extension("texture_grad", e)
             dx, dy = (self.expr(x, PREC["="]) for x in e.args[2:4])
-            return f"{base}Grad{tg.grad_suffix}({s}, {coord}, {dx}, {dy})", PREC["primary"]
-        if form == "proj":
-            return f"{base}Proj({s}, {coord})", PREC["primary"]
-        if form in ("lod", "bias"):
+            text = f"{base}Grad{tg.grad_suffix}({s}, {coord}, {dx}, {dy})"
+        elif form == "proj":
+            text = f"{base}Proj({s}, {coord})"
+        elif form in ("lod", "bias"):
             suffix = ""
             if form == "lod" and stage_frag:
                 self.require_extension("texture_lod_fragment", e)
                 suffix = tg.frag_lod_suffix
             coords, last = self.split_coord(c, dims)
-            return f"{base}{'Lod' + suffix if form == 'lod' else ''}({s}, {coords}, {last})", PREC["primary"]
-        raise AssertionError(form)
+            text = f"{base}{'Lod' + suffix if form == 'lod' else ''}({s}, {coords}, {last})"
+        else:
+            raise AssertionError(form)
+        if shadow:
+            # shadow2D's vec4 follows DEPTH_TEXTURE_MODE ((r, 0, 0, 1) in a core context, (r, r, r, 1)
+            # by default in a compatibility one); Cg's result is the comparison in all four lanes, as
+            # cgc's GLSL 3.30 writes it and texture() on 1.30+ gives: take r and replicate it
+            text = f"vec4({text}.x)"
+        return text, PREC["primary"]
 
     def split_coord(self, c, dims) -> tuple[str, str]:
         """(the first `dims` components, the w component) of a float4 texture coordinate.

@@ -7,14 +7,38 @@ import pytest
 pytestmark = pytest.mark.skipif(shutil.which("cgc") is None, reason="cgc (nvidia-cg-toolkit) is not installed")
 
 
-def test_whole_stdlib_agrees_with_cgc_quickly():
+# The constructs each target lacks (cg2glsl refuses them with a diagnostic that says so; docs/stdlib.md):
+# a refusal anywhere else, or of anything else, is a disagreement.
+LACKS = {
+    "110": {"tex (1D)", "tex (2D)", "tex (3D)", "tex (CUBE)"},          # texNDsize: textureSize is 1.30
+    "120": {"tex (1D)", "tex (2D)", "tex (3D)", "tex (CUBE)"},
+    "330": set(),
+    "450": set(),
+    "300es": {"tex (1D)", "tex (RECT)"},                               # ES has no 1D or RECT samplers
+    "100es": {"tex (1D)", "tex (2D)", "tex (3D)", "tex (CUBE)", "tex (RECT)", "tex (2DSHADOW)"},
+}
+
+
+@pytest.mark.parametrize("target", sorted(LACKS))
+def test_whole_stdlib_agrees_with_cgc(target):
+    # every probe on every target (about 2 s a target; 100es runs half/fixed overloads apart)
     from cg2glsl.compare import stdlib
-    t = time.time()
-    res = stdlib.run_all()
-    elapsed = time.time() - t
-    bad = [(r.probe.name, r.reason, r.bad[:3]) for r in res if r.status != "agree"]
-    assert not bad, bad
-    assert elapsed < 60, elapsed
+    res = stdlib.run_all(target=target)
+    line, bad = stdlib.summary(res, target)
+    print(line)
+    assert not bad, [(r.probe.name, r.probe.part, r.reason, r.bad[:3]) for r in bad]
+    assert {r.probe.name for r in res if r.status == stdlib.LACKS} == LACKS[target], line
+    assert len(res) >= 71
+
+
+def test_summary_counts_refusals_apart_from_disagreements():
+    from cg2glsl.compare import stdlib
+    p = stdlib.probes()[0]
+    res = [stdlib.ProbeResult(p, "agree"), stdlib.ProbeResult(p, stdlib.LACKS, "needs GLSL 1.30 or later"),
+           stdlib.ProbeResult(p, "disagree", "3 values differ")]
+    line, bad = stdlib.summary(res, "110")
+    assert "1 agree, 1 refused as the target lacks them (abs), 1 disagree" in line, line
+    assert bad == [res[2]]
 
 
 def test_stdlib_suite_catches_fmod_as_mod():
@@ -41,23 +65,6 @@ def test_stdlib_suite_catches_glsl_clamp_for_unordered_bounds():
     r = stdlib.run_probe(p, mutate=lambda g: re.sub(r"max\(([^,()]+), min\(([^,()]+), ([^()]+?)\)\)",
                                                      r"clamp(\3, \1, \2)", g))
     assert r.status == "disagree"
-
-
-# Other targets: the same probes through a vertex shader of the fragment program's own version
-# (compare/gl.py). A sample, to keep `make test` short: `python -m cg2glsl.compare.stdlib --target T`
-# runs them all (450: all agree; 110/120: only the constructs they refuse, and 2D shadow lookups,
-# differ; 300es: only what ES lacks; 100es: Mesa runs its fragment floats at mediump; docs/stdlib.md).
-# 300es proves the highp sampler precision: through ES's default lowp sampler2D the reads lost bits.
-SAMPLE = ("abs", "fmod", "int / %", "clamp", "smoothstep", "lerp", "pow", "atan2", "dot", "saturate")
-
-
-@pytest.mark.parametrize("target", ["110", "120", "450", "300es"])
-def test_stdlib_sample_agrees_on_other_targets(target):
-    from cg2glsl.compare import stdlib
-    res = [stdlib.run_probe(p, target=target) for p in stdlib.probes() if p.name in SAMPLE]
-    assert len(res) >= len(SAMPLE)
-    bad = [(r.probe.name, r.reason, r.bad[:3]) for r in res if r.status != "agree"]
-    assert not bad, bad
 
 
 def test_vertex_shader_matches_the_fragment_version():

@@ -115,7 +115,8 @@ ROWS = [
                                    "330": "textureLod(s1, a.x, a.w)",
                                    "300es": "cg_tex1Dlod(s1, a)"}),
     ("tex2D(s2, u2)", "float4", split("texture2D(s2, u2)", "texture(s2, u2)")),
-    ("tex2D(s2, u3)", "float4", split("shadow2D(s2, u3)", "vec4(texture(s2, u3))")),   # shadow compare
+    # shadow compare: the result in all four lanes on every target (shadow2D's vec4 follows DEPTH_TEXTURE_MODE)
+    ("tex2D(s2, u3)", "float4", split("vec4(shadow2D(s2, u3).x)", "vec4(texture(s2, u3))")),
     ("tex2D(s2, u2, v2, u2)", "float4", split("texture2DGradARB(s2, u2, v2, u2)", "textureGrad(s2, u2, v2, u2)")),
     ("tex2Dproj(s2, u3)", "float4", split("texture2DProj(s2, u3)", "textureProj(s2, u3)")),
     ("tex2Dproj(s2, a)", "float4", split("texture2DProj(s2, a)", "textureProj(s2, a)")),

@@ -11,7 +11,7 @@ varying vec4 cg_TexCoord1;  // TEXCOORD1
 // Shadow lookups: one coordinate more than the texture has, and the projective form.
 vec4 main_(vec4 shadowCoord, vec4 projCoord)
 {
-    vec4 lit1 = shadow2D(shadowMap, shadowCoord.xyz);  // compare with z
+    vec4 lit1 = vec4(shadow2D(shadowMap, shadowCoord.xyz).x);  // compare with z
     vec4 lit2 = texture2DProj(projected, projCoord);  // projective lookup
     return lit1 * lit2;
 }

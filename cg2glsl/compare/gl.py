@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..render.gldriver import output_widths
 from . import inputs
 from .iface import Interface
 
@@ -304,15 +305,6 @@ def _cleanup(res: list, made: list, prog) -> None:
     prog.release()
 
 
-def _out_width(glsl: str, name: str) -> int:
-    if name == "gl_Position":
-        return 4
-    if name == "gl_PointSize":
-        return 1
-    m = re.search(rf"\bout\s+(?:\w+\s+)*?(float|vec[234]|int|ivec[234])\s+{re.escape(name)}\s*;", glsl)
-    return {"float": 1, "vec2": 2, "vec3": 3, "vec4": 4, "int": 1, "ivec2": 2, "ivec3": 3, "ivec4": 4}[m.group(1)] if m else 4
-
-
 def capture_vertex(ctx, it: Interface, *, n: int = 96, values=None, textures=None, attribute_fn=None) -> dict:
     """{output glsl name: (n, k) float32} via transform feedback."""
     attribute_fn = attribute_fn or inputs.attribute_value
@@ -344,7 +336,7 @@ def capture_vertex(ctx, it: Interface, *, n: int = 96, values=None, textures=Non
         units, made = bind_uniforms(prog, it, values, textures)
         vao = ctx.vertex_array(prog, content) if content else ctx.vertex_array(prog, [])
         res.append(vao)
-        widths = [_out_width(it.glsl, g) for g in names]
+        widths = output_widths(it.glsl, names)    # cgc's GLSL has no reflection
         stride = sum(widths)
         out = ctx.buffer(reserve=n * stride * 4); res.append(out)
         t = ctx.texture((1, 1), 4); res.append(t)

@@ -386,3 +386,24 @@ def release_all(resources: list):
             pass
     resources.clear()
 
+
+
+# ----------------------------------------------------------------------------- captured output widths
+
+GLSL_WIDTH = {"float": 1, "vec2": 2, "vec3": 3, "vec4": 4, "int": 1, "ivec2": 2, "ivec3": 3, "ivec4": 4,
+              "uint": 1, "uvec2": 2, "uvec3": 3, "uvec4": 4, "bool": 1}
+_FIXED_WIDTH = {"gl_Position": 4, "gl_PointSize": 1}
+
+
+def output_widths(glsl_src: str, names: Sequence[str], reflection: Mapping | None = None) -> list[int]:
+    """Components of each captured output: cg2glsl's --reflect "glsl_type" where the program has one;
+    the declaration only for GLSL that comes without it (cgc's, hand-written, older cg2glsl)."""
+    declared = {o.get("glsl"): o.get("glsl_type") for o in (reflection or {}).get("outputs", [])}
+    return [_FIXED_WIDTH.get(g) or (1 if g.startswith("gl_ClipDistance") else 0)
+            or GLSL_WIDTH.get(declared.get(g) or "", 0) or _declared_width(glsl_src, g) for g in names]
+
+
+def _declared_width(glsl_src: str, name: str) -> int:
+    m = re.search(rf"\b(?:out|varying)\s+(?:\w+\s+)*?(float|[iu]?vec[234]|int|uint)\s+{re.escape(name)}\s*;",
+                  glsl_src)
+    return GLSL_WIDTH[m.group(1)] if m else 4

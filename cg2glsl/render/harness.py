@@ -46,7 +46,6 @@ Conventions (the contract with the NumPy reference renderer):
 
 from __future__ import annotations
 
-import re
 from typing import Any, Mapping, Sequence
 
 import numpy as np
@@ -54,8 +53,8 @@ import numpy as np
 from .context import (BindingError, RenderError, RenderUnavailable, ShaderError, create_context,
                       get_context, supported_targets)
 from .gldriver import (bind_uniforms, build_vao, cached_program, canon_semantic, check_varyings,
-                       color_location, is_builtin, lookup_semantic, pad_components, primitive_mode,
-                       read_back, release_all)
+                       color_location, is_builtin, lookup_semantic, output_widths, pad_components,
+                       primitive_mode, read_back, release_all)
 from .model import (BLEND_MODES, Mesh, Program, RenderResult, RenderState, Texture,
                     blend_factors)
 
@@ -285,21 +284,6 @@ def render_fullscreen(ctx, fragment: Program, *, size=(64, 64),
 
 # ----------------------------------------------------------------------------- capture
 
-_GLSL_WIDTH = {"float": 1, "vec2": 2, "vec3": 3, "vec4": 4, "int": 1, "ivec2": 2, "ivec3": 3,
-               "ivec4": 4, "uint": 1, "uvec2": 2, "uvec3": 3, "uvec4": 4}
-
-
-def _varying_width(glsl_src: str, name: str) -> int:
-    """For reflections without "glsl_type" (hand-written ones, older cg2glsl): the declaration."""
-    if name == "gl_Position":
-        return 4
-    if name in ("gl_PointSize",) or name.startswith("gl_ClipDistance"):
-        return 1
-    m = re.search(rf"\b(?:out|varying)\s+(?:\w+\s+)*?(float|[iu]?vec[234]|int|uint)\s+{re.escape(name)}\s*;",
-                  glsl_src)
-    return _GLSL_WIDTH[m.group(1)] if m else 4
-
-
 _ES_DUMMY_FS = ("#version 300 es\nprecision highp float;\nlayout(location = 0) out vec4 cg_h_out;\n"
                 "void main() { cg_h_out = vec4(0.0); }\n")
 
@@ -323,8 +307,7 @@ def capture_vertex(ctx, vertex: Program, mesh: Mesh, uniforms: Mapping[str, Any]
         names.append(g)
     if not names:
         raise BindingError("vertex program has no outputs to capture")
-    declared = {o.get("glsl"): o.get("glsl_type") for o in vertex.reflection.get("outputs", [])}
-    widths = [_GLSL_WIDTH.get(declared.get(g) or "", 0) or _varying_width(vertex.glsl, g) for g in names]
+    widths = output_widths(vertex.glsl, names, vertex.reflection)
     fs = _ES_DUMMY_FS if vertex.target == "300es" else None
     prog = cached_program(ctx, vertex.glsl, fs, names)
     resources: list = []

@@ -16,32 +16,21 @@ vertices as they like: compare tessellated output as a set).
 """
 from __future__ import annotations
 
-import re
 from typing import Any, Mapping
 
 import numpy as np
 
 from .context import BindingError
-from .gldriver import bind_uniforms, build_vao, is_builtin, primitive_mode, read_back, release_all
+from .gldriver import (bind_uniforms, build_vao, is_builtin, output_widths, primitive_mode, read_back,
+                       release_all)
 from .model import Mesh, Program, RenderResult
 
 ORDER = ("vertex", "tess_control", "tess_eval", "geometry", "fragment")
-_GLSL_WIDTH = {"float": 1, "vec2": 2, "vec3": 3, "vec4": 4, "int": 1, "uint": 1,
-               "ivec2": 2, "ivec3": 3, "ivec4": 4}
 _TF_PER_PRIMITIVE = {"points": 1, "line_strip": 2, "triangle_strip": 3, "lines": 2, "triangles": 3}
 
 
 def last_vertex_stage(stages: Mapping[str, Program]) -> str:
     return next(s for s in ("geometry", "tess_eval", "vertex") if s in stages)
-
-
-def _width(glsl_src: str, name: str) -> int:
-    if name == "gl_Position":
-        return 4
-    if name == "gl_PointSize":
-        return 1
-    m = re.search(rf"\bout\s+(?:\w+\s+)*?(float|[iu]?vec[234]|int|uint)\s+{re.escape(name)}\s*;", glsl_src)
-    return _GLSL_WIDTH[m.group(1)] if m else 4
 
 
 def _captured(prog: Program) -> list[str]:
@@ -107,7 +96,7 @@ def capture_pipeline(ctx, stages: Mapping[str, Program], mesh: Mesh, uniforms: M
     names = _captured(last)
     if not names:
         raise BindingError(f"the {last_vertex_stage(stages)} program has no outputs to capture")
-    widths = [_width(last.glsl, g) for g in names]
+    widths = output_widths(last.glsl, names, last.reflection)
     stride = sum(widths)
     per_prim = _output_per_primitive(stages)
     resources: list = []

@@ -61,17 +61,8 @@ def compare_command(path, entry, stage=None, target="330", defines=(), include_d
         lines = [head + "cannot compare: " + c.reason]
     else:
         lines = [head + "DISAGREES with cgc: " + c.reason]
-    if heatmap_path and c.heatmap is not None:
-        from ..outputs import OutputError
-        from ..render.imgdiff import save_png
-        try:
-            save_png(heatmap_path, c.heatmap)
-        except OutputError as e:
-            return e.exit_code, "\n".join(lines + [str(e)])
-        lines.append(f"heat map (cgc | cg2glsl | difference): {heatmap_path}")
-    elif heatmap_path:
-        lines.append("no heat map: only fragment comparisons that ran produce one")
-    return (0 if c.status == AGREE else 1), "\n".join(lines)
+    failed = _save_heatmap(lines, heatmap_path, c.heatmap, "only fragment comparisons that ran produce one")
+    return failed or (0 if c.status == AGREE else 1), "\n".join(lines)
 
 
 def _pair(text, path, vertex_entry, entry, target, defs, include_dirs, heatmap_path) -> tuple[int, str]:
@@ -93,14 +84,21 @@ def _pair(text, path, vertex_entry, entry, target, defs, include_dirs, heatmap_p
     else:
         lines = [head + link + "DISAGREES with cgc's pair: " + c.reason]
     lines += [f"note: {n}" for n in c.notes]
-    if heatmap_path and c.heatmap is not None:
+    failed = _save_heatmap(lines, heatmap_path, c.heatmap, "only pairs that both drew produce one")
+    return failed or (0 if c.status == PAIR_AGREE else 1), "\n".join(lines)
+
+
+def _save_heatmap(lines: list, path, heatmap, why_none: str) -> int:
+    """Write the heat map where one was asked for, saying so in `lines`; the exit code of a failed write."""
+    if path and heatmap is not None:
         from ..outputs import OutputError
         from ..render.imgdiff import save_png
         try:
-            save_png(heatmap_path, c.heatmap)
+            save_png(path, heatmap)
         except OutputError as e:
-            return e.exit_code, "\n".join(lines + [str(e)])
-        lines.append(f"heat map (cgc | cg2glsl | difference): {heatmap_path}")
-    elif heatmap_path:
-        lines.append("no heat map: only pairs that both drew produce one")
-    return (0 if c.status == PAIR_AGREE else 1), "\n".join(lines)
+            lines.append(str(e))
+            return e.exit_code
+        lines.append(f"heat map (cgc | cg2glsl | difference): {path}")
+    elif path:
+        lines.append(f"no heat map: {why_none}")
+    return 0

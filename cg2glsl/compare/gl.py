@@ -145,6 +145,24 @@ def resolve_member(members: dict, ref: str):
     return None, 0
 
 
+def stage_value(bufs: dict, mem, off: int, val) -> None:
+    """Put `val` at element `off` of uniform `mem` in its staged buffer (arrays are written whole once)."""
+    kind = (mem.fmt or "f")[-1]
+    dt = {"f": np.float32, "d": np.float64, "i": np.int32, "I": np.uint32}.get(kind, np.float32)
+    if id(mem) not in bufs:
+        bufs[id(mem)] = (mem, np.zeros(int(mem.array_length) * int(mem.dimension), dtype=dt))
+    buf = bufs[id(mem)][1]
+    flat = np.asarray(val, dtype=np.float64).reshape(-1)
+    start = off * int(mem.dimension)
+    n = max(0, min(flat.size, buf.size - start))
+    buf[start:start + n] = flat[:n]
+
+
+def write_staged(bufs: dict) -> None:
+    for mem, buf in bufs.values():
+        mem.write(buf.tobytes())
+
+
 def bind_uniforms(prog, it: Interface, values=None, textures=None):
     """Write every uniform leaf; returns {unit: texture} to bind. `values`/`textures`: overrides by Cg name."""
     values = values or {}
@@ -158,18 +176,8 @@ def bind_uniforms(prog, it: Interface, values=None, textures=None):
         val = values.get(u.cgname)
         if val is None:
             val = inputs.uniform_value(u.cgname, u.cgtype)
-        kind = (mem.fmt or "f")[-1]
-        dt = {"f": np.float32, "d": np.float64, "i": np.int32, "I": np.uint32}.get(kind, np.float32)
-        key = id(mem)
-        if key not in bufs:
-            bufs[key] = (mem, np.zeros(int(mem.array_length) * int(mem.dimension), dtype=dt))
-        buf = bufs[key][1]
-        flat = np.asarray(val, dtype=np.float64).reshape(-1)
-        start = off * int(mem.dimension)
-        n = max(0, min(flat.size, buf.size - start))
-        buf[start:start + n] = flat[:n]
-    for mem, buf in bufs.values():
-        mem.write(buf.tobytes())
+        stage_value(bufs, mem, off, val)
+    write_staged(bufs)
     units = {}
     made = []
     unit = 0

@@ -263,17 +263,8 @@ def draw(ctx, side: Side, params: dict) -> dict:
                 val = uniform_value(cgname, cgtype, params)
             except ValueError:
                 continue
-            kind = (mem.fmt or "f")[-1]
-            dt = {"f": np.float32, "d": np.float64, "i": np.int32, "I": np.uint32}.get(kind, np.float32)
-            if id(mem) not in bufs:
-                bufs[id(mem)] = (mem, np.zeros(int(mem.array_length) * int(mem.dimension), dtype=dt))
-            buf = bufs[id(mem)][1]
-            flat = np.asarray(val, dtype=np.float64).reshape(-1)
-            start = off * int(mem.dimension)
-            n = max(0, min(flat.size, buf.size - start))
-            buf[start:start + n] = flat[:n]
-        for mem, buf in bufs.values():
-            mem.write(buf.tobytes())
+            drv.stage_value(bufs, mem, off, val)
+        drv.write_staged(bufs)
         units, unit_of = {}, {}
         for cgname, gltype, ref in side.samplers:
             mem = members.get(ref)

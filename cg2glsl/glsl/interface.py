@@ -398,9 +398,10 @@ class Interface:
             w.sink = saved
             w.missing_features = missing
 
-    def write_main(self, init_globals):
+    def begin_main(self, init_globals):
+        """`void main() {`, then what runs before the entry: the copies of uniforms the program writes, and
+        globals whose initializers GLSL cannot take at file scope. Every stage's main() starts so."""
         w = self.w
-        entry = self.prog.entry
         w.emit("void main()")
         w.emit("{")
         w.indent += 1
@@ -413,6 +414,11 @@ class Interface:
                     w.emit(line)
             else:
                 w.emit(f"{g.glsl} = {w.init_expr(g.decl.init, g.type)};")
+
+    def write_main(self, init_globals):
+        w = self.w
+        entry = self.prog.entry
+        self.begin_main(init_globals)
         args = []
         declared_locals = set()
         for p in entry.params:

@@ -252,15 +252,7 @@ class StageInterface(Interface):
     def write_main(self, init_globals):
         w = self.w
         entry = self.prog.entry
-        w.emit("void main()")
-        w.emit("{")
-        w.indent += 1
-        for g in init_globals:
-            if w.elementwise(g.type):
-                for line in w.array_assignments(g.glsl, g.decl.init, g.type):
-                    w.emit(line)
-            else:
-                w.emit(f"{g.glsl} = {w.init_expr(g.decl.init, g.type)};")
+        self.begin_main(init_globals)
         args = []
         for p in entry.params:
             if p.kind == "uniform":

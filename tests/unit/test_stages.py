@@ -38,6 +38,15 @@ def test_max_vertices_counted_through_loops_and_branches():
                                         "vertices_in": 3}
 
 
+def test_a_written_uniform_parameter_is_copied_before_the_entry_runs():
+    # a geometry program's main() starts as every stage's does: the copy holds the uniform's value
+    r = translate("TRIANGLE void gs(AttribArray<float4> p : POSITION, uniform float4 offset)\n"
+                  "{ offset.x += 1; for (int i = 0; i < 3; i++) emitVertex(p[i] + offset : POSITION); }",
+                  target="330", options=["Vertices=3"])
+    body = r.glsl[r.glsl.index("void main()"):]
+    assert "offset_copy = offset;" in body, r.glsl
+
+
 def test_profile_options_override_the_modifiers():
     r = translate(GS, target="450", options=["LINE_OUT", "Vertices=32"])
     assert "layout(line_strip, max_vertices = 32) out;" in r.glsl

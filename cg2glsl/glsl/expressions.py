@@ -4,7 +4,7 @@ from __future__ import annotations
 import re
 
 from ..records import fields, is_record
-from ..sema import types as T
+from ..sema import calls, types as T
 from ..sema.check import FuncSym, VarSym
 from ..sema.types import Array, Numeric, StructType
 from ..syntax import ast
@@ -281,10 +281,10 @@ class ExpressionWriter:
         if isinstance(tgt, FuncSym):
             args = ", ".join(self.expr(a, PREC["="]) for a in e.args)
             return f"{tgt.glsl}({args})", PREC["primary"]
-        if isinstance(tgt, tuple) and tgt[0] == "mul":
-            return self.mul(e, tgt[1])
-        if isinstance(tgt, tuple) and tgt[0] == "texture":
-            return self.texture(e, *tgt[1:])
+        if isinstance(tgt, calls.Mul):
+            return self.mul(e, tgt.form)
+        if isinstance(tgt, calls.Texture):
+            return self.texture(e, tgt.kind, tgt.form, tgt.shadow, tgt.n)
         if isinstance(tgt, itab.Intrinsic):
             return self.intrinsic(e, tgt)
         raise AssertionError(f"unresolved call {e.name}")

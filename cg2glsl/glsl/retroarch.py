@@ -19,6 +19,7 @@ from __future__ import annotations
 import copy
 import re
 
+from ..sema.calls import Mul
 from ..sema.symbols import VarSym
 from ..sema.types import Array, Numeric, Sampler, StructType
 from ..source import Span
@@ -157,7 +158,7 @@ class RetroArchNaming:
                 rep = self._leaf(e.base.symbol, e.name, e.ty)
                 if rep is not None:
                     return replace(rep, span=e.span)
-            if isinstance(e, ast.Call) and isinstance(e.target, tuple) and e.target[0] == "mul":
+            if isinstance(e, ast.Call) and isinstance(e.target, Mul):
                 rep = self._mul(e, mvps, structs)
                 if rep is not None:
                     return rep
@@ -272,12 +273,12 @@ class RetroArchNaming:
                 return True
             return (isinstance(x, ast.Member) and x.name == "mvp_matrix" and isinstance(x.base, ast.Name)
                     and id(x.base.symbol) in structs and x.base.symbol.name == "IN" and _is_mat4(x.ty))
-        if e.target[1] == ("matrix", "vector") and is_mvp(a):
+        if e.target.form == ("matrix", "vector") and is_mvp(a):
             m = ast.Name(a.span, MVP, ty=a.ty, symbol=self.uniform(MVP, a.ty))
-            return replace(e, args=[b, m], target=("mul", ("vector", "matrix")))
-        if e.target[1] == ("vector", "matrix") and is_mvp(b):
+            return replace(e, args=[b, m], target=Mul(("vector", "matrix")))
+        if e.target.form == ("vector", "matrix") and is_mvp(b):
             m = ast.Name(b.span, MVP, ty=b.ty, symbol=self.uniform(MVP, b.ty))
-            return replace(e, args=[m, a], target=("mul", ("matrix", "vector")))
+            return replace(e, args=[m, a], target=Mul(("matrix", "vector")))
         return None
 
     def _whole(self, e, structs):

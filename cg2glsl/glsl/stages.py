@@ -22,6 +22,7 @@ array of these stages takes the suffix `In` (`cg_TexCoord0In[]`, as cgc's
 """
 from __future__ import annotations
 
+from ..sema.calls import EmitVertex
 from ..sema.types import Array, Numeric
 from ..tables import semantics as S
 from .helpers import glsl_vec
@@ -337,12 +338,12 @@ def widen(w, value: str, t: Numeric, glsl_type: str) -> str:
 
 def write_emit(w, e, span):
     """emitVertex(...) -> the outputs, then EmitVertex(); restartStrip() -> EndPrimitive()."""
-    if e.target[0] == "restartStrip":
+    if not isinstance(e.target, EmitVertex):
         w.emit("EndPrimitive();", span)
         return
     iface = w.iface
     first = True
-    for (canon, _written), arg in zip(e.target[1], e.args):
+    for (canon, _written), arg in zip(e.target.bindings, e.args):
         s = iface.emitted[canon]
         w.emit(f"{s.glsl} = {widen(w, w.expr(arg, PREC['=']), arg.ty, s.glsl_type)};", span if first else None)
         first = False

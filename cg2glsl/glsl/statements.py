@@ -1,6 +1,7 @@
 """Statements: blocks, locals and their initializers, control flow, expression statements."""
 from __future__ import annotations
 
+from ..sema import calls
 from ..sema.types import Array, StructType
 from ..source import Span
 from ..syntax import ast
@@ -211,7 +212,7 @@ class StatementWriter:
         return self.expr(e, PREC["="])
 
     def write_expr_stmt(self, e, span):
-        if isinstance(e, ast.Call) and isinstance(e.target, tuple) and e.target[0] in ("emitVertex", "restartStrip"):
+        if isinstance(e, ast.Call) and isinstance(e.target, (calls.EmitVertex, calls.RestartStrip)):
             from .stages import write_emit
             return write_emit(self, e, span)
         # Statement-only built-ins: clip() becomes a conditional discard.

@@ -11,6 +11,7 @@ from __future__ import annotations
 from ..syntax import ast
 from ..tables import intrinsics as itab
 from . import types as T
+from .calls import Mul, Texture
 from .types import Numeric, Sampler
 
 
@@ -164,7 +165,7 @@ class BuiltinCalls:
         for i, x in enumerate(e.args):
             if isinstance(x.ty, Numeric) and not x.ty.is_float:
                 e.args[i] = self.convert(x, x.ty.with_base("float"))
-        e.target = ("mul", form)
+        e.target = Mul(form)
         return e
 
     def fit_mul_vector(self, e, i, need, at, bt):
@@ -250,12 +251,12 @@ class BuiltinCalls:
             for i, x in enumerate(coords):
                 coords[i] = self.coerce(x, T.INT, x.span)
             e.args = [args[0]] + coords
-            e.target = ("texture", kind, form, False, n)
+            e.target = Texture(kind, form, False, n)
             return e
         elif form == "fetch":
             e.ty = Numeric("float", 4)
             e.args[1] = self.convert(c0, Numeric("int", n))
-            e.target = ("texture", kind, form, False, n)
+            e.target = Texture(kind, form, False, n)
             return e
         if shadow:
             root = args[0]
@@ -268,5 +269,5 @@ class BuiltinCalls:
             if isinstance(x.ty, Numeric):
                 e.args[i] = self.convert(x, Numeric("float", x.ty.rows))
         e.ty = Numeric("float", 4)
-        e.target = ("texture", kind, form, shadow, n)
+        e.target = Texture(kind, form, shadow, n)
         return e

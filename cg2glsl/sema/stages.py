@@ -15,6 +15,7 @@ from ..syntax import ast
 from ..tables import semantics as S
 from . import types as T
 from .builtins import Fail
+from .calls import EmitVertex, RestartStrip
 from .symbols import FuncSym
 from .types import Numeric
 
@@ -272,7 +273,7 @@ def check_emit(ck, e, scope):
         if e.args:
             ck.error(e.name_span, "'restartStrip()' takes no arguments")
             raise Fail()
-        e.target = ("restartStrip",)
+        e.target = RestartStrip()
         return e
     bound = []
     for i, a in enumerate(e.args):
@@ -293,7 +294,7 @@ def check_emit(ck, e, scope):
             ck.stage_info.emitted[sem[0]] = (sem[1], t)
         bound.append((sem[0], sem[1], inner))
     e.args = [b[2] for b in bound]
-    e.target = ("emitVertex", tuple((c, w) for c, w, _ in bound))
+    e.target = EmitVertex(tuple((c, w) for c, w, _ in bound))
     return e
 
 

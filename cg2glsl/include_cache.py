@@ -21,7 +21,7 @@ off (tests compare both ways).
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field
+from .records import dataclass, field
 
 MAX_KEYS = 256
 MAX_PER_KEY = 8                  # states a header is kept for (different macros looked up)

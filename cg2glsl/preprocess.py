@@ -19,7 +19,6 @@ import re
 import time
 from .records import dataclass, field
 
-from . import include_cache
 from .diagnostics import Diagnostic, Severity
 from .source import LineMap
 
@@ -129,6 +128,7 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
     try:
         from pcpp import Preprocessor, OutputDirective, Action
         _speed_up_pcpp()
+        from . import include_cache      # only where pcpp runs (a cold start without directives needs neither)
     except ImportError as e:  # pragma: no cover - a dependency of the package
         lm = LineMap.identity(text, path)
         return Preprocessed(text, lm, diagnostics=[Diagnostic(Severity.ERROR, f"preprocessor unavailable: {e}")])

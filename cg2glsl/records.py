@@ -16,14 +16,15 @@ the code base relies on (tests/unit/test_records.py holds it to the stdlib's):
 - `slots=True`: the class is rebuilt with `__slots__` for its own fields.
 
 Methods a class defines itself are kept. Only `__init__` is generated code
-(one small `exec`); repr, eq and hash are closures that read the class's
+(compiled once per shape, see `_template`); repr, eq and hash are closures that read the class's
 fields through an `operator.attrgetter`. `fields(obj)` and `is_record(obj)` stand in for
 `dataclasses.fields` / `is_dataclass` (they return field names).
 """
 from __future__ import annotations
 
-import threading
+from _thread import allocate_lock, get_ident
 from operator import attrgetter
+from types import FunctionType
 
 __all__ = ["dataclass", "field", "fields", "is_record", "FrozenInstanceError"]
 
@@ -62,11 +63,11 @@ def is_record(obj) -> bool:
 # ---- shared methods -------------------------------------------------------
 
 _repr_running = set()
-_repr_lock = threading.Lock()
+_repr_lock = allocate_lock()
 
 
 def _repr(self):
-    key = (id(self), threading.get_ident())
+    key = (id(self), get_ident())
     with _repr_lock:
         if key in _repr_running:
             return "..."
@@ -127,26 +128,50 @@ def _is_classvar(annotation) -> bool:
     return text.startswith(("ClassVar", "typing.ClassVar"))
 
 
+# __init__ is compiled once per *shape* (field count, which fields have a factory, frozen,
+# __post_init__), with placeholder names, and each class gets a copy of that code with its own
+# field names (`code.replace`): compiling each class's own source cost ~0.2 ms a class, about
+# 12 ms of every cold start for the ~60 classes on the translate path. Defaults live on the
+# function (`__defaults__`), factories and frozen field names in its globals.
+_SHAPES: dict = {}
+
+
+def _template(kinds: tuple, frozen: bool, post_init: bool):
+    """Code of `__init__(self, _p0, _p1, ...)` for fields of these kinds ("v": value, "f": factory)."""
+    key = (kinds, frozen, post_init)
+    code = _SHAPES.get(key)
+    if code is None:
+        body = []
+        for i, k in enumerate(kinds):
+            value = f"_f{i}() if _p{i} is _MISSING else _p{i}" if k == "f" else f"_p{i}"
+            body.append(f"_setattr(self, _n{i}, {value})" if frozen else f"self._p{i} = {value}")
+        if post_init:
+            body.append("self.__post_init__()")
+        params = "".join(f", _p{i}" for i in range(len(kinds)))
+        src = f"def __init__(self{params}):\n    " + "\n    ".join(body or ["pass"]) + "\n"
+        env: dict = {}
+        exec(compile(src, "<records>", "exec"), env)
+        code = _SHAPES[key] = env["__init__"].__code__
+    return code
+
+
 def _make_init(cls, names, defaults, factories, frozen):
-    params, body, env = [], [], {"_MISSING": _MISSING}
-    set_ = "object.__setattr__(self, {n!r}, {v})" if frozen else "self.{n} = {v}"
-    for n in names:
+    kinds = tuple("f" if n in factories else "v" for n in names)
+    code = _template(kinds, frozen, hasattr(cls, "__post_init__"))
+    rename = {f"_p{i}": n for i, n in enumerate(names)}
+    code = code.replace(co_varnames=tuple(rename.get(v, v) for v in code.co_varnames),
+                        co_names=tuple(rename.get(v, v) for v in code.co_names),
+                        co_name="__init__", co_qualname=f"{cls.__qualname__}.__init__")
+    env = {"_MISSING": _MISSING, "_setattr": object.__setattr__, "__builtins__": __builtins__}
+    first_default = len(names)
+    for i, n in enumerate(names):
+        env[f"_n{i}"] = n
         if n in factories:
-            env[f"_f_{n}"] = factories[n]
-            params.append(f"{n}=_MISSING")
-            body.append(set_.format(n=n, v=f"_f_{n}() if {n} is _MISSING else {n}"))
-        else:
-            if n in defaults:
-                env[f"_d_{n}"] = defaults[n]
-                params.append(f"{n}=_d_{n}")
-            else:
-                params.append(n)
-            body.append(set_.format(n=n, v=n))
-    if hasattr(cls, "__post_init__"):
-        body.append("self.__post_init__()")
-    src = f"def __init__(self, {', '.join(params)}):\n    " + "\n    ".join(body or ["pass"]) + "\n"
-    exec(src, env)
-    fn = env["__init__"]
+            env[f"_f{i}"] = factories[n]
+        if n in defaults or n in factories:
+            first_default = min(first_default, i)
+    fn = FunctionType(code, env, "__init__",
+                      tuple(_MISSING if n in factories else defaults[n] for n in names[first_default:]) or None)
     fn.__qualname__ = f"{cls.__qualname__}.__init__"
     return fn
 

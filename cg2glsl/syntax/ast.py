@@ -8,9 +8,11 @@ implicitly, so the GLSL writer only prints what it is given.
 from __future__ import annotations
 
 from ..records import dataclass, field
-from typing import Any
-
 from ..source import Span
+
+TYPE_CHECKING = False       # typing costs ~2 ms to import; `Any` is only ever a (string) annotation
+if TYPE_CHECKING:
+    from typing import Any
 
 
 # ---- types as written -----------------------------------------------------

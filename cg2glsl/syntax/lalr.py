@@ -14,9 +14,8 @@ edit can never run against stale tables.
 from __future__ import annotations
 
 import os
-from pathlib import Path
 
-GRAMMAR = Path(__file__).with_name("cg.lark")
+GRAMMAR = os.path.join(os.path.dirname(__file__), "cg.lark")     # os.path: pathlib costs ~3 ms to import
 
 
 class Tree:
@@ -151,7 +150,8 @@ def _callback(transformer, name, expand1, include):
 
 def load_tables() -> dict:
     """The generated tables if they match cg.lark, else tables rebuilt from it (and cached)."""
-    grammar = GRAMMAR.read_text(encoding="utf-8")
+    with open(GRAMMAR, encoding="utf-8") as fh:
+        grammar = fh.read()
     try:
         from . import cg_tables as t
         if t.GRAMMAR == grammar:
@@ -183,8 +183,10 @@ def _rebuilt(grammar: str) -> dict:
     return t
 
 
-def _cache_dir() -> Path:
+def _cache_dir():
+    """A pathlib.Path (imported here: only a rebuild needs it)."""
     import tempfile
+    from pathlib import Path
     base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
     folder = Path(base) / "cg2glsl"
     try:

@@ -8,11 +8,16 @@ STAMP  := $(VENV)/.installed
 
 setup: $(STAMP)
 
+# editable_mode=compat: a plain path entry (.pth) for the checkout. setuptools' default editable
+# finder imports pathlib and urllib at every interpreter start (~18 ms of each cold `cg2glsl` run,
+# docs/performance.md). The stamp depends on pyproject.toml: a changed entry point reinstalls the
+# console script (tests/unit/test_cold_start.py fails on a stale one or on the finder).
 $(STAMP): pyproject.toml scripts/setup-system.sh
 	bash scripts/setup-system.sh
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q -e '.[dev]'
+	$(PY) -m pip install -q -e '.[dev]' --config-settings editable_mode=compat \
+	  || $(PY) -m pip install -q -e '.[dev]'
 	touch $(STAMP)
 
 test: setup

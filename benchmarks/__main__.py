@@ -1,7 +1,8 @@
 """`make bench`: cg2glsl side by side with cgc, same files, one run; each goal beside its figure.
 
 Sections (goals from issue 14; a goal not met reads MISSED):
-  1. cold start: one `translate` process, with and without validation, vs one cgc process
+  1. cold start: one `cg2glsl translate` process (the installed command), with and without validation,
+     vs one cgc process; wall and CPU time (a busy machine inflates wall time far more)
   2. batch: one process over NVIDIA's examples and the libretro corpus (no validation, one core)
   3. --jobs N over the same files, against --jobs 1
   4. `check` over the libretro corpus, validated, vs cgc once per program
@@ -32,28 +33,53 @@ def _stage_of(entry, stage):
     return stage or ("vertex" if "vert" in entry.lower() else "fragment")
 
 
+def _installed_command():
+    """The `cg2glsl` console script beside this Python (what a build system runs), if it is the fast one."""
+    script = os.path.join(os.path.dirname(PY), "cg2glsl")
+    try:
+        with open(script) as fh:
+            return [script] if "cg2glsl.quick" in fh.read(4096) else None
+    except OSError:
+        return None
+
+
 def cold_start(sample, tmp):
     path, entry, stage = sample
     out = os.path.join(tmp, "o.glsl")
-    base = CG2GLSL + ["translate", path, "--entry", entry, "--stage", stage, "-o", out]
-    nv = run(base + ["--no-validate"])
-    val = run(base)
+    command = _installed_command() or CG2GLSL
+    args = ["translate", path, "--entry", entry, "--stage", stage, "-o", out]
+    name = "cg2glsl" if command is not CG2GLSL else "python -m cg2glsl"
+    nv = run(command + args + ["--no-validate"])
+    val = run(command + args)
     py = run([PY, "-c", "pass"])
-    rows = [["python -c pass (the floor)", f"{py.ms:.1f} ms", "", f"{py.rss_mib:.0f} MiB", ""]]
+    rows = [["python -c pass (the floor)", f"{py.ms:.1f} ms", f"{py.cpu_ms:.1f} ms", "", f"{py.rss_mib:.0f} MiB", ""]]
+    if command is not CG2GLSL:
+        m = run(CG2GLSL + args + ["--no-validate"])
+        rows.append(["python -m cg2glsl translate --no-validate", f"{m.ms:.1f} ms", f"{m.cpu_ms:.1f} ms", "",
+                     f"{m.rss_mib:.0f} MiB", "(runpy's imports on top)"])
     if CGC:
         cgc = run([CGC, "-profile", CGC_PROFILE[stage], "-entry", entry, path, "-o", os.path.join(tmp, "c.glsl")])
         glslang = run(["glslangValidator", "-S", "vert" if stage == "vertex" else "frag", out])
-        rows += [["cg2glsl translate --no-validate", f"{nv.ms:.1f} ms", f"{nv.ms / cgc.ms:.1f}x",
+        rows += [[f"{name} translate --no-validate", f"{nv.ms:.1f} ms", f"{nv.cpu_ms:.1f} ms", f"{nv.ms / cgc.ms:.1f}x",
                   f"{nv.rss_mib:.0f} MiB", goal(nv.ms, 4 * cgc.ms, " ms (4x cgc)")],
-                 ["cg2glsl translate (validated)", f"{val.ms:.1f} ms", f"{val.ms / cgc.ms:.1f}x",
-                  f"{val.rss_mib:.0f} MiB", goal(val.ms, 4 * cgc.ms + glslang.ms, " ms (4x cgc + glslang)")],
-                 ["cgc", f"{cgc.ms:.1f} ms", "1.0x", f"{cgc.rss_mib:.0f} MiB", ""],
-                 ["glslangValidator (one shader)", f"{glslang.ms:.1f} ms", "", f"{glslang.rss_mib:.0f} MiB", ""]]
+                 [f"{name} translate (validated)", f"{val.ms:.1f} ms", f"{val.cpu_ms:.1f} ms",
+                  f"{val.ms / cgc.ms:.1f}x", f"{val.rss_mib:.0f} MiB",
+                  goal(val.ms, 4 * cgc.ms + glslang.ms, " ms (4x cgc + glslang)")],
+                 ["cgc", f"{cgc.ms:.1f} ms", f"{cgc.cpu_ms:.1f} ms", "1.0x", f"{cgc.rss_mib:.0f} MiB", ""],
+                 ["glslangValidator (one shader)", f"{glslang.ms:.1f} ms", f"{glslang.cpu_ms:.1f} ms", "",
+                  f"{glslang.rss_mib:.0f} MiB", ""],
+                 ["CPU time: --no-validate", "", f"{nv.cpu_ms / cgc.cpu_ms:.1f}x cgc", "", "",
+                  goal(nv.cpu_ms, 4 * cgc.cpu_ms, " ms (4x cgc)")],
+                 ["CPU time: validated", "", f"{(val.cpu_ms - glslang.cpu_ms) / cgc.cpu_ms:.1f}x cgc + glslang",
+                  "", "", goal(val.cpu_ms, 4 * cgc.cpu_ms + glslang.cpu_ms, " ms (4x cgc + glslang)")]]
     else:
-        rows += [["cg2glsl translate --no-validate", f"{nv.ms:.1f} ms", "-", f"{nv.rss_mib:.0f} MiB", "(no cgc)"],
-                 ["cg2glsl translate (validated)", f"{val.ms:.1f} ms", "-", f"{val.rss_mib:.0f} MiB", "(no cgc)"]]
-    table(f"1. cold start: {os.path.basename(path)} ({entry}), median of {REPEAT}",
-          ["command", "time", "vs cgc", "peak RSS", "goal"], rows)
+        rows += [[f"{name} translate --no-validate", f"{nv.ms:.1f} ms", f"{nv.cpu_ms:.1f} ms", "-",
+                  f"{nv.rss_mib:.0f} MiB", "(no cgc)"],
+                 [f"{name} translate (validated)", f"{val.ms:.1f} ms", f"{val.cpu_ms:.1f} ms", "-",
+                  f"{val.rss_mib:.0f} MiB", "(no cgc)"]]
+    table(f"1. cold start: {os.path.basename(path)} ({entry}), median of {REPEAT}; load average "
+          f"{', '.join(f'{x:.1f}' for x in os.getloadavg())}",
+          ["command", "wall", "CPU (user+sys)", "vs cgc", "peak RSS", "goal (wall; CPU in the last rows)"], rows)
 
 
 def _cgc_all(progs, tmp):

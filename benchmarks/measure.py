@@ -1,7 +1,8 @@
-"""Timing a command as a user would see it: wall time and the child's peak RSS, median of N runs."""
+"""Timing a command as a user would see it: wall time, CPU time and the child's peak RSS, median of N runs."""
 from __future__ import annotations
 
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -17,11 +18,13 @@ ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
 
 
 class Run:
-    """Median wall seconds and peak RSS (MiB) of `repeat` runs, and whether every run exited 0."""
+    """Median wall seconds, median CPU seconds (user + system, the command's whole process tree) and
+    peak RSS (MiB) of `repeat` runs, and whether every run exited 0."""
 
-    def __init__(self, times, rss, ok, output=""):
+    def __init__(self, times, rss, ok, output="", cpu=()):
         self.times = times
         self.seconds = statistics.median(times)
+        self.cpu_ms = statistics.median(cpu) * 1000 if cpu else float("nan")
         self.rss_mib = max(rss) / 1024
         self.ok = ok
         self.output = output
@@ -39,19 +42,22 @@ def run(cmd, *, stdin: str | None = None, repeat: int = REPEAT, warm: int = 1, e
     """Run `cmd` `warm` times untimed (bytecode and page cache), then `repeat` times timed."""
     import tempfile
     env = env or ENV
-    times, rss, ok, out = [], [], True, ""
+    times, rss, cpu, ok, out = [], [], [], True, ""
     fd, rss_file = tempfile.mkstemp(prefix="cg2glsl-bench-rss-")
     os.close(fd)
     wrap = [TIME, "-f", "%M", "-o", rss_file] if os.access(TIME, os.X_OK) else []
     try:
         for i in range(warm + repeat):
+            before = resource.getrusage(resource.RUSAGE_CHILDREN)
             t = time.perf_counter()
             p = subprocess.Popen(wrap + list(cmd), stdin=subprocess.PIPE if stdin is not None else subprocess.DEVNULL,
                                  stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, cwd=cwd, text=True)
             out, _ = p.communicate(stdin)
             dt = time.perf_counter() - t
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
             if i >= warm:
                 times.append(dt)
+                cpu.append(after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime)
                 ok = ok and p.returncode == 0
                 try:
                     rss.append(int(open(rss_file).read().split()[-1]))
@@ -59,7 +65,7 @@ def run(cmd, *, stdin: str | None = None, repeat: int = REPEAT, warm: int = 1, e
                     rss.append(0)
     finally:
         os.unlink(rss_file)
-    return Run(times, rss, ok, out)
+    return Run(times, rss, ok, out, cpu)
 
 
 def goal(value: float, limit: float, unit: str, *, fmt: str = "{:.0f}", higher_is_better=False) -> str:

@@ -34,18 +34,36 @@ _STAGES = ("vertex", "fragment")
 def main(argv: list[str] | None = None):
     args = sys.argv[1:] if argv is None else list(argv)
     if args[:1] == ["translate"]:
+        import gc
+        gc_was_on = gc.isenabled()
+        gc.disable()        # a cold start allocates ~100,000 objects that all live to the end: nothing to collect
         try:
             code = fast_translate(args[1:])
         except KeyboardInterrupt:        # as the click command says it
             sys.stderr.write("interrupted\n")
             sys.exit(130)
         if code is not None:
+            if argv is None:
+                _exit(code)
             sys.exit(code)
+        if gc_was_on:
+            gc.enable()
     from .cli import main as click_main
     if argv is None:
         click_main()
     else:
         click_main(args)
+
+
+def _exit(code: int):
+    """End the process now, as the program: everything is written and flushed, so the interpreter's
+    teardown (freeing every module and object, ~5 ms of a ~40 ms run) has nothing left to do."""
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except (OSError, ValueError):    # a closed or broken stdout: what sys.exit's own flush would meet
+        code = code or 120
+    os._exit(code)
 
 
 def parse(args: list[str]) -> dict | None:
@@ -126,7 +144,7 @@ def fast_translate(args: list[str]) -> int | None:
     if not opts["no_validate"]:
         from .tools import glslang
         try:
-            (verdict,) = glslang.validate_many([(r.stage, r.glsl)])
+            verdict = glslang.validate_one(r.stage, r.glsl)
         except Exception:
             return None
         attach_validation(r, verdict)

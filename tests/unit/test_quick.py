@@ -1,9 +1,6 @@
 """The fast path of `translate` (cg2glsl/quick.py) does exactly what the click command does, or nothing."""
 from __future__ import annotations
 
-import subprocess
-import sys
-
 import click
 import pytest
 from click.testing import CliRunner
@@ -94,13 +91,3 @@ def test_the_fast_options_are_translate_options_of_the_same_kind():
         p = by_flag[flag]
         assert p.name == dest, flag
         assert p.is_flag != takes_value and bool(p.multiple) == repeatable, flag
-
-
-def test_python_m_cg2glsl_takes_the_fast_path_without_click(project):
-    code = ("import sys, runpy; sys.argv = ['cg2glsl', 'translate', 'f.cg', '--no-validate', '-o', 'x.frag']\n"
-            "try:\n    runpy.run_module('cg2glsl', run_name='__main__')\n"
-            "except SystemExit as e:\n    assert e.code == 0, e.code\n"
-            "assert 'click' not in sys.modules and 'lark' not in sys.modules, 'slow imports on the fast path'\n")
-    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
-    assert p.returncode == 0, p.stderr
-    assert (project / "x.frag").read_text().startswith("#version 330")

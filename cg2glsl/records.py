@@ -16,12 +16,14 @@ the code base relies on (tests/unit/test_records.py holds it to the stdlib's):
 - `slots=True`: the class is rebuilt with `__slots__` for its own fields.
 
 Methods a class defines itself are kept. Only `__init__` is generated code
-(compiled once per shape, see `_template`); repr, eq and hash are closures that read the class's
+(compiled once per shape and cached, see `_template`); repr, eq and hash are closures that read the class's
 fields through an `operator.attrgetter`. `fields(obj)` and `is_record(obj)` stand in for
 `dataclasses.fields` / `is_dataclass` (they return field names).
 """
 from __future__ import annotations
 
+import marshal
+import os
 from _thread import allocate_lock, get_ident
 from operator import attrgetter
 from types import FunctionType
@@ -130,28 +132,78 @@ def _is_classvar(annotation) -> bool:
 
 # __init__ is compiled once per *shape* (field count, which fields have a factory, frozen,
 # __post_init__), with placeholder names, and each class gets a copy of that code with its own
-# field names (`code.replace`): compiling each class's own source cost ~0.2 ms a class, about
-# 12 ms of every cold start for the ~60 classes on the translate path. Defaults live on the
-# function (`__defaults__`), factories and frozen field names in its globals.
-_SHAPES: dict = {}
+# field names (`code.replace`). Compiling costs ~0.1 ms a shape, so the compiled shapes are kept
+# beside this module's bytecode (`__pycache__/records-init.<tag>.marshal`, written like a .pyc
+# when a new shape appears, keyed by the template's source text so an edited template is never
+# reused): a cold start then compiles nothing. Defaults live on the function (`__defaults__`),
+# factories and frozen field names in its globals.
+_SHAPES: dict | None = None          # template source -> code object
+_compiled = 0                        # templates this process had to compile (tests/unit/test_records.py)
+
+
+def _cache_file() -> str | None:
+    cached = globals().get("__cached__")
+    if not cached:
+        return None
+    import sys
+    return os.path.join(os.path.dirname(cached), f"records-init.{sys.implementation.cache_tag}.marshal")
+
+
+def _shapes() -> dict:
+    global _SHAPES
+    if _SHAPES is None:
+        _SHAPES = {}
+        path = _cache_file()
+        if path:
+            try:
+                with open(path, "rb") as fh:
+                    data = marshal.load(fh)
+                if type(data) is dict:
+                    _SHAPES = data
+            except (OSError, ValueError, EOFError, TypeError):
+                pass
+    return _SHAPES
+
+
+def _save_shapes() -> None:
+    import sys
+    path = _cache_file()
+    if not path or sys.dont_write_bytecode:
+        return
+    tmp = f"{path}.{os.getpid()}.tmp"
+    try:
+        with open(tmp, "wb") as fh:
+            marshal.dump(_SHAPES, fh)
+        os.replace(tmp, path)
+    except (OSError, ValueError):
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
 
 
 def _template(kinds: tuple, frozen: bool, post_init: bool):
     """Code of `__init__(self, _p0, _p1, ...)` for fields of these kinds ("v": value, "f": factory)."""
-    key = (kinds, frozen, post_init)
-    code = _SHAPES.get(key)
+    body = []
+    for i, k in enumerate(kinds):
+        value = f"_f{i}() if _p{i} is _MISSING else _p{i}" if k == "f" else f"_p{i}"
+        body.append(f"_setattr(self, _n{i}, {value})" if frozen else f"self._p{i} = {value}")
+    if post_init:
+        body.append("self.__post_init__()")
+    params = "".join(f", _p{i}" for i in range(len(kinds)))
+    src = f"def __init__(self{params}):\n    " + "\n    ".join(body or ["pass"]) + "\n"
+    shapes = _shapes()
+    code = shapes.get(src)
     if code is None:
-        body = []
-        for i, k in enumerate(kinds):
-            value = f"_f{i}() if _p{i} is _MISSING else _p{i}" if k == "f" else f"_p{i}"
-            body.append(f"_setattr(self, _n{i}, {value})" if frozen else f"self._p{i} = {value}")
-        if post_init:
-            body.append("self.__post_init__()")
-        params = "".join(f", _p{i}" for i in range(len(kinds)))
-        src = f"def __init__(self{params}):\n    " + "\n    ".join(body or ["pass"]) + "\n"
+        global _compiled
+        _compiled += 1
         env: dict = {}
         exec(compile(src, "<records>", "exec"), env)
-        code = _SHAPES[key] = env["__init__"].__code__
+        code = env["__init__"].__code__
+        if len(shapes) > 1000:           # templates of older versions of this module: start afresh
+            shapes.clear()
+        shapes[src] = code
+        _save_shapes()
     return code
 
 

@@ -92,3 +92,26 @@ def test_methods_of_the_class_are_kept_and_errors_match():
         class Bad:
             a: int = 0
             b: int
+
+
+def test_init_code_is_kept_between_processes(tmp_path):
+    """The compiled __init__ shapes are cached beside the bytecode: the second start compiles none, and a
+    damaged cache file is ignored (and rewritten)."""
+    import os
+    import subprocess
+    import sys
+    env = dict(os.environ, PYTHONPYCACHEPREFIX=str(tmp_path))
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
+    code = "import cg2glsl.syntax.ast, cg2glsl.records as r; print(r._compiled, r._cache_file())"
+
+    def start():
+        out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+        n, path = out.stdout.split()
+        return int(n), path
+    first, path = start()
+    assert first > 5 and path.startswith(str(tmp_path)) and os.path.isfile(path)
+    assert start()[0] == 0
+    with open(path, "wb") as fh:
+        fh.write(b"\xffnot marshal data")
+    assert start()[0] == first
+    assert start()[0] == 0

@@ -1,6 +1,9 @@
 """The pipeline: Cg source -> GLSL for one entry and target.
 
-    preprocess -> parse -> sema.analyze -> glsl.Writer -> (glslangValidator)
+    preprocess -> parse -> sema.analyze -> lower.lower -> glsl.Writer -> (glslangValidator)
+
+once per target from `lower` on: the lowering pass decides what the target does (lower/ops.py),
+the writer prints it.
 
 Each stage reports into one Sink and the pipeline stops after a stage that
 reported an error. Nothing here prints or writes files: the CLI does.
@@ -152,12 +155,14 @@ class Source:
                uniform_defaults: str = "const"):
         from .glsl import targets as tg
         from .glsl.writer import Unsupported, Writer
+        from .lower.lower import lower
         sink = Sink(max_errors)
         try:
             target = naming.target if naming is not None and r.target == naming.target.name else tg.get(r.target)
+            plan = lower(prog, target)
             out = Writer(prog, target, sink, self.pre.comments, self.pre.header_comments,
                          self.pre.line_map, naming=naming, parameters=self.pre.parameters,
-                         uniform_defaults=uniform_defaults).write()
+                         uniform_defaults=uniform_defaults, plan=plan).write()
         except (Unsupported, TooManyErrors):
             out = None
         except RecursionError:

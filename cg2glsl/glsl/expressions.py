@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import re
 
+from ..lower.lower import rows_operands
 from ..records import fields, is_record
 from ..sema import calls, types as T
 from ..sema.check import FuncSym, VarSym
@@ -204,9 +205,10 @@ class ExpressionWriter:
 
     def x_Assign(self, e):
         op = e.op
-        if isinstance(e.target, ast.Member) and e.target.matrix_swizzle and len(e.target.matrix_swizzle) > 1:
-            self.unsupported(e.span, f"assignment through matrix swizzle '.{e.target.name}' inside an expression "
-                             "(write it as a statement of its own)")
+        if type(e.target) is ast.Member:
+            refused = self.plan.op(e)       # a store through a matrix swizzle (a statement of its own: SwizzleStore)
+            if refused is not None:
+                self.unsupported(e.span, refused.message)
         lowered = self.matrix_assign(e)
         if lowered is not None:
             return lowered
@@ -282,9 +284,9 @@ class ExpressionWriter:
             args = ", ".join(self.expr(a, PREC["="]) for a in e.args)
             return f"{tgt.glsl}({args})", PREC["primary"]
         if isinstance(tgt, calls.Mul):
-            return self.mul(e, tgt.form)
+            return self.mul(e, self.plan.op(e))
         if isinstance(tgt, calls.Texture):
-            return self.texture(e, tgt.kind, tgt.form, tgt.shadow, tgt.n)
+            return self.texture(e, self.plan.op(e))
         if isinstance(tgt, itab.Intrinsic):
             return self.intrinsic(e, tgt)
         raise AssertionError(f"unresolved call {e.name}")
@@ -337,7 +339,7 @@ class ExpressionWriter:
             inner = self.expr(x) if t.is_bool else f"{glsl_vec(t.size, 'bool')}({self.expr(x)})"
             return f"{row.name}({inner})", PREC["primary"]
         if row.name == "clip":
-            self.unsupported(e.span, "clip() is a statement; it cannot be used inside an expression")
+            self.unsupported(e.span, self.plan.op(e).message)     # a statement of its own is a Discard
         lowered = self.matrix_transpose(e) if row.name == "transpose" else None
         if lowered is not None:
             return lowered
@@ -423,13 +425,12 @@ class ExpressionWriter:
         in_call = before.endswith(("(", ",")) and after.startswith((")", ","))
         return self.expr(arg, PREC["="] if in_call else PREC["postfix"])
 
-    def mul(self, e, form):
+    def mul(self, e, op):
         # The forms are a table (intrinsics.MUL_FORMS): GLSL sees the transpose of every
         # Cg matrix (its columns are Cg's rows), so each Cg product swaps its operands.
-        if not self.target.non_square_matrices and form in (("vector", "matrix"), ("matrix", "vector")):
-            expanded = self.mul_rows(e, form)
-            if expanded is not None:
-                return expanded
+        form = op.form
+        if op.rows:
+            return self.mul_rows(e, form)
         lowered = self.matrix_mul(e, form)
         if lowered is not None:
             return lowered
@@ -444,35 +445,18 @@ class ExpressionWriter:
 
 
     def mul_rows(self, e, form):
-        """`mul(w, float4x3(a, b, c, d))` without non-square matrices (GLSL 1.10, ES 1.00): the matrix is
-        built from its rows right there, so the product is `w.x * a + w.y * b + ...` (or, matrix first,
-        a vector of dot products). Only when the vector is a plain value that may be read twice."""
-        mi, vi = (1, 0) if form == ("vector", "matrix") else (0, 1)
-        m, v = e.args[mi], e.args[vi]
-        while isinstance(m, ast.Convert) and isinstance(m.operand.ty, Numeric) and \
-                (m.operand.ty.rows, m.operand.ty.cols) == (m.ty.rows, m.ty.cols):
-            m = m.operand
+        """`mul(w, float4x3(a, b, c, d))` without non-square matrices (GLSL 1.10, ES 1.00), as the lowering
+        pass decided it (Product.rows): the matrix is built from its rows right there, so the product is
+        `w.x * a + w.y * b + ...` (or, matrix first, a vector of dot products)."""
+        m, v = rows_operands(e, form)
         t = m.ty
-        if not (isinstance(m, ast.Construct) and isinstance(t, Numeric) and t.is_matrix and t.rows != t.cols
-                and len(m.args) == t.rows and all(isinstance(a.ty, Numeric) and a.ty.rows == t.cols and not a.ty.cols
-                                                  for a in m.args) and pure(v)):
-            return None
-        if mi == 1:
+        if form == ("vector", "matrix"):
             vt = self.expr(v, PREC["postfix"])
             terms = [f"{vt}.{'xyzw'[i]} * {self.expr(r, PREC['*'] + 1)}" for i, r in enumerate(m.args)]
             return " + ".join(terms), PREC["+"]
         vt = self.expr(v, PREC["="])
         dots = [f"dot({self.expr(r, PREC['='])}, {vt})" for r in m.args]
         return f"{glsl_vec(t.rows)}({', '.join(dots)})", PREC["primary"]
-
-
-def pure(e) -> bool:
-    """An expression that may be evaluated twice: names, members, constant indices, literals."""
-    while isinstance(e, (ast.Convert, ast.Member)):
-        e = e.operand if isinstance(e, ast.Convert) else e.base
-    if isinstance(e, ast.Index):
-        return pure(e.base) and isinstance(e.index, (ast.Literal, ast.Name))
-    return isinstance(e, (ast.Name, ast.Literal))
 
 
 def has_side_effects(e) -> bool:

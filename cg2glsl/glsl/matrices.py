@@ -19,7 +19,8 @@ from __future__ import annotations
 from ..sema.check import VarSym
 from ..sema.types import Array, Numeric
 from ..syntax import ast
-from .expressions import has_side_effects, pure
+from ..lower.lower import pure
+from .expressions import has_side_effects
 from .printer import PREC
 
 XYZW = "xyzw"

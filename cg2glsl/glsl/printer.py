@@ -12,6 +12,7 @@ from bisect import bisect_left, bisect_right
 from contextlib import contextmanager
 
 from ..diagnostics import Sink
+from ..lower.lower import lower
 from ..records import dataclass, field
 from ..sema.check import Program
 from ..source import Span
@@ -64,8 +65,10 @@ def fmt_float(v: float) -> str:
 class Printer:
     def __init__(self, prog: Program, target: Target, sink: Sink, comments: list | None = None,
                  header_comments: list | None = None, line_map=None, naming=None, parameters=(),
-                 uniform_defaults: str = "const"):
+                 uniform_defaults: str = "const", plan=None):
         self.prog = prog
+        # the lowering pass's decisions for this target (lower/lower.py): the writer prints them
+        self.plan = plan if plan is not None else lower(prog, target)
         self.uniform_defaults = uniform_defaults   # "const" | "uniform" (Interface.global_uniforms)
         self.default_constants: set = set()         # uniforms with a default written as globals
         self.parameters = list(parameters)   # #pragma parameter lines (preprocess.Parameter), kept in the output

@@ -22,7 +22,7 @@ array of these stages takes the suffix `In` (`cg_TexCoord0In[]`, as cgc's
 """
 from __future__ import annotations
 
-from ..sema.calls import EmitVertex
+from ..lower.ops import Emit
 from ..sema.types import Array, Numeric
 from ..tables import semantics as S
 from .helpers import glsl_vec
@@ -336,14 +336,14 @@ def widen(w, value: str, t: Numeric, glsl_type: str) -> str:
     return f"{glsl_type}({value}, {', '.join(pad)})"
 
 
-def write_emit(w, e, span):
-    """emitVertex(...) -> the outputs, then EmitVertex(); restartStrip() -> EndPrimitive()."""
-    if not isinstance(e.target, EmitVertex):
+def write_emit(w, e, op, span):
+    """emitVertex(...) -> the outputs, then EmitVertex(); restartStrip() -> EndPrimitive() (lower/ops.py)."""
+    if not isinstance(op, Emit):
         w.emit("EndPrimitive();", span)
         return
     iface = w.iface
     first = True
-    for (canon, _written), arg in zip(e.target.bindings, e.args):
+    for canon, arg in zip(op.semantics, e.args):
         s = iface.emitted[canon]
         w.emit(f"{s.glsl} = {widen(w, w.expr(arg, PREC['=']), arg.ty, s.glsl_type)};", span if first else None)
         first = False

@@ -1,11 +1,10 @@
 """Statements: blocks, locals and their initializers, control flow, expression statements."""
 from __future__ import annotations
 
-from ..sema import calls
 from ..sema.types import Array, StructType
 from ..source import Span
 from ..syntax import ast
-from ..tables import intrinsics as itab
+from ..lower import ops
 from .expressions import has_side_effects
 from .flatten import flat_type
 from .printer import PREC
@@ -212,17 +211,16 @@ class StatementWriter:
         return self.expr(e, PREC["="])
 
     def write_expr_stmt(self, e, span):
-        if isinstance(e, ast.Call) and isinstance(e.target, (calls.EmitVertex, calls.RestartStrip)):
+        op = self.plan.statement(e)       # a statement-only construct (lower/ops.py), else None
+        if isinstance(op, (ops.Emit, ops.EndPrimitive)):
             from .stages import write_emit
-            return write_emit(self, e, span)
-        # Statement-only built-ins: clip() becomes a conditional discard.
-        if isinstance(e, ast.Call) and isinstance(e.target, itab.Intrinsic) and e.target.name == "clip":
-            x = e.args[0]
-            t = x.ty
-            if t.is_scalar:
+            return write_emit(self, e, op, span)
+        if isinstance(op, ops.Discard):
+            x = op.value
+            if not op.vector:
                 cond = f"{self.expr(x, PREC['<'] + 1)} < 0.0"
             else:
-                cond = f"any(lessThan({self.expr(x)}, {self.type_name(t, False)}(0.0)))"
+                cond = f"any(lessThan({self.expr(x)}, {self.type_name(x.ty, False)}(0.0)))"
             self.emit(f"if ({cond})", span)
             self.emit("{")
             self.indent += 1
@@ -241,14 +239,13 @@ class StatementWriter:
             for k, line in enumerate(self.array_assignments(target, e.value, e.ty)):
                 self.emit(line, span if k == 0 else None)
             return
-        if isinstance(e, ast.Assign) and isinstance(e.target, ast.Member) and e.target.matrix_swizzle \
-                and len(e.target.matrix_swizzle) > 1:
+        if isinstance(op, ops.SwizzleStore):
             # M._m30_m31 = v: GLSL has no matrix swizzles; one element at a time
             self.emit("{", span)
             self.indent += 1
-            self.emit(f"{self.type_name(e.target.ty, False)} cg_swizzle = {self.expr(e.value, PREC['='])};")
-            for k, (r, c) in enumerate(e.target.matrix_swizzle):
-                self.emit(f"{self.element(e.target.base, r, c)} {e.op} cg_swizzle.{'xyzw'[k]};")
+            self.emit(f"{self.type_name(e.target.ty, False)} {op.temp} = {self.expr(e.value, PREC['='])};")
+            for k, (r, c) in enumerate(op.elements):
+                self.emit(f"{self.element(e.target.base, r, c)} {e.op} {op.temp}.{'xyzw'[k]};")
             self.indent -= 1
             self.emit("}")
             return

@@ -9,18 +9,17 @@ from .printer import PREC, SAMPLER_FEATURES
 
 
 class TextureWriter:
-    def texture(self, e, kind, form, shadow, n):
+    def texture(self, e, op):
+        """A lookup as the lowering pass decided it (lower/ops.Lookup)."""
         tg = self.target
+        kind, form, shadow = op.kind, op.form, op.shadow
         s = self.expr(e.args[0], PREC["="])
         c = e.args[1] if len(e.args) > 1 else None
         dims = itab.TEXTURE_DIMS[kind]
-        if kind == "1D" and not tg.texture_1d:
+        if op.via == "1d_as_2d":
             return self.texture_1d_as_2d(e, form, shadow)
-        if kind == "CUBE" and form == "proj":
+        if op.via == "cube_proj":
             return self.texture_cube_proj(e)
-        root = e.args[0]
-        if form == "proj" and isinstance(root, ast.Name) and root.symbol in self.prog.shadow_samplers:
-            shadow = shadow or (kind in ("1D", "2D", "RECT") and n == dims + 2)
         if kind in SAMPLER_FEATURES:
             self.require(SAMPLER_FEATURES[kind], e.span, f"{e.name}()")
         stage_frag = self.prog.stage == "fragment"

@@ -343,9 +343,9 @@ class Writer(StatementWriter, ExpressionWriter, ArrayFlattening, MatrixLowering,
                 self.emit((head if k == 0 else pad) + text + end + note, fn.name_span if k == 0 else None)
         else:
             self.emit(f"{head}{', '.join(params)})", fn.name_span)
-        # Cg lets a function end without `return` (the value is undefined); GLSL
-        # compilers reject or warn, so such a path returns zeros
-        tail = [f"return {self.zero_value(f.ret)};"] if f.falls_off else []
+        # a path that ends without `return` returns zeros (lower/ops.ZeroReturn)
+        zero = self.plan.tails.get(f)
+        tail = [f"return {self.zero_value(zero.type)};"] if zero is not None else []
         self.write_block(fn.body, extra_last=tail)
         self.emit("")
 

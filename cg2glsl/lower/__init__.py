@@ -1,0 +1,1 @@
+"""The lowering pass: a checked program -> the operations a target does, decided once (lower.py)."""

@@ -1,0 +1,132 @@
+"""The lowering pass (cg2glsl/lower): the operations it decides for given programs and targets."""
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+
+import pytest
+
+import cg2glsl.lower.lower as lowering
+from cg2glsl.compiler import Source
+from cg2glsl.diagnostics import Sink
+from cg2glsl.glsl import targets as tg
+from cg2glsl.lower import ops
+from cg2glsl.preprocess import preprocess, read_text
+from cg2glsl.sema.check import analyze
+from cg2glsl.syntax.parser import parse
+
+IN = Path(__file__).resolve().parents[1] / "in"
+
+
+def plan_of(src, target="330", entry="main", stage=None):
+    sink = Sink(20)
+    prog = analyze(parse(preprocess(src, "t.cg").text, sink), entry, stage, sink)
+    assert prog is not None and not sink.has_errors, [d.message for d in sink.items]
+    return lowering.lower(prog, tg.get(target))
+
+
+def of_type(plan, kind, where="ops"):
+    return [o for o in getattr(plan, where).values() if isinstance(o, kind)]
+
+
+FRAG = """
+float4 main(float2 uv : TEXCOORD0, float4 p : TEXCOORD1, uniform sampler2D s, uniform sampler2D d,
+            uniform sampler1D r, uniform samplerCUBE c) : COLOR
+{
+    float4 x = tex2D(s, uv) + tex2Dproj(s, p);     // s: never compared
+    x += tex2D(d, p.xyz);                          // d: compared (float3: xy and a depth)
+    x += tex2Dproj(d, p);                          // so its projective lookup compares too
+    x += tex1D(r, uv.x) + texCUBEproj(c, p);
+    return x;
+}
+"""
+
+
+def test_texture_lookups():
+    plan = plan_of(FRAG)
+    got = sorted((o.kind, o.form, o.n, o.shadow, o.via) for o in of_type(plan, ops.Lookup))
+    assert got == [("1D", "plain", 1, False, ""), ("2D", "plain", 2, False, ""), ("2D", "plain", 3, True, ""),
+                   ("2D", "proj", 4, False, ""), ("2D", "proj", 4, True, ""), ("CUBE", "proj", 4, False, "cube_proj")]
+
+
+def test_1d_lookups_on_es_are_2d():
+    plan = plan_of(FRAG, "300es")
+    assert [o.via for o in of_type(plan, ops.Lookup) if o.kind == "1D"] == ["1d_as_2d"]
+
+
+MUL = """
+float4 main(float2 uv : TEXCOORD0, uniform float4 w, uniform float4x4 m) : COLOR
+{
+    float3 a = float3(uv, 1), b = a.yzx, c = a.zxy, d = a;
+    float3 sum = mul(w, float4x3(a, b, c, d));
+    float3 other = mul(w * 2.0, float4x3(a, b, c, d));
+    return mul(m, float4(sum + other, 1));
+}
+"""
+
+
+@pytest.mark.parametrize("target,rows", [("110", [False, False, True]), ("100es", [False, False, True]),
+                                         ("330", [False, False, False])])
+def test_mul_by_rows_only_without_non_square_matrices(target, rows):
+    got = sorted((o.form, o.rows) for o in of_type(plan_of(MUL, target), ops.Product))
+    assert got == sorted(zip([("matrix", "vector"), ("vector", "matrix"), ("vector", "matrix")], rows))
+
+
+STATEMENTS = """
+float f(float x) { if (x > 0) return x; }           // may end without return
+float4 main(float4 v : TEXCOORD0, uniform float4x4 m) : COLOR
+{
+    clip(v.x), clip(v);
+    m._m00_m11 = v.xy;
+    float4 r = v;
+    for (int i = 0; i < 2; clip(v.x))
+        i++;
+    r.xy += (m._m02_m12 = v.zw);
+    return r * f(v.y);
+}
+"""
+
+
+def test_statement_only_constructs():
+    plan = plan_of(STATEMENTS)
+    assert sorted(o.vector for o in of_type(plan, ops.Discard, "statements")) == [False, True]
+    assert [o.elements for o in of_type(plan, ops.SwizzleStore, "statements")] == [((0, 0), (1, 1))]
+    refused = sorted(o.message for o in of_type(plan, ops.Refused) if o is not None)
+    # in a for step and inside an expression: refused there (the writer reports them where it reaches them)
+    assert any(m.startswith("clip() is a statement") for m in refused)
+    assert any(m.startswith("assignment through matrix swizzle '._m02_m12' inside") for m in refused)
+    assert [str(z.type) for z in plan.tails.values()] == ["float"]
+    assert [f.name for f in plan.tails] == ["f"]
+
+
+GEOM = """
+TRIANGLE void gs(AttribArray<float4> p : POSITION, AttribArray<float4> c : COLOR0)
+{
+    for (int i = 0; i < 3; i++)
+        emitVertex(p[i] : POSITION, c[i] : COLOR0);
+    restartStrip();
+}
+"""
+
+
+def test_geometry_emits():
+    plan = plan_of(GEOM, "450", entry="gs", stage="geometry")
+    assert [o.semantics for o in of_type(plan, ops.Emit, "statements")] == [("POSITION", "COLOR0")]
+    assert len(of_type(plan, ops.EndPrimitive, "statements")) == 1
+
+
+def test_the_walk_reaches_every_node_the_writer_prints(monkeypatch):
+    """Nothing is lowered on demand while the snapshot inputs are written: the one walk decided it all."""
+    plans = []
+    real = lowering.lower
+    monkeypatch.setattr(lowering, "lower", lambda prog, target: plans.append(real(prog, target)) or plans[-1])
+    for cg in sorted(IN.glob("*.cg")):
+        cfg_path = cg.with_suffix(".toml")
+        cfg = tomllib.loads(cfg_path.read_text()) if cfg_path.exists() else {}
+        src = Source(read_text(cg.read_bytes()), str(cg), defines=cfg.get("defines", {}))
+        for entry, stage in cfg.get("entries", [["main", None]]):
+            listed = cfg.get("targets", ["110", "450"])
+            ts = [t for t in ("110", "450") if t in listed] or listed[:1]
+            src.translate_targets(entry, ts, stage=stage, options=cfg.get("options", []))
+    assert len(plans) > 120      # about 90 inputs, most on two targets
+    assert [p.late for p in plans if p.late] == []

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..render.gldriver import output_widths
+from ..render.gldriver import output_widths, varying_layout
 from . import inputs
 from .iface import Interface
 
@@ -203,20 +203,24 @@ def bind_uniforms(prog, it: Interface, values=None, textures=None):
 _CONV = {1: ".x", 2: ".xy", 3: ".xyz", 4: ""}
 
 
-def _vs_header(it: Interface) -> tuple[str, bool]:
-    """The vertex shader's #version line, and whether it has in/out: the fragment program's
-    own version (ES pairs only with ES, 1.x with 1.x); cgc's GLSL runs beside a 3.30 one."""
-    m = re.search(r"^\s*#version\s+(\d+)(\s+es)?", it.glsl or "", re.M)
-    if it.compiler == "cgc" or m is None:
-        return "#version 330", True
-    version, es = int(m.group(1)), bool(m.group(2))
-    return f"#version {version}{' es' if es else ''}", version >= (300 if es else 130)
+def _vs_header(it: Interface) -> tuple[list, bool, object]:
+    """The vertex shader's head lines, whether it has in/out, and the target: the fragment
+    program's own target from its reflection (ES pairs only with ES, 1.x with 1.x); cgc's
+    GLSL runs beside a 3.30 one."""
+    from ..glsl.targets import TARGETS
+    tg = TARGETS.get(it.target) if it.compiler != "cgc" else None
+    if tg is None:
+        return ["#version 330"], True, None
+    head = [tg.version_line()]
+    if tg.varying_locations not in ("", "core"):
+        head.append(f"#extension {tg.varying_locations} : require")
+    return head, tg.in_out, tg
 
 
 def _vs_for(it: Interface) -> str:
-    header, in_out = _vs_header(it)
+    header, in_out, tg = _vs_header(it)
     attr, out = ("in", "out") if in_out else ("attribute", "varying")
-    lines = [header, f"{attr} vec4 h_pos;"]
+    lines = header + [f"{attr} vec4 h_pos;"]
     body = ["    gl_Position = h_pos;"]
     for i, v in enumerate(it.varyings):
         lines.append(f"{attr} vec4 h_v{i};")
@@ -224,7 +228,8 @@ def _vs_for(it: Interface) -> str:
         q = v.qualifiers
         if v.gltype.startswith(("int", "ivec")) and "flat" not in q:
             q = (q + " flat").strip()
-        lines.append(f"{q + ' ' if q else ''}{out} {v.gltype} {v.glsl};")
+        loc = varying_layout(tg.name, v.glsl) if tg is not None else ""
+        lines.append(f"{loc}{q + ' ' if q else ''}{out} {v.gltype} {v.glsl};")
         body.append(f"    {v.glsl} = {v.gltype}(h_v{i}{_CONV[w]});")
     return "\n".join(lines + ["void main()", "{"] + body + ["}"]) + "\n"
 

@@ -110,6 +110,7 @@ class Interface:
     uniforms: list = field(default_factory=list)
     samplers: list = field(default_factory=list)
     notes: list = field(default_factory=list)
+    target: str = ""       # cg2glsl's --target (from its reflection); "" for cgc's GLSL
 
 
 # A sampler inside a uniform struct (`IN.texture`) has no declaration of its own to read the GLSL
@@ -129,7 +130,7 @@ def _sampler_gltypes(glsl: str) -> dict:
 def from_reflection(glsl: str, refl: dict) -> Interface:
     """cg2glsl's side, from its reflection alone (glsl_type, interpolation): our GLSL is not parsed."""
     stage = refl["stage"]
-    it = Interface("cg2glsl", stage, glsl)
+    it = Interface("cg2glsl", stage, glsl, target=refl.get("target") or "")
     for i in refl.get("inputs", []):
         g = i.get("glsl") or ""
         if g.startswith("gl_"):

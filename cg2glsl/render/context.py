@@ -62,35 +62,34 @@ def get_context(require: int = 330):
 
 _targets_cache: "weakref.WeakKeyDictionary[Any, frozenset]" = weakref.WeakKeyDictionary()
 
-_PROBE = {
-    "110": ("#version 110\nattribute vec4 p;\nvarying vec4 cg_Color0;\n"
-            "void main() { cg_Color0 = p; gl_Position = p; }\n",
-            "#version 110\nvarying vec4 cg_Color0;\n"
-            "void main() { gl_FragColor = cg_Color0; }\n"),
-    "330": ("#version 330\nlayout(location = 0) in vec4 p;\nout vec4 cg_Color0;\n"
-            "void main() { cg_Color0 = p; gl_Position = p; }\n",
-            "#version 330\nin vec4 cg_Color0;\nlayout(location = 0) out vec4 o;\n"
-            "void main() { o = cg_Color0; }\n"),
-    "300es": ("#version 300 es\nlayout(location = 0) in vec4 p;\nout vec4 cg_Color0;\n"
-              "void main() { cg_Color0 = p; gl_Position = p; }\n",
-              "#version 300 es\nprecision highp float;\nin vec4 cg_Color0;\n"
-              "layout(location = 0) out vec4 o;\nvoid main() { o = cg_Color0; }\n"),
-}
-# the others of the six: the same programs under their #version line
-_PROBE["120"] = tuple(s.replace("#version 110", "#version 120") for s in _PROBE["110"])
-_PROBE["450"] = tuple(s.replace("#version 330", "#version 450") for s in _PROBE["330"])
-_PROBE["100es"] = tuple(s.replace("#version 110", "#version 100\nprecision highp float;") for s in _PROBE["110"])
+
+def probe_sources(target: str) -> tuple[str, str]:
+    """A minimal vertex/fragment pair written for one target (its #version line, in/out or
+    attribute/varying, precision): the programs supported_targets links."""
+    from ..glsl.targets import TARGETS
+    tg = TARGETS[target]
+    head = tg.version_line() + "\n" + ("precision highp float;\n" if tg.precision else "")
+    if tg.in_out:
+        loc = "layout(location = 0) " if tg.layout_locations else ""
+        vs = f"{head}{loc}in vec4 p;\nout vec4 cg_Color0;\nvoid main() {{ cg_Color0 = p; gl_Position = p; }}\n"
+        fs = f"{head}in vec4 cg_Color0;\n{loc}out vec4 o;\nvoid main() {{ o = cg_Color0; }}\n"
+    else:
+        vs = f"{head}attribute vec4 p;\nvarying vec4 cg_Color0;\nvoid main() {{ cg_Color0 = p; gl_Position = p; }}\n"
+        fs = f"{head}varying vec4 cg_Color0;\nvoid main() {{ gl_FragColor = cg_Color0; }}\n"
+    return vs, fs
 
 
 def supported_targets(ctx) -> frozenset:
-    """Which of the six targets ("110", "120", "330", "450", "300es", "100es") this context
-    compiles and links (probed once, cached)."""
+    """Which targets of glsl/targets.py this context compiles and links (probed once, cached).
+    Mesa's desktop core context takes the ES versions too (GL_ARB_ES3_2_compatibility)."""
     try:
         return _targets_cache[ctx]
     except KeyError:
         pass
+    from ..glsl.targets import TARGETS
     ok = set()
-    for target, (vs, fs) in _PROBE.items():
+    for target in TARGETS:
+        vs, fs = probe_sources(target)
         try:
             prog = ctx.program(vertex_shader=vs, fragment_shader=fs)
         except Exception:

@@ -37,6 +37,19 @@ def canon_semantic(sem: str) -> str:
     return host_semantic(sem)
 
 
+def varying_layout(target: str, name: str) -> str:
+    """`layout(location = n) ` where the target locates varyings (the translator's numbers, so the
+    pass-through shader links with a translated fragment program)."""
+    from ..glsl.targets import TARGETS
+    from ..tables.semantics import VARYING_LOCATIONS, VARYINGS
+    tg = TARGETS.get(target)
+    if tg is None or not tg.varying_locations:
+        return ""
+    sem = next((s for s, (n, _) in VARYINGS.items() if n == name), None)
+    loc = VARYING_LOCATIONS.get(sem) if sem else None
+    return "" if loc is None else f"layout(location = {loc}) "
+
+
 def lookup_semantic(arrays: Mapping[str, Any], sem: str):
     want = canon_semantic(sem)
     for key, arr in arrays.items():
@@ -293,6 +306,12 @@ def pad_components(arr: np.ndarray, width: int) -> np.ndarray:
     return out
 
 
+def _states_locations(target: str) -> bool:
+    from ..glsl.targets import TARGETS
+    tg = TARGETS.get(target)
+    return tg is None or tg.layout_locations
+
+
 def build_vao(ctx, prog, program: Program, mesh: Mesh, allow_missing: bool, resources: list,
                with_indices: bool = True):
     members = _members(prog)
@@ -311,12 +330,9 @@ def build_vao(ctx, prog, program: Program, mesh: Mesh, allow_missing: bool, reso
             continue
         if attr is None:
             continue                   # inactive attribute
-        loc = inp.get("location")
-        # GLSL 110 has no layout(location): the reflected number is the one a host would
-        # pass to glBindAttribLocation before linking; moderngl binds attributes by name,
-        # so only targets that state locations in the source are checked.
-        if program.target == "110" and "layout" not in program.glsl:
-            loc = None
+        # where the target has no layout(location) on attributes (GLSL 1.x, 1.50, ES 1.00) a number
+        # is advisory (for glBindAttribLocation; moderngl binds by name): only stated ones are checked
+        loc = inp.get("location") if _states_locations(program.target) else None
         if loc is not None and int(attr.location) != int(loc):
             raise BindingError(f"vertex input {inp.get('name')!r} ({sem}): reflection says "
                                f"location {loc}, the linked program has {glsl!r} at "

@@ -54,7 +54,7 @@ from .context import (BindingError, RenderError, RenderUnavailable, ShaderError,
                       get_context, supported_targets)
 from .gldriver import (bind_uniforms, build_vao, cached_program, canon_semantic, check_varyings,
                        color_location, is_builtin, lookup_semantic, output_widths, pad_components,
-                       primitive_mode, read_back, release_all)
+                       primitive_mode, read_back, release_all, varying_layout)
 from .model import (BLEND_MODES, Mesh, Program, RenderResult, RenderState, Texture,
                     blend_factors)
 
@@ -67,8 +67,6 @@ __all__ = [
 ]
 
 
-_TARGET_VERSION_LINE = {"110": "#version 110", "120": "#version 120", "330": "#version 330",
-                        "450": "#version 450", "300es": "#version 300 es", "100es": "#version 100"}
 _ES_PRECISION = "precision highp float;\nprecision highp int;\n"
 _GL_PROGRAM_POINT_SIZE = 0x8642
 _GL_DITHER = 0x0BD0
@@ -151,37 +149,27 @@ def render(ctx, vertex: Program, fragment: Program, *, size=(64, 64), mesh: Mesh
 _POS_SEMANTIC = "CG2GLSL_HARNESS_CLIPPOS"
 
 
-def _varying_layout(target: str, name: str) -> str:
-    """`layout(location = n) ` where the target locates varyings (the translator's numbers, so the
-    pass-through shader links with a translated fragment program)."""
-    from ..glsl.targets import TARGETS
-    from ..tables.semantics import VARYING_LOCATIONS, VARYINGS
-    tg = TARGETS.get(target)
-    if tg is None or tg.varying_locations != "core":
-        return ""
-    sem = next((s for s, (n, _) in VARYINGS.items() if n == name), None)
-    loc = VARYING_LOCATIONS.get(sem) if sem else None
-    return "" if loc is None else f"layout(location = {loc}) "
-
-
 def fullscreen_vertex_glsl(target: str, varyings: Sequence[str]) -> str:
     """Pass-through vertex shader: gl_Position from attribute 0, each varying (vec4) from
-    attribute i+1 named ``cg_h_in<i>``."""
-    if target not in _TARGET_VERSION_LINE:
+    attribute i+1 named ``cg_h_in<i>``, written for the target (glsl/targets.py)."""
+    from ..glsl.targets import TARGETS
+    tg = TARGETS.get(target)
+    if tg is None:
         raise BindingError(f"unknown GLSL target {target!r}")
-    lines = [_TARGET_VERSION_LINE[target]]
-    if target in ("110", "120", "100es"):
-        if target == "100es":
-            lines.append(_ES_PRECISION.strip())
+    lines = [tg.version_line()]
+    if tg.varying_locations not in ("", "core"):
+        lines.append(f"#extension {tg.varying_locations} : require")     # 150, 400: as the translator does
+    if tg.precision:
+        lines.append(_ES_PRECISION.strip())
+    if not tg.in_out:
         lines.append("attribute vec4 cg_h_position;")
         lines += [f"attribute vec4 cg_h_in{i};" for i in range(len(varyings))]
         lines += [f"varying vec4 {v};" for v in varyings]
     else:
-        if target == "300es":
-            lines.append(_ES_PRECISION.strip())
-        lines.append("layout(location = 0) in vec4 cg_h_position;")
-        lines += [f"layout(location = {i + 1}) in vec4 cg_h_in{i};" for i in range(len(varyings))]
-        lines += [f"{_varying_layout(target, v)}out vec4 {v};" for v in varyings]
+        loc = (lambda i: f"layout(location = {i}) ") if tg.layout_locations else (lambda i: "")
+        lines.append(f"{loc(0)}in vec4 cg_h_position;")
+        lines += [f"{loc(i + 1)}in vec4 cg_h_in{i};" for i in range(len(varyings))]
+        lines += [f"{varying_layout(target, v)}out vec4 {v};" for v in varyings]
     lines.append("void main()\n{")
     lines.append("    gl_Position = cg_h_position;")
     lines += [f"    {v} = cg_h_in{i};" for i, v in enumerate(varyings)]
@@ -239,7 +227,9 @@ def render_fullscreen(ctx, fragment: Program, *, size=(64, 64),
     components default to (0, 0, 0, 1).  A varying read but not given is an error unless
     ``allow_missing`` (then it is 0, 0, 0, 1).
     """
+    from ..glsl.targets import TARGETS
     target = fragment.target
+    located = target in TARGETS and TARGETS[target].layout_locations
     varyings = dict(varyings or {})
     reads = []
     for inp in fragment.reflection.get("inputs", []):
@@ -251,7 +241,7 @@ def render_fullscreen(ctx, fragment: Program, *, size=(64, 64),
     u, v = uv[:, 0], uv[:, 1]
     attrs = {_POS_SEMANTIC: mesh.attributes["POSITION"]}
     vin = [{"name": "position", "semantic": _POS_SEMANTIC, "type": "float4",
-            "glsl": "cg_h_position", "location": None if target == "110" else 0}]
+            "glsl": "cg_h_position", "location": 0 if located else None}]
     vout = [{"name": "position", "semantic": "POSITION", "type": "float4",
              "glsl": "gl_Position", "location": None}]
     missing = []
@@ -266,7 +256,7 @@ def render_fullscreen(ctx, fragment: Program, *, size=(64, 64),
             used.update(k for k in varyings if canon_semantic(k) == canon_semantic(sem))
         attrs[key] = _eval_varying(spec, u, v, sem, grid)
         vin.append({"name": f"in{i}", "semantic": key, "type": "float4", "glsl": f"cg_h_in{i}",
-                    "location": None if target == "110" else i + 1})
+                    "location": i + 1 if located else None})
         vout.append({"name": cgname, "semantic": sem, "type": "float4", "glsl": g, "location": None})
     if missing and not allow_missing:
         raise BindingError("no value for varying semantic(s) the fragment program reads: "
@@ -284,8 +274,14 @@ def render_fullscreen(ctx, fragment: Program, *, size=(64, 64),
 
 # ----------------------------------------------------------------------------- capture
 
-_ES_DUMMY_FS = ("#version 300 es\nprecision highp float;\nlayout(location = 0) out vec4 cg_h_out;\n"
-                "void main() { cg_h_out = vec4(0.0); }\n")
+def _es_dummy_fragment(target: str) -> str | None:
+    """ES 3.x links no program without a fragment shader: a transform-feedback capture gets one."""
+    from ..glsl.targets import TARGETS
+    tg = TARGETS.get(target)
+    if tg is None or not (tg.es and tg.in_out):
+        return None
+    return (f"{tg.version_line()}\nprecision highp float;\nlayout(location = 0) out vec4 cg_h_out;\n"
+            "void main() { cg_h_out = vec4(0.0); }\n")
 
 
 def capture_vertex(ctx, vertex: Program, mesh: Mesh, uniforms: Mapping[str, Any] | None = None, *,
@@ -308,7 +304,7 @@ def capture_vertex(ctx, vertex: Program, mesh: Mesh, uniforms: Mapping[str, Any]
     if not names:
         raise BindingError("vertex program has no outputs to capture")
     widths = output_widths(vertex.glsl, names, vertex.reflection)
-    fs = _ES_DUMMY_FS if vertex.target == "300es" else None
+    fs = _es_dummy_fragment(vertex.target)
     prog = cached_program(ctx, vertex.glsl, fs, names)
     resources: list = []
     try:

@@ -13,7 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..render.gldriver import output_widths, varying_layout
+from ..render.gldriver import (members_of, output_widths, resolve_member, stage_uniform, stage_value,  # noqa: F401
+                               varying_layout, write_staged)
 from . import inputs
 from .iface import Interface
 
@@ -128,55 +129,17 @@ def bind_textures(units):
     gl.glActiveTexture(_TEXTURE0)
 
 
-def _members(prog) -> dict:
-    return {name: prog[name] for name in prog}
-
-
-def resolve_member(members: dict, ref: str):
-    """GLSL reference ('_M1[0]', 'IN.size', 'x') -> (moderngl member, element offset) or (None, 0)."""
-    for cand in (ref, ref + "[0]", ref[:-3] if ref.endswith("[0]") else None):
-        if cand and cand in members:
-            return members[cand], 0
-    m = re.match(r"^(.*)\[(\d+)\]$", ref)
-    if m:
-        mem, off = resolve_member(members, m.group(1))
-        if mem is not None:
-            return mem, off + int(m.group(2))
-    return None, 0
-
-
-def stage_value(bufs: dict, mem, off: int, val) -> None:
-    """Put `val` at element `off` of uniform `mem` in its staged buffer (arrays are written whole once)."""
-    kind = (mem.fmt or "f")[-1]
-    dt = {"f": np.float32, "d": np.float64, "i": np.int32, "I": np.uint32}.get(kind, np.float32)
-    if id(mem) not in bufs:
-        bufs[id(mem)] = (mem, np.zeros(int(mem.array_length) * int(mem.dimension), dtype=dt))
-    buf = bufs[id(mem)][1]
-    flat = np.asarray(val, dtype=np.float64).reshape(-1)
-    start = off * int(mem.dimension)
-    n = max(0, min(flat.size, buf.size - start))
-    buf[start:start + n] = flat[:n]
-
-
-def write_staged(bufs: dict) -> None:
-    for mem, buf in bufs.values():
-        mem.write(buf.tobytes())
-
-
 def bind_uniforms(prog, it: Interface, values=None, textures=None):
     """Write every uniform leaf; returns {unit: texture} to bind. `values`/`textures`: overrides by Cg name."""
     values = values or {}
     textures = textures or {}
-    members = _members(prog)
+    members = members_of(prog)
     bufs = {}
     for u in it.uniforms:
-        mem, off = resolve_member(members, u.glsl)
-        if mem is None or not hasattr(mem, "array_length"):
-            continue
         val = values.get(u.cgname)
         if val is None:
             val = inputs.uniform_value(u.cgname, u.cgtype)
-        stage_value(bufs, mem, off, val)
+        stage_uniform(bufs, members, u.glsl, val, u.rows)
     write_staged(bufs)
     units = {}
     made = []
@@ -272,7 +235,7 @@ def render_fragment(ctx, it: Interface, *, size=64, cells: int = 16, values=None
     try:
         u, v, idx = grid_mesh(cells)
         pos = np.stack([2 * u - 1, 2 * v - 1, np.zeros_like(u), np.ones_like(u)], -1)
-        members = _members(prog)
+        members = members_of(prog)
         content = []
         if "h_pos" in members:
             b = ctx.buffer(pos.astype("f4").tobytes()); res.append(b)
@@ -332,7 +295,7 @@ def capture_vertex(ctx, it: Interface, *, n: int = 96, values=None, textures=Non
     res = []
     made = []
     try:
-        members = _members(prog)
+        members = members_of(prog)
         content = []
         for a in it.attributes:
             mem = members.get(a.glsl)

@@ -89,6 +89,7 @@ class UniformLeaf:
     cgname: str
     cgtype: str
     glsl: str              # GLSL reference: "_M1[3]" / "lights[0].position" / "M"
+    rows: tuple = ()       # --reflect "rows": a cg_floatRxC struct member, set row by row
 
 
 @dataclass
@@ -147,7 +148,7 @@ def from_reflection(glsl: str, refl: dict) -> Interface:
         if u["type"].lower().startswith("sampler") or u["type"].lower().startswith("texture"):
             it.samplers.append(SamplerUse(u["name"], u["type"], u["glsl"], u.get("glsl_type") or ""))
         else:
-            it.uniforms.append(UniformLeaf(u["name"], u["type"], u["glsl"]))
+            it.uniforms.append(UniformLeaf(u["name"], u["type"], u["glsl"], tuple(u.get("rows") or ())))
     return it
 
 

@@ -110,7 +110,7 @@ class Side:
     compiler: str
     vs: str
     fs: str
-    uniforms: list           # (cgname, cgtype, glsl ref)
+    uniforms: list           # (cgname, cgtype, glsl ref, rows: --reflect's, else ())
     samplers: list           # (cgname, GLSL sampler type, glsl ref)
     attributes: dict         # canonical semantic -> GLSL attribute name
     outputs: dict            # fragment output glsl name -> location
@@ -135,7 +135,7 @@ def _ours(rv, rf) -> Side:
     it = from_reflection(rf.glsl, rf.reflection)
     uniforms, samplers = [], []
     for i in (iv, it):
-        uniforms += [(u.cgname, u.cgtype, u.glsl) for u in i.uniforms]
+        uniforms += [(u.cgname, u.cgtype, u.glsl, u.rows) for u in i.uniforms]
         samplers += [(s.cgname, s.gltype, s.glsl) for s in i.samplers]
     attrs = {a.semantic: a.glsl for a in iv.attributes}
     outs = {}
@@ -216,7 +216,7 @@ def _cgc(rv: CgcResult, rf: CgcResult, what: str):
                 gltype = st.get(ref) or _CG_SAMPLER_GLSL.get(v.cgtype.lower(), "")
                 samplers.append((v.name, gltype, ref))
             else:
-                uniforms.append((v.name, v.cgtype, ref))
+                uniforms.append((v.name, v.cgtype, ref, ()))
     from .iface import _CGC_ATTR
     attrs = {}
     for d in declarations(vs):
@@ -254,16 +254,15 @@ def draw(ctx, side: Side, params: dict) -> dict:
         members = {name: prog[name] for name in prog}
         written = set()
         bufs = {}
-        for cgname, cgtype, ref in side.uniforms:
-            mem, off = drv.resolve_member(members, ref)
-            if mem is None or not hasattr(mem, "array_length") or (ref in written):
+        for cgname, cgtype, ref, rows in side.uniforms:
+            if ref in written:
                 continue
-            written.add(ref)
             try:
                 val = uniform_value(cgname, cgtype, params)
             except ValueError:
                 continue
-            drv.stage_value(bufs, mem, off, val)
+            if drv.stage_uniform(bufs, members, ref, val, rows):
+                written.add(ref)
         drv.write_staged(bufs)
         units, unit_of = {}, {}
         for cgname, gltype, ref in side.samplers:

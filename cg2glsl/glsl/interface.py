@@ -560,6 +560,9 @@ class Interface:
                 entry = {"name": path, "type": t.cg(), "glsl": gpath,
                          "binding": self.bindings.get(path) if isinstance(t, Sampler) else None,
                          "glsl_type": gtype}
+                rows = w.member_rows(t, gpath) if path != u.name else None
+                if rows:
+                    entry["rows"] = rows        # a struct member kept as cg_floatRxC: set row by row
                 if default is not None and path == u.name:
                     entry["default"] = default      # Cg order (matrices row by row), as a host uploads it
                 uniforms.append(entry)

@@ -77,6 +77,16 @@ class MatrixLowering:
             return f"{_vec(m.cols)}[{self._row_count(t)}]"
         return self.type_name(t, False) + self.dims(t)
 
+    def member_rows(self, t, gpath: str) -> list | None:
+        """The GLSL rows a host sets for a lowered non-square matrix (array) inside a struct uniform,
+        in Cg order (`L.xf.row0`, ..., `L.m[1].row2`); None for any other leaf (--reflect "rows")."""
+        m = self._matrix(t)
+        if m is None or not self.lowers(m) or (isinstance(t, Array) and not t.size):
+            return None
+        if isinstance(t, Array):
+            return [f"{gpath}[{k}].row{i}" for k in range(t.size) for i in range(m.rows)]
+        return [f"{gpath}.row{i}" for i in range(m.rows)]
+
     def uniform_value(self, u) -> str:
         """A written uniform's value for its copy."""
         if not self.row_uniform(u):

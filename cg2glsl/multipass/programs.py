@@ -27,7 +27,7 @@ import re
 
 import numpy as np
 
-from ..compare.gl import resolve_member
+from ..render.gldriver import members_of, resolve_member
 
 FIELDS = ("Texture", "InputSize", "TextureSize", "TexCoord")
 
@@ -40,10 +40,6 @@ class CannotRender(Exception):
     def __init__(self, message: str, environment: bool = False):
         super().__init__(message)
         self.environment = environment
-
-
-def _members(prog) -> dict:
-    return {name: prog[name] for name in prog}
 
 
 def _is_attribute(mem) -> bool:
@@ -72,7 +68,7 @@ class PassProgram:
 
     def __init__(self, prog, notes=()):
         self.prog = prog
-        self.members = _members(prog)
+        self.members = members_of(prog)
         self.notes = list(notes)
 
     # --- spelled per kind

@@ -113,8 +113,58 @@ def cached_program(ctx, vs: str, fs: str | None, varyings: Sequence[str] = ()):
     return prog
 
 
-def _members(prog) -> dict:
+def members_of(prog) -> dict:
     return {name: prog[name] for name in prog}
+
+
+def resolve_member(members: dict, ref: str):
+    """GLSL reference ('_M1[0]', 'IN.size', 'x') -> (moderngl member, element offset) or (None, 0)."""
+    for cand in (ref, ref + "[0]", ref[:-3] if ref.endswith("[0]") else None):
+        if cand and cand in members:
+            return members[cand], 0
+    m = re.match(r"^(.*)\[(\d+)\]$", ref)
+    if m:
+        mem, off = resolve_member(members, m.group(1))
+        if mem is not None:
+            return mem, off + int(m.group(2))
+    return None, 0
+
+
+def stage_value(bufs: dict, mem, off: int, val) -> None:
+    """Put `val` at element `off` of uniform `mem` in its staged buffer (arrays are written whole once)."""
+    kind = (mem.fmt or "f")[-1]
+    dt = {"f": np.float32, "d": np.float64, "i": np.int32, "I": np.uint32}.get(kind, np.float32)
+    if id(mem) not in bufs:
+        bufs[id(mem)] = (mem, np.zeros(int(mem.array_length) * int(mem.dimension), dtype=dt))
+    buf = bufs[id(mem)][1]
+    flat = np.asarray(val, dtype=np.float64).reshape(-1)
+    start = off * int(mem.dimension)
+    n = max(0, min(flat.size, buf.size - start))
+    buf[start:start + n] = flat[:n]
+
+
+def write_staged(bufs: dict) -> None:
+    for mem, buf in bufs.values():
+        mem.write(buf.tobytes())
+
+
+def stage_uniform(bufs: dict, members: dict, ref: str, val, rows=()) -> bool:
+    """Stage one reflected uniform leaf; one --reflect lists "rows" for (a non-square matrix kept as
+    cg_floatRxC in a struct uniform on 1.10 / ES 1.00) gets its Cg rows one by one. False: not active."""
+    if rows:
+        flat = np.asarray(val, dtype=np.float64).reshape(len(rows), -1)
+        hit = False
+        for r, v in zip(rows, flat):
+            mem, off = resolve_member(members, r)
+            if mem is not None and hasattr(mem, "array_length"):
+                stage_value(bufs, mem, off, v)
+                hit = True
+        return hit
+    mem, off = resolve_member(members, ref)
+    if mem is None or not hasattr(mem, "array_length"):
+        return False
+    stage_value(bufs, mem, off, val)
+    return True
 
 
 def _pack_value(value, cgtype: str, member, cg_name: str) -> bytes:
@@ -234,7 +284,7 @@ def bind_uniforms(ctx, prog, programs: Sequence[Program], uniforms: Mapping[str,
     """Set every reflected uniform of ``programs`` in the linked ``prog``."""
     uniforms = dict(uniforms or {})
     textures = dict(textures or {})
-    members = _members(prog)
+    members = members_of(prog)
     entries: dict[str, dict] = {}
     for p in programs:
         for u in p.reflection.get("uniforms", []):
@@ -279,9 +329,14 @@ def bind_uniforms(ctx, prog, programs: Sequence[Program], uniforms: Mapping[str,
             continue
         if name not in uniforms:
             missing.append(f"{name} ({cgtype})")
-            if member is not None and glsl not in set_glsl and allow_missing:
-                # programs are cached: reset what an earlier render may have set
-                member.write(bytes(int(member.array_length) * int(member.element_size)))
+            # programs are cached: reset what an earlier render may have set
+            for m in ([member] if member is not None and glsl not in set_glsl else []) + \
+                    [_find_member(members, r) for r in u.get("rows") or ()]:
+                if m is not None and allow_missing:
+                    m.write(bytes(int(m.array_length) * int(m.element_size)))
+            continue
+        if u.get("rows"):
+            _write_rows(members, u["rows"], uniforms[name], cgtype, name)
             continue
         if member is None or glsl in set_glsl:
             continue                   # optimized away: fine
@@ -290,6 +345,20 @@ def bind_uniforms(ctx, prog, programs: Sequence[Program], uniforms: Mapping[str,
     if missing and not allow_missing:
         raise BindingError("no value for uniform(s): " + ", ".join(missing)
                            + " (pass allow_missing=True to leave them at 0)")
+
+
+def _write_rows(members: dict, rows: Sequence[str], value, cgtype: str, cg_name: str):
+    """A non-square matrix (array) kept as cg_floatRxC rows in a struct uniform (1.10, ES 1.00):
+    --reflect's "rows" in Cg order, each set from its Cg row of the value."""
+    flat = np.asarray(value, dtype=np.float64).reshape(-1)
+    expected = _cg_component_count(cgtype)
+    if expected is not None and flat.size != expected:
+        raise BindingError(f"uniform {cg_name!r} is {cgtype} ({expected} components) "
+                           f"but the value has {flat.size}: {value!r}")
+    for ref, row in zip(rows, flat.reshape(len(rows), -1)):
+        member = _find_member(members, ref)
+        if member is not None:            # a row the program never reads is optimized away
+            member.write(_pack_value(row, "", member, f"{cg_name} ({ref})"))
 
 
 def pad_components(arr: np.ndarray, width: int) -> np.ndarray:
@@ -314,7 +383,7 @@ def _states_locations(target: str) -> bool:
 
 def build_vao(ctx, prog, program: Program, mesh: Mesh, allow_missing: bool, resources: list,
                with_indices: bool = True):
-    members = _members(prog)
+    members = members_of(prog)
     n = mesh.vertex_count
     content = []
     missing = []

@@ -159,6 +159,12 @@ class ExpressionWriter:
             return f"{self.expr(e.left, p)} {op} {self.expr(e.right, p + 1)}", p
         if op in bitwise.BINARY and not t.is_bool and not self.target.has("integer_ops"):
             return self.bitwise_call(bitwise.BINARY[op], e.left, e.right, t), PREC["primary"]
+        if op in ("&", "|", "^") and t.is_bool and t.is_vector:
+            # Cg's bitwise operators on bool vectors are logical, component by component (cgc: through
+            # ivecN): & and | as the vector && and ||, ^ as notEqual; no integers needed on any target
+            if op == "^":
+                return f"notEqual({self.expr(e.left, PREC['='])}, {self.expr(e.right, PREC['='])})", PREC["primary"]
+            op = {"&": "&&", "|": "||"}[op]
         if op in ("||", "|", "^"):
             # keep the parentheses a reader expects around && in ||, & in | and ^
             p = PREC[op]
@@ -236,6 +242,13 @@ class ExpressionWriter:
                 self.need_helper(fn + "_to", tt, keep_base=True)
                 return f"cg_{fn}_to({target}, {self.expr(e.value, PREC['='])})", PREC["primary"]
             return f"{target} = {self.bitwise_call(fn, e.target, e.value, tt)}", PREC["="]
+        if bop in ("&", "|", "^") and tt.is_bool:
+            # `b |= c` on bools is logical (GLSL has no |= for bool): `b = b || c`, the target read twice
+            if has_side_effects(e.target):
+                self.unsupported(e.span, f"'{op}' on a bool target with side effects (write the target "
+                                 "to a variable first)")
+            fake = ast.Binary(e.span, bop, e.target, e.value, ty=tt)
+            return f"{target} = {self.expr(fake, PREC['='])}", PREC["="]
         if bop in ("&", "|", "^", "<<", ">>"):
             self.require("integer_ops", e.span, f"operator '{op}'")
         return f"{target} {op} {self.expr(e.value, PREC['='])}", PREC["="]

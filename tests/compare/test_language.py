@@ -168,3 +168,31 @@ def test_agrees_with_cgc(name):
     c = _compare(name, text)
     assert c.agrees, f"{c.status}: {c.reason}\n--- cg2glsl:\n{c.ours_glsl}\n--- cgc:\n{c.cgc_glsl}"
     assert c.stage == ("vertex" if name in VERTEX else "fragment")
+
+
+BOOL_BITWISE = """
+float4 main(float4 k : TEXCOORD0, float4 j : TEXCOORD1) : COLOR
+{
+  bool a = k.x > 0.5;
+  bool2 v = k.xy > 0.5;
+  a |= k.y > 0.5;
+  a ^= j.z > 0.5;
+  v &= k.zw > 0.5;
+  v |= j.xy > 0.7;
+  v ^= k.xw > j.yx;
+  bool3 w = (k.yzw > 0.5) ^ (j.xyz < 0.5);
+  bool3 z = w & v.xyx | !w;
+  return float4(a, v.x, v.y != z.x, z.y ^ z.z);
+}"""
+
+
+@needs_cgc
+@pytest.mark.render
+@pytest.mark.parametrize("target", ["110", "330", "300es", "100es"])
+def test_bool_vector_bitwise_is_logical_as_in_cgc(target):
+    # cgc takes & | ^ (and &= |= ^=) on bools and bool vectors, component by component, through ivecN
+    # on every GLSL profile: no integer operators needed, so no "needs GLSL 1.30" on 1.x
+    from cg2glsl.compare.diff import compare_source
+    c = compare_source(BOOL_BITWISE, "<language>/bool_bitwise.cg", "main", "fragment", target=target)
+    assert c.agrees, f"{c.status}: {c.reason}\n--- cg2glsl:\n{c.ours_glsl}\n--- cgc:\n{c.cgc_glsl}"
+    assert "notEqual(" in c.ours_glsl and "cg_or(" in c.ours_glsl

@@ -64,11 +64,8 @@ class Case:
 
 
 def _defines(p) -> dict:
-    out = {}
-    for d in p.get("defines") or []:
-        k, _, v = d.partition("=")
-        out[k] = v
-    return out
+    from cg2glsl.preprocess import parse_defines
+    return parse_defines(p.get("defines") or [])     # NAME alone is NAME=1, as for -D
 
 
 def cases(examples: Path = EXAMPLES) -> list[Case]:

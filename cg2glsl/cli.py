@@ -24,7 +24,9 @@ from .exits import ENVIRONMENT, FAILED, TABLE, USAGE, CommandError
 from .inputs import mirrored_paths, read_source as _read_source
 from .sema.stages import STAGES
 
-TARGET_NAMES = ("110", "120", "330", "450", "300es", "100es")
+from .glsl.targets import TARGETS
+
+TARGET_NAMES = tuple(TARGETS)          # every target of the table (150, 400, 320es included)
 EXT = {"vertex": "vert", "fragment": "frag", "geometry": "geom", "tess_control": "tesc", "tess_eval": "tese"}
 GLSL_STAGES = {".vert": "vertex", ".vs": "vertex", ".frag": "fragment", ".fs": "fragment", ".geom": "geometry",
                ".tesc": "tess_control", ".tese": "tess_eval"}
@@ -491,8 +493,8 @@ def render(file, entry, vertex_file, vertex_entry, geometry_entry, tess_control_
 @click.option("--stage", "-s", type=click.Choice(STAGES), help="Stage (inferred when omitted).")
 @click.option("--vertex-entry", help="Compare the vertex + fragment pair: this vertex entry with --entry "
               "as the fragment program, linked and drawn like a RetroArch pass.")
-@click.option("--target", "-t", default="330", type=click.Choice(["330", "450"]), show_default=True,
-              help="cg2glsl's target; cgc runs with -po version=330.")
+@click.option("--target", "-t", default="330", type=click.Choice(TARGET_NAMES), show_default=True,
+              help="cg2glsl's target (any the GL context runs); cgc runs with -po version=330.")
 @click.option("-D", "defines", multiple=True, metavar="NAME[=VALUE]")
 @click.option("-I", "include_dirs", multiple=True, type=click.Path(file_okay=False))
 @click.option("--heatmap", type=click.Path(dir_okay=False),

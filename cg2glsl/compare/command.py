@@ -13,7 +13,6 @@ from ..preprocess import parse_defines
 from .cgc import cgc_path
 from .diff import AGREE, CANNOT, compare_source
 
-SUPPORTED_TARGETS = ("330", "450")
 
 
 def _defines(defines) -> dict:
@@ -36,9 +35,18 @@ def compare_command(path, entry, stage=None, target="330", defines=(), include_d
     if vertex_entry and stage not in (None, "fragment"):
         return 2, "error: with --vertex-entry, --entry is the fragment program (--stage fragment or none)"
     target = str(target or "330")
-    if target not in SUPPORTED_TARGETS:
-        return 2, (f"error: compare runs cgc with -po version=330 and renders both on a desktop GL 3.3 core "
-                   f"context; --target must be one of {', '.join(SUPPORTED_TARGETS)}, not {target!r}")
+    from ..glsl.targets import TARGETS
+    if target not in TARGETS:
+        return 2, f"error: --target must be one of {', '.join(TARGETS)}, not {target!r}"
+    # cgc runs with -po version=330; ours is drawn for its own target, which the context must run
+    # (Mesa's core context runs every one: the ES versions through GL_ARB_ES3_2_compatibility)
+    try:
+        from ..render.harness import get_context, supported_targets
+        runs = target in supported_targets(get_context(330))
+    except Exception as e:  # no GL context, driver trouble
+        return ENVIRONMENT, f"{path}: {entry}: cannot compare: no OpenGL context: {e}"
+    if not runs:
+        return ENVIRONMENT, f"{path}: {entry}: cannot compare: this OpenGL context cannot run GLSL {target}"
     try:
         defs = _defines(defines)
     except ValueError as e:

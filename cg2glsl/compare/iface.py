@@ -12,19 +12,18 @@ import re
 from dataclasses import dataclass, field
 
 from ..tables import cg_type_names
-from ..tables.semantics import host_semantic
+from ..tables.semantics import CGC_ATTRIBUTES, VARYINGS, VERTEX_OUT_BUILTINS, host_semantic
 from .cgc import CgcResult
 
 def canon(sem: str) -> str:
     return host_semantic(sem)
 
 
-_VARYING_NAMES = {"COLOR0": "cg_FrontColor", "COLOR1": "cg_FrontSecondaryColor", "FOG": "cg_FogFragCoord",
-                  "POSITION": "gl_Position", "PSIZE": "gl_PointSize", "BCOL0": "cg_BackColor",
-                  "BCOL1": "cg_BackSecondaryColor"}
-_VARYING_NAMES.update({f"TEXCOORD{i}": f"cg_TexCoord{i}" for i in range(8)})
+# cgc's varyings carry our names (tables/semantics.py VARYINGS are "cgc's own names"; ATTRn between
+# stages is ours alone), its vertex outputs POSITION and PSIZE the built-ins
+_VARYING_NAMES = {**{sem: name for sem, (name, _n) in VARYINGS.items() if not sem.startswith("ATTR")},
+                  **{sem: VERTEX_OUT_BUILTINS[sem].glsl for sem in ("POSITION", "PSIZE")}}
 _NAME_TO_SEM = {v: k for k, v in _VARYING_NAMES.items()}
-_CGC_ATTR = {"cg_Vertex": "POSITION", "COLOR": "COLOR0", "SPECULAR": "COLOR1"}
 
 
 def varying_semantic(glsl_name: str) -> str | None:
@@ -167,7 +166,7 @@ def from_cgc(res: CgcResult, stage: str) -> Interface:
     if stage == "vertex":
         for d in decls:
             if d.storage in ("in", "attribute"):
-                it.attributes.append(Attribute(canon(_CGC_ATTR.get(d.name, d.name)), d.name, d.type))
+                it.attributes.append(Attribute(canon(CGC_ATTRIBUTES.get(d.name, d.name)), d.name, d.type))
     else:
         for d in decls:
             if d.storage in ("in", "varying"):

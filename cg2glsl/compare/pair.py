@@ -33,6 +33,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..tables import cg_type_names
 from . import gl as drv
 from . import inputs
 from .cgc import CgcResult, run_cgc
@@ -76,15 +77,18 @@ def uniform_value(cgname: str, cgtype: str, params: dict) -> np.ndarray:
     last = _last(cgname)
     if cgname in params:
         return np.asarray([params[cgname]], dtype=np.float64)
-    t = cgtype.strip()
-    if re.fullmatch(r"(float|half|fixed)4x4", t) and ("modelviewproj" in last or "mvp" in last):
+    n = cg_type_names.parse(cgtype)
+    shape = None if n is None or n.dims else (n.base, n.rows, n.cols)
+    base, rows, cols = shape or ("", -1, -1)
+    floats = ("float", "half", "fixed")
+    if base in floats and (rows, cols) == (4, 4) and ("modelviewproj" in last or "mvp" in last):
         return MVP.reshape(-1)
     size = {"video_size": VIDEO, "texture_size": TEXTURE, "output_size": OUTPUT}.get(last)
-    if size is not None and re.fullmatch(r"(float|half|fixed|int)2", t):
+    if size is not None and base in floats + ("int",) and (rows, cols) == (2, 0):
         return np.asarray(size, dtype=np.float64)
-    if last == "frame_count" and re.fullmatch(r"(float|half|fixed|int|uint)1?", t):
+    if last == "frame_count" and base in floats + ("int", "uint") and rows <= 1 and not cols:
         return np.asarray([FRAME_COUNT])
-    if last == "frame_direction" and re.fullmatch(r"(float|half|fixed|int)1?", t):
+    if last == "frame_direction" and base in floats + ("int",) and rows <= 1 and not cols:
         return np.asarray([1.0])
     return inputs.uniform_value(cgname, cgtype)
 
@@ -217,11 +221,11 @@ def _cgc(rv: CgcResult, rf: CgcResult, what: str):
                 samplers.append((v.name, gltype, ref))
             else:
                 uniforms.append((v.name, v.cgtype, ref, ()))
-    from .iface import _CGC_ATTR
+    from ..tables.semantics import CGC_ATTRIBUTES
     attrs = {}
     for d in declarations(vs):
         if d.storage in ("in", "attribute"):
-            attrs.setdefault(canon(_CGC_ATTR.get(d.name, d.name)), d.name)
+            attrs.setdefault(canon(CGC_ATTRIBUTES.get(d.name, d.name)), d.name)
     outs = {}
     for v in rf.vars:
         if v.direction == "out":

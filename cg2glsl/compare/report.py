@@ -33,11 +33,8 @@ def corpus(manifest=MANIFEST):
 
 
 def _defines(p):
-    out = {}
-    for d in p.get("defines") or []:
-        k, _, v = d.partition("=")
-        out[k] = v
-    return out
+    from ..preprocess import parse_defines
+    return parse_defines(p.get("defines") or [])     # NAME alone is NAME=1, as for -D
 
 
 def run(examples=EXAMPLES, out_dir="build/compare", manifest=MANIFEST, quiet=False):

@@ -28,6 +28,7 @@ import re
 import numpy as np
 
 from ..render.gldriver import members_of, resolve_member
+from ..tables.semantics import CGC_ATTRIBUTES
 
 FIELDS = ("Texture", "InputSize", "TextureSize", "TexCoord")
 
@@ -263,7 +264,6 @@ def _rename_vertex_uniforms(glsl: str) -> tuple[str, dict]:
     return head + body, ren
 
 
-_CGC_ATTR_NAME = {"cg_Vertex": "POSITION", "COLOR": "COLOR0", "SPECULAR": "COLOR1"}
 
 _cgc_cache: dict = {}
 
@@ -328,17 +328,16 @@ class CgcPass(PassProgram):
         return []
 
 
-_CG_GLSL_TYPE = {"float": "float", "half": "float", "fixed": "float", "int": "int", "bool": "bool"}
-
-
 def _glsl_type(cgtype: str) -> str | None:
-    m = re.fullmatch(r"(float|half|fixed|int|bool)([1-4])?", cgtype)
-    if not m:
+    """The GLSL type of a scalar or vector Cg type (`half3` -> vec3), None for anything else."""
+    from ..tables.cg_type_names import parse
+    n = parse(cgtype)
+    if n is None or n.cols or n.dims or n.base not in ("float", "half", "fixed", "int", "bool"):
         return None
-    n = int(m.group(2) or 1)
-    if n == 1:
-        return _CG_GLSL_TYPE[m.group(1)]
-    return {"int": "ivec", "bool": "bvec"}.get(m.group(1), "vec") + str(n)
+    size = max(n.rows, 1)
+    if size == 1:
+        return "float" if n.base in ("half", "fixed") else n.base
+    return {"int": "ivec", "bool": "bvec"}.get(n.base, "vec") + str(size)
 
 
 def _member_path(cgname: str) -> str:
@@ -430,7 +429,7 @@ def build_cgc_pass(ctx, path: str, aliases=(), cache=None) -> CgcPass:
     attrs = {}
     for d in declarations(vs):
         if d.storage in ("in", "attribute"):
-            attrs.setdefault(canon(_CGC_ATTR_NAME.get(d.name, d.name)), d.name)
+            attrs.setdefault(canon(CGC_ATTRIBUTES.get(d.name, d.name)), d.name)
     outputs = {"cg_FragColor": 0} if "cg_FragColor" in fs else None
     prog = _link(ctx, vs, fs, f"cgc's GLSL for {path}", cache, outputs)
     return CgcPass(prog, refs, attrs, frame_attrs=frame_attrs, defaults=_uniform_defaults(path, defines, rv.vars + rf.vars))

@@ -73,6 +73,10 @@ VARYINGS = {
     **{f"ATTR{i}": (f"cg_Attr{i}", 4) for i in range(16)},
 }
 
+# cgc's GLSL names of the conventional vertex attributes (its other attributes are named after the
+# semantic): read back by the tools that bind cgc's GLSL (compare, multipass)
+CGC_ATTRIBUTES = {"cg_Vertex": "POSITION", "COLOR": "COLOR0", "SPECULAR": "COLOR1"}
+
 # layout(location) of each varying where the target has varying locations: the same number in
 # every stage, so stages translated one at a time link (a geometry or tessellation stage between
 # them too, whose inputs and outputs of one semantic cannot share a name). All below 32, the

@@ -131,5 +131,20 @@ def test_bad_target(tmp_path):
     f.write_text(FRAG)
     if shutil.which("cgc") is None:
         pytest.skip("cgc is not installed")
-    code, text = compare_command(str(f), "main", target="110")
+    code, text = compare_command(str(f), "main", target="140")
     assert code == 2 and "--target" in text
+
+
+@pytest.mark.parametrize("target", ["110", "150", "320es", "100es"])
+def test_every_target_the_context_runs(tmp_path, target):
+    # cgc's -po version=330 GLSL against ours for the target, drawn in the same core context
+    from cg2glsl.compare.command import compare_command
+    from cg2glsl.render import harness
+    if shutil.which("cgc") is None:
+        pytest.skip("cgc is not installed")
+    if target not in harness.supported_targets(harness.get_context(330)):
+        pytest.skip(f"this GL context cannot run GLSL {target}")
+    f = tmp_path / "f.cg"
+    f.write_text(FRAG)
+    code, text = compare_command(str(f), "main", target=target)
+    assert code == 0 and f"target {target}): agrees with cgc" in text, text

@@ -16,6 +16,10 @@ LACKS = {
     "450": set(),
     "300es": {"tex (1D)", "tex (RECT)"},                               # ES has no 1D or RECT samplers
     "100es": {"tex (1D)", "tex (2D)", "tex (3D)", "tex (CUBE)", "tex (RECT)", "tex (2DSHADOW)"},
+    # the targets of geometry/tessellation stages, rendered too (Mesa's core context runs ES 3.2)
+    "150": set(),
+    "400": set(),
+    "320es": {"tex (1D)", "tex (RECT)"},
 }
 
 

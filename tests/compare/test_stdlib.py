@@ -72,17 +72,19 @@ def test_stdlib_suite_catches_glsl_clamp_for_unordered_bounds():
 
 
 def test_vertex_shader_matches_the_fragment_version():
+    # the fragment program's target comes from its reflection ("target"), not from its #version line
     from cg2glsl.compare import gl
     from cg2glsl.compare.iface import Interface, Varying
-    for header, want in [("#version 110", ["#version 110", "attribute vec4 h_pos;", "attribute vec4 h_v0;",
-                                           "varying vec2 cg_TexCoord0;"]),
-                         ("#version 100", ["#version 100", "attribute vec4 h_pos;", "attribute vec4 h_v0;",
-                                           "varying vec2 cg_TexCoord0;"]),
-                         ("#version 300 es", ["#version 300 es", "in vec4 h_pos;", "in vec4 h_v0;",
-                                              "out vec2 cg_TexCoord0;"]),
-                         ("#version 450", ["#version 450", "in vec4 h_pos;", "in vec4 h_v0;",
-                                           "out vec2 cg_TexCoord0;"])]:
-        it = Interface("cg2glsl", "fragment", header + "\nvoid main() {}\n",
+    for target, want in [("110", ["#version 110", "attribute vec4 h_pos;", "attribute vec4 h_v0;",
+                                  "varying vec2 cg_TexCoord0;"]),
+                         ("100es", ["#version 100", "attribute vec4 h_pos;", "attribute vec4 h_v0;",
+                                    "varying vec2 cg_TexCoord0;"]),
+                         ("300es", ["#version 300 es", "in vec4 h_pos;", "in vec4 h_v0;", "out vec2 cg_TexCoord0;"]),
+                         ("150", ["#version 150 core", "#extension GL_ARB_separate_shader_objects : require",
+                                  "in vec4 h_pos;", "in vec4 h_v0;"]),
+                         ("450", ["#version 450 core", "in vec4 h_pos;", "in vec4 h_v0;",
+                                  "layout(location = 0) out vec2 cg_TexCoord0;"])]:
+        it = Interface("cg2glsl", "fragment", "void main() {}\n", target=target,
                        varyings=[Varying("TEXCOORD0", "cg_TexCoord0", "vec2")])
         vs = gl._vs_for(it)
         assert vs.splitlines()[:4] == want, vs

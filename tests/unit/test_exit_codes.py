@@ -113,7 +113,7 @@ CASES = [
     ("render", 3, ["good.cg", "-o", "out.png"], _no_gl, "glslang", "no OpenGL context"),
     ("compare", 0, ["good.cg", "--entry", "main"], None, "cgc+gl", "agrees with cgc"),
     ("compare", 1, ["bad.cg", "--entry", "main"], None, "cgc", "cannot compare"),
-    ("compare", 2, ["good.cg", "--entry", "main", "--target", "110"], None, None, "Invalid value for '--target'"),
+    ("compare", 2, ["good.cg", "--entry", "main", "--target", "140"], None, None, "Invalid value for '--target'"),
     ("compare", 3, ["good.cg", "--entry", "main"], _no_cgc, None, "cgc (NVIDIA Cg Toolkit) is not installed"),
     ("preset", 0, ["good.cgp", "--out-dir", "out"], None, "glslang", "good.cgp -> "),
     ("preset", 1, ["bad.cgp", "--out-dir", "out"], None, "glslang", "undeclared identifier 'undefinedThing'"),

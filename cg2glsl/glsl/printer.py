@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import re
 from bisect import bisect_left, bisect_right
-from contextlib import contextmanager
 
 from ..diagnostics import Sink
 from ..lower.lower import lower
@@ -133,16 +132,10 @@ class Printer:
                 return "  " + comment_lines(c[1], self.target.has("utf8_comments"))[0]
         return ""
 
-    @contextmanager
-    def recovering(self):
-        """Go on after an unsupported construct (already reported) with the next one, so a
-        program hears of every construct its target lacks at once; nothing is written."""
-        indent, n = self.indent, len(self.lines)
-        try:
-            yield
-        except Unsupported:
-            self.indent = indent
-            del self.lines[n:]
+    def recovering(self) -> "_Recovering":
+        """`with w.recovering():` goes on after an unsupported construct (already reported) with the
+        next one, so a program hears of every construct its target lacks at once; nothing is written."""
+        return _Recovering(self)
 
     def require(self, feature: str, span, construct: str) -> None:
         """`construct` needs `feature`: the target has it, an extension brings it (its line is
@@ -206,3 +199,21 @@ def comment_lines(text: str, utf8: bool = False) -> list[str]:
     for l in lines[1:]:
         out.append(" " + l.strip() if l.strip().startswith("*") else l.rstrip())
     return out
+
+
+class _Recovering:
+    """Writer.recovering's context (a class: contextlib costs ~0.5 ms of a cold start to import)."""
+    __slots__ = ("w", "indent", "n")
+
+    def __init__(self, w):
+        self.w = w
+
+    def __enter__(self):
+        self.indent, self.n = self.w.indent, len(self.w.lines)
+
+    def __exit__(self, exc_type, exc, tb) -> bool:
+        if exc_type is not None and issubclass(exc_type, Unsupported):
+            self.w.indent = self.indent
+            del self.w.lines[self.n:]
+            return True
+        return False

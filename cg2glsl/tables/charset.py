@@ -9,7 +9,6 @@ knows becomes `?`.
 from __future__ import annotations
 
 import re
-import unicodedata
 
 # anything but printable ASCII, tab and newline (a regex scan: comment text is checked per target)
 _NOT_PLAIN = re.compile(r"[^\x20-\x7e\t\n]")
@@ -41,6 +40,7 @@ def ascii_text(text: str) -> str:
         elif c in ASCII_SPELLING:
             out.append(ASCII_SPELLING[c])
         else:
+            import unicodedata           # only for non-ASCII text (~0.3 ms of a cold start otherwise)
             base = "".join(d for d in unicodedata.normalize("NFKD", c) if not unicodedata.combining(d))
             if "\u2044" in base and out and out[-1][-1:].isdigit():
                 base = " " + base                  # 1½ -> 1 1/2, not 11/2
@@ -51,6 +51,7 @@ def ascii_text(text: str) -> str:
 
 def _greek(c: str) -> str:
     """Greek letters by name (shader comments use them for angles and weights): α -> alpha, Σ -> Sigma."""
+    import unicodedata
     name = unicodedata.name(c, "")
     for prefix, case in (("GREEK SMALL LETTER ", str.lower), ("GREEK CAPITAL LETTER ", str.capitalize)):
         if name.startswith(prefix) and name[len(prefix):].isalpha():
@@ -63,5 +64,6 @@ def utf8_text(text: str) -> str:
     characters (bidirectional overrides could make the comment read differently from the code) as `?`."""
     if _NOT_PLAIN.search(text) is None:
         return text
+    import unicodedata
     return "".join(c if c.isprintable() or c in "\t\n" else " " if unicodedata.category(c) == "Zs" else "?"
                    for c in text)

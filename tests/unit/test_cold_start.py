@@ -30,11 +30,12 @@ DIRECTIVES = "#define SCALE 2.0\n" + PLAIN.replace("* tint", "* tint * SCALE")
 # never on the path of a clean single-file translation (each costs 1-50 ms to import)
 NEVER = {"click", "lark", "numpy", "moderngl", "PIL", "pcpp", "dataclasses", "inspect", "typing", "pathlib",
          "threading", "ast", "tokenize", "urllib", "json", "logging", "argparse", "tomllib", "runpy",
+         "contextlib", "unicodedata",
          "cg2glsl.cli", "cg2glsl.include_cache"}
 # ... nor on the validated one: glslangValidator runs through os.posix_spawn (tools/glslang.validate_one)
 NOT_FOR_VALIDATION = {"subprocess", "tempfile", "shutil", "selectors", "random", "bz2", "lzma"}
 # what pcpp itself imports (its command-line module and ply): ~22 ms of CPU, only where a file has directives
-PCPP_OWN = {"pcpp", "ply", "argparse", "ast", "inspect", "tokenize", "cg2glsl.include_cache"}
+PCPP_OWN = {"pcpp", "ply", "argparse", "ast", "inspect", "tokenize", "contextlib", "cg2glsl.include_cache"}
 
 
 def _imports(args, cwd, *, python_m=False):
@@ -63,7 +64,8 @@ def test_python_m_cg2glsl_takes_the_same_path(tmp_path):
     (tmp_path / "f.cg").write_text(PLAIN)
     code, _, mods = _imports(["translate", "f.cg", "--no-validate", "-o", "x.frag"], tmp_path, python_m=True)
     assert code == 0 and (tmp_path / "x.frag").read_text().startswith("#version 330")
-    assert not _top(mods) & (NEVER - {"runpy"}), sorted(_top(mods) & NEVER)
+    runpy = {"runpy", "contextlib"}          # -m's own (runpy imports importlib.util)
+    assert not _top(mods) & (NEVER - runpy), sorted(_top(mods) & (NEVER - runpy))
 
 
 def test_directives_bring_the_preprocessor_and_nothing_else(tmp_path):

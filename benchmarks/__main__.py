@@ -22,7 +22,7 @@ import time
 
 from . import generate
 from .corpus import libretro_programs, programs
-from .measure import CG2GLSL, PY, REPEAT, goal, run, table
+from .measure import CG2GLSL, PY, REPEAT, goal, run, run_interleaved, table
 
 SECTIONS = os.environ.get("CG2GLSL_BENCH_SECTIONS", "1,2,3,4,5,6").split(",")
 CGC = shutil.which("cgc")
@@ -49,17 +49,22 @@ def cold_start(sample, tmp):
     command = _installed_command() or CG2GLSL
     args = ["translate", path, "--entry", entry, "--stage", stage, "-o", out]
     name = "cg2glsl" if command is not CG2GLSL else "python -m cg2glsl"
-    nv = run(command + args + ["--no-validate"])
-    val = run(command + args)
-    py = run([PY, "-c", "pass"])
-    rows = [["python -c pass (the floor)", f"{py.ms:.1f} ms", f"{py.cpu_ms:.1f} ms", "", f"{py.rss_mib:.0f} MiB", ""]]
+    run(command + args + ["--no-validate"], repeat=1)           # the output glslangValidator reads
+    cmds = {"nv": command + args + ["--no-validate"], "val": command + args, "py": [PY, "-c", "pass"]}
     if command is not CG2GLSL:
-        m = run(CG2GLSL + args + ["--no-validate"])
+        cmds["m"] = CG2GLSL + args + ["--no-validate"]
+    if CGC:
+        cmds["cgc"] = [CGC, "-profile", CGC_PROFILE[stage], "-entry", entry, path, "-o", os.path.join(tmp, "c.glsl")]
+        cmds["glslang"] = ["glslangValidator", "-S", "vert" if stage == "vertex" else "frag", out]
+    r = run_interleaved(cmds)
+    nv, val, py = r["nv"], r["val"], r["py"]
+    rows = [["python -c pass (the floor)", f"{py.ms:.1f} ms", f"{py.cpu_ms:.1f} ms", "", f"{py.rss_mib:.0f} MiB", ""]]
+    if "m" in r:
+        m = r["m"]
         rows.append(["python -m cg2glsl translate --no-validate", f"{m.ms:.1f} ms", f"{m.cpu_ms:.1f} ms", "",
                      f"{m.rss_mib:.0f} MiB", "(runpy's imports on top)"])
     if CGC:
-        cgc = run([CGC, "-profile", CGC_PROFILE[stage], "-entry", entry, path, "-o", os.path.join(tmp, "c.glsl")])
-        glslang = run(["glslangValidator", "-S", "vert" if stage == "vertex" else "frag", out])
+        cgc, glslang = r["cgc"], r["glslang"]
         rows += [[f"{name} translate --no-validate", f"{nv.ms:.1f} ms", f"{nv.cpu_ms:.1f} ms", f"{nv.ms / cgc.ms:.1f}x",
                   f"{nv.rss_mib:.0f} MiB", goal(nv.ms, 4 * cgc.ms, " ms (4x cgc)")],
                  [f"{name} translate (validated)", f"{val.ms:.1f} ms", f"{val.cpu_ms:.1f} ms",
@@ -77,7 +82,7 @@ def cold_start(sample, tmp):
                   f"{nv.rss_mib:.0f} MiB", "(no cgc)"],
                  [f"{name} translate (validated)", f"{val.ms:.1f} ms", f"{val.cpu_ms:.1f} ms", "-",
                   f"{val.rss_mib:.0f} MiB", "(no cgc)"]]
-    table(f"1. cold start: {os.path.basename(path)} ({entry}), median of {REPEAT}; load average "
+    table(f"1. cold start: {os.path.basename(path)} ({entry}), median of {REPEAT}, interleaved; load average "
           f"{', '.join(f'{x:.1f}' for x in os.getloadavg())}",
           ["command", "wall", "CPU (user+sys)", "vs cgc", "peak RSS", "goal (wall; CPU in the last rows)"], rows)
 

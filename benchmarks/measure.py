@@ -68,6 +68,19 @@ def run(cmd, *, stdin: str | None = None, repeat: int = REPEAT, warm: int = 1, e
     return Run(times, rss, ok, out, cpu)
 
 
+def run_interleaved(cmds: dict, *, repeat: int = REPEAT, warm: int = 1) -> dict:
+    """run() for each of `cmds` (name -> command), taking turns: one run of each per round, so a load
+    that changes while they are measured hits all of them alike and their ratios hold on a busy machine."""
+    rounds = {k: [] for k in cmds}
+    for i in range(warm + repeat):
+        for k, cmd in cmds.items():
+            r = run(cmd, repeat=1, warm=0)
+            if i >= warm:
+                rounds[k].append(r)
+    return {k: Run([r.seconds for r in rs], [r.rss_mib * 1024 for r in rs], all(r.ok for r in rs), rs[-1].output,
+                   [r.cpu_ms / 1000 for r in rs]) for k, rs in rounds.items()}
+
+
 def goal(value: float, limit: float, unit: str, *, fmt: str = "{:.0f}", higher_is_better=False) -> str:
     """'<= 60 ms' or 'MISSED (<= 60 ms)'."""
     met = value >= limit if higher_is_better else value <= limit

@@ -3,7 +3,10 @@
 The user's entry function is kept as an ordinary GLSL function (their names,
 their structure); a generated `main()` feeds it from attributes, varyings and
 built-ins and stores its results. Uniform parameters become uniforms under
-their Cg names. The same facts become the `--reflect` JSON.
+their Cg names. The same facts become the `--reflect` JSON: the plan is records (Slot for
+each input/output leaf, which the writer declares and main() reads and writes; UniformLeaf for
+each value a host sets), and reflection only serialises them (Slot.json, UniformLeaf.json), so a
+tool reads `--reflect` and never our GLSL.
 """
 from __future__ import annotations
 
@@ -32,6 +35,18 @@ class Slot:
     kind: str = ""            # attribute | varying | builtin | fragout
     interpolation: str = ""   # FLAT | NOPERSPECTIVE | CENTROID (Cg's `: TEXCOORD0.FLAT`)
     auto: bool = False        # written without a semantic: free_slots.assign gives it one
+
+    def json(self, entry: str) -> dict:
+        """This slot in --reflect's "inputs" / "outputs" (a returned value is named after the entry)."""
+        interp = None
+        if self.kind == "varying":
+            interp = INTERPOLATION[self.interpolation] if self.interpolation else "smooth"
+        out = {"name": self.path if not self.path.startswith("cg_result") else entry + self.path[9:],
+               "semantic": self.written_as.upper(), "type": self.type.cg(), "glsl": self.glsl,
+               "location": self.location, "glsl_type": self.glsl_type or None, "interpolation": interp}
+        if self.auto:
+            out["assigned"] = True      # no semantic in the source: free_slots chose it
+        return out
 
 
 class Interface:
@@ -532,48 +547,59 @@ class Interface:
         w.indent -= 1
         w.emit(f"}} {u.glsl};")
 
-    # ---- reflection (the --reflect JSON)
-    def reflection(self) -> dict:
+    # ---- reflection (the --reflect JSON): the plan's records, serialised
+    def uniform_leaves(self) -> list:
+        """Every value a host sets, one UniformLeaf each, from the uniforms as declared (names final)."""
         w = self.w
         prog = self.prog
-
-        def slot_json(s: Slot):
-            interp = None
-            if s.kind == "varying":
-                interp = INTERPOLATION[s.interpolation] if s.interpolation else "smooth"
-            out = {"name": s.path if not s.path.startswith("cg_result") else prog.entry.name + s.path[9:],
-                   "semantic": s.written_as.upper(), "type": s.type.cg(), "glsl": s.glsl,
-                   "location": s.location, "glsl_type": s.glsl_type or None, "interpolation": interp}
-            if s.auto:
-                out["assigned"] = True      # no semantic in the source: free_slots chose it
-            return out
-
-        uniforms = []
+        leaves = []
         for u in self.uniforms:
             init = getattr(u.decl, "init", None) if u.kind == "uniform" else None
             default = w.constant_components(init, matrices=True) if init is not None else None
             for path, t, gpath in _uniform_leaves(w, u.type, u.name, _uniform_name(u)):
-                if isinstance(t, Sampler):
+                sampler = isinstance(t, Sampler)
+                if sampler:
                     gtype = w.sampler_type(t, path == u.name and u in prog.shadow_samplers)
                 else:
                     gtype = w.uniform_glsl_type(t, u if path == u.name else None)
-                entry = {"name": path, "type": t.cg(), "glsl": gpath,
-                         "binding": self.bindings.get(path) if isinstance(t, Sampler) else None,
-                         "glsl_type": gtype}
-                rows = w.member_rows(t, gpath) if path != u.name else None
-                if rows:
-                    entry["rows"] = rows        # a struct member kept as cg_floatRxC: set row by row
-                if default is not None and path == u.name:
-                    entry["default"] = default      # Cg order (matrices row by row), as a host uploads it
-                uniforms.append(entry)
+                leaves.append(UniformLeaf(
+                    path, t.cg(), gpath, gtype, self.bindings.get(path) if sampler else None,
+                    default if path == u.name else None,
+                    w.member_rows(t, gpath) if path != u.name else None))
+        return leaves
+
+    def reflection(self) -> dict:
+        entry = self.prog.entry.name
         return {
-            "stage": prog.stage,
-            "entry": prog.entry.name,
-            "target": w.target.name,
-            "inputs": [slot_json(s) for s in self.inputs if s.kind != "unbound"],
-            "outputs": [slot_json(s) for s in self.outputs],
-            "uniforms": uniforms,
+            "stage": self.prog.stage,
+            "entry": entry,
+            "target": self.w.target.name,
+            "inputs": [s.json(entry) for s in self.inputs if s.kind != "unbound"],
+            "outputs": [s.json(entry) for s in self.outputs],
+            "uniforms": [leaf.json() for leaf in self.uniform_leaves()],
         }
+
+
+@dataclass
+class UniformLeaf:
+    """One value a host sets: a uniform, or a member or element of a struct or sampler-array uniform."""
+    name: str                 # Cg path: "L.xf", "lights[1].shadow"
+    type: str                 # Cg type
+    glsl: str                 # GLSL path
+    glsl_type: str            # declared GLSL type ("vec3[4]" for a float4x3 as rows; sampler type)
+    binding: int | None = None       # a sampler's texture unit
+    default: list | None = None      # the initializer, flat, Cg order (matrices row by row)
+    rows: list | None = None         # a cg_floatRxC struct member's GLSL rows, in Cg order
+
+    def json(self) -> dict:
+        out = {"name": self.name, "type": self.type, "glsl": self.glsl, "binding": self.binding,
+               "glsl_type": self.glsl_type}
+        if self.rows:
+            out["rows"] = self.rows
+        if self.default is not None:
+            out["default"] = self.default     # what a host uploads where the target has no initializers
+        return out
+
 
 # Cg interpolation modifiers -> GLSL qualifier, and the first versions that have it
 INTERPOLATION = {"FLAT": "flat", "NOPERSPECTIVE": "noperspective", "CENTROID": "centroid"}

@@ -8,7 +8,7 @@ Each input may have a <name>.toml beside it:
     options = ["Vertices=8"]                                 # cgc profile options (geometry, tessellation)
     uniform_defaults = "uniform"                             # --uniform-defaults (default: const)
     compare = ["110"]         # also drawn against cgc on these targets (tests/compare/test_snapshot_inputs.py)
-Every snapshot is also run through glslangValidator. `pytest --update-snapshots`
+Every snapshot is also run through glslangValidator, and its --reflect checked against what it declares. `pytest --update-snapshots`
 rewrites them; CG2GLSL_SNAPSHOT=<substring> runs only matching inputs.
 """
 from __future__ import annotations
@@ -69,3 +69,27 @@ def test_snapshot(cg, entry, stage, target, defines, refused, options, udefaults
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(r.glsl)
     assert r.glsl == out.read_text(), f"{out} differs; run `make update-snapshots` if the change is intended"
+    assert_reflection_declared(r.glsl, r.reflection)
+
+
+def assert_reflection_declared(glsl: str, refl: dict):
+    """--reflect says what the GLSL declares: each attribute/varying and each whole uniform with its
+    glsl_type (a tool reads the reflection, never our GLSL; this test reads both to hold them equal)."""
+    import re
+    prec = r"(?:(?:highp|mediump|lowp)\s+)?"
+    for slot in refl["inputs"] + refl["outputs"]:
+        g, t = slot["glsl"], slot["glsl_type"]
+        if g.startswith("gl_") or not t:
+            continue
+        pat = rf"\b(?:in|out|attribute|varying)\s+{prec}{re.escape(t)}\s+{re.escape(g)}(?:\[\])?\s*;"
+        assert re.search(pat, glsl), (slot, "not declared so")
+    for u in refl["uniforms"]:
+        g, t = u["glsl"], u["glsl_type"]
+        if not re.fullmatch(r"\w+", g) or not t:
+            continue                           # a member or element: its uniform is declared
+        base, _, dims = t.partition("[")
+        dims = f"[{dims}" if dims else ""
+        pat = rf"\buniform\s+{prec}{re.escape(base)}\s+{re.escape(g)}{re.escape(dims)}\s*[;=]"
+        assert re.search(pat, glsl) or re.search(rf"\}}\s*{re.escape(g)}\s*;", glsl), (u, "not declared so")
+        for row in u.get("rows") or ():
+            assert re.search(rf"\brow{row.rsplit('.row', 1)[1]};", glsl), row

@@ -35,6 +35,7 @@ import json
 import multiprocessing
 import os
 import random
+import resource
 import shutil
 import signal
 import sys
@@ -51,7 +52,9 @@ from .mutate import mutate, seeds
 from .oracle import Verdict, classify, to_validate, translate, validate_all
 
 OUT = Path(__file__).resolve().parents[2] / "build" / "fuzz"
-BATCH = 48              # cases per batch: their GLSL goes to one glslangValidator process
+BATCH = 128             # cases per batch: their GLSL (some 230 shaders) goes to one glslangValidator process,
+                        # whose start (~28 ms of CPU) is then ~0.2 ms a case
+CACHE_TOKENS = 3_000_000    # include-cache room in a worker (see _worker); ~150 bytes a token
 GRACE = 0.2             # the parent kills a worker this share of --budget (at least 1 s) past it
 _TICK = os.sysconf("SC_CLK_TCK")
 
@@ -114,6 +117,13 @@ def _inject(kind: str):
 def _worker(conn, args, corpus, tmp: str, out_dir: str):
     os.environ["TMPDIR"] = tempfile.tempdir = tmp
     signal.signal(signal.SIGINT, signal.SIG_IGN)           # the parent stops the workers on Ctrl-C
+    # A worker translates libretro's shared headers thousands of times: the compiler's include cache
+    # (replaying a header seen before in the same state) gets room for all of them. With the CLI's
+    # default a header that includes others (tens of thousands of tokens a state) pushes the rest out
+    # and libretro cases cost ~35% more CPU; the mutated file itself is always preprocessed afresh.
+    from cg2glsl import include_cache
+    include_cache.MAX_TOKENS = max(include_cache.MAX_TOKENS, CACHE_TOKENS)
+    include_cache.MAX_KEYS = max(include_cache.MAX_KEYS, 1024)
     from cg2glsl.compiler import Source
     real = Source.translate_targets
     while True:
@@ -222,7 +232,8 @@ def main(argv=None) -> int:
     next_i = 0
     t0 = time.monotonic()
     t_end = t0 + args.minutes * 60
-    last_report = t0
+    last_report = last_load = t0
+    loads = [os.getloadavg()[0]]
 
     def spawn(wid: int) -> _Worker:
         tmp, out = os.path.join(private, f"w{wid}", "tmp"), os.path.join(private, f"w{wid}", "out")
@@ -304,6 +315,9 @@ def main(argv=None) -> int:
                 if w.batch and w.current is not None and _cpu(w.proc.pid) - w.cpu0 > limit:
                     workers[k] = replace(w, "hang", f"no result within {limit:g} s of CPU time (the worker's "
                                                     "timer could not stop it): the worker was killed")
+            if time.monotonic() - last_load > 10:
+                last_load = time.monotonic()
+                loads.append(os.getloadavg()[0])
             if time.monotonic() - last_report > 60:
                 last_report = time.monotonic()
                 print(f"[{(last_report - t0) / 60:4.1f} min] {counts['cases']} cases, {counts['crash']} crashes, "
@@ -324,6 +338,16 @@ def main(argv=None) -> int:
     print(f"fuzz: {dur / 60:.1f} min, {counts['cases']} cases ({rate:.1f}/s, {rate * 600:.0f} per 10 min, "
           f"{len(workers)} worker{'s' * (len(workers) != 1)}; {sum(per_mode['generated'].values())} generated, "
           f"{sum(per_mode['mutated'].values())} mutated, {len(corpus)} real shaders to mutate)")
+    # CPU of everything the run did (this process, the workers, their glslangValidator runs), so the
+    # figure for an idle machine does not depend on what else was running
+    t = os.times()
+    cpu = t.user + t.system + t.children_user + t.children_system
+    per_case = cpu / max(counts["cases"], 1)
+    cores = min(len(workers), os.cpu_count() or 1)
+    print(f"  CPU {per_case * 1000:.1f} ms a case (all processes), i.e. ~{600 * cores / max(per_case, 1e-9):.0f} "
+          f"per 10 min on {cores} idle core{'s' * (cores != 1)}; load average {sum(loads) / len(loads):.1f} "
+          f"during the run on {os.cpu_count()} cores; workers' peak memory "
+          f"{resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss // 1024} MB")
     for mode, c in per_mode.items():
         print(f"  {mode:9s}: " + ", ".join(f"{k} {n}" for k, n in sorted(c.items())))
     print(f"  crashes {counts['crash']}, internal errors {counts['internal']}, hangs {counts['hang']}, "

@@ -38,6 +38,8 @@ compare-report: setup
 preset-report: setup
 	$(PY) -m cg2glsl.multipass.report --out-dir build/presets
 
+# 10 minutes of generated and mutated (NVIDIA, original_cg/, libretro-dev) Cg through the whole compiler on
+# 110/330/300es, every output validated and written; counts crashes, hangs, internal errors, temp files left.
 fuzz: setup
 	$(PY) -m tests.fuzz.run --minutes 10
 

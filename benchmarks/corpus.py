@@ -29,13 +29,12 @@ def libretro_programs():
     from cg2glsl.check.discover import entry_points, find_files
     from cg2glsl.compiler import Source
     from cg2glsl.diagnostics import Sink
-    from cg2glsl.syntax.parser import parse
     out = []
     for f in find_files([str(LIBRETRO)]):
         if not f.endswith(".cg"):
             continue
         src = Source(Path(f).read_text(encoding="utf-8", errors="replace"), f)
-        module = parse(src.pre.text, Sink()) if src.pre is not None and src.pre.ok else None
+        module = src.parse(Sink())
         for entry, stage in (entry_points(module) if module is not None else []):
             out.append((f, entry, stage or ""))
     return out

@@ -344,10 +344,7 @@ def _discover_entries(src):
     """Entry points of a preprocessed source, or None if it does not parse."""
     from .check.discover import entry_points
     from .diagnostics import Sink
-    from .syntax.parser import parse
-    if src.pre is None or not src.pre.ok:
-        return None
-    module = parse(src.pre.text, Sink())
+    module = src.parse(Sink())        # kept for the first entry's translation
     return None if module is None else entry_points(module)
 
 

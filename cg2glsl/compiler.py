@@ -53,6 +53,7 @@ class Source:
         self.text = text
         self.pre: Preprocessed | None = None
         self.pre_diags: list[Diagnostic] = []
+        self._parsed = None           # (module, diagnostics) of parse(), until a translation takes it
         if len(text) > MAX_SOURCE_BYTES:
             self.pre_diags.append(Diagnostic(Severity.ERROR, f"source is larger than {MAX_SOURCE_BYTES} bytes",
                                              code="limit", file=path))
@@ -72,6 +73,22 @@ class Source:
     @property
     def line_map(self) -> LineMap | None:
         return self.pre.line_map if self.pre else None
+
+    def parse(self, sink: Sink):
+        """The syntax tree of the preprocessed text (None where it does not parse), for finding entry points.
+
+        A clean tree is kept for the next translation, which would otherwise parse the same text again
+        (most of a libretro program's time is parsing the headers it includes); sema annotates the
+        tree it checks, so it is handed over once and later entries parse afresh."""
+        from .syntax.parser import parse
+        if self.pre is None or not self.pre.ok:
+            return None
+        start = len(sink.items)
+        module = parse(self.pre.text, sink)
+        self._parsed = None
+        if module is not None and not any(d.is_error for d in sink.items[start:]):
+            self._parsed = (module, list(sink.items[start:]))
+        return module
 
     def translate(self, entry: str, *, stage: str | None = None, target: str = "330",
                   max_errors: int = 20, naming=None, options=None, uniform_defaults: str = "const") -> Result:
@@ -124,7 +141,13 @@ class Source:
         try:
             from .sema.check import analyze
             from .syntax.parser import parse
-            module = parse(self.pre.text, sink)
+            cached, self._parsed = self._parsed, None
+            if cached is not None and not deep:
+                module = cached[0]
+                for d in cached[1]:
+                    sink.add(d)
+            else:
+                module = parse(self.pre.text, sink)
             if module is not None and not sink.has_errors:
                 prog = analyze(module, entry, stage, sink, options)
             if prog is not None and naming is not None and not sink.has_errors:

@@ -15,6 +15,8 @@ from fnmatch import fnmatchcase
 
 from ..records import fields, is_record
 from ..sema.stages import qualifier_stage
+from ..sema.types import builtin_type
+from ..tables.glsl_spellings import GLSL_TYPE_ALIASES
 from ..syntax import ast
 
 CG_SUFFIXES = (".cg", ".cgfx")
@@ -56,47 +58,61 @@ def matches(path: str, patterns, root: str = ".") -> bool:
     return False
 
 
+_SKIP = frozenset(("symbol", "ty", "target", "span", "name_span", "comments"))
+_CHILD_FIELDS: dict = {}         # record class -> the fields that can hold nodes
+
+
 def _walk(node):
     """Every AST node under `node`, iteratively (deep programs must not recurse)."""
     stack = [node]
+    children = _CHILD_FIELDS
     while stack:
         n = stack.pop()
-        if isinstance(n, list):
+        cls = n.__class__
+        if cls is list:
             stack.extend(reversed(n))
             continue
-        if not is_record(n):
-            continue
-        yield n
-        for name in fields(n):
-            if name in ("symbol", "ty", "target", "span", "name_span", "comments"):
+        names = children.get(cls)
+        if names is None:
+            if not is_record(n):
                 continue
+            names = children[cls] = tuple(f for f in fields(n) if f not in _SKIP)
+        yield n
+        for name in names:
             v = getattr(n, name, None)
-            if isinstance(v, list) or is_record(v):
+            if v.__class__ is list or is_record(v):
                 stack.append(v)
 
 
 def entry_points(module: ast.Module) -> list[tuple[str, str | None]]:
     """(name, stage or None) of each entry point of `module`, in source order."""
-    structs: dict[str, ast.StructDef] = {}
-    typedefs: dict[str, str] = {}
-    called: set[str] = set()
-    functions: list[ast.Function] = []
-    for n in _walk(module.items):
-        if isinstance(n, ast.StructDef) and n.name:
-            structs[n.name] = n
-        elif isinstance(n, ast.Typedef):
-            typedefs[n.name] = n.type.name
-            if n.type.struct is not None:
-                structs.setdefault(n.name, n.type.struct)
-        elif isinstance(n, ast.Call):
-            called.add(n.name)
-    for item in module.items:
-        if isinstance(item, ast.Function) and item.body is not None:
-            functions.append(item)
+    index: list = []           # [structs, typedefs, called]: the whole tree is walked only when needed
+
+    def tables():
+        if not index:
+            structs: dict[str, ast.StructDef] = {}
+            typedefs: dict[str, str] = {}
+            called: set[str] = set()
+            for n in _walk(module.items):
+                if isinstance(n, ast.StructDef) and n.name:
+                    structs[n.name] = n
+                elif isinstance(n, ast.Typedef):
+                    typedefs[n.name] = n.type.name
+                    if n.type.struct is not None:
+                        structs.setdefault(n.name, n.type.struct)
+                elif isinstance(n, ast.Call):
+                    called.add(n.name)
+            index.extend((structs, typedefs, called))
+        return index
+
+    functions = [item for item in module.items if isinstance(item, ast.Function) and item.body is not None]
 
     def has_semantics(tref: ast.TypeRef, seen=()) -> bool:
         sd = tref.struct
         name = tref.name
+        if sd is None and not seen and name not in GLSL_TYPE_ALIASES and builtin_type(name) is not None:
+            return False           # float4, sampler2D: a Cg type name is never a struct or a typedef
+        structs, typedefs, _ = tables()
         while sd is None and name in typedefs and name not in seen:
             seen = (*seen, name)
             name = typedefs[name]
@@ -121,15 +137,13 @@ def entry_points(module: ast.Module) -> list[tuple[str, str | None]]:
             out.append((f.name, NAMED_ENTRIES[f.name]))
             seen_names.add(f.name)
             continue
-        if f.name in called:
-            continue
         binding = f.semantic is not None or has_semantics(f.ret)
         for p in f.params:
             if "uniform" in p.qualifiers:
                 continue
             if p.semantic is not None or has_semantics(p.type):
                 binding = True
-        if binding:
+        if binding and f.name not in tables()[2]:      # a function some other calls is a helper
             out.append((f.name, None))
             seen_names.add(f.name)
     return out

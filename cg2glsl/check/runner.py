@@ -165,10 +165,9 @@ def _check(job: Job, rep: FileReport) -> None:
     if job.entries is not None:
         entries = [(e, job.stages.get(e)) for e in job.entries]
     else:
-        from ..syntax.parser import parse
         sink = Sink(job.max_errors)
         try:
-            module = parse(src.pre.text, sink)
+            module = src.parse(sink)          # kept for the first entry's translation
         except Exception:
             module = None     # TooManyErrors and the like: the diagnostics say why
         if module is None:

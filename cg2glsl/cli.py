@@ -249,10 +249,14 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
             for path in files]
     if jobs > 1 and len(files) > 1:
         from concurrent.futures import ProcessPoolExecutor
-        from .syntax.parser import get_parser
-        get_parser()          # load the grammar once; forked workers inherit it
-        with ProcessPoolExecutor(max_workers=min(jobs, len(files))) as pool:
-            chunks = list(pool.map(_translate_one, work, chunksize=max(1, len(work) // (4 * jobs))))
+        from .compiler import preload
+        preload()             # the grammar and every stage loaded once; forked workers inherit them
+        # One file per work item: a file's cost varies 100-fold (its headers), and bigger
+        # chunks left one worker finishing a run of heavy files alone.
+        import multiprocessing
+        fork = multiprocessing.get_context("fork") if "fork" in multiprocessing.get_all_start_methods() else None
+        with ProcessPoolExecutor(max_workers=min(jobs, len(files)), mp_context=fork) as pool:
+            chunks = list(pool.map(_translate_one, work, chunksize=1))
     else:
         chunks = [_translate_one(w) for w in work]
     results = [r for chunk in chunks for r in chunk]
@@ -262,7 +266,7 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
         if ok:
             from .tools import glslang
             try:
-                verdicts = glslang.validate_many([(r.stage, r.glsl) for r in ok])
+                verdicts = glslang.validate_many([(r.stage, r.glsl) for r in ok], jobs=jobs)
             except glslang.ValidatorMissing as e:
                 raise CommandError(f"error: {e}", ENVIRONMENT)
             for r, v in zip(ok, verdicts):

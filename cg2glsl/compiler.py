@@ -283,6 +283,15 @@ def deep_call(fn, *args, **kwargs):
     return box["value"]
 
 
+def preload() -> None:
+    """Import every stage and load the grammar now: before worker processes are forked, so
+    they share it instead of each importing sema and the writer on its first file."""
+    from .glsl import targets, writer  # noqa: F401
+    from .sema import check  # noqa: F401
+    from .syntax.parser import get_parser
+    get_parser()
+
+
 def _internal(e: BaseException, path: str) -> Diagnostic:
     import traceback                 # only on this path: it costs every start otherwise
     tb = traceback.extract_tb(e.__traceback__)

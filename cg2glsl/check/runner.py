@@ -233,15 +233,18 @@ def _case(job: Job, r, seconds: float) -> Case:
 VALIDATE_BATCH = 64
 
 
-def validate_deferred(jobs: list[Job], reports: list[FileReport]) -> None:
-    """Validate every deferred translation, VALIDATE_BATCH shaders per glslangValidator process."""
+def validate_deferred(jobs: list[Job], reports: list[FileReport], workers: int = 1) -> None:
+    """Validate every deferred translation, VALIDATE_BATCH shaders per glslangValidator process,
+    `workers` processes at a time."""
     from ..compiler import attach_validation
     from ..tools import glslang
     by_path = {j.path: j for j in jobs}
     todo = [(rep, idx, r) for rep in reports for idx, r in rep.unvalidated]
-    for start in range(0, len(todo), VALIDATE_BATCH):
-        chunk = todo[start:start + VALIDATE_BATCH]
-        for (rep, idx, r), v in zip(chunk, glslang.validate_many([(r.stage, r.glsl) for _, _, r in chunk])):
+    step = VALIDATE_BATCH * max(1, workers)
+    for start in range(0, len(todo), step):
+        chunk = todo[start:start + step]
+        for (rep, idx, r), v in zip(chunk, glslang.validate_many([(r.stage, r.glsl) for _, _, r in chunk],
+                                                                 jobs=workers)):
             attach_validation(r, v)
             seconds = rep.cases[idx].seconds
             rep.cases[idx] = _case(by_path.get(rep.path) or Job(rep.path, []), r, seconds)
@@ -417,7 +420,7 @@ def run_jobs(jobs: list[Job], *, workers: int = 1, timeout: float | None = 60.0,
     jobs = [dataclasses.replace(j, defer_validation=True) if j.validate and not (j.link or j.render) else j
             for j in jobs]
     reports = _run_jobs(jobs, workers=workers, timeout=timeout, on_done=on_done)
-    validate_deferred(jobs, reports)
+    validate_deferred(jobs, reports, workers)
     return reports
 
 
@@ -429,10 +432,10 @@ def _run_jobs(jobs: list[Job], *, workers: int, timeout: float | None, on_done) 
             if on_done:
                 on_done(out[-1])
         return out
-    # Warm the parser once so forked workers share its tables.
+    # Load the parser and the later stages once, so forked workers share them (not import them each).
     try:
-        from ..syntax.parser import get_parser
-        get_parser()
+        from ..compiler import preload
+        preload()
     except Exception:
         pass
     mp = _context(any(j.render or j.link for j in jobs))

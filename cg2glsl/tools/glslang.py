@@ -67,14 +67,25 @@ def validate(stage: str, text: str, *, timeout: float = DEFAULT_TIMEOUT) -> Vali
     return validate_many([(stage, text)], timeout=timeout)[0]
 
 
-def validate_many(items: list[tuple[str, str]], *, timeout: float = DEFAULT_TIMEOUT) -> list[Validation]:
-    """Validate several (stage, GLSL text) pairs with one glslangValidator process."""
+BATCH = 64          # shaders per glslangValidator process when several run side by side
+
+
+def validate_many(items: list[tuple[str, str]], *, timeout: float = DEFAULT_TIMEOUT, jobs: int = 1) -> list[Validation]:
+    """Validate several (stage, GLSL text) pairs with one glslangValidator process;
+    with `jobs` > 1, batches of BATCH in up to `jobs` processes at once (--jobs: the
+    validation after a parallel translation must not be its serial tail)."""
     tool = find_validator()
     if tool is None:
         raise ValidatorMissing("glslangValidator not found: install it (Debian/Ubuntu: apt-get install "
                                "glslang-tools) or pass --no-validate")
     if not items:
         return []
+    if jobs > 1 and len(items) > BATCH:
+        from concurrent.futures import ThreadPoolExecutor
+        size = max(BATCH // 4, min(BATCH, -(-len(items) // jobs)))
+        chunks = [items[i:i + size] for i in range(0, len(items), size)]
+        with ThreadPoolExecutor(max_workers=jobs) as pool:
+            return [v for done in pool.map(lambda c: validate_many(c, timeout=timeout), chunks) for v in done]
     # glslangValidator has no GL_EXT_geometry_shader4 (GLSL 1.x geometry shaders, as cgc's glslg
     # writes them): those are passed through unvalidated, with a warning that says so
     unknown = [i for i, (_, text) in enumerate(items) if UNVALIDATED_EXTENSION in text]

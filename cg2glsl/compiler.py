@@ -13,7 +13,9 @@ input, never a traceback.
 from __future__ import annotations
 
 import gc
+import re
 import sys
+from itertools import accumulate
 from .records import dataclass, field
 
 from .diagnostics import Diagnostic, Severity, Sink, TooManyErrors
@@ -114,6 +116,10 @@ class Source:
         gc_was_on = gc.isenabled()
         gc.disable()          # see _GC_NOTE
         try:
+            if self.pre is not None and _nesting(self.pre.text) > DIRECT_DEEP_NESTING:
+                # surely too deep for the default limit: no first attempt that fails half-way
+                return deep_call(self._translate_targets, entry, targets, stage, max_errors, naming, deep=True,
+                                 options=options, uniform_defaults=uniform_defaults)
             return self._translate_targets(entry, targets, stage, max_errors, naming, deep=False, options=options,
                                            uniform_defaults=uniform_defaults)
         except _TooDeepForDefaults:
@@ -142,7 +148,7 @@ class Source:
             from .sema.check import analyze
             from .syntax.parser import parse
             cached, self._parsed = self._parsed, None
-            if cached is not None and not deep:
+            if cached is not None:       # consumed by the first attempt: a retry parses afresh
                 module = cached[0]
                 for d in cached[1]:
                     sink.add(d)
@@ -246,6 +252,22 @@ def attach_validation(r: Result, v) -> None:
 
 class _TooDeepForDefaults(Exception):
     """Recursion ran out at Python's default limit: translate again with deep_call."""
+
+
+# Brackets nested deeper than this go straight to deep_call (the default recursion limit gives
+# out at about 250 nested blocks or 350 nested parentheses); shallower programs that still run out
+# (a flat sum of thousands of terms is a deep tree without brackets) are retried there.
+DIRECT_DEEP_NESTING = 200
+_BRACKET = re.compile(r"[][(){}]")
+_STEP = {"(": 1, "[": 1, "{": 1, ")": -1, "]": -1, "}": -1}
+
+
+def _nesting(text: str) -> int:
+    """The deepest nesting of brackets in `text` (comments included: erring high costs only a thread)."""
+    found = _BRACKET.findall(text)
+    if len(found) <= 2 * DIRECT_DEEP_NESTING:
+        return len(found) // 2
+    return max(accumulate(map(_STEP.__getitem__, found)), default=0)
 
 
 DEEP_RECURSION_LIMIT = 400_000

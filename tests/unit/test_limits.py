@@ -197,6 +197,18 @@ def test_ordinary_deep_code_translates(name, body):
     assert sys.getrecursionlimit() < 100_000          # raised only while the deep thread ran
 
 
+@pytest.mark.parametrize("depth,parses", [(150, 1), (1000, 1)])
+def test_deeply_bracketed_code_is_parsed_once(depth, parses, monkeypatch):
+    """Nesting the default recursion limit cannot take goes to the deep thread at once: no first
+    attempt that parses and checks half the program and fails (1,000 nested blocks parsed once)."""
+    import cg2glsl.syntax.parser as P
+    calls = []
+    real = P.parse
+    monkeypatch.setattr(P, "parse", lambda text, sink: calls.append(1) or real(text, sink))
+    r = _translate(FRAG.format(body="float4 r = c; " + "{ r = r * 0.5; " * depth + "}" * depth + " return r;"))
+    assert r.ok and len(calls) == parses
+
+
 def test_beyond_the_limit_in_the_deep_thread_is_a_limit_diagnostic(monkeypatch):
     from cg2glsl.sema.check import _Checker
     monkeypatch.setattr(_Checker, "MAX_DEPTH", 3000)    # above the default recursion limit: the deep path

@@ -8,8 +8,12 @@ Sections (goals from issue 14; a goal not met reads MISSED):
   4. `check` over the libretro corpus, validated, vs cgc once per program
   5. sizes 1 KiB..1 MiB: time and peak memory must grow linearly
   6. depth: long operator chains, deep parentheses and blocks translate; beyond the limit, a diagnostic
-Times are medians of CG2GLSL_BENCH_REPEAT runs (default 7); RSS is the peak resident set of the process.
-Knobs: CG2GLSL_BENCH_REPEAT, CG2GLSL_BENCH_SECTIONS (e.g. "1,5").
+Times are medians of CG2GLSL_BENCH_REPEAT runs (default 7) for sections 1, 2 and 5, of
+CG2GLSL_BENCH_REPEAT_LONG (default 3) for sections 3 and 4, which run on every 4th libretro file
+(CG2GLSL_BENCH_FULL=1: all of them); each figure is wall clock with CPU time (user + system,
+children included) beside it, and the load average, since a busy machine inflates wall clock:
+the --jobs goal is judged only while the load leaves the cores free. RSS is the peak resident
+set of the process. Knobs: those, and CG2GLSL_BENCH_SECTIONS (e.g. "1,5").
 """
 from __future__ import annotations
 
@@ -21,8 +25,10 @@ import tempfile
 import time
 
 from . import generate
-from .corpus import libretro_programs, programs
-from .measure import CG2GLSL, PY, REPEAT, goal, run, run_interleaved, table
+from .corpus import STRIDE, libretro_files, libretro_programs, programs
+from .measure import CG2GLSL, PY, REPEAT, goal, load_note, quiet, run, run_interleaved, table
+
+REPEAT_LONG = int(os.environ.get("CG2GLSL_BENCH_REPEAT_LONG", "3"))
 
 SECTIONS = os.environ.get("CG2GLSL_BENCH_SECTIONS", "1,2,3,4,5,6").split(",")
 CGC = shutil.which("cgc")
@@ -87,22 +93,27 @@ def cold_start(sample, tmp):
           ["command", "wall", "CPU (user+sys)", "vs cgc", "peak RSS", "goal (wall; CPU in the last rows)"], rows)
 
 
-def _cgc_all(progs, tmp):
-    """Seconds to run cgc once per program (median of REPEAT passes), and how many it compiled."""
+def _cgc_all(progs, tmp, repeat=REPEAT):
+    """(wall, CPU) seconds to run cgc once per program (medians of `repeat` passes), and how many it compiled."""
     if not CGC:
         return None, 0
+    import resource
     import statistics
     import subprocess
-    totals, good = [], 0
-    for _ in range(REPEAT):
+    totals, cpus, good = [], [], 0
+    for _ in range(repeat):
         t = time.perf_counter()
+        c = resource.getrusage(resource.RUSAGE_CHILDREN)
         good = 0
         for path, entry, stage in progs:
-            p = subprocess.run([CGC, "-profile", CGC_PROFILE[_stage_of(entry, stage)], "-entry", entry, path,
-                                "-o", os.path.join(tmp, "c.glsl")], capture_output=True, cwd=os.path.dirname(path))
+            p = subprocess.run([CGC, "-profile", CGC_PROFILE.get(_stage_of(entry, stage), "glslf"), "-entry", entry,
+                                path, "-o", os.path.join(tmp, "c.glsl")], capture_output=True,
+                               cwd=os.path.dirname(path))
             good += p.returncode == 0
         totals.append(time.perf_counter() - t)
-    return statistics.median(totals), good
+        d = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpus.append(d.ru_utime + d.ru_stime - c.ru_utime - c.ru_stime)
+    return (statistics.median(totals), statistics.median(cpus)), good
 
 
 def batch(corpora, tmp):
@@ -114,67 +125,83 @@ def batch(corpora, tmp):
         ours = run(CG2GLSL[:1] + ["-m", "benchmarks.batch"], stdin=lines)
         theirs, good = _cgc_all(progs, tmp)
         cgc_times[name] = theirs
-        per = ours.seconds / n * 1000
-        rows.append([f"cg2glsl, one process ({name}: {n} programs; {ours.output.strip()})", f"{ours.seconds:.2f} s",
-                     f"{per:.2f} ms", f"{ours.rss_mib:.0f} MiB", goal(per, 2, " ms", fmt="{:.0f}")])
+        per, per_cpu = ours.seconds / n * 1000, ours.cpu / n * 1000
+        rows.append([f"cg2glsl, one process ({name}: {n} programs; {ours.output.strip()})",
+                     f"{ours.seconds:.2f} s / {ours.cpu:.2f} s", f"{per:.2f} ms / {per_cpu:.2f} ms",
+                     f"{ours.rss_mib:.0f} MiB", goal(per, 2, " ms", fmt="{:.0f}"), f"{ours.load:.1f}"])
         if theirs is not None:
-            rows.append([f"cgc, one process per program ({name}; {good} compiled)", f"{theirs:.2f} s",
-                         f"{theirs / n * 1000:.2f} ms", "", f"cg2glsl {theirs / ours.seconds:.1f}x faster"])
+            rows.append([f"cgc, one process per program ({name}; {good} compiled)",
+                         f"{theirs[0]:.2f} s / {theirs[1]:.2f} s", f"{theirs[0] / n * 1000:.2f} ms / "
+                         f"{theirs[1] / n * 1000:.2f} ms", "", f"cg2glsl {theirs[0] / ours.seconds:.1f}x faster "
+                         f"(CPU {theirs[1] / ours.cpu:.1f}x)", ""])
     table(f"2. batch, no validation, one core, median of {REPEAT}",
-          ["run", "total", "per program", "peak RSS", "goal"], rows)
+          ["run", "total (wall / CPU)", "per program (wall / CPU)", "peak RSS", "goal", "load"], rows)
     return cgc_times
 
 
 def jobs(files, tmp):
+    """Throughput of --jobs 1..cores. The goal is wall-clock scaling, which only a quiet machine shows;
+    CPU per program says whether the workers repeat work (it should not grow with N)."""
     cores = os.cpu_count() or 1
     rows = []
     base = None
     for n in range(1, cores + 1):
         out = os.path.join(tmp, f"jobs{n}")
+        was_quiet = quiet(cores)
         r = run(CG2GLSL + ["translate", *files, "--entry", "auto", "--no-validate", "--out-dir", out, "-q",
-                           "--jobs", str(n)])
+                           "--jobs", str(n)], repeat=REPEAT_LONG)
         count = sum(len(fs) for _, _, fs in os.walk(out))
         shutil.rmtree(out, ignore_errors=True)
         tput = count / r.seconds
         base = base or tput
         speedup = tput / base
-        rows.append([f"--jobs {n}", f"{count} programs", f"{r.seconds:.2f} s", f"{tput:.0f}/s", f"{speedup:.2f}x",
-                     "" if n == 1 else goal(speedup, 0.8 * n, "x", fmt="{:.1f}", higher_is_better=True)])
+        if n == 1:
+            g = ""
+        elif was_quiet and quiet(cores):
+            g = goal(speedup, 0.8 * n, "x", fmt="{:.1f}", higher_is_better=True)
+        else:
+            g = f"not judged (busy machine; >= {0.8 * n:.1f}x)"
+        rows.append([f"--jobs {n}", f"{count} programs", f"{r.seconds:.2f} s", f"{r.cpu:.2f} s",
+                     f"{r.cpu / max(count, 1) * 1000:.1f} ms", f"{r.rss_mib:.0f} MiB", f"{tput:.0f}/s",
+                     f"{speedup:.2f}x", g, f"{r.load:.1f}"])
     table(f"3. translate --entry auto --no-validate --out-dir over {len(files)} files ({cores} cores), "
-          f"median of {REPEAT}", ["run", "outputs", "total", "throughput", "vs --jobs 1", "goal"], rows)
+          f"median of {REPEAT_LONG}", ["run", "outputs", "wall", "CPU", "CPU a program", "peak RSS", "throughput",
+                                       "vs --jobs 1", "goal", "load"], rows)
 
 
-def check(progs, cgc_seconds, tmp):
-    from .corpus import LIBRETRO
-    rows = []
-    for n in (1, os.cpu_count() or 1) if (os.cpu_count() or 1) > 1 else (1,):
-        r = run(CG2GLSL + ["check", str(LIBRETRO), "--no-config", "--target", "330", "--jobs", str(n),
-                           "--format", "json"])
-        summary = ""
-        try:
-            data = json.loads(r.output[r.output.index("{"):])
-            summary = ", ".join(f"{k} {v}" for k, v in data.get("summary", {}).items() if isinstance(v, int))
-        except (ValueError, AttributeError):
-            pass
-        rows.append([f"cg2glsl check --target 330 --jobs {n} (validated; {summary})", f"{r.seconds:.2f} s",
-                     f"{r.rss_mib:.0f} MiB",
-                     goal(r.seconds, cgc_seconds, " s (cgc)", fmt="{:.2f}") if cgc_seconds else "(no cgc)"])
-    if cgc_seconds:
-        rows.append([f"cgc once per program ({len(progs)})", f"{cgc_seconds:.2f} s", "", ""])
-    table(f"4. check over the libretro corpus, median of {REPEAT}", ["run", "total", "peak RSS", "goal"], rows)
+def check(files, progs, cgc, tmp):
+    """`check` as CI would run it (validated, --jobs = cores) against cgc once per program, serially."""
+    n = os.cpu_count() or 1
+    r = run(CG2GLSL + ["check", *files, "--no-config", "--target", "330", "--jobs", str(n), "--format", "json"],
+            repeat=REPEAT_LONG)
+    summary = ""
+    try:
+        data = json.loads(r.output[r.output.index("{"):])
+        summary = ", ".join(f"{k} {v}" for k, v in data.get("summary", {}).items() if isinstance(v, int))
+    except (ValueError, AttributeError):
+        pass
+    rows = [[f"cg2glsl check --target 330 --jobs {n} (validated; {summary})", f"{r.seconds:.2f} s", f"{r.cpu:.2f} s",
+             f"{r.rss_mib:.0f} MiB", goal(r.seconds, cgc[0], " s (cgc)", fmt="{:.2f}") if cgc else "(no cgc)",
+             f"{r.load:.1f}"]]
+    if cgc:
+        rows.append([f"cgc once per program ({len(progs)})", f"{cgc[0]:.2f} s", f"{cgc[1]:.2f} s", "", "",
+                     load_note().split()[1]])
+    table(f"4. check over {len(files)} libretro files, median of {REPEAT_LONG}",
+          ["run", "wall", "CPU", "peak RSS", "goal", "load"], rows)
 
 
 def sizes(tmp):
+    """Time and memory per KiB must not grow; the goals are judged on CPU time (what a busy
+    machine inflates least; on a quiet one wall clock is the same for an in-process run)."""
     rows = []
     ref = None
     for kb in (1, 4, 16, 64, 256, 1024):
         path = os.path.join(tmp, f"size{kb}.cg")
         with open(path, "w") as fh:
             fh.write(generate.sized(kb))
-        reps = max(1, min(REPEAT, 256 // kb))
-        r = run(CG2GLSL[:1] + ["-m", "benchmarks.one", path, str(reps)], repeat=1, warm=0)
+        r = run(CG2GLSL[:1] + ["-m", "benchmarks.one", path, str(REPEAT)], repeat=1, warm=0)
         d = json.loads(r.output)
-        per_kb = d["seconds"] / kb * 1000
+        per_kb = d["cpu"] / kb * 1000
         mem_kb = max(0.0, d["rss_peak_mib"] - d["rss_base_mib"]) / kb * 1024
         if kb == 16:
             ref = (per_kb, mem_kb)
@@ -183,35 +210,49 @@ def sizes(tmp):
         if ref and kb > 16:
             g = "linear" if per_kb <= 1.5 * ref[0] and mem_kb <= 1.5 * ref[1] else "MISSED (linear: <= 1.5)"
         if kb == 1024:
-            g = "; ".join([g, goal(d["seconds"], 1.5, " s", fmt="{:.1f}"), goal(d["rss_peak_mib"], 100, " MiB")])
+            g = "; ".join([g, goal(d["cpu"], 1.5, " s", fmt="{:.1f}"), goal(d["rss_peak_mib"], 100, " MiB")])
         cgc = ""
         if CGC and kb in (16, 1024):
             c = run([CGC, "-profile", "glslf", "-entry", "main", path, "-o", os.path.join(tmp, "c.glsl")],
                     repeat=1, warm=0)
-            cgc = f"{c.seconds * 1000:.0f} ms, {c.rss_mib:.0f} MiB{'' if c.ok else ' (failed)'}"
-        rows.append([f"{kb} KiB", "ok" if d["ok"] else f"FAILED: {d['message']}", f"{d['seconds'] * 1000:.1f} ms",
-                     f"{per_kb:.2f} ms", f"{d['rss_peak_mib']:.0f} MiB", f"{mem_kb:.0f} KiB", lin, cgc, g])
-    table("5. size: generated program (helpers called from main), in-process translation, no validation",
-          ["size", "result", "time", "per KiB", "peak RSS", "RSS per KiB", "vs 16 KiB (time/mem)", "cgc",
-           "goal"], rows)
+            cgc = f"{c.cpu * 1000:.0f} ms, {c.rss_mib:.0f} MiB{'' if c.ok else ' (failed)'}"
+        rows.append([f"{kb} KiB", "ok" if d["ok"] else f"FAILED: {d['message']}",
+                     f"{d['seconds'] * 1000:.1f} / {d['cpu'] * 1000:.1f} ms", f"{per_kb:.2f} ms",
+                     f"{d['rss_peak_mib']:.0f} MiB", f"{mem_kb:.0f} KiB", lin, cgc, g, f"{r.load:.1f}"])
+    table(f"5. size: generated program (helpers called from main), in-process translation, no validation, "
+          f"median of {REPEAT}", ["size", "result", "time (wall / CPU)", "CPU per KiB", "peak RSS",
+                                  "RSS per KiB", "vs 16 KiB (CPU/mem)", "cgc (CPU, RSS)", "goal", "load"], rows)
+
+
+def _all_targets() -> str:
+    from cg2glsl.cli import TARGET_NAMES       # the targets `translate -t` takes
+    return ",".join(TARGET_NAMES)
 
 
 def depth(tmp):
+    """Ordinary deep code translates for every target, validated; beyond the documented limit
+    (sema's MAX_DEPTH) a program gets the limit diagnostic, not a crash."""
     cases = [("flat chain, 10,000 terms", generate.chain(10_000), True),
              ("1,000 nested parentheses", generate.parens(1_000), True),
              ("1,000 nested blocks", generate.blocks(1_000), True),
              ("100,000 nested parentheses (pathological)", generate.parens(100_000), False)]
     rows = []
+    every = _all_targets()
     for name, text, must_pass in cases:
         path = os.path.join(tmp, "deep.cg")
         with open(path, "w") as fh:
             fh.write(text)
-        r = run(CG2GLSL + ["translate", path, "--no-validate", "-o", os.path.join(tmp, "deep.glsl")],
-                repeat=1, warm=0)
+        out = os.path.join(tmp, "deep")
+        args = (["-t", every, "--out-dir", out] if must_pass else
+                ["--no-validate", "-o", os.path.join(tmp, "deep.glsl")])
+        r = run(CG2GLSL + ["translate", path, *args], repeat=1, warm=0)
+        written = sum(len(fs) for _, _, fs in os.walk(out))
+        shutil.rmtree(out, ignore_errors=True)
         first = next((ln for ln in r.output.splitlines() if ": error:" in ln), "")
-        result = "translated" if r.ok else (first.split(": error: ", 1)[-1][:70] or r.output.strip()[-70:])
+        result = (f"{written} targets, validated" if must_pass else "translated") if r.ok else \
+            (first.split(": error: ", 1)[-1][:60] or r.output.strip()[-60:])
         if must_pass:
-            g = "translates" if r.ok else "MISSED (translates)"
+            g = "translates" if r.ok and written == len(every.split(",")) else "MISSED (translates)"
         else:
             g = "limit diagnostic" if not r.ok and "nested more than" in r.output and "Traceback" not in r.output \
                 else "MISSED (a limit diagnostic)"
@@ -219,38 +260,46 @@ def depth(tmp):
         if CGC:
             c = run([CGC, "-profile", "glslf", "-entry", "main", path, "-o", os.path.join(tmp, "c.glsl")],
                     repeat=1, warm=0)
-            cgc = f"{'ok' if c.ok else 'fails'}, {c.seconds * 1000:.0f} ms"
-        rows.append([name, result, f"{r.seconds * 1000:.0f} ms", f"{r.rss_mib:.0f} MiB", cgc, g])
-    table("6. depth: one translate process each", ["program", "result", "time", "peak RSS", "cgc", "goal"], rows)
+            cgc = f"{'ok' if c.ok else 'fails'}, {c.cpu * 1000:.0f} ms"
+        rows.append([name, result, f"{r.seconds * 1000:.0f} / {r.cpu * 1000:.0f} ms", f"{r.rss_mib:.0f} MiB", cgc,
+                     g, f"{r.load:.1f}"])
+    table("6. depth: one translate process each (every target, validated; the pathological one: 330, unvalidated)",
+          ["program", "result", "time (wall / CPU)", "peak RSS", "cgc (CPU)", "goal", "load"], rows)
 
 
 def main():
     print("cg2glsl benchmarks" + ("" if CGC else "  (cgc not installed: cgc columns left out)"))
     print(f"python {sys.version.split()[0]}, {os.cpu_count()} cores, load average "
-          f"{', '.join(f'{x:.1f}' for x in os.getloadavg())} (a busy machine inflates every figure)")
+          f"{', '.join(f'{x:.1f}' for x in os.getloadavg())} (a busy machine inflates every wall-clock figure)")
     tmp = tempfile.mkdtemp(prefix="cg2glsl-bench-")
+    t0 = time.perf_counter()
     try:
         nvidia = programs()
-        libretro = libretro_programs()
+        need = [x for x in ("2", "3", "4") if x in SECTIONS]
+        sample = libretro_files(STRIDE) if need else []
+        libretro = libretro_programs(STRIDE) if "2" in SECTIONS or "4" in SECTIONS else []
+        if sample:
+            print(f"libretro sample: every {STRIDE}th of the corpus's .cg files ({len(sample)} files"
+                  f"{f', {len(libretro)} programs' if libretro else ''}; CG2GLSL_BENCH_FULL=1 for all)")
         if "1" in SECTIONS and nvidia:
-            sample = next((p for p in nvidia if "twoLights" in p[0]), nvidia[0])
-            cold_start(sample, tmp)
-        corpora = [(n, p) for n, p in (("NVIDIA examples", nvidia), ("libretro-dev", libretro)) if p]
+            one = next((p for p in nvidia if "twoLights" in p[0]), nvidia[0])
+            cold_start(one, tmp)
+        corpora = [(n, p) for n, p in (("NVIDIA examples", nvidia), ("libretro-dev sample", libretro)) if p]
         cgc_times = {}
         if "2" in SECTIONS and corpora:
             cgc_times = batch(corpora, tmp)
-        if "3" in SECTIONS and corpora:
-            jobs(sorted({p for _, progs in corpora for p, _, _ in progs}), tmp)
-        if "4" in SECTIONS and libretro:
-            if "libretro-dev" not in cgc_times:
-                cgc_times["libretro-dev"] = _cgc_all(libretro, tmp)[0]
-            check(libretro, cgc_times["libretro-dev"], tmp)
+        if "3" in SECTIONS and (nvidia or sample):
+            jobs(sorted({p for p, _, _ in nvidia} | set(sample)), tmp)
+        if "4" in SECTIONS and sample:
+            cgc = cgc_times.get("libretro-dev sample") or _cgc_all(libretro, tmp, REPEAT_LONG)[0]
+            check(sample, libretro, cgc, tmp)
         if "5" in SECTIONS:
             sizes(tmp)
         if "6" in SECTIONS:
             depth(tmp)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
+    print(f"\n(make bench: {time.perf_counter() - t0:.0f} s; {load_note()})")
 
 
 if __name__ == "__main__":

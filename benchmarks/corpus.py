@@ -22,17 +22,28 @@ def programs():
     return out
 
 
-def libretro_programs():
-    """[(path, entry, stage)] of every entry point (as `check` finds them) of the libretro corpus's .cg files."""
+# The libretro corpus's programs cost 5 ms to 1.3 s each (their headers), 75 s of CPU in all: the
+# benchmark takes every STRIDE-th .cg file in path order (a spread over every folder) unless
+# CG2GLSL_BENCH_FULL=1.
+STRIDE = 1 if os.environ.get("CG2GLSL_BENCH_FULL") else 4
+
+
+def libretro_files(stride: int = 1) -> list[str]:
+    """The corpus's .cg files, sorted, every `stride`-th."""
     if not LIBRETRO.is_dir():
         return []
-    from cg2glsl.check.discover import entry_points, find_files
+    from cg2glsl.check.discover import find_files
+    return [f for f in find_files([str(LIBRETRO)]) if f.endswith(".cg")][::stride]
+
+
+def libretro_programs(stride: int = 1):
+    """[(path, entry, stage)] of every entry point (as `check` finds them) of the libretro corpus's .cg
+    files (every `stride`-th file)."""
+    from cg2glsl.check.discover import entry_points
     from cg2glsl.compiler import Source
     from cg2glsl.diagnostics import Sink
     out = []
-    for f in find_files([str(LIBRETRO)]):
-        if not f.endswith(".cg"):
-            continue
+    for f in libretro_files(stride):
         src = Source(Path(f).read_text(encoding="utf-8", errors="replace"), f)
         module = src.parse(Sink())
         for entry, stage in (entry_points(module) if module is not None else []):

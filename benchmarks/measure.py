@@ -18,8 +18,9 @@ ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
 
 
 class Run:
-    """Median wall seconds, median CPU seconds (user + system, the command's whole process tree) and
-    peak RSS (MiB) of `repeat` runs, and whether every run exited 0."""
+    """Median wall seconds, median CPU seconds (user + system, the command's whole process tree:
+    worker processes, glslangValidator) and peak RSS (MiB) of `repeat` runs, and whether every run
+    exited 0; `load` is the 1-minute load average after the last run."""
 
     def __init__(self, times, rss, ok, output="", cpu=()):
         self.times = times
@@ -28,10 +29,15 @@ class Run:
         self.rss_mib = max(rss) / 1024
         self.ok = ok
         self.output = output
+        self.load = os.getloadavg()[0]
 
     @property
     def ms(self) -> float:
         return self.seconds * 1000
+
+    @property
+    def cpu(self) -> float:
+        return self.cpu_ms / 1000
 
 
 TIME = "/usr/bin/time"     # GNU time: the child's own peak RSS (a child forked from this big
@@ -97,3 +103,12 @@ def table(title, header, rows):
     for r in rows:
         print(fmt.format(*r).rstrip())
     sys.stdout.flush()
+
+
+def quiet(cores: int | None = None) -> bool:
+    """Whether wall-clock scaling can be judged now: the 1-minute load average leaves the cores free."""
+    return os.getloadavg()[0] < 0.5 * (cores or os.cpu_count() or 1)
+
+
+def load_note() -> str:
+    return f"load {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores"

@@ -1,6 +1,6 @@
 """`python -m benchmarks.one FILE [REPEAT]`: one translation in this process, timed; prints JSON.
 
-{"ok", "seconds" (median of REPEAT, after imports), "rss_base_mib" (after imports, before the
+{"ok", "seconds" (median wall of REPEAT, after imports), "cpu" (median CPU seconds), "rss_base_mib" (after imports, before the
 translation), "rss_peak_mib", "message" (the first diagnostic)}.
 """
 from __future__ import annotations
@@ -20,14 +20,17 @@ def main(argv):
     get_parser()
     base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     text = open(path, encoding="utf-8").read()
-    times = []
+    times, cpu = [], []
     for _ in range(repeat):
-        t = time.perf_counter()
+        r = None                  # the last result is freed before the next translation
+        t, c = time.perf_counter(), time.process_time()
         r = Source(text, path).translate("main", target="330")
         times.append(time.perf_counter() - t)
+        cpu.append(time.process_time() - c)
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     msg = next((d.message for d in r.diagnostics if d.is_error), "")
-    print(json.dumps({"ok": r.ok, "seconds": statistics.median(times), "rss_base_mib": base,
+    print(json.dumps({"ok": r.ok, "seconds": statistics.median(times),
+                      "cpu": statistics.median(cpu), "rss_base_mib": base,
                       "rss_peak_mib": peak, "message": msg}))
 
 

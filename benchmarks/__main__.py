@@ -9,7 +9,7 @@ Sections (goals from issue 14; a goal not met reads MISSED):
   5. sizes 1 KiB..1 MiB: time and peak memory must grow linearly
   6. depth: long operator chains, deep parentheses and blocks translate; beyond the limit, a diagnostic
 Times are medians of CG2GLSL_BENCH_REPEAT runs (default 7) for sections 1, 2 and 5, of
-CG2GLSL_BENCH_REPEAT_LONG (default 3) for sections 3 and 4, which run on every 4th libretro file
+CG2GLSL_BENCH_REPEAT_LONG (default 3) for sections 3 and 4; 2-4 run on every 8th libretro file
 (CG2GLSL_BENCH_FULL=1: all of them); each figure is wall clock with CPU time (user + system,
 children included) beside it, and the load average, since a busy machine inflates wall clock:
 the --jobs goal is judged only while the load leaves the cores free. RSS is the peak resident
@@ -149,7 +149,7 @@ def jobs(files, tmp):
         out = os.path.join(tmp, f"jobs{n}")
         was_quiet = quiet(cores)
         r = run(CG2GLSL + ["translate", *files, "--entry", "auto", "--no-validate", "--out-dir", out, "-q",
-                           "--jobs", str(n)], repeat=REPEAT_LONG)
+                           "--jobs", str(n)], repeat=REPEAT_LONG, warm=0)
         count = sum(len(fs) for _, _, fs in os.walk(out))
         shutil.rmtree(out, ignore_errors=True)
         tput = count / r.seconds
@@ -173,7 +173,7 @@ def check(files, progs, cgc, tmp):
     """`check` as CI would run it (validated, --jobs = cores) against cgc once per program, serially."""
     n = os.cpu_count() or 1
     r = run(CG2GLSL + ["check", *files, "--no-config", "--target", "330", "--jobs", str(n), "--format", "json"],
-            repeat=REPEAT_LONG)
+            repeat=REPEAT_LONG, warm=0)
     summary = ""
     try:
         data = json.loads(r.output[r.output.index("{"):])
@@ -188,6 +188,9 @@ def check(files, progs, cgc, tmp):
                      load_note().split()[1]])
     table(f"4. check over {len(files)} libretro files, median of {REPEAT_LONG}",
           ["run", "wall", "CPU", "peak RSS", "goal", "load"], rows)
+
+
+CGC_SIZES = (16, 256, 1024) if os.environ.get("CG2GLSL_BENCH_FULL") else (16, 256)   # cgc: 90 s CPU at 1 MiB
 
 
 def sizes(tmp):
@@ -212,7 +215,7 @@ def sizes(tmp):
         if kb == 1024:
             g = "; ".join([g, goal(d["cpu"], 1.5, " s", fmt="{:.1f}"), goal(d["rss_peak_mib"], 100, " MiB")])
         cgc = ""
-        if CGC and kb in (16, 1024):
+        if CGC and kb in CGC_SIZES:
             c = run([CGC, "-profile", "glslf", "-entry", "main", path, "-o", os.path.join(tmp, "c.glsl")],
                     repeat=1, warm=0)
             cgc = f"{c.cpu * 1000:.0f} ms, {c.rss_mib:.0f} MiB{'' if c.ok else ' (failed)'}"

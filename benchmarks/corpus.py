@@ -23,9 +23,9 @@ def programs():
 
 
 # The libretro corpus's programs cost 5 ms to 1.3 s each (their headers), 75 s of CPU in all: the
-# benchmark takes every STRIDE-th .cg file in path order (a spread over every folder) unless
-# CG2GLSL_BENCH_FULL=1.
-STRIDE = 1 if os.environ.get("CG2GLSL_BENCH_FULL") else 4
+# benchmark takes every STRIDE-th .cg file in path order (a spread over every folder; ~45 files,
+# ~90 programs) unless CG2GLSL_BENCH_FULL=1.
+STRIDE = 1 if os.environ.get("CG2GLSL_BENCH_FULL") else 8
 
 
 def libretro_files(stride: int = 1) -> list[str]:

@@ -3,8 +3,8 @@ from __future__ import annotations
 
 import re
 
-from ..lower.lower import rows_operands
-from ..records import fields, is_record
+from ..lower import ops
+from ..lower.lower import has_side_effects, rows_operands
 from ..sema import calls, types as T
 from ..sema.check import FuncSym, VarSym
 from ..sema.types import Array, Numeric, StructType
@@ -129,7 +129,7 @@ class ExpressionWriter:
         if op in ("++post", "--post"):
             return f"{self.expr(e.operand, PREC['postfix'])}{op[:2]}", PREC["postfix"]
         if op == "!":
-            if t.is_vector:
+            if self.plan.op(e) is not None:          # VectorLogic("not")
                 return f"not({self.expr(e.operand)})", PREC["primary"]
             return f"!{self.expr(e.operand, PREC['unary'])}", PREC["unary"]
         if op == "~":
@@ -152,19 +152,21 @@ class ExpressionWriter:
         lt, rt, t = e.left.ty, e.right.ty, e.ty
         if self.lowers(t) or self.lowers(lt) or self.lowers(rt):
             return self.matrix_binary(e)
+        how = self.plan.op(e)          # VectorLogic or Through (lower/lower.py), else the operator itself
         if op in COMPARE_FUNCS:
-            if lt.is_vector or rt.is_vector:
+            if how is not None:
                 return f"{COMPARE_FUNCS[op]}({self.expr(e.left)}, {self.expr(e.right)})", PREC["primary"]
             p = PREC[op]
             return f"{self.expr(e.left, p)} {op} {self.expr(e.right, p + 1)}", p
-        if op in bitwise.BINARY and not t.is_bool and not self.target.has("integer_ops"):
-            return self.bitwise_call(bitwise.BINARY[op], e.left, e.right, t), PREC["primary"]
-        if op in ("&", "|", "^") and t.is_bool and t.is_vector:
-            # Cg's bitwise operators on bool vectors are logical, component by component (cgc: through
-            # ivecN): & and | as the vector && and ||, ^ as notEqual; no integers needed on any target
-            if op == "^":
+        if type(how) is ops.Through and how.helper not in ("fmod", "imod"):
+            return self.bitwise_call(how.helper, e.left, e.right, t), PREC["primary"]
+        if type(how) is ops.VectorLogic:
+            # GLSL's && and || take scalars: a helper, component by component (Cg's & and | on bool
+            # vectors are these too, its ^ is notEqual)
+            if how.how == "xor":
                 return f"notEqual({self.expr(e.left, PREC['='])}, {self.expr(e.right, PREC['='])})", PREC["primary"]
-            op = {"&": "&&", "|": "||"}[op]
+            self.need_helper(how.how, t, keep_base=True)
+            return f"cg_{how.how}({self.expr(e.left, PREC['='])}, {self.expr(e.right, PREC['='])})", PREC["primary"]
         if op in ("||", "|", "^"):
             # keep the parentheses a reader expects around && in ||, & in | and ^
             p = PREC[op]
@@ -180,11 +182,6 @@ class ExpressionWriter:
                     self.require("integer_ops", e.op_span or e.span, f"operator '{op}'")
                 return f"{parts[0]} {op} {parts[1]}", p
         if op in ("&&", "||"):
-            if t.is_vector:
-                # GLSL's && and || take scalars: a helper, component by component
-                fn = "and" if op == "&&" else "or"
-                self.need_helper(fn, t, keep_base=True)
-                return f"cg_{fn}({self.expr(e.left, PREC['='])}, {self.expr(e.right, PREC['='])})", PREC["primary"]
             p = PREC[op]
             return f"{self.expr(e.left, p)} {op} {self.expr(e.right, p + 1)}", p
         if op in ("&", "|", "^") and t.is_bool and not t.is_vector:
@@ -194,14 +191,10 @@ class ExpressionWriter:
             return f"{self.expr(e.left, p)} {lop} {self.expr(e.right, p + 1)}", p
         if op in ("&", "|", "^", "<<", ">>"):
             self.require("integer_ops", e.op_span or e.span, f"operator '{op}'")
-        if op == "%":
+        if op == "%" and how is not None:
             a, b = self.splat(e.left, t), self.splat(e.right, t)    # the helpers take one type
-            if t.is_float:
-                self.need_helper("fmod", t)
-                return f"cg_fmod({a}, {b})", PREC["primary"]
-            if self.c_remainder(t):
-                self.need_helper("imod", t, keep_base=True)
-                return f"cg_imod({a}, {b})", PREC["primary"]
+            self.need_helper(how.helper, t, keep_base=how.helper == "imod")
+            return f"cg_{how.helper}({a}, {b})", PREC["primary"]
         if op == "*" and lt.is_matrix and rt.is_matrix:
             return f"matrixCompMult({self.expr(e.left)}, {self.expr(e.right)})", PREC["primary"]
         if op == "/" and t.is_int and not self.target.integer_ops:
@@ -211,9 +204,9 @@ class ExpressionWriter:
 
     def x_Assign(self, e):
         op = e.op
-        if type(e.target) is ast.Member:
+        if type(e.target) is ast.Member and e.target.matrix_swizzle:
             refused = self.plan.op(e)       # a store through a matrix swizzle (a statement of its own: SwizzleStore)
-            if refused is not None:
+            if type(refused) is ops.Refused:
                 self.unsupported(e.span, refused.message)
         lowered = self.matrix_assign(e)
         if lowered is not None:
@@ -225,41 +218,41 @@ class ExpressionWriter:
         bop = op[:-1]
         if bop == "*" and isinstance(tt, Numeric) and tt.is_matrix and e.value.ty.is_matrix:
             return f"{target} = matrixCompMult({target}, {self.expr(e.value)})", PREC["="]
-        if bop == "%" and (tt.is_float or self.c_remainder(tt)):
-            if has_side_effects(e.target):
+        how = self.plan.op(e)          # Through: the operator as a helper; Expand: `a = a op b` (lower/lower.py)
+        if type(how) is ops.Refused:
+            self.unsupported(e.span, how.message)
+        if type(how) is ops.Expand:
+            return f"{target} = {self.expr(how.value, PREC['='])}", PREC["="]
+        if type(how) is ops.Through and how.helper in ("fmod", "imod"):
+            fn = how.helper
+            if how.inout:
                 # `a[i++] %= 3`: the target is evaluated once, as an inout argument
-                fn = "fmod" if tt.is_float else "imod"
                 self.need_helper(fn, tt, keep_base=True)
                 self.need_helper(fn + "_to", tt, keep_base=True)
                 return f"cg_{fn}_to({target}, {self.splat(e.value, tt)})", PREC["primary"]
-            fake = ast.Binary(e.span, "%", e.target, e.value, ty=tt)
-            return f"{target} = {self.expr(fake, PREC['='])}", PREC["="]
-        if bop in bitwise.BINARY and not tt.is_bool and not self.target.has("integer_ops"):
-            fn = bitwise.BINARY[bop]
-            if has_side_effects(e.target):
+            a, b = self.splat(e.target, tt), self.splat(e.value, tt)
+            self.need_helper(fn, tt, keep_base=fn == "imod")
+            return f"{target} = cg_{fn}({a}, {b})", PREC["="]
+        if type(how) is ops.Through:
+            fn = how.helper
+            if how.inout:
                 # `a[i++] &= 3`: the target is evaluated once, as an inout argument
                 self.bitwise_call(fn, e.target, e.value, tt)
                 self.need_helper(fn + "_to", tt, keep_base=True)
                 return f"cg_{fn}_to({target}, {self.expr(e.value, PREC['='])})", PREC["primary"]
             return f"{target} = {self.bitwise_call(fn, e.target, e.value, tt)}", PREC["="]
-        if bop in ("&", "|", "^") and tt.is_bool:
-            # `b |= c` on bools is logical (GLSL has no |= for bool): `b = b || c`, the target read twice
-            if has_side_effects(e.target):
-                self.unsupported(e.span, f"'{op}' on a bool target with side effects (write the target "
-                                 "to a variable first)")
-            fake = ast.Binary(e.span, bop, e.target, e.value, ty=tt)
-            return f"{target} = {self.expr(fake, PREC['='])}", PREC["="]
         if bop in ("&", "|", "^", "<<", ">>"):
             self.require("integer_ops", e.span, f"operator '{op}'")
         return f"{target} {op} {self.expr(e.value, PREC['='])}", PREC["="]
 
     def x_Ternary(self, e):
         ct = e.cond.ty
-        if ct.is_vector:
+        how = self.plan.op(e)            # VectorLogic: a vector condition selects component by component
+        if how is not None:
             t = e.ty
-            if self.target.has("mix_bvec" if t.is_float else "mix_bvec_int"):
+            if how.how == "mix":
                 return f"mix({self.expr(e.other)}, {self.expr(e.then)}, {self.expr(e.cond)})", PREC["primary"]
-            if t.is_float:
+            if how.how == "mix_cast":
                 return (f"mix({self.expr(e.other)}, {self.expr(e.then)}, {glsl_vec(ct.size)}({self.expr(e.cond)}))",
                         PREC["primary"])
             # int and bool vectors before GLSL 4.50 / ES 3.10: a helper selects component by component, and
@@ -470,17 +463,3 @@ class ExpressionWriter:
         vt = self.expr(v, PREC["="])
         dots = [f"dot({self.expr(r, PREC['='])}, {vt})" for r in m.args]
         return f"{glsl_vec(t.rows)}({', '.join(dots)})", PREC["primary"]
-
-
-def has_side_effects(e) -> bool:
-    """An assignment, ++/-- or a call of a user function anywhere inside e."""
-    if isinstance(e, ast.Assign) or (isinstance(e, ast.Unary) and e.op[:2] in ("++", "--")):
-        return True
-    if isinstance(e, ast.Call) and isinstance(e.target, FuncSym):
-        return True
-    for name in fields(e) if is_record(e) else ():
-        v = getattr(e, name)
-        for x in v if isinstance(v, list) else (v,):
-            if isinstance(x, ast.Expr) and has_side_effects(x):
-                return True
-    return False

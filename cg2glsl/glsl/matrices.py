@@ -19,8 +19,7 @@ from __future__ import annotations
 from ..sema.check import VarSym
 from ..sema.types import Array, Numeric
 from ..syntax import ast
-from ..lower.lower import pure
-from .expressions import has_side_effects
+from ..lower.lower import has_side_effects, pure
 from .printer import PREC
 
 XYZW = "xyzw"

@@ -5,7 +5,7 @@ from ..sema.types import Array, StructType
 from ..source import Span
 from ..syntax import ast
 from ..lower import ops
-from .expressions import has_side_effects
+from ..lower.lower import has_side_effects
 from .flatten import flat_type
 from .printer import PREC
 

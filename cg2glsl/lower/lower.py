@@ -12,14 +12,21 @@ by the node they replace:
   target without non-square matrices;
 - statement-only constructs: clip() (a conditional discard), emitVertex() and
   restartStrip(), stores through a matrix swizzle; refused inside an expression;
-- the zeros a function returns when it may end without `return`.
+- the zeros a function returns when it may end without `return`;
+- operators through helpers (`%` as cg_fmod / cg_imod, bitwise operators on GLSL 1.x), each operand a
+  call argument evaluated once, and a compound assignment's target the helper's inout argument where
+  it has side effects (`a[i++] %= 3`);
+- vector logic: `!`, `&&`, `||`, comparisons and `?:` on vectors.
 
 A node the walk did not reach (an expression the writer makes up) is lowered
 when the writer asks for it and counted in `Plan.late`, which tests keep at 0.
 """
 from __future__ import annotations
 
+from ..glsl.bitwise import BINARY as BITWISE
+from ..records import fields, is_record
 from ..sema import calls
+from ..sema.symbols import FuncSym
 from ..sema.types import Numeric
 from ..sema.walk import children
 from ..syntax import ast
@@ -27,6 +34,10 @@ from ..tables.intrinsics import TEXTURE_DIMS, Intrinsic
 from . import ops
 
 CLIP_IN_EXPRESSION = ops.Refused("clip() is a statement; it cannot be used inside an expression")
+NOT, COMPARE_VECTORS, AND, OR, XOR = (ops.VectorLogic(h) for h in ("not", "compare", "and", "or", "xor"))
+MIX, MIX_CAST, SELECT = (ops.VectorLogic(h) for h in ("mix", "mix_cast", "select"))
+COMPARE = frozenset(("<", ">", "<=", ">=", "==", "!="))
+_DECIDED = frozenset((ast.Call, ast.Assign, ast.Binary, ast.Unary, ast.Ternary))   # nodes with operations
 
 
 def lower(prog, target) -> "Plan":
@@ -42,31 +53,32 @@ class Plan:
     def __init__(self, prog, target):
         self.prog = prog
         self.target = target
-        self.ops: dict[int, object] = {}          # id(expression) -> its operation
-        self.statements: dict[int, object] = {}   # id(expression of a statement) -> the statement's operation
+        # id(node) -> (node, its operation): the node is held, so no node made up later reuses its id
+        self.ops: dict[int, tuple] = {}           # expressions
+        self.statements: dict[int, tuple] = {}    # expressions standing as statements (operation or None)
         self.tails: dict = {}                     # FuncSym -> ops.ZeroReturn
         self.late = 0                             # nodes lowered on demand (the walk missed them)
 
     # ---- what the writer asks
     def op(self, e):
-        """The operation of expression `e` (a call with a sema.calls target, clip(), a matrix-swizzle store)."""
-        o = self.ops.get(id(e))
-        if o is None:
-            o = self.expression(e)
-            if o is not None:
-                self.late += 1
-                self.ops[id(e)] = o
+        """The operation of expression `e` (ops.py), None where it is printed as it is. Only nodes with an
+        operation are kept; one the walk did not see (made up by the writer) is decided now and counted."""
+        hit = self.ops.get(id(e))
+        if hit is not None and hit[0] is e:
+            return hit[1]
+        o = self.expression(e)         # a node the walk did not see (one the writer made up): not kept
+        if o is not None:
+            self.late += 1
         return o
 
     def statement(self, e):
         """The operation of `e` standing as a statement of its own (None: print it as an expression)."""
-        key = id(e)
-        if key in self.statements:
-            return self.statements[key]
+        hit = self.statements.get(id(e))
+        if hit is not None and hit[0] is e:
+            return hit[1]
         o = self.top(e)
         if o is not None:
             self.late += 1
-        self.statements[key] = o
         return o
 
     # ---- the walk
@@ -127,19 +139,17 @@ class Plan:
             for item in e.items:
                 self.top_level(item)
             return
-        o = self.top(e)
-        if o is not None:
-            self.statements[id(e)] = o
+        self.statements[id(e)] = (e, self.top(e))
 
     def exprs(self, e):
         stack = [e]
         ops_ = self.ops
         while stack:
             e = stack.pop()
-            if isinstance(e, (ast.Call, ast.Assign)):
+            if type(e) in _DECIDED:
                 o = self.expression(e)
                 if o is not None:
-                    ops_[id(e)] = o
+                    ops_[id(e)] = (e, o)
             stack.extend(children(e))
 
     # ---- the decisions
@@ -158,7 +168,16 @@ class Plan:
         return None
 
     def expression(self, e):
-        if isinstance(e, ast.Call):
+        tp = type(e)
+        if tp is ast.Binary:
+            return self.binary(e)
+        if tp is ast.Unary:
+            if e.op == "!" and _vector(e.ty):
+                return NOT
+            return None
+        if tp is ast.Ternary:
+            return self.select(e) if _vector(e.cond.ty) and isinstance(e.ty, Numeric) else None
+        if tp is ast.Call:
             t = e.target
             if isinstance(t, calls.Texture):
                 return self.lookup(e, t)
@@ -166,11 +185,69 @@ class Plan:
                 return self.product(e, t)
             if isinstance(t, Intrinsic) and t.name == "clip":
                 return CLIP_IN_EXPRESSION
-        elif isinstance(e, ast.Assign) and isinstance(e.target, ast.Member) and e.target.matrix_swizzle \
-                and len(e.target.matrix_swizzle) > 1:
-            return ops.Refused(f"assignment through matrix swizzle '.{e.target.name}' inside an expression "
-                               "(write it as a statement of its own)")
+        elif tp is ast.Assign:
+            if isinstance(e.target, ast.Member) and e.target.matrix_swizzle and len(e.target.matrix_swizzle) > 1:
+                return ops.Refused(f"assignment through matrix swizzle '.{e.target.name}' inside an expression "
+                                   "(write it as a statement of its own)")
+            if e.op != "=":
+                return self.compound(e)
         return None
+
+    def binary(self, e):
+        op, t = e.op, e.ty
+        if op in COMPARE:
+            return COMPARE_VECTORS if _vector(e.left.ty) or _vector(e.right.ty) else None
+        if not isinstance(t, Numeric):
+            return None
+        if op in BITWISE and not t.is_bool and not self.target.has("integer_ops"):
+            return ops.Through(BITWISE[op])
+        if op in ("&&", "||"):
+            return (AND if op == "&&" else OR) if t.is_vector else None
+        if op in ("&", "|", "^") and t.is_bool and t.is_vector:
+            # Cg's bitwise operators on bool vectors are logical, component by component (cgc: through ivecN)
+            return XOR if op == "^" else (AND if op == "&" else OR)
+        if op == "%":
+            if t.is_float:
+                return ops.Through("fmod")
+            if self.c_remainder(t):
+                return ops.Through("imod")
+        return None
+
+    def compound(self, e):
+        """`a %= b`, `a &= b` through a helper: `a = cg_imod(a, b)`, or `cg_imod_to(a[i++], b)` where
+        evaluating the target twice would repeat its side effects."""
+        bop, tt = e.op[:-1], e.target.ty
+        if not isinstance(tt, Numeric):
+            return None
+        if bop == "%" and (tt.is_float or self.c_remainder(tt)):
+            return ops.Through("fmod" if tt.is_float else "imod", has_side_effects(e.target))
+        if bop in BITWISE and not tt.is_bool and not self.target.has("integer_ops"):
+            return ops.Through(BITWISE[bop], has_side_effects(e.target))
+        if bop in ("&", "|", "^") and tt.is_bool:
+            # `b |= c` on bools is logical (GLSL has no |= for bool): `b = b || c`, the target read twice
+            if has_side_effects(e.target):
+                return ops.Refused(f"'{e.op}' on a bool target with side effects (write the target to a "
+                                   "variable first)")
+            value = ast.Binary(e.span, bop, e.target, e.value, ty=tt)
+            o = self.binary(value)
+            if o is not None:
+                self.ops[id(value)] = (value, o)
+            return ops.Expand(value)
+        return None
+
+    def c_remainder(self, t) -> bool:
+        """Integer '%' through cg_imod (C's a - b * (a / b), truncating; each operand evaluated once,
+        `i++ % 3`): GLSL 1.x has no '%', and GLSL's is undefined for negative operands (Mesa gives
+        -7 % 3 = 0, Cg -1: tests/render/test_int_remainder.py). Unsigned '%' is defined: native."""
+        return not self.target.integer_ops or t.base != "uint"
+
+    def select(self, e):
+        """`c ? a : b` with a vector condition: component by component."""
+        if self.target.has("mix_bvec" if e.ty.is_float else "mix_bvec_int"):
+            return MIX
+        # before GLSL 4.50 / ES 3.10: a float mix with the condition as 0/1, else (int and bool values)
+        # a helper that selects component by component and evaluates each operand once
+        return MIX_CAST if e.ty.is_float else SELECT
 
     def lookup(self, e, t: calls.Texture) -> ops.Lookup:
         kind, form, shadow, n = t.kind, t.form, t.shadow, t.n
@@ -215,3 +292,21 @@ def pure(e) -> bool:
     if isinstance(e, ast.Index):
         return pure(e.base) and isinstance(e.index, (ast.Literal, ast.Name))
     return isinstance(e, (ast.Name, ast.Literal))
+
+
+def has_side_effects(e) -> bool:
+    """An assignment, ++/-- or a call of a user function anywhere inside e."""
+    if isinstance(e, ast.Assign) or (isinstance(e, ast.Unary) and e.op[:2] in ("++", "--")):
+        return True
+    if isinstance(e, ast.Call) and isinstance(e.target, FuncSym):
+        return True
+    for name in fields(e) if is_record(e) else ():
+        v = getattr(e, name)
+        for x in v if isinstance(v, list) else (v,):
+            if isinstance(x, ast.Expr) and has_side_effects(x):
+                return True
+    return False
+
+
+def _vector(t) -> bool:
+    return isinstance(t, Numeric) and t.is_vector

@@ -67,3 +67,29 @@ class ZeroReturn:
 class Refused:
     """A construct this target or context cannot express; the writer reports it."""
     message: str
+
+
+@dataclass(frozen=True, slots=True)
+class Through:
+    """An operator the target lacks, or defines otherwise than Cg, as a helper call (glsl/helpers.py,
+    bitwise.py): `a % b` is cg_fmod / cg_imod, `a & b` on GLSL 1.x cg_bitand; each operand is a
+    call argument, evaluated once (`i++ % 3`)."""
+    helper: str         # "fmod" | "imod" | "bitand" | "bitor" | "bitxor" | "shl" | "shr"
+    inout: bool = False  # a compound assignment whose target has side effects (`a[i++] %= 3`): the
+    #                     target is evaluated once too, as the inout argument of cg_<helper>_to
+
+
+@dataclass(frozen=True, slots=True)
+class VectorLogic:
+    """Logic on vectors, whose GLSL operators take scalars."""
+    how: str            # "not": not(v); "compare": lessThan(a, b) and the rest (printer.COMPARE_FUNCS);
+    #                     "and" / "or": the cg_and / cg_or helper (&&, ||, and & | of bool vectors);
+    #                     "xor": notEqual (^ of bool vectors); ?: with a vector condition: "mix"
+    #                     (mix(b, a, c), GLSL 4.50 / ES 3.10), "mix_cast" (the condition as a float
+    #                     vector), "select" (the cg_select helper: int and bool values before those)
+
+
+@dataclass(frozen=True, slots=True)
+class Expand:
+    """A compound assignment written out, `a = a || b` for `a |= b` on bools (GLSL has no |= for bool)."""
+    value: object       # the ast.Binary assigned (its own operation is in the plan)

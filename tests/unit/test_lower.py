@@ -26,7 +26,7 @@ def plan_of(src, target="330", entry="main", stage=None):
 
 
 def of_type(plan, kind, where="ops"):
-    return [o for o in getattr(plan, where).values() if isinstance(o, kind)]
+    return [o for _node, o in getattr(plan, where).values() if isinstance(o, kind)]
 
 
 FRAG = """
@@ -130,3 +130,42 @@ def test_the_walk_reaches_every_node_the_writer_prints(monkeypatch):
             src.translate_targets(entry, ts, stage=stage, options=cfg.get("options", []))
     assert len(plans) > 120      # about 90 inputs, most on two targets
     assert [p.late for p in plans if p.late] == []
+
+
+LOGIC = """
+float4 main(float4 v : TEXCOORD0, float4 w : TEXCOORD1) : COLOR
+{
+    int4 a = int4(v), b = int4(w);
+    int i = a.x;
+    int k = (i++) % 3;
+    a[i++] %= 3;
+    a.y &= 6;
+    bool4 both = v > w && !(w > v);
+    float4 pick = both ? v : w;
+    int4 ipick = both ? a : b;
+    return pick + float4(ipick) + (v.x % w.x) + k;
+}
+"""
+
+
+def _decided(plan, kind):
+    return sorted(o.how if kind is ops.VectorLogic else (o.helper, o.inout) for o in of_type(plan, kind))
+
+
+def test_vector_logic():
+    # a float ?: mixes with the bool vector from GLSL 1.30 on, before that with it as floats
+    assert _decided(plan_of(LOGIC, "120"), ops.VectorLogic) == \
+        ["and", "compare", "compare", "mix_cast", "not", "select"]
+    assert _decided(plan_of(LOGIC, "330"), ops.VectorLogic) == ["and", "compare", "compare", "mix", "not", "select"]
+    # GLSL 4.50 mixes bool vectors of every base
+    assert _decided(plan_of(LOGIC, "450"), ops.VectorLogic) == ["and", "compare", "compare", "mix", "mix", "not"]
+
+
+def test_operators_through_helpers():
+    # `%` of ints always through cg_imod (GLSL's is undefined for negatives), bitwise only without integer ops;
+    # the target of a compound assignment with a side effect is the helper's inout argument
+    assert _decided(plan_of(LOGIC, "330"), ops.Through) == [("fmod", False), ("imod", False), ("imod", True)]
+    assert _decided(plan_of(LOGIC, "110"), ops.Through) == \
+        [("bitand", False), ("fmod", False), ("imod", False), ("imod", True)]
+    unsigned = LOGIC.replace("int k = (i++) % 3;", "uint u = 7u; uint k = u % 2u;")
+    assert ("imod", False) not in _decided(plan_of(unsigned, "330"), ops.Through)

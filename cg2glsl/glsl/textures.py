@@ -1,8 +1,6 @@
 """Texture lookups: Cg's tex* family -> the target's texture functions, extensions and helpers."""
 from __future__ import annotations
 
-from ..sema.types import Numeric
-from ..syntax import ast
 from ..tables import intrinsics as itab
 from .helpers import glsl_vec
 from .printer import PREC, SAMPLER_FEATURES
@@ -49,7 +47,7 @@ class TextureWriter:
             elif form == "proj":
                 text = f"textureProj({s}, {coord})"
             elif form in ("lod", "bias"):
-                coords, last = self.split_coord(c, dims)
+                coords, last = self.split_coord(cpost, dims, op.pieces)
                 fn = "textureLod" if form == "lod" else "texture"
                 text = f"{fn}({s}, {coords}, {last})"
             if shadow:
@@ -72,7 +70,7 @@ class TextureWriter:
             if form == "lod" and stage_frag:
                 self.require_extension("texture_lod_fragment", e)
                 suffix = tg.frag_lod_suffix
-            coords, last = self.split_coord(c, dims)
+            coords, last = self.split_coord(cpost, dims, op.pieces)
             text = f"{base}{'Lod' + suffix if form == 'lod' else ''}({s}, {coords}, {last})"
         else:
             raise AssertionError(form)
@@ -83,24 +81,16 @@ class TextureWriter:
             text = f"vec4({text}.x)"
         return text, PREC["primary"]
 
-    def split_coord(self, c, dims) -> tuple[str, str]:
-        """(the first `dims` components, the w component) of a float4 texture coordinate.
-
-        `tex2Dlod(s, float4(uv, 0, lod))` is the idiom: take its pieces rather
-        than swizzling the constructor twice."""
-        if isinstance(c, ast.Construct) and isinstance(c.ty, Numeric):
-            pieces, at = [], 0
-            for a in c.args:
-                pieces.append((at, a.ty.components, a))
-                at += a.ty.components
-            head = [a for start, n, a in pieces if start + n <= dims]
-            if sum(a.ty.components for a in head) == dims and pieces[-1][0] == 3 and pieces[-1][1] == 1:
-                if len(head) == 1:
-                    coords = self.expr(head[0], PREC["="])
-                else:
-                    coords = f"{glsl_vec(dims)}({', '.join(self.expr(a, PREC['=']) for a in head)})"
-                return coords, self.expr(pieces[-1][2], PREC["="])
-        cpost = self.expr(c, PREC["postfix"])
+    def split_coord(self, cpost: str, dims, pieces=()) -> tuple[str, str]:
+        """(the first `dims` components, the w component) of a float4 texture coordinate (printed:
+        `cpost`): its pieces where the lowering found them (Lookup.pieces), else two swizzles of it."""
+        if pieces:
+            head, last = pieces
+            if len(head) == 1:
+                coords = self.expr(head[0], PREC["="])
+            else:
+                coords = f"{glsl_vec(dims)}({', '.join(self.expr(a, PREC['=']) for a in head)})"
+            return coords, self.expr(last, PREC["="])
         return f"{cpost}.{'xyzw'[:dims]}", f"{cpost}.w"
 
     def texture_1d_as_2d(self, e, form, shadow):

@@ -259,13 +259,30 @@ class Plan:
         if form == "proj" and isinstance(root, ast.Name) and root.symbol in self.prog.shadow_samplers:
             # tex2Dproj(s, float4) on a sampler compared elsewhere: a shadow sampler, so this is a comparison too
             shadow = shadow or (kind in ("1D", "2D", "RECT") and n == TEXTURE_DIMS[kind] + 2)
-        return ops.Lookup(kind, form, n, shadow)
+        c = e.args[1] if len(e.args) > 1 else None
+        pieces = coordinate_pieces(c, TEXTURE_DIMS[kind]) if form in ("lod", "bias") else ()
+        return ops.Lookup(kind, form, n, shadow, "", pieces)
 
     def product(self, e, t: calls.Mul) -> ops.Product:
         form = t.form
         rows = not self.target.non_square_matrices and form in (("vector", "matrix"), ("matrix", "vector")) \
             and rows_operands(e, form) is not None
         return ops.Product(form, rows)
+
+
+def coordinate_pieces(c, dims) -> tuple:
+    """`tex2Dlod(s, float4(uv, 0, lod))`, the idiom: ((uv,), lod), the constructor's arguments that make
+    the first `dims` components and its last one (w); () for any other coordinate."""
+    if not (isinstance(c, ast.Construct) and isinstance(c.ty, Numeric)):
+        return ()
+    pieces, at = [], 0
+    for a in c.args:
+        pieces.append((at, a.ty.components, a))
+        at += a.ty.components
+    head = tuple(a for start, n, a in pieces if start + n <= dims)
+    if sum(a.ty.components for a in head) == dims and pieces[-1][0] == 3 and pieces[-1][1] == 1:
+        return head, pieces[-1][2]
+    return ()
 
 
 def rows_operands(e, form):

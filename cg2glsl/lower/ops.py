@@ -20,6 +20,8 @@ class Lookup:
     shadow: bool        # a depth comparison: a shadow sampler, the result in all four lanes
     via: str = ""       # "": the target's own function; "1d_as_2d": ES has no 1D textures (a helper
     #                     over a 2D texture one texel high); "cube_proj": GLSL has no projective cube lookup
+    pieces: tuple = ()  # lod / bias with a float4(coords..., w) coordinate: (the coordinate's pieces, w),
+    #                     printed as they are rather than the constructor swizzled twice
 
 
 @dataclass(frozen=True, slots=True)

@@ -169,3 +169,44 @@ def test_operators_through_helpers():
         [("bitand", False), ("fmod", False), ("imod", False), ("imod", True)]
     unsigned = LOGIC.replace("int k = (i++) % 3;", "uint u = 7u; uint k = u % 2u;")
     assert ("imod", False) not in _decided(plan_of(unsigned, "330"), ops.Through)
+
+
+BOOLS = """
+float4 main(float4 v : TEXCOORD0, float4 w : TEXCOORD1) : COLOR
+{
+    bool4 a = v > w, b = v < w;
+    bool c = v.x > 0;
+    a |= b;
+    c ^= v.y > 0;
+    bool4 x = a ^ b;
+    return float4(x) + float4(a & b) + c;
+}
+"""
+
+
+def test_bool_bitwise_operators_are_logical():
+    plan = plan_of(BOOLS, "110")
+    expands = of_type(plan, ops.Expand)
+    assert sorted(x.value.op for x in expands) == ["^", "|"]
+    # a |= b on bool4 is a = cg_or(a, b): the assigned operation is decided with it
+    logic = sorted(o.how for o in of_type(plan, ops.VectorLogic))
+    assert logic == ["and", "compare", "compare", "or", "xor"]
+    with_effect = BOOLS.replace("a |= b;", "bool4 arr[2] = {a, b}; int i = 0; arr[i++] |= b;")
+    refused = [o.message for o in of_type(plan_of(with_effect, "110"), ops.Refused)]
+    assert refused == ["'|=' on a bool target with side effects (write the target to a variable first)"]
+
+
+def test_lod_coordinate_pieces():
+    src = """
+float4 main(float2 uv : TEXCOORD0, float4 p : TEXCOORD1, uniform sampler2D s) : COLOR
+{
+    return tex2Dlod(s, float4(uv, 0, 2)) + tex2Dlod(s, float4(uv.x, uv.y, 0, p.w)) + tex2Dlod(s, p)
+         + tex2Dlod(s, float4(p.xyz, 1));
+}
+"""
+    got = []
+    for o in of_type(plan_of(src), ops.Lookup):
+        head, last = o.pieces or ((), None)
+        got.append(([type(h).__name__ for h in head], type(last).__name__))
+    # uv and the literal 2; uv.x, uv.y and p.w; p as it is; float4(p.xyz, 1) has no piece of two components
+    assert sorted(got) == [([], "NoneType"), ([], "NoneType"), (["Member", "Member"], "Member"), (["Name"], "Literal")]

@@ -7,11 +7,14 @@ from .printer import PREC, SAMPLER_FEATURES
 
 
 class TextureWriter:
-    def texture(self, e, op):
-        """A lookup as the lowering pass decided it (lower/ops.Lookup)."""
+    def texture(self, e, op, names=None):
+        """A lookup as the lowering pass decided it (lower/ops.Lookup); `names`: the sampler and the
+        coordinate as the parameters of a helper (Lookup.once)."""
+        if op.once and names is None:
+            return self.lookup_once(e, op)
         tg = self.target
         kind, form, shadow = op.kind, op.form, op.shadow
-        s = self.expr(e.args[0], PREC["="])
+        s = self.expr(e.args[0], PREC["="]) if names is None else names[0]
         c = e.args[1] if len(e.args) > 1 else None
         dims = itab.TEXTURE_DIMS[kind]
         if op.via == "1d_as_2d":
@@ -21,8 +24,11 @@ class TextureWriter:
         if kind in SAMPLER_FEATURES:
             self.require(SAMPLER_FEATURES[kind], e.span, f"{e.name}()")
         stage_frag = self.prog.stage == "fragment"
-        coord = self.expr(c, PREC["="]) if c is not None else ""
-        cpost = self.expr(c, PREC["postfix"]) if c is not None else ""
+        if names is not None:
+            coord = cpost = names[1]
+        else:
+            coord = self.expr(c, PREC["="]) if c is not None else ""
+            cpost = self.expr(c, PREC["postfix"]) if c is not None else ""
         if form in ("size", "fetch"):
             self.require("texture_size_fetch", e.span, f"{e.name}()")
         if form == "size":
@@ -92,6 +98,17 @@ class TextureWriter:
                 coords = f"{glsl_vec(dims)}({', '.join(self.expr(a, PREC['=']) for a in head)})"
             return coords, self.expr(last, PREC["="])
         return f"{cpost}.{'xyzw'[:dims]}", f"{cpost}.w"
+
+    def lookup_once(self, e, op):
+        """A lookup that reads its coordinate twice (`textureLod(s, c.xy, c.w)`) given one with side
+        effects (Lookup.once): a helper takes the coordinate as its argument, so it is evaluated once."""
+        sampler = self.sampler_type(e.args[0].ty, op.shadow)
+        ctype = self.type_name(e.args[1].ty, False)
+        body = self.texture(e, op, ("s", "c"))[0]
+        name = f"cg_{e.name}"
+        self.raw_helpers[f"{name}/{sampler}/{ctype}"] = (f"vec4 {name}({sampler} s, {ctype} c)\n{{\n"
+                                                        f"    return {body};\n}}")
+        return f"{name}({self.expr(e.args[0], PREC['='])}, {self.expr(e.args[1], PREC['='])})", PREC["primary"]
 
     def texture_1d_as_2d(self, e, form, shadow):
         """OpenGL ES has no 1D textures: the sampler is a 2D texture one texel high.

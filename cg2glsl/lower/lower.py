@@ -7,7 +7,8 @@ walk over the program, and handed to the writer as operations (ops.py) keyed
 by the node they replace:
 
 - texture lookups: the shadow comparison (a projective lookup on a sampler that
-  sema saw compared), ES's missing 1D textures, projective cube lookups;
+  sema saw compared), ES's missing 1D textures, projective cube lookups, the pieces
+  of a lod/bias coordinate, a coordinate with side effects read twice (once, through a helper);
 - mul(): spelled out by rows where a non-square matrix is built in place on a
   target without non-square matrices;
 - statement-only constructs: clip() (a conditional discard), emitVertex() and
@@ -261,7 +262,9 @@ class Plan:
             shadow = shadow or (kind in ("1D", "2D", "RECT") and n == TEXTURE_DIMS[kind] + 2)
         c = e.args[1] if len(e.args) > 1 else None
         pieces = coordinate_pieces(c, TEXTURE_DIMS[kind]) if form in ("lod", "bias") else ()
-        return ops.Lookup(kind, form, n, shadow, "", pieces)
+        # textureLod(s, c.xy, c.w), texelFetch(s, c.xy, c.w): a coordinate with side effects goes in once
+        twice = (form in ("lod", "bias") and not pieces) or (form == "fetch" and kind != "RECT" and c.ty.size == 4)
+        return ops.Lookup(kind, form, n, shadow, "", pieces, twice and has_side_effects(c))
 
     def product(self, e, t: calls.Mul) -> ops.Product:
         form = t.form

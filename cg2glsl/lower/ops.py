@@ -22,6 +22,8 @@ class Lookup:
     #                     over a 2D texture one texel high); "cube_proj": GLSL has no projective cube lookup
     pieces: tuple = ()  # lod / bias with a float4(coords..., w) coordinate: (the coordinate's pieces, w),
     #                     printed as they are rather than the constructor swizzled twice
+    once: bool = False  # the lookup reads its coordinate twice (`c.xy`, `c.w`) and the coordinate has side
+    #                     effects (a call, an assignment): a helper takes it once, as its argument
 
 
 @dataclass(frozen=True, slots=True)

@@ -42,3 +42,30 @@ def test_each_operand_is_evaluated_once(ctx, target):
                                     varyings={"TEXCOORD0": (4.0, 1.75, 0.0, 0.0)})
     got = res.raw[..., :4].reshape(-1, 4)
     assert np.allclose(got, EXPECTED, atol=1e-6), (got[0], EXPECTED, r.glsl)
+
+
+LOOKUPS = """
+float4 next(inout float4 p) { p.x += 0.25; return p; }
+float4 main(float4 k : TEXCOORD0, uniform sampler2D s) : COLOR
+{
+    float4 p = float4(k.xy, 0, 0);
+    float4 a = tex2Dlod(s, next(p));                   // reads its coordinate as .xy and .w
+    float4 b = tex2Dbias(s, next(p) + float4(0, 0, 0, 1));
+    return float4(p.x, a.w * 0.0 + b.w * 0.0, 0, 1);   // p.x: next() ran twice, not four times
+}
+"""
+
+
+@pytest.mark.parametrize("target", ["110", "330", "300es"])   # ES 1.00: llvmpipe lacks EXT_shader_texture_lod
+def test_lookup_coordinates_are_evaluated_once(ctx, target):
+    from cg2glsl.render import harness
+    if target not in harness.supported_targets(ctx):
+        pytest.skip(f"this GL context cannot run GLSL {target}")
+    r = Source(LOOKUPS, "lookups.cg").translate("main", target=target)
+    assert r.ok, [d.message for d in r.diagnostics]
+    assert "cg_tex2Dlod(s, next(p))" in r.glsl, r.glsl
+    white = harness.Texture(np.ones((2, 2, 4), np.float32), filter="nearest")
+    res = harness.render_fullscreen(ctx, harness.Program(r.glsl, r.reflection), size=(4, 4),
+                                    varyings={"TEXCOORD0": (0.125, 0.5, 0.0, 0.0)}, textures={"s": white})
+    got = res.raw[..., :4].reshape(-1, 4)
+    assert np.allclose(got, [0.625, 0.0, 0.0, 1.0], atol=1e-6), (got[0], r.glsl)

@@ -210,3 +210,17 @@ float4 main(float2 uv : TEXCOORD0, float4 p : TEXCOORD1, uniform sampler2D s) : 
         got.append(([type(h).__name__ for h in head], type(last).__name__))
     # uv and the literal 2; uv.x, uv.y and p.w; p as it is; float4(p.xyz, 1) has no piece of two components
     assert sorted(got) == [([], "NoneType"), ([], "NoneType"), (["Member", "Member"], "Member"), (["Name"], "Literal")]
+
+
+def test_a_coordinate_with_side_effects_read_twice_goes_in_once():
+    src = """
+float4 next(inout float4 p) { p.x += 0.25; return p; }
+float4 main(float4 p : TEXCOORD0, uniform sampler2D s) : COLOR
+{
+    float4 q = p;
+    return tex2Dlod(s, next(q)) + tex2Dlod(s, q) + tex2Dlod(s, float4(next(q).xy, 0, 1)) + tex2D(s, next(q).xy);
+}
+"""
+    got = sorted((o.form, o.once) for o in of_type(plan_of(src), ops.Lookup))
+    # read as .xy and .w: once through a helper; in pieces, or read whole by tex2D: as it is
+    assert got == [("lod", False), ("lod", False), ("lod", True), ("plain", False)]

@@ -4,6 +4,7 @@ from __future__ import annotations
 import re
 
 from ..lower import ops
+from ..lower.constants import constant_components
 from ..lower.lower import has_side_effects, rows_operands
 from ..sema import calls, types as T
 from ..sema.check import FuncSym, VarSym
@@ -351,16 +352,10 @@ class ExpressionWriter:
             return lowered
         if any(self.lowers(a.ty) for a in e.args):
             self.unsupported(e.span, f"{row.name}() of a non-square matrix needs {needs('non_square_matrices', self.target.es)}")
-        template = row.emit
-        lo, hi = row.bounds
-        if row.unordered is not None and not self.constants_in_order(e.args[lo], e.args[hi], row.name == "smoothstep"):
-            template = row.unordered
-        if isinstance(template, dict):
-            # the first form whose feature the target has; "*" is the form for the others
-            wanted = [k for k in template if k != "*"]
-            template = next((v for k, v in template.items() if k == "*" or self.target.has(k)), None)
-            if template is None:
-                self.unsupported(e.span, f"{row.name}() needs {needs(wanted[0], self.target.es)}")
+        form = self.plan.op(e)          # the template (lower/lower.py: Cg's meaning, the target's form)
+        if type(form) is ops.Refused:
+            self.unsupported(e.span, form.message)
+        template = form.template
         if row.helper and "cg_" in template:
             ht = e.args[row.helper_arg].ty
             # smoothstep(float, float, float): the scalar-edge helper is the plain one
@@ -381,48 +376,7 @@ class ExpressionWriter:
         return text, PREC["primary"]
 
     def constant_components(self, e, matrices: bool = False) -> list[float] | None:
-        """The values of a constant scalar or vector (literals, constructors, negation, consts);
-        with `matrices`, of matrices and initializer lists too, in Cg order (row by row)."""
-        if isinstance(e, ast.Literal):
-            if e.kind == "bool" or (isinstance(e.ty, Numeric) and e.ty.is_bool):
-                return [1.0 if e.value else 0.0] if matrices else None
-            return [float(e.value)]
-        if isinstance(e, ast.Convert):
-            v = self.constant_components(e.operand, matrices)
-            t = e.ty
-            if v is not None and matrices and len(v) == 1 and isinstance(t, Numeric) and t.size > 1:
-                v = v * t.size                  # a scalar smeared to a vector or matrix
-            return v
-        if isinstance(e, ast.Unary) and e.op in ("-", "+"):
-            v = self.constant_components(e.operand, matrices)
-            return v if v is None or e.op == "+" else [-x for x in v]
-        parts = None
-        if isinstance(e, ast.Construct) and isinstance(e.ty, Numeric) and (matrices or not e.ty.is_matrix):
-            parts = e.args
-        elif isinstance(e, ast.InitList) and matrices:
-            parts = e.items
-        if parts is not None:
-            out = []
-            for a in parts:
-                v = self.constant_components(a, matrices)
-                if v is None:
-                    return None
-                out += v
-            return out
-        if isinstance(e, ast.Name):
-            s = e.symbol
-            if isinstance(s, VarSym) and s.kind == "const" and s.decl is not None and s.decl.init is not None:
-                return self.constant_components(s.decl.init, matrices)
-        return None
-
-    def constants_in_order(self, lo, hi, strict: bool) -> bool:
-        """lo <= hi (lo < hi when strict) in every component, both known constants."""
-        a, b = self.constant_components(lo), self.constant_components(hi)
-        if not a or not b or (len(a) != len(b) and 1 not in (len(a), len(b))):
-            return False
-        n = max(len(a), len(b))
-        a, b = a * n if len(a) == 1 else a, b * n if len(b) == 1 else b
-        return all(x < y if strict else x <= y for x, y in zip(a, b))
+        return constant_components(e, matrices)      # lower/constants.py (interface.py reads defaults with it)
 
     def template_arg(self, arg, template, m):
         """An argument at a call position of a template needs no parentheses; elsewhere it might."""

@@ -17,7 +17,9 @@ by the node they replace:
 - operators through helpers (`%` as cg_fmod / cg_imod, bitwise operators on GLSL 1.x), each operand a
   call argument evaluated once, and a compound assignment's target the helper's inout argument where
   it has side effects (`a[i++] %= 3`);
-- vector logic: `!`, `&&`, `||`, comparisons and `?:` on vectors.
+- vector logic: `!`, `&&`, `||`, comparisons and `?:` on vectors, `&`, `|`, `^` on bools;
+- the template of each table built-in: Cg's meaning where GLSL's function is undefined for some
+  inputs (clamp, smoothstep with bounds not known to be in order), the target's form of the rest.
 
 A node the walk did not reach (an expression the writer makes up) is lowered
 when the writer asks for it and counted in `Plan.late`, which tests keep at 0.
@@ -25,6 +27,7 @@ when the writer asks for it and counted in `Plan.late`, which tests keep at 0.
 from __future__ import annotations
 
 from ..glsl.bitwise import BINARY as BITWISE
+from ..glsl.features import needs
 from ..records import fields, is_record
 from ..sema import calls
 from ..sema.symbols import FuncSym
@@ -33,6 +36,7 @@ from ..sema.walk import children
 from ..syntax import ast
 from ..tables.intrinsics import TEXTURE_DIMS, Intrinsic
 from . import ops
+from .constants import constants_in_order
 
 CLIP_IN_EXPRESSION = ops.Refused("clip() is a statement; it cannot be used inside an expression")
 NOT, COMPARE_VECTORS, AND, OR, XOR = (ops.VectorLogic(h) for h in ("not", "compare", "and", "or", "xor"))
@@ -49,7 +53,7 @@ def lower(prog, target) -> "Plan":
 
 class Plan:
     """The operations of one program on one target."""
-    __slots__ = ("prog", "target", "ops", "statements", "tails", "late")
+    __slots__ = ("prog", "target", "ops", "statements", "tails", "late", "templates")
 
     def __init__(self, prog, target):
         self.prog = prog
@@ -59,6 +63,7 @@ class Plan:
         self.statements: dict[int, tuple] = {}    # expressions standing as statements (operation or None)
         self.tails: dict = {}                     # FuncSym -> ops.ZeroReturn
         self.late = 0                             # nodes lowered on demand (the walk missed them)
+        self.templates: dict = {}                 # template -> its ops.Builtin (one record each)
 
     # ---- what the writer asks
     def op(self, e):
@@ -184,8 +189,8 @@ class Plan:
                 return self.lookup(e, t)
             if isinstance(t, calls.Mul):
                 return self.product(e, t)
-            if isinstance(t, Intrinsic) and t.name == "clip":
-                return CLIP_IN_EXPRESSION
+            if isinstance(t, Intrinsic):
+                return CLIP_IN_EXPRESSION if t.name == "clip" else self.builtin(e, t)
         elif tp is ast.Assign:
             if isinstance(e.target, ast.Member) and e.target.matrix_swizzle and len(e.target.matrix_swizzle) > 1:
                 return ops.Refused(f"assignment through matrix swizzle '.{e.target.name}' inside an expression "
@@ -249,6 +254,27 @@ class Plan:
         # before GLSL 4.50 / ES 3.10: a float mix with the condition as 0/1, else (int and bool values)
         # a helper that selects component by component and evaluates each operand once
         return MIX_CAST if e.ty.is_float else SELECT
+
+    def builtin(self, e, row):
+        """The template a table built-in is printed with (tables/intrinsics.py): Cg's meaning where GLSL's
+        function is undefined for some inputs (`clamp` with bounds not known to be in order is
+        `max(a, min(b, x))`), else the first form whose feature the target has."""
+        if row.name in ("any", "all"):
+            return None
+        template = row.emit
+        lo, hi = row.bounds
+        if row.unordered is not None and not constants_in_order(e.args[lo], e.args[hi], row.name == "smoothstep"):
+            template = row.unordered
+        if isinstance(template, dict):
+            # "*" is the form for the targets that have none of the features
+            wanted = [k for k in template if k != "*"]
+            template = next((v for k, v in template.items() if k == "*" or self.target.has(k)), None)
+            if template is None:
+                return ops.Refused(f"{row.name}() needs {needs(wanted[0], self.target.es)}")
+        o = self.templates.get(template)
+        if o is None:
+            o = self.templates[template] = ops.Builtin(template)
+        return o
 
     def lookup(self, e, t: calls.Texture) -> ops.Lookup:
         kind, form, shadow, n = t.kind, t.form, t.shadow, t.n

@@ -97,3 +97,9 @@ class VectorLogic:
 class Expand:
     """A compound assignment written out, `a = a || b` for `a |= b` on bools (GLSL has no |= for bool)."""
     value: object       # the ast.Binary assigned (its own operation is in the plan)
+
+
+@dataclass(frozen=True, slots=True)
+class Builtin:
+    """A table built-in (tables/intrinsics.py) with the template chosen for this call on this target."""
+    template: str

@@ -224,3 +224,20 @@ float4 main(float4 p : TEXCOORD0, uniform sampler2D s) : COLOR
     got = sorted((o.form, o.once) for o in of_type(plan_of(src), ops.Lookup))
     # read as .xy and .w: once through a helper; in pieces, or read whole by tex2D: as it is
     assert got == [("lod", False), ("lod", False), ("lod", True), ("plain", False)]
+
+
+def test_builtin_templates():
+    src = """
+float4 main(float4 v : TEXCOORD0, uniform float lo) : COLOR
+{
+    int i = (int)v.x;
+    return float4(clamp(v.x, 0.0, 1.0), clamp(v.y, lo, 1.0), abs(i), trunc(v.w));
+}
+"""
+    def templates(target):
+        return sorted(o.template for o in of_type(plan_of(src, target), ops.Builtin))
+    # constant bounds in order keep GLSL's clamp; a computed bound is Cg's max(a, min(b, x))
+    assert templates("330") == ["abs({0})", "clamp({0}, {1}, {2})", "max({1}, min({2}, {0}))", "trunc({0})"]
+    # GLSL 1.10: integer abs through float, trunc through a helper
+    assert templates("110") == ["cg_trunc({0})", "clamp({0}, {1}, {2})", "max({1}, min({2}, {0}))",
+                                "{T}(abs({T0f}({0})))"]

@@ -23,6 +23,12 @@ At the end every temporary file left in the run's private temporary folder (the 
 output folders; on /dev/shm where there is one) is counted: the count is exact however busy the machine
 is. Files left by a worker that was killed are counted apart (the kill left them, not the compiler).
 
+Speed: the summary gives the CPU time per case over every process of the run (workers, their
+glslangValidator runs, this one) and the count that implies for 10 minutes on idle cores, then the
+workers' CPU per case by phase. On a machine shared with other work a case costs more CPU than on an
+idle one (measured: the same cases ~25% more at load 9.6 than at load 6 on 2 cores), so the figure for
+idle cores is a lower bound. --profile DIR writes each worker's cProfile stats (compiler internals).
+
 Every bad input is saved under build/fuzz/ as NAME.cg with NAME.txt (what happened and how to
 replay it). Exit status 1 when anything bad was found. Deterministic for a given --seed: case i
 uses seed (seed, i), whatever the number of workers.
@@ -126,25 +132,42 @@ def _worker(conn, args, corpus, tmp: str, out_dir: str):
     include_cache.MAX_KEYS = max(include_cache.MAX_KEYS, 1024)
     from cg2glsl.compiler import Source
     real = Source.translate_targets
+    prof = None
+    if args.profile:
+        import cProfile
+        prof = cProfile.Profile()
+        prof.enable()
+    clock = time.process_time
     while True:
         batch = conn.recv()
         if batch is None:
+            if prof is not None:
+                prof.disable()
+                prof.dump_stats(os.path.join(args.profile, f"worker-{os.getpid()}.prof"))
             return
         cases = []
+        cpu = Counter()                                     # CPU seconds of this batch by phase
         for i in batch:
             conn.send(("start", i))
+            t = clock()
             mode, text, entry, stage, path = make_case(args.seed, i, corpus)
+            t1 = clock()
             Source.translate_targets = _inject(args.inject[i]) if i in args.inject else real
             results, bad, seconds = translate(text, entry, stage, path=path, budget=args.budget)
             Source.translate_targets = real
+            t2 = clock()
             leaks = []
             if results is not None:
                 try:
                     leaks = _write_outputs(results, out_dir)
                 except BaseException as e:  # noqa: BLE001 - writing what translated must not fail either
                     bad = Verdict("crash", seconds, ["writing the outputs: " + "".join(traceback.format_exception(e))])
+            cpu["mutate/generate"] += t1 - t
+            cpu[f"translate {mode}"] += t2 - t1
+            cpu["write outputs"] += clock() - t2
             cases.append((i, mode, text, entry, stage, path, results, bad, seconds, leaks))
         conn.send(("validating", None))
+        t, c0 = clock(), _children_cpu()
         items, owner = [], []
         for k, c in enumerate(cases):
             if c[6] is not None and c[7] is None and not args.no_validate:
@@ -154,6 +177,9 @@ def _worker(conn, args, corpus, tmp: str, out_dir: str):
         per_case: list[list] = [[] for _ in cases]
         for k, v in zip(owner, validate_all(items)):
             per_case[k].append(v)
+        cpu["validate (glslangValidator)"] += _children_cpu() - c0
+        cpu["validate (worker)"] += clock() - t
+        t = clock()
         report = []
         for k, (i, mode, text, entry, stage, path, results, bad, seconds, leaks) in enumerate(cases):
             v = bad or classify(results, per_case[k], seconds, path)
@@ -162,7 +188,9 @@ def _worker(conn, args, corpus, tmp: str, out_dir: str):
             bad_case = v.bad or v.kind == "leak" or (mode == "generated" and v.kind == "rejected")
             report.append((i, mode, v.kind, v.seconds, v.messages[:5] if bad_case else [],
                            text if bad_case else "", entry, stage, path))
-        conn.send(("done", report))
+        cpu["judge"] += clock() - t
+        cpu["shaders validated"] += len(items)
+        conn.send(("done", (report, cpu)))
 
 
 # ---------------------------------------------------------------- parent side
@@ -177,6 +205,11 @@ class _Worker:
     batch: list | None = None
     current: int | None = None
     cpu0: float = 0.0
+
+
+def _children_cpu() -> float:
+    t = os.times()
+    return t.children_user + t.children_system
 
 
 def _cpu(pid: int) -> float:
@@ -208,10 +241,14 @@ def main(argv=None) -> int:
     ap.add_argument("--jobs", "-j", type=int, default=os.cpu_count() or 1, help="worker processes")
     ap.add_argument("--save-dir", type=Path, default=OUT, help="where bad inputs are saved")
     ap.add_argument("--batch", type=int, default=BATCH, help="cases per batch (one glslangValidator run)")
+    ap.add_argument("--profile", metavar="DIR", help="each worker writes its cProfile stats to DIR/worker-PID.prof")
     ap.add_argument("--inject", action="append", default=[], metavar="I:KIND",
                     help="test hook: case I misbehaves (KIND loop, c, raise or exit)")
     args = ap.parse_args(argv)
     args.inject = {int(i): k for i, k in (s.split(":", 1) for s in args.inject)}
+    if args.profile:
+        os.makedirs(args.profile, exist_ok=True)
+        args.profile = os.path.abspath(args.profile)
     if not args.no_validate:
         from cg2glsl.tools.glslang import find_validator
         if find_validator() is None:
@@ -225,6 +262,7 @@ def main(argv=None) -> int:
     get_parser()                                   # loaded once, shared by the forked workers
     ctx = multiprocessing.get_context("fork")
     counts: Counter = Counter()
+    phases: Counter = Counter()            # the workers' CPU seconds by phase (of the batches they finished)
     per_mode: dict[str, Counter] = {"generated": Counter(), "mutated": Counter()}
     saved: list[Path] = []
     killed_left = 0
@@ -307,8 +345,9 @@ def main(argv=None) -> int:
                 elif what == "validating":
                     w.current = None
                 else:
-                    for row in data:
+                    for row in data[0]:
                         record(*row)
+                    phases.update(data[1])
                     give(w)
             limit = args.budget + max(1.0, GRACE * args.budget)
             for k, w in enumerate(workers):
@@ -345,9 +384,17 @@ def main(argv=None) -> int:
     per_case = cpu / max(counts["cases"], 1)
     cores = min(len(workers), os.cpu_count() or 1)
     print(f"  CPU {per_case * 1000:.1f} ms a case (all processes), i.e. ~{600 * cores / max(per_case, 1e-9):.0f} "
-          f"per 10 min on {cores} idle core{'s' * (cores != 1)}; load average {sum(loads) / len(loads):.1f} "
+          f"per 10 min on {cores} idle core{'s' * (cores != 1)} (at least); load average {sum(loads) / len(loads):.1f} "
           f"during the run on {os.cpu_count()} cores; workers' peak memory "
           f"{resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss // 1024} MB")
+    done = sum(per_mode["generated"].values()) + sum(per_mode["mutated"].values())
+    if phases:
+        n = {"translate generated": per_mode["generated"], "translate mutated": per_mode["mutated"]}
+        print("  CPU by phase, ms a case: " + ", ".join(
+            f"{k} {1000 * v / max(sum(n[k].values()) if k in n else done, 1):.1f}"
+            for k, v in phases.items() if k != "shaders validated")
+            + f" ({phases['shaders validated'] / max(done, 1):.2f} shaders a case validated; translate per case "
+              "of its kind)")
     for mode, c in per_mode.items():
         print(f"  {mode:9s}: " + ", ".join(f"{k} {n}" for k, n in sorted(c.items())))
     print(f"  crashes {counts['crash']}, internal errors {counts['internal']}, hangs {counts['hang']}, "

@@ -18,6 +18,7 @@ set of the process. Knobs: those, and CG2GLSL_BENCH_SECTIONS (e.g. "1,5").
 from __future__ import annotations
 
 import json
+import re
 import os
 import shutil
 import sys
@@ -116,6 +117,10 @@ def _cgc_all(progs, tmp, repeat=REPEAT):
     return (statistics.median(totals), statistics.median(cpus)), good
 
 
+def _faster(theirs: float, ours: float) -> str:
+    return f"{theirs / ours:.1f}x faster" if ours <= theirs else f"{ours / theirs:.1f}x slower"
+
+
 def batch(corpora, tmp):
     rows = []
     cgc_times = {}
@@ -132,8 +137,8 @@ def batch(corpora, tmp):
         if theirs is not None:
             rows.append([f"cgc, one process per program ({name}; {good} compiled)",
                          f"{theirs[0]:.2f} s / {theirs[1]:.2f} s", f"{theirs[0] / n * 1000:.2f} ms / "
-                         f"{theirs[1] / n * 1000:.2f} ms", "", f"cg2glsl {theirs[0] / ours.seconds:.1f}x faster "
-                         f"(CPU {theirs[1] / ours.cpu:.1f}x)", ""])
+                         f"{theirs[1] / n * 1000:.2f} ms", "", f"cg2glsl {_faster(theirs[0], ours.seconds)} "
+                         f"(CPU: {_faster(theirs[1], ours.cpu)})", ""])
     table(f"2. batch, no validation, one core, median of {REPEAT}",
           ["run", "total (wall / CPU)", "per program (wall / CPU)", "peak RSS", "goal", "load"], rows)
     return cgc_times
@@ -152,8 +157,11 @@ def jobs(files, tmp):
                            "--jobs", str(n)], repeat=REPEAT_LONG, warm=0)
         count = sum(len(fs) for _, _, fs in os.walk(out))
         shutil.rmtree(out, ignore_errors=True)
+        failed = re.search(r"(\d+) of (\d+) translations failed", r.output)
+        if failed:            # one failure and nothing is written: count the translations made
+            count = int(failed.group(2))
         tput = count / r.seconds
-        base = base or tput
+        base = base or tput or 1e-9
         speedup = tput / base
         if n == 1:
             g = ""
@@ -161,7 +169,8 @@ def jobs(files, tmp):
             g = goal(speedup, 0.8 * n, "x", fmt="{:.1f}", higher_is_better=True)
         else:
             g = f"not judged (busy machine; >= {0.8 * n:.1f}x)"
-        rows.append([f"--jobs {n}", f"{count} programs", f"{r.seconds:.2f} s", f"{r.cpu:.2f} s",
+        made = f"{count} translations" + (f" ({failed.group(1)} failed)" if failed else "")
+        rows.append([f"--jobs {n}", made, f"{r.seconds:.2f} s", f"{r.cpu:.2f} s",
                      f"{r.cpu / max(count, 1) * 1000:.1f} ms", f"{r.rss_mib:.0f} MiB", f"{tput:.0f}/s",
                      f"{speedup:.2f}x", g, f"{r.load:.1f}"])
     table(f"3. translate --entry auto --no-validate --out-dir over {len(files)} files ({cores} cores), "

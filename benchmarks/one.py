@@ -1,7 +1,7 @@
 """`python -m benchmarks.one FILE [REPEAT]`: one translation in this process, timed; prints JSON.
 
-{"ok", "seconds" (median wall of REPEAT, after imports), "cpu" (median CPU seconds), "rss_base_mib" (after imports, before the
-translation), "rss_peak_mib", "message" (the first diagnostic)}.
+{"ok", "seconds" (median wall of REPEAT, after imports), "cpu" (median CPU seconds), "rss_base_mib"
+(after imports, before the translation), "rss_peak_mib", "message" (the first diagnostic)}.
 """
 from __future__ import annotations
 

@@ -1,0 +1,59 @@
+"""`translate --jobs N`: the same outputs as one process, whatever the scheduling.
+
+Eight inputs for nine targets are 72 validated shaders: more than one glslangValidator
+batch (tools/glslang.BATCH), so the batches run side by side and their verdicts must come back
+to the right outputs.
+"""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+from conftest import needs_glslang
+
+ROOT = Path(__file__).resolve().parents[2]
+INPUTS = ["arrays.cg", "bitwise.cg", "builtins_geometric.cg", "builtins_math.cg", "builtins_trig.cg", "casts.cg",
+          "annotations.cg", "builtins_predicates.cg"]
+TARGETS = "110,120,150,330,400,450,300es,320es,100es"
+
+
+def _translate(tmp_path, jobs: int, files) -> dict:
+    out = tmp_path / f"out{jobs}"
+    p = subprocess.run([sys.executable, "-m", "cg2glsl", "translate", *files, "-t", TARGETS, "--out-dir", str(out),
+                        "-q", "--jobs", str(jobs)], capture_output=True, text=True, cwd=ROOT,
+                       env={**os.environ, "PYTHONPATH": str(ROOT)})
+    assert p.returncode == 0, p.stderr
+    return {str(f.relative_to(out)): f.read_text() for f in sorted(out.rglob("*")) if f.is_file()}
+
+
+@needs_glslang
+def test_jobs_write_what_one_process_writes(tmp_path):
+    files = [str(ROOT / "tests/in" / n) for n in INPUTS]
+    one = _translate(tmp_path, 1, files)
+    two = _translate(tmp_path, 2, files)
+    assert len(one) >= 64 and one == two
+
+
+@needs_glslang
+def test_jobs_report_a_failing_file_and_write_nothing(tmp_path):
+    bad = tmp_path / "bad.cg"
+    bad.write_text("float4 main() : COLOR { return undefined_name; }\n")
+    files = [str(ROOT / "tests/in" / n) for n in INPUTS[:3]] + [str(bad)]
+    out = tmp_path / "out"
+    p = subprocess.run([sys.executable, "-m", "cg2glsl", "translate", *files, "--out-dir", str(out), "--jobs", "2"],
+                       capture_output=True, text=True, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)})
+    assert p.returncode == 1 and "bad.cg:1:" in p.stderr and "undefined_name" in p.stderr
+    assert not out.exists() or not any(out.rglob("*.frag"))
+
+
+@needs_glslang
+def test_validation_batches_side_by_side_keep_each_verdict_with_its_shader():
+    from cg2glsl.tools import glslang
+    good = "#version 330\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n"
+    bad = "#version 330\nout vec4 c;\nvoid main() { c = vec3(1.0); }\n"
+    items = [("fragment", bad if i % 7 == 3 else good) for i in range(3 * glslang.BATCH + 5)]
+    verdicts = glslang.validate_many(items, jobs=3)
+    assert [not v.ok for v in verdicts] == [i % 7 == 3 for i in range(len(items))]
+    assert all(v.messages for v in verdicts if not v.ok)

@@ -54,7 +54,7 @@ from multiprocessing.connection import wait
 from pathlib import Path
 
 from .gen import RandomChooser, program
-from .mutate import mutate, seeds
+from .mutate import LIBRETRO, mutate, seeds
 from .oracle import Verdict, classify, to_validate, translate, validate_all
 
 OUT = Path(__file__).resolve().parents[2] / "build" / "fuzz"
@@ -63,6 +63,7 @@ BATCH = 128             # cases per batch: their GLSL (some 230 shaders) goes to
 CACHE_TOKENS = 3_000_000    # include-cache room in a worker (see _worker); ~150 bytes a token
 GRACE = 0.2             # the parent kills a worker this share of --budget (at least 1 s) past it
 _TICK = os.sysconf("SC_CLK_TCK")
+_LIBRETRO = str(LIBRETRO) + os.sep
 
 
 def save(folder: Path, kind: str, text: str, info: str) -> Path:
@@ -163,7 +164,9 @@ def _worker(conn, args, corpus, tmp: str, out_dir: str):
                 except BaseException as e:  # noqa: BLE001 - writing what translated must not fail either
                     bad = Verdict("crash", seconds, ["writing the outputs: " + "".join(traceback.format_exception(e))])
             cpu["mutate/generate"] += t1 - t
-            cpu[f"translate {mode}"] += t2 - t1
+            kind = mode if mode == "generated" else ("libretro" if path.startswith(_LIBRETRO) else "other real")
+            cpu[f"translate {kind}"] += t2 - t1
+            cpu[f"cases {kind}"] += 1
             cpu["write outputs"] += clock() - t2
             cases.append((i, mode, text, entry, stage, path, results, bad, seconds, leaks))
         conn.send(("validating", None))
@@ -389,12 +392,14 @@ def main(argv=None) -> int:
           f"{resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss // 1024} MB")
     done = sum(per_mode["generated"].values()) + sum(per_mode["mutated"].values())
     if phases:
-        n = {"translate generated": per_mode["generated"], "translate mutated": per_mode["mutated"]}
+        kinds = [k[6:] for k in phases if k.startswith("cases ")]
         print("  CPU by phase, ms a case: " + ", ".join(
-            f"{k} {1000 * v / max(sum(n[k].values()) if k in n else done, 1):.1f}"
-            for k, v in phases.items() if k != "shaders validated")
-            + f" ({phases['shaders validated'] / max(done, 1):.2f} shaders a case validated; translate per case "
-              "of its kind)")
+            f"{k} {1000 * v / max(done, 1):.1f}" for k, v in phases.items()
+            if not k.startswith(("cases ", "translate ")) and k != "shaders validated")
+            + f"; {phases['shaders validated'] / max(done, 1):.2f} shaders a case validated")
+        print("  translate (3 targets), ms a case of its kind: " + ", ".join(
+            f"{k} {1000 * phases['translate ' + k] / phases['cases ' + k]:.1f} ({phases['cases ' + k]} cases)"
+            for k in kinds))
     for mode, c in per_mode.items():
         print(f"  {mode:9s}: " + ", ".join(f"{k} {n}" for k, n in sorted(c.items())))
     print(f"  crashes {counts['crash']}, internal errors {counts['internal']}, hangs {counts['hang']}, "

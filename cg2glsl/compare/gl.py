@@ -7,13 +7,12 @@ uses them. Nothing here knows which compiler produced a program.
 from __future__ import annotations
 
 import ctypes
-import ctypes.util
 import re
 from dataclasses import dataclass
 
 import numpy as np
 
-from ..render.gldriver import (members_of, output_widths, resolve_member, stage_uniform, stage_value,  # noqa: F401
+from ..render.gldriver import (gl_library, members_of, output_widths, resolve_member, stage_uniform, stage_value,  # noqa: F401
                                varying_layout, write_staged)
 from . import inputs
 from .iface import Interface
@@ -28,23 +27,8 @@ _LINEAR, _NEAREST, _REPEAT, _CLAMP = 0x2601, 0x2600, 0x2901, 0x812F
 _CMP_MODE, _CMP_REF, _CMP_FUNC, _LEQUAL = 0x884C, 0x884E, 0x884D, 0x0203
 _TEXTURE0, _UNPACK_ALIGNMENT = 0x84C0, 0x0CF5
 
-_gl = None
-
-
 def _lib():
-    global _gl
-    if _gl is None:
-        for name in ("libOpenGL.so.0", "libGL.so.1", ctypes.util.find_library("OpenGL"), ctypes.util.find_library("GL")):
-            if not name:
-                continue
-            try:
-                _gl = ctypes.CDLL(name)
-                break
-            except OSError:
-                continue
-        if _gl is None:
-            raise RuntimeError("no OpenGL library for raw texture calls")
-    return _gl
+    return gl_library()
 
 
 class CannotRun(Exception):

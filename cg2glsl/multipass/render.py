@@ -50,8 +50,8 @@ _QUAD_FLIPPED = np.array([0, 1, 1, 1, 0, 0, 1, 0], dtype=np.float32)
 
 
 def _gl():
-    from ..compare.gl import _lib
-    return _lib()
+    from ..render.gldriver import gl_library
+    return gl_library()
 
 
 def next_pow2(n: int) -> int:

@@ -17,6 +17,48 @@ from ..tables.semantics import host_semantic
 from .context import BindingError, ShaderError
 from .model import Mesh, Program, Texture
 
+# ----------------------------------------------------------------------------- raw GL
+
+# What moderngl does not wrap (1D / rectangle / shadow textures for compare and multipass, transform
+# feedback of a patch pipeline): the GL library and entry points, loaded here once for all of them.
+_GL_LIBRARY = None
+_GL_FUNCTIONS: dict = {}
+
+
+def gl_library():
+    """libOpenGL (or libGL) through ctypes, for plain GL 1.x-style calls on the current context."""
+    import ctypes
+    import ctypes.util
+    global _GL_LIBRARY
+    if _GL_LIBRARY is None:
+        for name in ("libOpenGL.so.0", "libGL.so.1", ctypes.util.find_library("OpenGL"), ctypes.util.find_library("GL")):
+            if not name:
+                continue
+            try:
+                _GL_LIBRARY = ctypes.CDLL(name)
+                break
+            except OSError:
+                continue
+        if _GL_LIBRARY is None:
+            raise RuntimeError("no OpenGL library for raw texture calls")
+    return _GL_LIBRARY
+
+
+def gl_function(name, *argtypes):
+    """A GL entry point of the current (EGL) context, through eglGetProcAddress."""
+    import ctypes
+    fn = _GL_FUNCTIONS.get(name)
+    if fn is None:
+        egl = ctypes.CDLL("libEGL.so.1")
+        egl.eglGetProcAddress.restype = ctypes.c_void_p
+        egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
+        addr = egl.eglGetProcAddress(name.encode())
+        if not addr:
+            raise BindingError(f"no GL entry point {name}")
+        fn = _GL_FUNCTIONS[name] = ctypes.CFUNCTYPE(None, *argtypes)(addr)
+    return fn
+
+
 # ----------------------------------------------------------------------------- helpers
 
 def _cg_component_count(cgtype: str) -> int | None:

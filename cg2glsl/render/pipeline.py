@@ -21,7 +21,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from .context import BindingError
-from .gldriver import (bind_uniforms, build_vao, is_builtin, output_widths, primitive_mode, read_back,
+from .gldriver import (bind_uniforms, gl_function, build_vao, is_builtin, output_widths, primitive_mode, read_back,
                        release_all)
 from .model import Mesh, Program, RenderResult
 
@@ -134,38 +134,22 @@ def capture_pipeline(ctx, stages: Mapping[str, Program], mesh: Mesh, uniforms: M
     return result
 
 
-_GL = {}
 _GL_TRANSFORM_FEEDBACK_BUFFER = 0x8C8E
 _GL_PATCHES = 0x000E
 _TF_MODE = {1: 0x0000, 2: 0x0001, 3: 0x0004}     # GL_POINTS, GL_LINES, GL_TRIANGLES
-
-
-def _gl(name, *argtypes):
-    """A GL entry point of the current (EGL) context, through eglGetProcAddress."""
-    import ctypes
-    fn = _GL.get(name)
-    if fn is None:
-        egl = ctypes.CDLL("libEGL.so.1")
-        egl.eglGetProcAddress.restype = ctypes.c_void_p
-        egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
-        addr = egl.eglGetProcAddress(name.encode())
-        if not addr:
-            raise BindingError(f"no GL entry point {name}")
-        fn = _GL[name] = ctypes.CFUNCTYPE(None, *argtypes)(addr)
-    return fn
 
 
 def _transform_patches(prog, vao, buffer, per_prim: int, n: int):
     """Transform feedback of a tessellation pipeline, in raw GL calls."""
     import ctypes
     u = ctypes.c_uint
-    _gl("glUseProgram", u)(prog.glo)
-    _gl("glBindVertexArray", u)(vao.glo)
-    _gl("glBindBufferBase", u, u, u)(_GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffer.glo)
-    _gl("glBeginTransformFeedback", u)(_TF_MODE[per_prim])
-    _gl("glDrawArrays", u, ctypes.c_int, ctypes.c_int)(_GL_PATCHES, 0, n)
-    _gl("glEndTransformFeedback")()
-    _gl("glBindVertexArray", u)(0)
+    gl_function("glUseProgram", u)(prog.glo)
+    gl_function("glBindVertexArray", u)(vao.glo)
+    gl_function("glBindBufferBase", u, u, u)(_GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffer.glo)
+    gl_function("glBeginTransformFeedback", u)(_TF_MODE[per_prim])
+    gl_function("glDrawArrays", u, ctypes.c_int, ctypes.c_int)(_GL_PATCHES, 0, n)
+    gl_function("glEndTransformFeedback")()
+    gl_function("glBindVertexArray", u)(0)
 
 
 def render_pipeline(ctx, stages: Mapping[str, Program], *, size=(64, 64), mesh: Mesh,

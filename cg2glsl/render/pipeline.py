@@ -193,7 +193,10 @@ def tess_coords(ctx, stages: Mapping[str, Program], mesh: Mesh, uniforms: Mappin
     parts = [info["domain"], info["spacing"]] + ([info["order"]] if info["domain"] != "isolines" else [])
     if info.get("point_mode"):
         parts.append("point_mode")
-    glsl = "\n".join([te.glsl.split("\n", 1)[0], f"layout({', '.join(parts)}) in;", "out vec3 cg_probe;",
+    from ..glsl.targets import TARGETS
+    tg = TARGETS.get(te.target)      # the reflection's target; a hand-written program keeps its own line
+    version = tg.version_line() if tg is not None else te.glsl.split("\n", 1)[0]
+    glsl = "\n".join([version, f"layout({', '.join(parts)}) in;", "out vec3 cg_probe;",
                       "void main() { cg_probe = gl_TessCoord; gl_Position = vec4(0.0, 0.0, 0.0, 1.0); }", ""])
     probe = Program(glsl, {"stage": "tess_eval", "target": te.reflection.get("target"), "inputs": [],
                            "outputs": [{"glsl": "cg_probe"}], "uniforms": [], "tessellation": info})

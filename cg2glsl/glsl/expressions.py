@@ -217,9 +217,16 @@ class ExpressionWriter:
         if op == "=":
             return f"{target} = {self.expr(e.value, PREC['='])}", PREC["="]
         bop = op[:-1]
+        how = self.plan.op(e)          # Through: the operator as a helper; Expand: `a = a op b` (lower/lower.py)
+        if type(how) is ops.Through and how.helper == "times":
+            # `m[i++] *= n`: matrixCompMult through a helper whose inout argument is the target, read once
+            mt = self.type_name(tt, False)
+            self.raw_helpers[f"cg_times_to/{mt}"] = (f"{mt} cg_times_to(inout {mt} m, {mt} n)\n{{\n"
+                                                     "    // m *= n, component by component, with m evaluated once\n"
+                                                     "    m = matrixCompMult(m, n);\n    return m;\n}")
+            return f"cg_times_to({target}, {self.expr(e.value, PREC['='])})", PREC["primary"]
         if bop == "*" and isinstance(tt, Numeric) and tt.is_matrix and e.value.ty.is_matrix:
             return f"{target} = matrixCompMult({target}, {self.expr(e.value)})", PREC["="]
-        how = self.plan.op(e)          # Through: the operator as a helper; Expand: `a = a op b` (lower/lower.py)
         if type(how) is ops.Refused:
             self.unsupported(e.span, how.message)
         if type(how) is ops.Expand:

@@ -225,6 +225,9 @@ class Plan:
         bop, tt = e.op[:-1], e.target.ty
         if not isinstance(tt, Numeric):
             return None
+        if bop == "*" and tt.is_matrix and isinstance(e.value.ty, Numeric) and e.value.ty.is_matrix:
+            # Cg's matrix * matrix is component by component: `m = matrixCompMult(m, n)` reads m twice
+            return ops.Through("times", True) if has_side_effects(e.target) else None
         if bop == "%" and (tt.is_float or self.c_remainder(tt)):
             return ops.Through("fmod" if tt.is_float else "imod", has_side_effects(e.target))
         if bop in BITWISE and not tt.is_bool and not self.target.has("integer_ops"):

@@ -78,7 +78,8 @@ class Through:
     """An operator the target lacks, or defines otherwise than Cg, as a helper call (glsl/helpers.py,
     bitwise.py): `a % b` is cg_fmod / cg_imod, `a & b` on GLSL 1.x cg_bitand; each operand is a
     call argument, evaluated once (`i++ % 3`)."""
-    helper: str         # "fmod" | "imod" | "bitand" | "bitor" | "bitxor" | "shl" | "shr"
+    helper: str         # "fmod" | "imod" | "bitand" | "bitor" | "bitxor" | "shl" | "shr"; "times":
+    #                     `m *= n` of matrices (matrixCompMult) with a target that has side effects
     inout: bool = False  # a compound assignment whose target has side effects (`a[i++] %= 3`): the
     #                     target is evaluated once too, as the inout argument of cg_<helper>_to
 

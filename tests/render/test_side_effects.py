@@ -69,3 +69,29 @@ def test_lookup_coordinates_are_evaluated_once(ctx, target):
                                     varyings={"TEXCOORD0": (0.125, 0.5, 0.0, 0.0)}, textures={"s": white})
     got = res.raw[..., :4].reshape(-1, 4)
     assert np.allclose(got, [0.625, 0.0, 0.0, 1.0], atol=1e-6), (got[0], r.glsl)
+
+
+MATRIX_TIMES = """
+float4 main(float4 k : TEXCOORD0) : COLOR
+{
+    float2x2 ms[2] = { float2x2(1, 2, 3, 4), float2x2(5, 6, 7, 8) };
+    float2x2 n = float2x2(k.x, k.x, k.y, k.y);        // k = (2, 3)
+    int i = 0;
+    ms[i++] *= n;                                      // component by component: ms[0] = (2, 4, 9, 12)
+    ms[1] *= n;                                        // (10, 12, 21, 24)
+    return float4(ms[0][0].y, ms[1][1].x, i, 1) / 100.0;
+}
+"""
+
+
+@pytest.mark.parametrize("target", ["110", "330", "100es", "300es"])
+def test_matrix_times_target_is_evaluated_once(ctx, target):
+    from cg2glsl.render import harness
+    if target not in harness.supported_targets(ctx):
+        pytest.skip(f"this GL context cannot run GLSL {target}")
+    r = Source(MATRIX_TIMES, "times.cg").translate("main", target=target)
+    assert r.ok, [d.message for d in r.diagnostics]
+    res = harness.render_fullscreen(ctx, harness.Program(r.glsl, r.reflection), size=(4, 4),
+                                    varyings={"TEXCOORD0": (2.0, 3.0, 0.0, 0.0)})
+    got = res.raw[..., :4].reshape(-1, 4)
+    assert np.allclose(got, np.array([4, 21, 1, 1]) / 100.0, atol=1e-6), (got[0], r.glsl)

@@ -241,3 +241,17 @@ float4 main(float4 v : TEXCOORD0, uniform float lo) : COLOR
     # GLSL 1.10: integer abs through float, trunc through a helper
     assert templates("110") == ["cg_trunc({0})", "clamp({0}, {1}, {2})", "max({1}, min({2}, {0}))",
                                 "{T}(abs({T0f}({0})))"]
+
+
+def test_matrix_times_with_a_side_effect_in_its_target():
+    src = """
+float4 main(float4 k : TEXCOORD0) : COLOR
+{
+    float2x2 ms[2] = { float2x2(1, 2, 3, 4), float2x2(5, 6, 7, 8) };
+    int i = 0;
+    ms[i++] *= ms[1];
+    ms[1] *= ms[0];
+    return float4(ms[0][0], ms[1][1]);
+}
+"""
+    assert [(o.helper, o.inout) for o in of_type(plan_of(src), ops.Through)] == [("times", True)]

@@ -20,6 +20,7 @@ off (tests compare both ways).
 """
 from __future__ import annotations
 
+import operator
 import os
 from .records import dataclass, field
 
@@ -46,9 +47,24 @@ def pack(tok) -> tuple:
     (nothing reads it once lexed) and its macro-expansion history kept as a tuple (only ever searched
     once a token is output), so the values are atoms and the garbage collector need not walk them."""
     d = tok.__dict__
+    n = len(d)
+    # pcpp's tokens have exactly these attributes (and a lexer once lexed): one C call for all six
+    if n == 6 or (n == 7 and "lexer" in d):
+        try:
+            values = _ATTRS(tok)
+        except AttributeError:
+            pass
+        else:
+            if type(values[5]) is list:
+                values = values[:5] + (tuple(values[5]),)
+            return _NAMES, values
     names = tuple(n for n in d if n != "lexer")
     values = tuple(tuple(v) if type(v) is list else v for n, v in d.items() if n != "lexer")
     return _KEYS.setdefault(names, names), values
+
+
+_NAMES = ("type", "value", "lineno", "lexpos", "source", "expanded_from")
+_ATTRS = operator.attrgetter(*_NAMES)
 
 
 def unpack(proto, packed):

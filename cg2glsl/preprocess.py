@@ -120,10 +120,9 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
                include_dirs: list[str] | tuple[str, ...] = (), include_root: str | None = None) -> Preprocessed:
     defines = dict(defines or {})
     text = _normalize(text)
-    # Fast path: nothing for a preprocessor to do (no directive, no macro to expand,
-    # no __LINE__ / __FILE__).
-    if "#" not in text and "__" not in text and not defines:
+    if not _needs_pcpp(text, defines):
         lm = LineMap.identity(text, path)
+        lm.macros = frozenset(defines)
         return Preprocessed(text, lm, comments=_comments(lm), header_comments=_header(text))
     try:
         from pcpp import Preprocessor, OutputDirective, Action
@@ -373,6 +372,24 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
     lm = LineMap(expanded, origins, sources, chains, macros)
     params = parameters(pragmas, diags)
     return Preprocessed(expanded, lm, pragmas, diags, includes, _comments(lm), _header(text), params)
+
+
+def _needs_pcpp(text: str, defines) -> bool:
+    """False where pcpp could only change what no later stage sees, so the text is used as it is.
+
+    Without a directive (`#`), a line splice (`\\`), a trigraph (`??`), a predefined macro
+    (`__FILE__`, `__DATE__`, `__PCPP__`...: all begin with `__`) or a -D name among its words,
+    pcpp's output is the input with trailing blanks dropped and runs of blank lines replaced by
+    `#line` markers: the same lines, tokens and comments, so the same GLSL and diagnostics
+    (tests/unit/test_preprocess_fast_path.py compares both ways on NVIDIA's examples). pcpp
+    numbers lines differently only where the text holds a line separator other than LF (form
+    feed, vertical tab, U+2028...: Python's splitlines), and there the identity map is the right one."""
+    if "#" in text or "\\" in text or "??" in text or "__" in text:
+        return True
+    return bool(defines) and any(m.group() in defines for m in _WORD.finditer(text))
+
+
+_WORD = re.compile(r"[A-Za-z_]\w*")
 
 
 def _normalize(text: str) -> str:

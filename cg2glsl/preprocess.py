@@ -94,7 +94,7 @@ class Preprocessed:
     diagnostics: list[Diagnostic] = field(default_factory=list)
     includes: list[str] = field(default_factory=list)
     # Comments of the original files, at the preprocessed offset of their line, and whether
-    # code precedes them on it (comments in directives and inactive #if branches drop out).
+    # code precedes them on it (comments in directives, before one, and in inactive #if branches drop out).
     comments: list[tuple[int, str, bool]] = field(default_factory=list)
     # The file's opening comment block (a licence, a description), when a blank line
     # separates it from what follows: it heads the GLSL output rather than the first function.
@@ -496,9 +496,16 @@ def _comments(lm: LineMap) -> list[tuple[int, str, bool]]:
     for file, text in lm.sources.items():
         lines = text.split("\n")
         mapped = sorted(per_file.get(file, []))
+        found = list(_COMMENT_SCAN.finditer(text))
+        inside = set()      # lines a block comment continues on: a `#` there is no directive
+        for m in found:
+            if m.group().startswith("/*") and "\n" in m.group():
+                first = text.count("\n", 0, m.start()) + 1
+                inside.update(range(first + 1, first + m.group().count("\n") + 1))
+        directives = [i for i, ln in enumerate(lines, 1) if ln.lstrip().startswith("#") and i not in inside]
         line = 1
         last = 0
-        for m in _COMMENT_SCAN.finditer(text):
+        for m in found:
             line += text.count("\n", last, m.start())
             last = m.start()
             tok = m.group()
@@ -515,6 +522,10 @@ def _comments(lm: LineMap) -> list[tuple[int, str, bool]]:
                 k = bisect.bisect_right(mapped, line)
                 if k == len(mapped):
                     continue
+                # a directive between: the comment annotates it, or sits in an inactive #if branch
+                d = bisect.bisect_right(directives, line + tok.count("\n"))
+                if d < len(directives) and directives[d] < mapped[k]:
+                    continue
                 idx = where[(file, mapped[k])]
             out.append((lm.line_start(idx), tok, trailing))
     out.sort(key=lambda c: c[0])
@@ -522,7 +533,7 @@ def _comments(lm: LineMap) -> list[tuple[int, str, bool]]:
 
 
 def _header(text: str) -> list[str]:
-    """Comments that open the file and are followed by a blank line."""
+    """Comments that open the file and are followed by a blank line or a directive (gone from the output)."""
     out = []
     pos = 0
     n = len(text)
@@ -542,6 +553,6 @@ def _header(text: str) -> list[str]:
                 return []
             end += 2
         else:
-            return out if out and gap.count("\n") >= 2 else []
+            return out if out and text.startswith("#", pos) else []
         out.append(text[pos:end])
         pos = end

@@ -95,6 +95,25 @@ class Printer:
         self.comment_done = [False] * len(self.comments)
         self.comment_pos = [c[0] for c in self.comments]     # sorted: bisect, never a scan from the start
         self.first_undone = 0                                # comments before it are all written
+        # where each top-level item of the source ends, written or not: a comment goes with the code
+        # after it only up to the item before, so one of a dropped function or a header stays out
+        ends, last = [], -1
+        for item in getattr(getattr(prog, "module", None), "items", ()):
+            # a Function's span is its head; its body and a TypeRef's struct have their own
+            for part in (item, getattr(item, "body", None), getattr(item, "struct", None)):
+                span = getattr(part, "span", None)
+                if span is not None:
+                    last = max(last, span.end)
+            ends.append(last)
+        self.item_ends = ends
+        items = getattr(getattr(prog, "module", None), "items", None)
+        # the comments before the program's first item open it (a file's description) where that item
+        # is the main file's: they go with the first code written, even where that item is not written
+        first = getattr(items[0], "span", None) if items else None
+        self.opening_end = -1
+        if first is not None and line_map is not None and line_map.sources:
+            if line_map.origins[line_map.line_of(first.start)][0] == next(iter(line_map.sources)):
+                self.opening_end = first.start
         self.namer = Namer()
         self.cur_span: Span | None = None     # the construct being written, for errors without a span
         self.raw_helpers: dict[str, str] = {}  # helpers written out whole (ES 1D lookups, texCUBEproj)
@@ -158,6 +177,14 @@ class Printer:
 
     # ---- comments carried over from the Cg source
     def comments_before(self, offset: int, lo: int = -1):
+        """Write the comments not yet written between the top-level item before `offset` (or `lo`)
+        and `offset`: those directly before or inside code that is written, never a dropped one's."""
+        k = bisect_left(self.item_ends, offset)
+        if k:
+            if self.opening_end >= 0:
+                opening, self.opening_end = self.opening_end, -1
+                self.comments_before(opening, lo)
+            lo = max(lo, self.item_ends[k - 1])
         own_line = self.line_start(offset)
         done = self.comment_done
         first = self.first_undone

@@ -9,12 +9,13 @@ precision mediump int;
 
 // Translated from Cg by cg2glsl: fragment program 'main'
 
+// __LINE__ is the line it is written on (inside a macro: the line of the use),
+// __FILE__ the file's name as a string (here only where a string may go: an annotation).
+
 uniform vec4 tint;
 
 varying vec4 cg_TexCoord0;  // TEXCOORD0
 
-// __LINE__ is the line it is written on (inside a macro: the line of the use),
-// __FILE__ the file's name as a string (here only where a string may go: an annotation).
 vec4 main_(vec2 uv)
 {
     float here = 8.0;

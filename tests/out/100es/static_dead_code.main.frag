@@ -23,7 +23,6 @@ uniform params IN;
 
 varying vec4 cg_TexCoord0;  // TEXCOORD0
 
-// the same struct again
 const bool use_lut = true;
 const float mode = 0.0;
 

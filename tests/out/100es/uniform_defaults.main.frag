@@ -9,6 +9,11 @@ precision mediump int;
 
 // Translated from Cg by cg2glsl: fragment program 'main'
 
+// A global with an initializer is a uniform with a default (Cg). Where GLSL has no
+// uniform initializers (110, ES), --uniform-defaults const (the default) makes it a
+// constant, or a global the program may write; entry parameters and #pragma parameters
+// stay uniforms, since a host sets those.
+
 #pragma parameter STRENGTH "Strength" 0.5 0.0 1.0 0.05
 
 uniform float k;
@@ -16,10 +21,6 @@ uniform float STRENGTH;
 
 varying vec4 cg_TexCoord0;  // TEXCOORD0
 
-// A global with an initializer is a uniform with a default (Cg). Where GLSL has no
-// uniform initializers (110, ES), --uniform-defaults const (the default) makes it a
-// constant, or a global the program may write; entry parameters and #pragma parameters
-// stay uniforms, since a host sets those.
 const mat3 tone = mat3(0.9, 0.1, 0.0, 0.0, 1.0, 0.0, 0.1, 0.0, 0.9);
 const vec4 tint = vec4(1.0, 0.5, 0.25, 1.0);
 float gain = 2.0;

@@ -2,10 +2,11 @@
 
 // Translated from Cg by cg2glsl: vertex program 'main_vertex'
 
-#pragma parameter SCANLINE_BASE "Scanline Base" 0.5 0.0 1.0 0.05
-
 // libretro-style shader: `struct input` (a GLSL reserved word), `sampler2D texture` members,
 // one vertex-output struct reused as the fragment input (its POSITION unread), #pragma parameter.
+
+#pragma parameter SCANLINE_BASE "Scanline Base" 0.5 0.0 1.0 0.05
+
 struct input_
 {
     vec2 video_size;

@@ -2,12 +2,12 @@
 
 // Translated from Cg by cg2glsl: fragment program 'main'
 
+// #pragma, #define (object and function-like, # and ##), #if/#elif/#ifdef, (include).
+
 uniform vec3 tint;
 
 varying vec4 cg_FrontColor;  // COLOR0
 
-// #pragma, #define (object and function-like, # and ##), #if/#elif/#ifdef, (include).
-// Helpers shared through (include).
 float luminance(vec3 c)
 {
     return dot(c, vec3(0.299, 0.587, 0.114));

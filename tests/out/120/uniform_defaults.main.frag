@@ -2,6 +2,11 @@
 
 // Translated from Cg by cg2glsl: fragment program 'main'
 
+// A global with an initializer is a uniform with a default (Cg). Where GLSL has no
+// uniform initializers (110, ES), --uniform-defaults const (the default) makes it a
+// constant, or a global the program may write; entry parameters and #pragma parameters
+// stay uniforms, since a host sets those.
+
 #pragma parameter STRENGTH "Strength" 0.5 0.0 1.0 0.05
 
 uniform float k;
@@ -14,10 +19,6 @@ uniform vec2 weights[2] = vec2[2](vec2(0.25, 0.75), vec2(0.5, 0.5));
 
 varying vec4 cg_TexCoord0;  // TEXCOORD0
 
-// A global with an initializer is a uniform with a default (Cg). Where GLSL has no
-// uniform initializers (110, ES), --uniform-defaults const (the default) makes it a
-// constant, or a global the program may write; entry parameters and #pragma parameters
-// stay uniforms, since a host sets those.
 const vec2 offsets[2] = vec2[2](vec2(1.0, 0.0), vec2(0.0, 1.0));
 
 vec4 main_(vec2 uv)

@@ -2,6 +2,9 @@
 
 // Translated from Cg by cg2glsl: fragment program 'main'
 
+// --uniform-defaults uniform: every uniform stays one; where GLSL has no uniform
+// initializers (110, ES) the default is dropped with a warning and given in --reflect.
+
 #pragma parameter STRENGTH "Strength" 0.5 0.0 1.0 0.05
 
 uniform float k;
@@ -14,8 +17,6 @@ uniform vec2 weights[2] = vec2[2](vec2(0.25, 0.75), vec2(0.5, 0.5));
 
 varying vec4 cg_TexCoord0;  // TEXCOORD0
 
-// --uniform-defaults uniform: every uniform stays one; where GLSL has no uniform
-// initializers (110, ES) the default is dropped with a warning and given in --reflect.
 const vec2 offsets[2] = vec2[2](vec2(1.0, 0.0), vec2(0.0, 1.0));
 
 vec4 main_(vec2 uv)

@@ -9,9 +9,6 @@ layout(location = 1) in vec4 cg_TexCoord1;  // TEXCOORD1
 layout(location = 2) in vec4 cg_TexCoord2;  // TEXCOORD2
 out vec4 cg_FragColor;  // COLOR
 
-// the centre of the primitive: AttribArray<T> parameters take the entry's primitive size
-// Each triangle becomes three: one per edge, towards the centre
-// a local with a semantic: what emitVertex(edge) writes
 vec4 fs(vec3 normal, vec2 uv, float edge)
 {
     return vec4(normalize(normal) * 0.5 + 0.5, edge / 3.0);

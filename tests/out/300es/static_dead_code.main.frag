@@ -18,7 +18,6 @@ uniform params IN;
 in vec4 cg_TexCoord0;  // TEXCOORD0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
-// the same struct again
 const bool use_lut = true;
 const float mode = 0.0;
 

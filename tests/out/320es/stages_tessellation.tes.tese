@@ -13,7 +13,6 @@ layout(triangles, fractional_odd_spacing, ccw) in;
 layout(location = 0) in vec4 cg_TexCoord0In[];  // TEXCOORD0
 layout(location = 0) out vec4 cg_TexCoord0;  // TEXCOORD0
 
-// per patch: every invocation writes the same levels
 void tes(vec3 uvw, vec3 position[3], vec3 normal[3], out vec4 oPosition, out vec3 oNormal)
 {
     precise vec3 p = uvw.x * position[0] + uvw.y * position[1] + uvw.z * position[2];

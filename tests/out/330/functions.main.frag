@@ -21,7 +21,6 @@ int scale(int i)
     return i * 4;
 }
 
-// defined after its use
 float helper(float a, float b)
 {
     return a + b;

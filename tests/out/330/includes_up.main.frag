@@ -2,19 +2,19 @@
 
 // Translated from Cg by cg2glsl: fragment program 'main'
 
+// (include) resolves beside the including file, then the -I folders, as cgc and C do: the
+// header below includes "../common.cgh", one folder up from itself.
+
 uniform sampler2D decal;
 
 in vec4 cg_TexCoord0;  // TEXCOORD0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
-// Helpers shared through (include).
 float luminance(vec3 c)
 {
     return dot(c, vec3(0.299, 0.587, 0.114));
 }
 
-// (include) resolves beside the including file, then the -I folders, as cgc and C do: the
-// header below includes "../common.cgh", one folder up from itself.
 vec4 main_(vec2 uv)
 {
     vec4 c = texture(decal, uv);

@@ -13,7 +13,6 @@ layout(location = 0) out vec4 cg_FragColor;  // COLOR
 // The generic `sampler` takes its kind from the lookups it reaches, through function
 // parameters too, as cgc resolves it; h/f/x-prefixed lookups (`h3tex2D`) give that
 // many components of the result, in that base.
-// no lookup: left out, as cgc leaves it out
 vec4 reflect_sky(samplerCube env, vec3 dir)
 {
     return texture(env, dir);

@@ -7,7 +7,6 @@
 layout(location = 0) in vec4 cg_TexCoord0;  // TEXCOORD0
 layout(location = 0) out vec4 cg_FragColor;  // COLOR
 
-// per patch: every invocation writes the same levels
 vec4 fs(vec3 normal)
 {
     return vec4(normalize(normal) * 0.5 + 0.5, 1.0);

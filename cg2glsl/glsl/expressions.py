@@ -100,7 +100,15 @@ class ExpressionWriter:
                     inner = fmt_float(float(x.value))
                 else:
                     inner = self.conversion(x, s, Numeric("float"))[0] if not s.is_float else v
-                return f"{gt}({', '.join([f'{col}({inner})'] * t.rows)})", PREC["primary"]
+                def filled(v):
+                    return f"{gt}({', '.join([f'{col}({v})'] * t.rows)})"
+                if has_side_effects(x):
+                    # the value is written once per row: a helper evaluates it once
+                    self.raw_helpers[f"fill {gt}"] = (f"{gt} cg_fill_{gt}(float v)\n{{\n"
+                                                      f"    // every element v, as Cg's scalar-to-matrix cast\n"
+                                                      f"    return {filled('v')};\n}}")
+                    return f"cg_fill_{gt}({inner})", PREC["primary"]
+                return filled(inner), PREC["primary"]
             if isinstance(x, ast.Literal) and not t.is_bool:
                 lit = ast.Literal(x.span, x.kind, x.value, x.text, ty=t.scalar().with_base("float" if t.is_float else t.base))
                 return f"{gt}({self.expr(lit, PREC['='])})", PREC["primary"]
@@ -113,10 +121,17 @@ class ExpressionWriter:
         if s.is_matrix and t.is_matrix:
             if not self.target.matrix_from_matrix:
                 # GLSL 1.10 cannot build a matrix from a matrix: take its rows one by one
-                m = self.expr(x, PREC["postfix"])
+                side_effects = has_side_effects(x)
+                m = "m" if side_effects else self.expr(x, PREC["postfix"])
                 sw = "xyzw"[:t.cols]
-                rows = [f"{m}[{i}].{sw}" if t.cols < s.cols else f"{m}[{i}]" for i in range(t.rows)]
-                return f"{gt}({', '.join(rows)})", PREC["primary"]
+                rows = f"{gt}({', '.join(f'{m}[{i}].{sw}' if t.cols < s.cols else f'{m}[{i}]' for i in range(t.rows))})"
+                if side_effects:
+                    # m[i] is read once per row: a helper evaluates the matrix once
+                    self.raw_helpers[f"to {gs} {gt}"] = (f"{gt} cg_to_{gt}({gs} m)\n{{\n"
+                                                         f"    // the upper-left {t.rows}x{t.cols}, as Cg's cast\n"
+                                                         f"    return {rows};\n}}")
+                    return f"cg_to_{gt}({self.expr(x, PREC['='])})", PREC["primary"]
+                return rows, PREC["primary"]
             return f"{gt}({self.expr(x, PREC['='])})", PREC["primary"]
         return f"{gt}({self.expr(x, PREC['='])})", PREC["primary"]
 

@@ -304,10 +304,16 @@ class MatrixLowering:
             return None
         if isinstance(s, Numeric) and s.is_scalar:
             v = self.expr(x, PREC["="])
-            if has_side_effects(x):
-                self.unsupported(x.span, f"a scalar with side effects cast to a non-square matrix needs {self._needs()}")
-            row = v if t.cols <= 1 else f"{_vec(t.cols)}({v})"
             self.matrix_structs.add((t.rows, t.cols))
+            if has_side_effects(x):
+                # the value is written once per row: a helper evaluates it once
+                Tn = self._type(t)
+                name = f"cg_fill_{Tn[3:] if Tn.startswith('cg_') else Tn}"
+                row = "v" if t.cols <= 1 else f"{_vec(t.cols)}(v)"
+                self.raw_helpers[f"mat fill {Tn}"] = (f"{Tn} {name}(float v)\n{{\n    // every element v, as Cg's "
+                                                      f"scalar-to-matrix cast\n    return {self._make(t, [row] * t.rows)};\n}}")
+                return f"{name}({v if s.is_float else f'float({v})'})", PREC["primary"]
+            row = v if t.cols <= 1 else f"{_vec(t.cols)}({v})"
             return self._make(t, [row] * t.rows), PREC["primary"]
         if not (isinstance(s, Numeric) and s.is_matrix and t.is_matrix):
             self.unsupported(x.span, f"a cast from {s.cg()} to {t.cg()} needs {self._needs()}")

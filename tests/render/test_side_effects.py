@@ -95,3 +95,31 @@ def test_matrix_times_target_is_evaluated_once(ctx, target):
                                     varyings={"TEXCOORD0": (2.0, 3.0, 0.0, 0.0)})
     got = res.raw[..., :4].reshape(-1, 4)
     assert np.allclose(got, np.array([4, 21, 1, 1]) / 100.0, atol=1e-6), (got[0], r.glsl)
+
+
+MATRIX_CASTS = """
+float4 main(float4 k : TEXCOORD0, uniform float3x3 big) : COLOR
+{
+    int i = (int)k.x;                                  // 1
+    float3x3 m = (float3x3)(k.y * (i++));              // every element 2 * 1, i = 2
+    float4x3 w = (float4x3)(i++);                      // every element 2, i = 3 (rows on 1.x/ES 1.00)
+    float2x2 n = (float2x2)(big * (float)(i++));       // upper-left of big * 3, i = 4 (rows on 1.10)
+    return float4(m[2][1], w[3][2], n[1][0], i) / 100.0;
+}
+"""
+
+
+@pytest.mark.parametrize("target", sorted(TARGETS))
+def test_matrix_cast_operands_are_evaluated_once(ctx, target):
+    """A scalar cast to a matrix is written once per row, and GLSL 1.10 takes a smaller matrix's rows one
+    by one: an operand with side effects goes through a helper (cg_fill_*, cg_to_*) instead."""
+    from cg2glsl.render import harness
+    if target not in harness.supported_targets(ctx):
+        pytest.skip(f"this GL context cannot run GLSL {target}")
+    r = Source(MATRIX_CASTS, "casts.cg").translate("main", target=target)
+    assert r.ok, [d.message for d in r.diagnostics]
+    big = np.arange(1, 10, dtype=np.float32).reshape(3, 3)          # Cg rows: big[1][0] = 4
+    res = harness.render_fullscreen(ctx, harness.Program(r.glsl, r.reflection), size=(4, 4),
+                                    varyings={"TEXCOORD0": (1.0, 2.0, 0.0, 0.0)}, uniforms={"big": big})
+    got = res.raw[..., :4].reshape(-1, 4)
+    assert np.allclose(got, np.array([2, 2, 4 * 3, 4]) / 100.0, atol=1e-6), (got[0], r.glsl)

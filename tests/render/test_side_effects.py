@@ -31,17 +31,22 @@ float4 main(float4 k : TEXCOORD0) : COLOR
 EXPECTED = np.array([1 + 10 * 2, 0.25, 7 + 100 * 8, 20 + 2 + 40 + 1000 * (1 + 2 + 8)]) / 1000.0
 
 
-@pytest.mark.parametrize("target", sorted(TARGETS))
-def test_each_operand_is_evaluated_once(ctx, target):
+def _first_pixel(ctx, program: str, target: str, varyings: dict, **inputs):
+    """Translate `program` for `target`, draw it over a 4x4 image, and give the first pixel's RGBA."""
     from cg2glsl.render import harness
     if target not in harness.supported_targets(ctx):
         pytest.skip(f"this GL context cannot run GLSL {target}")
-    r = Source(PROGRAM, "side_effects.cg").translate("main", target=target)
+    r = Source(program, "side_effects.cg").translate("main", target=target)
     assert r.ok, [d.message for d in r.diagnostics]
     res = harness.render_fullscreen(ctx, harness.Program(r.glsl, r.reflection), size=(4, 4),
-                                    varyings={"TEXCOORD0": (4.0, 1.75, 0.0, 0.0)})
-    got = res.raw[..., :4].reshape(-1, 4)
-    assert np.allclose(got, EXPECTED, atol=1e-6), (got[0], EXPECTED, r.glsl)
+                                    varyings=varyings, **inputs)
+    return res.raw[..., :4].reshape(-1, 4), r.glsl
+
+
+@pytest.mark.parametrize("target", sorted(TARGETS))
+def test_each_operand_is_evaluated_once(ctx, target):
+    got, glsl = _first_pixel(ctx, PROGRAM, target, {"TEXCOORD0": (4.0, 1.75, 0.0, 0.0)})
+    assert np.allclose(got, EXPECTED, atol=1e-6), (got[0], EXPECTED, glsl)
 
 
 LOOKUPS = """
@@ -59,16 +64,10 @@ float4 main(float4 k : TEXCOORD0, uniform sampler2D s) : COLOR
 @pytest.mark.parametrize("target", ["110", "330", "300es"])   # ES 1.00: llvmpipe lacks EXT_shader_texture_lod
 def test_lookup_coordinates_are_evaluated_once(ctx, target):
     from cg2glsl.render import harness
-    if target not in harness.supported_targets(ctx):
-        pytest.skip(f"this GL context cannot run GLSL {target}")
-    r = Source(LOOKUPS, "lookups.cg").translate("main", target=target)
-    assert r.ok, [d.message for d in r.diagnostics]
-    assert "cg_tex2Dlod(s, next(p))" in r.glsl, r.glsl
     white = harness.Texture(np.ones((2, 2, 4), np.float32), filter="nearest")
-    res = harness.render_fullscreen(ctx, harness.Program(r.glsl, r.reflection), size=(4, 4),
-                                    varyings={"TEXCOORD0": (0.125, 0.5, 0.0, 0.0)}, textures={"s": white})
-    got = res.raw[..., :4].reshape(-1, 4)
-    assert np.allclose(got, [0.625, 0.0, 0.0, 1.0], atol=1e-6), (got[0], r.glsl)
+    got, glsl = _first_pixel(ctx, LOOKUPS, target, {"TEXCOORD0": (0.125, 0.5, 0.0, 0.0)}, textures={"s": white})
+    assert "cg_tex2Dlod(s, next(p))" in glsl, glsl
+    assert np.allclose(got, [0.625, 0.0, 0.0, 1.0], atol=1e-6), (got[0], glsl)
 
 
 MATRIX_TIMES = """
@@ -86,15 +85,8 @@ float4 main(float4 k : TEXCOORD0) : COLOR
 
 @pytest.mark.parametrize("target", ["110", "330", "100es", "300es"])
 def test_matrix_times_target_is_evaluated_once(ctx, target):
-    from cg2glsl.render import harness
-    if target not in harness.supported_targets(ctx):
-        pytest.skip(f"this GL context cannot run GLSL {target}")
-    r = Source(MATRIX_TIMES, "times.cg").translate("main", target=target)
-    assert r.ok, [d.message for d in r.diagnostics]
-    res = harness.render_fullscreen(ctx, harness.Program(r.glsl, r.reflection), size=(4, 4),
-                                    varyings={"TEXCOORD0": (2.0, 3.0, 0.0, 0.0)})
-    got = res.raw[..., :4].reshape(-1, 4)
-    assert np.allclose(got, np.array([4, 21, 1, 1]) / 100.0, atol=1e-6), (got[0], r.glsl)
+    got, glsl = _first_pixel(ctx, MATRIX_TIMES, target, {"TEXCOORD0": (2.0, 3.0, 0.0, 0.0)})
+    assert np.allclose(got, np.array([4, 21, 1, 1]) / 100.0, atol=1e-6), (got[0], glsl)
 
 
 MATRIX_CASTS = """
@@ -113,13 +105,6 @@ float4 main(float4 k : TEXCOORD0, uniform float3x3 big) : COLOR
 def test_matrix_cast_operands_are_evaluated_once(ctx, target):
     """A scalar cast to a matrix is written once per row, and GLSL 1.10 takes a smaller matrix's rows one
     by one: an operand with side effects goes through a helper (cg_fill_*, cg_to_*) instead."""
-    from cg2glsl.render import harness
-    if target not in harness.supported_targets(ctx):
-        pytest.skip(f"this GL context cannot run GLSL {target}")
-    r = Source(MATRIX_CASTS, "casts.cg").translate("main", target=target)
-    assert r.ok, [d.message for d in r.diagnostics]
     big = np.arange(1, 10, dtype=np.float32).reshape(3, 3)          # Cg rows: big[1][0] = 4
-    res = harness.render_fullscreen(ctx, harness.Program(r.glsl, r.reflection), size=(4, 4),
-                                    varyings={"TEXCOORD0": (1.0, 2.0, 0.0, 0.0)}, uniforms={"big": big})
-    got = res.raw[..., :4].reshape(-1, 4)
-    assert np.allclose(got, np.array([2, 2, 4 * 3, 4]) / 100.0, atol=1e-6), (got[0], r.glsl)
+    got, glsl = _first_pixel(ctx, MATRIX_CASTS, target, {"TEXCOORD0": (1.0, 2.0, 0.0, 0.0)}, uniforms={"big": big})
+    assert np.allclose(got, np.array([2, 2, 4 * 3, 4]) / 100.0, atol=1e-6), (got[0], glsl)

@@ -85,6 +85,29 @@ def test_every_missing_feature_once_at_its_first_construct():
     assert "tex2Dsize() needs GLSL 1.30" in errs[1].message
 
 
+THREE = """
+uniform sampler2DARRAY layers;
+uniform sampler2D image;
+uniform sampler3D volume;
+float4 main(float2 uv : TEXCOORD0) : COLOR
+{
+    float4 a = tex2DARRAY(layers, float3(uv, 0));
+    a += tex3D(volume, float3(uv, 0.5));
+    return a + tex2Dsize(image, 0).x;
+}
+"""
+
+
+def test_three_unsupported_constructs_get_three_diagnostics():
+    r = Source(THREE, "t.cg").translate("main", target="100es")
+    errs = [d for d in r.diagnostics if d.is_error]
+    assert not r.ok and r.glsl is None
+    lines = [THREE.count("\n", 0, d.span.start) + 1 for d in errs]     # each at its own construct
+    assert [d.code for d in errs] == ["unsupported"] * 3 and lines == [2, 4, 9], [d.message for d in errs]
+    assert ["sampler2DARRAY", "sampler3D", "tex2Dsize()"] == [d.message.split()[0] for d in errs]
+    assert all("needs GLSL ES 3.00 or later (target 100es)" in d.message for d in errs)
+
+
 @pytest.mark.parametrize("target", sorted(TARGETS))
 def test_all_six_targets_translate_a_plain_program(target):
     r = Source("float4 main(float4 c : COLOR0) : COLOR { return c; }", "t.cg").translate("main", target=target)

@@ -15,8 +15,16 @@ once` entries it added, the files it opened (for the line map and the
 
 Only clean runs are stored: no diagnostic, no include that failed, no
 __COUNTER__, __DATE__ or __TIME__ in the text, not cut short. Anything else
-is processed afresh every time. `CG2GLSL_NO_INCLUDE_CACHE=1` turns the cache
-off (tests compare both ways).
+is processed afresh every time.
+
+It is off unless a process turns it on (`enable()`, or `CG2GLSL_INCLUDE_CACHE=1`):
+recording a header (a packed copy of every token, the macro look-ups logged) and
+checking a hit cost more than they save when each file is seen once. Measured over
+libretro-dev's 356 files in one process (`Source(text, path)`, CPU time, three
+runs each): 22.7-28.3 s without the cache, 28.8-34.2 s with it (34.3 s recording
+only a header's second sighting), the same text every time. The fuzzer, which preprocesses the same files
+again and again, turns it on (about 19 % less CPU a case). `CG2GLSL_NO_INCLUDE_CACHE=1`
+turns it off whatever a process asked (tests compare both ways).
 """
 from __future__ import annotations
 
@@ -33,8 +41,16 @@ _KEYS: dict = {}                 # each distinct tuple of token attribute names,
 _VOLATILE = ("__COUNTER__", "__DATE__", "__TIME__")
 
 
+_on = [os.environ.get("CG2GLSL_INCLUDE_CACHE") == "1"]
+
+
+def enable(on: bool = True) -> None:
+    """Turn the cache on for this process (for work that preprocesses the same files many times)."""
+    _on[0] = on
+
+
 def enabled() -> bool:
-    return not os.environ.get("CG2GLSL_NO_INCLUDE_CACHE")
+    return _on[0] and not os.environ.get("CG2GLSL_NO_INCLUDE_CACHE")
 
 
 def clear() -> None:

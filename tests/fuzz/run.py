@@ -125,10 +125,12 @@ def _worker(conn, args, corpus, tmp: str, out_dir: str):
     os.environ["TMPDIR"] = tempfile.tempdir = tmp
     signal.signal(signal.SIGINT, signal.SIG_IGN)           # the parent stops the workers on Ctrl-C
     # A worker translates libretro's shared headers thousands of times: the compiler's include cache
-    # (replaying a header seen before in the same state) gets room for all of them. With the CLI's
-    # default a header that includes others (tens of thousands of tokens a state) pushes the rest out
-    # and libretro cases cost 22-36% more CPU; the mutated file itself is always preprocessed afresh.
+    # (replaying a header seen before in the same state; off by default, where each file is seen once)
+    # is turned on, with room for all of them. With its default size a header that includes others (tens
+    # of thousands of tokens a state) pushes the rest out and libretro cases cost 22-36% more CPU; the
+    # mutated file itself is always preprocessed afresh.
     from cg2glsl import include_cache
+    include_cache.enable()
     include_cache.MAX_TOKENS = max(include_cache.MAX_TOKENS, CACHE_TOKENS)
     include_cache.MAX_KEYS = max(include_cache.MAX_KEYS, 1024)
     from cg2glsl.compiler import Source

@@ -32,7 +32,9 @@ def _all_ways(monkeypatch, text, path, **kw):
 @pytest.fixture(autouse=True)
 def _fresh_cache():
     include_cache.clear()
+    include_cache.enable()
     yield
+    include_cache.enable(False)
     include_cache.clear()
 
 

@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 
 from cg2glsl.render import harness, pipeline
-from test_stage_pipelines import EXAMPLES, GEOMETRY_TARGETS, _det3, _normalize, close, drawn, mul, stage, \
-    strip_to_triangles, vec4
+from test_stage_pipelines import EXAMPLES, GEOMETRY_TARGETS, _normalize, close, drawn, extruded_volume, \
+    geometry_stages, mul, shadow_faces as _faces, vec4
 
 pytestmark = [pytest.mark.render,
               pytest.mark.skipif(not EXAMPLES.is_dir(), reason=f"NVIDIA examples not installed at {EXAMPLES}")]
@@ -59,29 +59,15 @@ def _vertex(U, pa, pb, na, nb, tc):
             "view": _normalize(U["eyePosition"] - p), "light": _normalize(U["lightPosition"] - p)}
 
 
-def _faces(L):
-    return _det3(L[0], L[1], L[2]), _det3(L[2], L[3], L[4]), _det3(L[4], L[5], L[0]), _det3(L[0], L[2], L[4])
-
-
 def _extrude(v, U):
     want_p, want_c = [], []
     c1, c2 = np.array([0, 0.2, 0.2]), np.array([0, 0.2, 0.6])
     for t in range(len(v["p"]) // 6):
         s = slice(6 * t, 6 * t + 6)
-        P, I = v["clip"][s], v["inf"][s]
-        x, y, z, w = _faces(v["ls"][s])
-        lit = w < 0
-        near_far = lambda i, cond: P[i] if cond else I[i]  # noqa: E731
-        col = 2 * np.sin(P[0, :3] * 0.1) - 1
-        strip, colors = [near_far(0, x < 0), near_far(2, lit), near_far(0, lit), near_far(4, lit)], [col] * 4
-        if w * z < 0:
-            strip.append(near_far(4, not lit))
-            colors.append(c2)
-        want_p += list(strip_to_triangles(strip))
-        want_c += list(strip_to_triangles(colors))
-        if w * y < 0:
-            want_p += [near_far(2, lit), near_far(2, not lit), near_far(4, lit)]
-            want_c += [c1, c2, c1]
+        P = v["clip"][s]
+        tri_p, tri_c = extruded_volume(P, v["inf"][s], _faces(v["ls"][s]), 2 * np.sin(P[0, :3] * 0.1) - 1, c1, c2)
+        want_p += tri_p
+        want_c += tri_c
     return {"gl_Position": want_p, "cg_FrontColor": vec4(np.array(want_c))}
 
 
@@ -164,8 +150,7 @@ MODELS = {"ShadowVolumeExtrude_geometry": _extrude, "ShadowVolumeExtrude_zpass_g
 @pytest.mark.parametrize("gs", list(PROGRAMS))
 def test_md2shadow_geometry(ctx, gs, target):
     vs, fs = PROGRAMS[gs]
-    st = {"vertex": stage(FX, vs, "vertex", target), "geometry": stage(FX, gs, "geometry", target),
-          "fragment": stage(FX, fs, "fragment", target)}
+    st = geometry_stages(FX, vs, gs, fs, target)
     mesh, U, raw = _inputs(adjacency=gs.startswith("ShadowVolume"))
     U32 = {k: np.asarray(x, "f4") if np.ndim(x) else x for k, x in U.items()}
     out = pipeline.capture_pipeline(ctx, st, mesh, U32, allow_missing=True)

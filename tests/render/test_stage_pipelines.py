@@ -39,6 +39,12 @@ def stage(file, entry, st, target):
     return harness.Program(r.glsl, r.reflection)
 
 
+def geometry_stages(f, v, g, fr, target):
+    """A vertex, geometry and fragment program of one example file, translated for `target`."""
+    return {"vertex": stage(f, v, "vertex", target), "geometry": stage(f, g, "geometry", target),
+            "fragment": stage(f, fr, "fragment", target)}
+
+
 def close(actual, expected, what):
     actual, expected = np.asarray(actual, np.float64), np.asarray(expected, np.float64)
     assert actual.shape == expected.shape, f"{what}: {actual.shape} != {expected.shape}"
@@ -88,8 +94,7 @@ TESS_TARGETS = ["400", "450"]
 def test_pass_through_and_shrunk_triangles(ctx, example, target):
     f = f"advanced/{example}/{example}.cg"
     gs = "geometry_passthru" if example == "gs_simple" else "triangle_shrinky"
-    st = {"vertex": stage(f, "vertex_passthru", "vertex", target), "geometry": stage(f, gs, "geometry", target),
-          "fragment": stage(f, "fragment_passthru", "fragment", target)}
+    st = geometry_stages(f, "vertex_passthru", gs, "fragment_passthru", target)
     pos = RNG.uniform(-0.9, 0.9, (12, 2)).astype("f4")
     col = RNG.random((12, 4)).astype("f4")
     k = 0.3
@@ -122,9 +127,7 @@ def _midnormal(P1, N1, P2, N2):
 @pytest.mark.parametrize("target", GEOMETRY_TARGETS)
 def test_quadratic_normal_setup(ctx, target):
     f = "advanced/gs_quadnormal/gs_quadnormal.cgfx"
-    st = {"vertex": stage(f, "quadraticNormalTorus", "vertex", target),
-          "geometry": stage(f, "quadraticNormalSetup", "geometry", target),
-          "fragment": stage(f, "quadraticNormalPerPixelLighting", "fragment", target)}
+    st = geometry_stages(f, "quadraticNormalTorus", "quadraticNormalSetup", "quadraticNormalPerPixelLighting", target)
     param = RNG.random((9, 2)).astype("f4")
     mvp = np.diag([0.1, 0.1, 0.1, 1.0]).astype("f4")
     mvp[0, 3] = 0.05
@@ -157,9 +160,7 @@ def test_quadratic_normal_setup(ctx, target):
 @pytest.mark.parametrize("target", GEOMETRY_TARGETS)
 def test_interpolated_quad(ctx, target):
     f = "advanced/gs_interp_quad/gs_interp_quad.cgfx"
-    st = {"vertex": stage(f, "vertexPassThru", "vertex", target),
-          "geometry": stage(f, "gs_interp_quad", "geometry", target),
-          "fragment": stage(f, "fs_interp_quad", "fragment", target)}
+    st = geometry_stages(f, "vertexPassThru", "gs_interp_quad", "fs_interp_quad", target)
     quads = np.array([[-0.8, -0.8], [-0.8, 0.7], [0.6, 0.8], [0.9, -0.6]])
     pos = np.hstack([quads, np.zeros((4, 1)), RNG.uniform(0.8, 1.5, (4, 1))]).astype("f4")
     rgb = RNG.random((4, 4)).astype("f4")
@@ -189,9 +190,7 @@ def _normalize(x):
 def test_quad_to_triangle_pair(ctx, target):
     """gs_interp_quad's conventional technique: a QUAD (4 vertices) out as a two-triangle strip 0, 1, 3, 2."""
     f = "advanced/gs_interp_quad/gs_interp_quad.cgfx"
-    st = {"vertex": stage(f, "vertexPassThru", "vertex", target),
-          "geometry": stage(f, "quadToTrianglePair", "geometry", target),
-          "fragment": stage(f, "interpolateColor", "fragment", target)}
+    st = geometry_stages(f, "vertexPassThru", "quadToTrianglePair", "interpolateColor", target)
     rng = np.random.default_rng(32)
     quads = np.array([[-0.8, -0.8], [-0.8, 0.7], [0.6, 0.8], [0.9, -0.6]] * 2) * np.repeat([[1.0], [0.5]], 4, 0)
     pos = np.hstack([quads, np.zeros((8, 1)), np.ones((8, 1))]).astype("f4")
@@ -210,13 +209,35 @@ def _det3(a, b, c):
     return np.linalg.det(np.stack([a, b, c], 1))
 
 
+def shadow_faces(L):
+    """gs_md2shadowvol's facing tests of one triangle with adjacency (6 light-space positions): the three
+    neighbours' and the triangle's own, each negative when it faces the light."""
+    return _det3(L[0], L[1], L[2]), _det3(L[2], L[3], L[4]), _det3(L[4], L[5], L[0]), _det3(L[0], L[2], L[4])
+
+
+def extruded_volume(P, I, faces, col, c1, c2):
+    """NumPy reference of md2shadowvol_geometry for one triangle with adjacency, as transform feedback
+    records it: (positions, colours) of its triangles. P: the 6 clip-space positions, I: the same
+    extruded to infinity, faces: shadow_faces, col/c1/c2: the program's colours."""
+    x, y, z, w = faces
+    lit = w < 0
+    near_far = lambda i, cond: P[i] if cond else I[i]  # noqa: E731
+    strip, colors = [near_far(0, x < 0), near_far(2, lit), near_far(0, lit), near_far(4, lit)], [col] * 4
+    if w * z < 0:
+        strip.append(near_far(4, not lit))
+        colors.append(c2)
+    tri_p, tri_c = list(strip_to_triangles(strip)), list(strip_to_triangles(colors))
+    if w * y < 0:
+        tri_p += [near_far(2, lit), near_far(2, not lit), near_far(4, lit)]
+        tri_c += [c1, c2, c1]
+    return tri_p, tri_c
+
+
 @pytest.mark.parametrize("target", GEOMETRY_TARGETS)
 def test_shadow_volume_silhouette(ctx, target):
     """TRIANGLE_ADJ in, LINE_OUT with restartStrip(): silhouette edges seen from the light."""
     f = "advanced/gs_md2render/gs_md2shadowvol.cg"
-    st = {"vertex": stage(f, "md2shadowvol_vertex", "vertex", target),
-          "geometry": stage(f, "md2shadowvol_geometry_silhouette", "geometry", target),
-          "fragment": stage(f, "md2shadowvol_fragment", "fragment", target)}
+    st = geometry_stages(f, "md2shadowvol_vertex", "md2shadowvol_geometry_silhouette", "md2shadowvol_fragment", target)
     a = RNG.uniform(-1, 1, (6 * 8, 3)).astype("f4")
     b = RNG.uniform(-1, 1, (6 * 8, 3)).astype("f4")
     light, blend = np.array([0.2, -0.1, 3.0]), 0.25
@@ -229,7 +250,7 @@ def test_shadow_volume_silhouette(ctx, target):
     want_p, want_c = [], []
     for t in range(len(pos) // 6):
         L, C = ls[6 * t:6 * t + 6], clip[6 * t:6 * t + 6]
-        faces = [_det3(L[0], L[1], L[2]), _det3(L[2], L[3], L[4]), _det3(L[4], L[5], L[0]), _det3(L[0], L[2], L[4])]
+        faces = shadow_faces(L)
         for k, (i, j), col in ((0, (0, 2), (1, 1, 0, 1)), (1, (2, 4), (0, 1, 1, 1)), (2, (4, 0), (1, 0, 1, 1))):
             if faces[3] < 0 and faces[k] >= 0:
                 want_p += [C[i], C[j]]
@@ -246,9 +267,7 @@ def test_shadow_volume_extrusion(ctx, target):
     """md2shadowvol_geometry: each triangle (with adjacency) becomes a strip of its near or far cap and
     the sides of its silhouette edges, vertices at the clip position or projected to infinity."""
     f = "advanced/gs_md2render/gs_md2shadowvol.cg"
-    st = {"vertex": stage(f, "md2shadowvol_vertex", "vertex", target),
-          "geometry": stage(f, "md2shadowvol_geometry", "geometry", target),
-          "fragment": stage(f, "md2shadowvol_fragment", "fragment", target)}
+    st = geometry_stages(f, "md2shadowvol_vertex", "md2shadowvol_geometry", "md2shadowvol_fragment", target)
     rng = np.random.default_rng(33)
     a = rng.uniform(-1, 1, (6 * 10, 3)).astype("f4")
     b = rng.uniform(-1, 1, (6 * 10, 3)).astype("f4")
@@ -265,21 +284,10 @@ def test_shadow_volume_extrusion(ctx, target):
     c1, c2 = np.array([0, 0.2, 0.2, 0]), np.array([0, 0.2, 0.6, 0])
     want_p, want_c = [], []
     for t in range(len(pos) // 6):
-        L, P, I = ls[6 * t:6 * t + 6], clip[6 * t:6 * t + 6], inf[6 * t:6 * t + 6]
-        x, y, z, w = _det3(L[0], L[1], L[2]), _det3(L[2], L[3], L[4]), _det3(L[4], L[5], L[0]), _det3(L[0], L[2], L[4])
-        lit = w < 0
-        near_far = lambda i, cond: P[i] if cond else I[i]  # noqa: E731
-        col = 2 * np.sin(P[0] * 0.1) - 1
-        strip = [near_far(0, x < 0), near_far(2, lit), near_far(0, lit), near_far(4, lit)]
-        colors = [col] * 4
-        if w * z < 0:
-            strip.append(near_far(4, not lit))
-            colors.append(c2)
-        want_p += list(strip_to_triangles(strip))
-        want_c += list(strip_to_triangles(colors))
-        if w * y < 0:
-            want_p += [near_far(2, lit), near_far(2, not lit), near_far(4, lit)]
-            want_c += [c1, c2, c1]
+        s = slice(6 * t, 6 * t + 6)
+        tri_p, tri_c = extruded_volume(clip[s], inf[s], shadow_faces(ls[s]), 2 * np.sin(clip[s][0] * 0.1) - 1, c1, c2)
+        want_p += tri_p
+        want_c += tri_c
     close(out["gl_Position"], np.array(want_p), "shadow volume strip vertices")
     close(out["cg_FrontColor"], np.array(want_c), "visualisation colours")
     drawn(ctx, st, mesh, U)
@@ -290,9 +298,7 @@ def test_md2_bump_texture_space(ctx, target):
     """gs_md2bump: keyframe blending in the vertex program, a per-triangle texture-space basis in the
     geometry program, light and view vectors leaving it in texture space."""
     f = "advanced/gs_md2render/gs_md2bump.cg"
-    st = {"vertex": stage(f, "md2bump_vertex", "vertex", target),
-          "geometry": stage(f, "md2bump_geometry", "geometry", target),
-          "fragment": stage(f, "md2bump_fragment", "fragment", target)}
+    st = geometry_stages(f, "md2bump_vertex", "md2bump_geometry", "md2bump_fragment", target)
     rng = np.random.default_rng(31)
     n = 3 * 4
     pa, pb = rng.uniform(-0.8, 0.8, (n, 3)), rng.uniform(-0.8, 0.8, (n, 3))

@@ -10,6 +10,8 @@ levels NumPy computes from the same screen positions.
 """
 from __future__ import annotations
 
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
 
@@ -268,6 +270,21 @@ def _quads(n, size=0.5):
     return np.array(pos), np.array(tc)
 
 
+def _run_terrain(ctx, st, pos, tc, col, tex):
+    """Two terrain patches through the whole pipeline, captured: the outputs, each point's tessellation
+    coordinate, the points a patch, and what the reference needs (vertexTransform's model positions and
+    normal, the projection; the mesh and uniforms for the drawing check)."""
+    mv, proj = _terrain_view()
+    U = _terrain_uniforms(mv, proj)
+    mesh = harness.Mesh({"POSITION": pos.astype("f4"), "COLOR": col.astype("f4"), "TEXCOORD0": tc.astype("f4")})
+    out = pipeline.capture_pipeline(ctx, st, mesh, U, textures=tex)
+    coords = pipeline.tess_coords(ctx, st, mesh, U, textures=tex).astype(np.float64)
+    assert len(coords) == len(out["gl_Position"]) > 3 * 20
+    _, model, normal = _vertex_transform(pos, mv, proj)
+    return SimpleNamespace(out=out, coords=coords, per_patch=len(coords) // 2, model=model, normal=normal,
+                           proj=proj, mesh=mesh, U=U)
+
+
 @pytest.mark.parametrize("target", TESS_TARGETS)
 def test_terrain_displacement(ctx, target):
     """AdaptiveTexcoord: flat quads, tessellated, each point displaced along the normal by the map's height
@@ -278,14 +295,8 @@ def test_terrain_displacement(ctx, target):
     col = rng.random((len(pos), 4))
     data, height = _height_map(rng, linear=True)
     tex = {"uDispTexture": harness.Texture(data), "displacementTexture": harness.Texture(data)}
-    mv, proj = _terrain_view()
-    U = _terrain_uniforms(mv, proj)
-    mesh = harness.Mesh({"POSITION": pos.astype("f4"), "COLOR": col.astype("f4"), "TEXCOORD0": tc.astype("f4")})
-    out = pipeline.capture_pipeline(ctx, st, mesh, U, textures=tex)
-    coords = pipeline.tess_coords(ctx, st, mesh, U, textures=tex).astype(np.float64)
-    assert len(coords) == len(out["gl_Position"]) > 3 * 20
-    per_patch = len(coords) // 2
-    _, model, normal = _vertex_transform(pos, mv, proj)
+    run = _run_terrain(ctx, st, pos, tc, col, tex)
+    out, coords, per_patch, model, normal, proj = run.out, run.coords, run.per_patch, run.model, run.normal, run.proj
     want = {k: [] for k in ("pos", "col", "tc", "h")}
     for t in range(2):
         uv = coords[t * per_patch:(t + 1) * per_patch, :2]
@@ -302,7 +313,7 @@ def test_terrain_displacement(ctx, target):
     close(out["cg_TexCoord0"], vec4(np.vstack(want["tc"])), "oTexCoord : TEXCOORD0")
     close(out["cg_TexCoord1"], vec4(np.tile(normal, (len(coords), 1))), "oNormal : TEXCOORD1")
     close(out["cg_TexCoord2"], vec4(np.vstack(want["h"])), "oHeight : TEXCOORD2")
-    drawn(ctx, st, mesh, U, tex)
+    drawn(ctx, st, run.mesh, run.U, tex)
 
 
 def _bspline(t, p0, p1, p2, p3):
@@ -334,14 +345,8 @@ def test_terrain_bspline(ctx, target):
                 tc.append([(1 + i + 5 * k + 0.5) / TEX, (2 + j + 0.5) / TEX])    # texel centres
     pos, tc = np.array(pos), np.array(tc)
     col = rng.random((len(pos), 4))
-    mv, proj = _terrain_view()
-    U = _terrain_uniforms(mv, proj)
-    mesh = harness.Mesh({"POSITION": pos.astype("f4"), "COLOR": col.astype("f4"), "TEXCOORD0": tc.astype("f4")})
-    out = pipeline.capture_pipeline(ctx, st, mesh, U, textures=tex)
-    coords = pipeline.tess_coords(ctx, st, mesh, U, textures=tex).astype(np.float64)
-    assert len(coords) == len(out["gl_Position"]) > 3 * 20
-    per_patch = len(coords) // 2
-    _, model, normal = _vertex_transform(pos, mv, proj)
+    run = _run_terrain(ctx, st, pos, tc, col, tex)
+    out, coords, per_patch, model, normal, proj = run.out, run.coords, run.per_patch, run.model, run.normal, run.proj
     texel = np.floor(tc * TEX).astype(int)
     height = data[texel[:, 1], texel[:, 0], 0].astype(np.float64)
     P = model + height[:, None] * normal            # BsplineTC: inModelPos + oheight * iNormals
@@ -363,7 +368,7 @@ def test_terrain_bspline(ctx, target):
     close(out["cg_FrontColor"], np.vstack(want["col"]), "COLOR")
     close(out["cg_Attr0"], vec4(np.vstack(want["n"])), "oNormal : ATTR0")
     close(out["cg_TexCoord0"], vec4(np.vstack(want["h"])), "oHeight : TEXCOORD0")
-    drawn(ctx, st, mesh, U, tex)
+    drawn(ctx, st, run.mesh, run.U, tex)
 
 
 @pytest.mark.parametrize("technique", ["texcoord", "bspline"])

@@ -21,15 +21,14 @@ class Fail(Exception):
 
 _Fail = Fail
 
+# (name, argument types...) -> best_row's answer: types are immutable, the table is fixed
+_BEST: dict = {}
+
 
 class BuiltinCalls:
     # -- built-ins from the table
     def call_intrinsic(self, e, rows):
-        best = None
-        for row in rows:
-            m = self.match_row(row, e.args)
-            if m is not None and (best is None or m[0] < best[0]):
-                best = (m[0], row, m[1], m[2])
+        best = self.best_row(e.name, rows, e.args)
         if best is None:
             self.no_overload(e, [self.describe_row(r) for r in rows])
         _cost, row, param_types, result = best
@@ -47,6 +46,27 @@ class BuiltinCalls:
         e.target = row
         e.ty = result
         return e
+
+    def best_row(self, name, rows, args):
+        """(cost, row, parameter types, result type) of the cheapest row of `rows` (the table's for
+        `name`) that takes `args`, or None. It depends on the argument types only: remembered."""
+        try:
+            key = (name, *[a.ty for a in args])
+            return _BEST[key]
+        except KeyError:
+            pass
+        except TypeError:          # an unhashable type: nothing to remember
+            key = None
+        best = None
+        for row in rows:
+            m = self.match_row(row, args)
+            if m is not None and (best is None or m[0] < best[0]):
+                best = (m[0], row, m[1], m[2])
+        if key is not None:
+            if len(_BEST) >= 4096:
+                _BEST.clear()
+            _BEST[key] = best
+        return best
 
     def describe_row(self, row):
         names = {"gF": "genF", "gI": "genI", "gB": "genB", "gN": "genType", "F": "float", "I": "int",

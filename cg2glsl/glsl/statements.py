@@ -47,7 +47,8 @@ class StatementWriter:
         self.comments_before(s.span.start)
         # the statements whose expressions run once, before anything else of the statement: an
         # array constructor used as a value may go into a temporary first (GLSL 1.10, ES 1.00)
-        if isinstance(s, (ast.DeclStmt, ast.ExprStmt, ast.Return, ast.If)) and _no_writes_but_top(s):
+        if not self.target.array_constructors and isinstance(s, (ast.DeclStmt, ast.ExprStmt, ast.Return, ast.If)) \
+                and _no_writes_but_top(s):
             self.hoisted = []
         try:
             self._write_stmt_body(s)
@@ -80,14 +81,15 @@ class StatementWriter:
                 self.write_body(other)
         elif isinstance(s, ast.For):
             init = self.for_init(s.init)
-            self.hoisted = [] if self.loop_invariant_arrays(s.cond, s.step) else None
+            self.hoisted = [] if not self.target.array_constructors and \
+                self.loop_invariant_arrays(s.cond, s.step) else None
             cond = self.expr(s.cond) if s.cond is not None else ""
             step = self.expr(s.step) if s.step is not None else ""
             self.emit(f"for ({init}; {cond}; {step})", s.span)
             self.hoisted = None
             self.write_body(s.body)
         elif isinstance(s, ast.While):
-            self.hoisted = [] if self.loop_invariant_arrays(s.cond) else None
+            self.hoisted = [] if not self.target.array_constructors and self.loop_invariant_arrays(s.cond) else None
             self.emit(f"while ({self.expr(s.cond)})", s.span)
             self.hoisted = None
             self.write_body(s.body)
@@ -261,19 +263,40 @@ class _Printed:
         self.text = text
 
 
+_ONE = ("operand", "left", "right", "cond", "then", "other", "base", "index", "expr")
+_MANY = ("args", "items")
+
+
+def _spec(e, cls=None):
+    """(is a Unary, its single-expression fields, its list fields): what _writes reads of `e` (or of
+    every instance of the record class `cls`, whose slots __init__ always fills)."""
+    x = cls if cls is not None else e
+    return ((issubclass(cls, ast.Unary) if cls is not None else isinstance(e, ast.Unary)),
+            tuple(n for n in _ONE if hasattr(x, n)), tuple(n for n in _MANY if hasattr(x, n)))
+
+
+_SPECS = {c: _spec(None, c) for c in vars(ast).values() if isinstance(c, type) and issubclass(c, ast.Expr)}
+
+
 def _writes(e, depth=0) -> bool:
     """Does evaluating `e` assign anything (=, +=, ++, --)?"""
     if depth > 64 or isinstance(e, ast.Assign):
         return True
-    if isinstance(e, ast.Unary) and e.op.startswith(("++", "--")):
+    spec = _SPECS.get(type(e))
+    if spec is None:
+        spec = _spec(e)
+    unary, one, many = spec
+    if unary and e.op.startswith(("++", "--")):
         return True
-    for name in ("operand", "left", "right", "cond", "then", "other", "base", "index", "expr"):
-        x = getattr(e, name, None)
-        if isinstance(x, ast.Expr) and _writes(x, depth + 1):
+    depth += 1
+    for name in one:
+        x = getattr(e, name)
+        if isinstance(x, ast.Expr) and _writes(x, depth):
             return True
-    for name in ("args", "items"):
-        if any(_writes(x, depth + 1) for x in getattr(e, name, None) or ()):
-            return True
+    for name in many:
+        for x in getattr(e, name) or ():
+            if _writes(x, depth):
+                return True
     return False
 
 

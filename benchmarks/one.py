@@ -24,7 +24,7 @@ def main(argv):
     for _ in range(repeat):
         r = None                  # the last result is freed before the next translation
         t, c = time.perf_counter(), time.process_time()
-        r = Source(text, path).translate("main", target="330")
+        r = Source(text, path).translate("main", target="330", last=True)     # as `translate FILE` does
         times.append(time.perf_counter() - t)
         cpu.append(time.process_time() - c)
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024

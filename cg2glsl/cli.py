@@ -323,17 +323,17 @@ def _translate_one(job):
                  include_root=include_root)
     if entry != "auto":
         return src.translate_targets(entry, tlist, stage=stage, max_errors=max_errors, options=opts,
-                                     uniform_defaults=udef)
+                                     uniform_defaults=udef, last=True)
     entries = _discover_entries(src)
     if isinstance(entries, list) and not entries:
         return [Result(path, "auto", t, line_map=src.line_map, diagnostics=[Diagnostic(
             Severity.ERROR, "no entry point found (a function whose parameters or result carry binding "
             "semantics, or main / main_vertex / main_fragment)", code="entry", file=path)]) for t in tlist]
     if not isinstance(entries, list):        # the file does not even parse: report that once
-        return src.translate_targets("main", tlist[:1], stage=stage, max_errors=max_errors)
-    return [r for e, st in entries for r in src.translate_targets(e, tlist, stage=stage or st,
-                                                                  max_errors=max_errors, options=opts,
-                                                                  uniform_defaults=udef)]
+        return src.translate_targets("main", tlist[:1], stage=stage, max_errors=max_errors, last=True)
+    return [r for i, (e, st) in enumerate(entries)
+            for r in src.translate_targets(e, tlist, stage=stage or st, max_errors=max_errors, options=opts,
+                                           uniform_defaults=udef, last=i == len(entries) - 1)]
 
 
 def _profile_options(profile_options, max_vertices) -> list[str]:
@@ -383,7 +383,7 @@ def validate(files, entry, stage, targets, defines, include_dirs, include_root, 
             if path not in stages:
                 src = Source(_read_source(path), path, defines=defs, include_dirs=list(include_dirs),
                              include_root=include_root)
-                rs = src.translate_targets(entry, tlist, stage=stage)
+                rs = src.translate_targets(entry, tlist, stage=stage, last=True)
                 ok = [r for r in rs if r.ok]
                 for r, v in zip(ok, glslang.validate_many([(r.stage, r.glsl) for r in ok])):
                     attach_validation(r, v)

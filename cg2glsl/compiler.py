@@ -55,7 +55,7 @@ class Source:
         self.text = text
         self.pre: Preprocessed | None = None
         self.pre_diags: list[Diagnostic] = []
-        self._parsed = None           # (module, diagnostics) of parse(), until a translation takes it
+        self._tree = None             # (module, diagnostics) of the one parse; sema only sees copies of it
         if len(text) > MAX_SOURCE_BYTES:
             self.pre_diags.append(Diagnostic(Severity.ERROR, f"source is larger than {MAX_SOURCE_BYTES} bytes",
                                              code="limit", file=path))
@@ -79,28 +79,41 @@ class Source:
     def parse(self, sink: Sink):
         """The syntax tree of the preprocessed text (None where it does not parse), for finding entry points.
 
-        A clean tree is kept for the next translation, which would otherwise parse the same text again
-        (most of a libretro program's time is parsing the headers it includes); sema annotates the
-        tree it checks, so it is handed over once and later entries parse afresh."""
-        from .syntax.parser import parse
+        Parsed once: every translation checks its own working copy of this tree (syntax/tree_copy.py: the
+        top level at once, a function body when sema reaches it), so the tree returned here stays as
+        parsed, and callers must leave it so. A tree with syntax errors is not kept (it is None)."""
         if self.pre is None or not self.pre.ok:
             return None
+        return self._parse(sink)
+
+    def _parse(self, sink: Sink):
+        if self._tree is not None:
+            module, diags = self._tree
+            for d in diags:
+                sink.add(d)
+            return module
+        from .syntax.parser import parse
         start = len(sink.items)
         module = parse(self.pre.text, sink)
-        self._parsed = None
         if module is not None and not any(d.is_error for d in sink.items[start:]):
-            self._parsed = (module, list(sink.items[start:]))
+            self._tree = (module, list(sink.items[start:]))
         return module
 
     def translate(self, entry: str, *, stage: str | None = None, target: str = "330",
-                  max_errors: int = 20, naming=None, options=None, uniform_defaults: str = "const") -> Result:
+                  max_errors: int = 20, naming=None, options=None, uniform_defaults: str = "const",
+                  last: bool = False) -> Result:
         return self.translate_targets(entry, [target], stage=stage, max_errors=max_errors, naming=naming,
-                                      options=options, uniform_defaults=uniform_defaults)[0]
+                                      options=options, uniform_defaults=uniform_defaults, last=last)[0]
 
     def translate_targets(self, entry: str, targets: list[str], *, stage: str | None = None,
                           max_errors: int = 20, naming=None, options=None,
-                          uniform_defaults: str = "const") -> list[Result]:
+                          uniform_defaults: str = "const", last: bool = False) -> list[Result]:
         """Parse and check once, then write each target.
+
+        The Source parses once for all its translations, and each checks a copy of that tree
+        (syntax/tree_copy.py). `last=True` says no translation of this Source follows: this one
+        checks the parsed tree itself and the Source lets it go (no copy, no second tree alive; a
+        later translation would parse again).
 
         `naming`: an interface naming profile (glsl.retroarch.RetroArchNaming) that renames the
         entry point's interface for a host; it lowers the checked program once, before writing.
@@ -119,18 +132,18 @@ class Source:
             if self.pre is not None and _nesting(self.pre.text) > DIRECT_DEEP_NESTING:
                 # surely too deep for the default limit: no first attempt that fails half-way
                 return deep_call(self._translate_targets, entry, targets, stage, max_errors, naming, deep=True,
-                                 options=options, uniform_defaults=uniform_defaults)
+                                 options=options, uniform_defaults=uniform_defaults, last=last)
             return self._translate_targets(entry, targets, stage, max_errors, naming, deep=False, options=options,
-                                           uniform_defaults=uniform_defaults)
+                                           uniform_defaults=uniform_defaults, last=last)
         except _TooDeepForDefaults:
             return deep_call(self._translate_targets, entry, targets, stage, max_errors, naming, deep=True,
-                             options=options, uniform_defaults=uniform_defaults)
+                             options=options, uniform_defaults=uniform_defaults, last=last)
         finally:
             if gc_was_on:
                 gc.enable()
 
     def _translate_targets(self, entry, targets, stage, max_errors, naming, deep: bool, options=None,
-                           uniform_defaults: str = "const") -> list[Result]:
+                           uniform_defaults: str = "const", last: bool = False) -> list[Result]:
         results = [Result(self.path, entry, t, line_map=self.line_map) for t in targets]
         if self.pre is None or any(d.is_error for d in self.pre_diags):
             for r in results:
@@ -146,16 +159,15 @@ class Source:
         prog = None
         try:
             from .sema.check import analyze
-            from .syntax.parser import parse
-            cached, self._parsed = self._parsed, None
-            if cached is not None:       # consumed by the first attempt: a retry parses afresh
-                module = cached[0]
-                for d in cached[1]:
-                    sink.add(d)
-            else:
-                module = parse(self.pre.text, sink)
+            module = self._parse(sink)
             if module is not None and not sink.has_errors:
-                prog = analyze(module, entry, stage, sink, options)
+                if last:
+                    self._tree = None     # sema's to annotate; a retry in deep_call parses again
+                    prog = analyze(module, entry, stage, sink, options)
+                else:
+                    from .syntax.tree_copy import WorkingCopy
+                    work = WorkingCopy(module)
+                    prog = analyze(work.module, entry, stage, sink, options, own_body=work.own_body)
             if prog is not None and naming is not None and not sink.has_errors:
                 naming.lower(prog, lambda span, msg: sink.warning(span, msg, code="host"),
                              lambda span, msg: sink.error(span, msg, code="host"))
@@ -328,7 +340,7 @@ def compile(text: str, *, path: str = "<input>", entry: str = "main", stage: str
             validate: bool = False, options=None) -> Result:
     """Translate one Cg entry point to GLSL. `validate=True` also runs glslangValidator."""
     r = Source(text, path, defines=defines, include_dirs=include_dirs,
-               include_root=include_root).translate(entry, stage=stage, target=target, options=options)
+               include_root=include_root).translate(entry, stage=stage, target=target, options=options, last=True)
     if validate and r.ok:
         from .tools import glslang
         attach_validation(r, glslang.validate(r.stage, r.glsl))

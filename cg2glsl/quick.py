@@ -138,7 +138,7 @@ def fast_translate(args: list[str]) -> int | None:
         return None
     path = opts["file"]
     r = Source(text, path, defines=defines, include_dirs=list(opts["include_dirs"])).translate_targets(
-        opts["entry"], [opts["target"]], stage=opts["stage"], max_errors=20)[0]
+        opts["entry"], [opts["target"]], stage=opts["stage"], max_errors=20, last=True)[0]
     if not r.ok or r.diagnostics:
         return None
     if not opts["no_validate"]:

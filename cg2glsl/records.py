@@ -207,6 +207,20 @@ def _template(kinds: tuple, frozen: bool, post_init: bool):
     return code
 
 
+def compiled(src: str, filename: str):
+    """compile(src, filename, "exec") for generated code (syntax/tree_copy.py's copiers), kept in the
+    same cache file as the __init__ shapes, keyed by the source text: a cold start compiles nothing."""
+    shapes = _shapes()
+    code = shapes.get(src)
+    if code is None or code.co_filename != filename:
+        code = compile(src, filename, "exec")
+        if len(shapes) > 1000:
+            shapes.clear()
+        shapes[src] = code
+        _save_shapes()
+    return code
+
+
 def _make_init(cls, names, defaults, factories, frozen):
     kinds = tuple("f" if n in factories else "v" for n in names)
     code = _template(kinds, frozen, hasattr(cls, "__post_init__"))

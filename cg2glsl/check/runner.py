@@ -184,10 +184,10 @@ def _check(job: Job, rep: FileReport) -> None:
     rep.entries = entries
 
     results = []
-    for entry, stage in entries:
+    for i, (entry, stage) in enumerate(entries):
         t = time.perf_counter()
         rs = src.translate_targets(entry, stage_targets(job.targets, stage), stage=stage, max_errors=job.max_errors,
-                                   uniform_defaults=job.uniform_defaults)
+                                   uniform_defaults=job.uniform_defaults, last=i == len(entries) - 1)
         dt = (time.perf_counter() - t) / max(1, len(rs))
         results.extend((r, dt) for r in rs)
 

@@ -36,9 +36,11 @@ _FOLD_OPS = {"+": lambda a, b: a + b, "-": lambda a, b: a - b, "*": lambda a, b:
 
 
 def analyze(module: ast.Module, entry_name: str, stage: str | None, sink: Sink,
-            options=None) -> Program | None:
-    """`options`: cgc-style profile options for geometry and tessellation entries (sema/stages.py)."""
-    return _Checker(module, sink, ST.parse_options(options)).run(entry_name, stage)
+            options=None, own_body=None) -> Program | None:
+    """`options`: cgc-style profile options for geometry and tessellation entries (sema/stages.py).
+    `own_body(function)`: called before a function's body is checked, where `module` is a working copy
+    whose bodies are copied on demand (syntax/tree_copy.py); None where the tree is sema's to annotate."""
+    return _Checker(module, sink, ST.parse_options(options), own_body).run(entry_name, stage)
 
 
 class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
@@ -47,8 +49,9 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
     # Python's default recursion allows is translated in a deep thread (compiler.deep_call).
     MAX_DEPTH = 20_000
 
-    def __init__(self, module: ast.Module, sink: Sink, options: dict | None = None):
+    def __init__(self, module: ast.Module, sink: Sink, options: dict | None = None, own_body=None):
         self.module = module
+        self.own_body = own_body
         self.options = options or {}
         self.stage_info: ST.StageInfo | None = None
         self.attrib_size: int | None = None   # length of AttribArray<T> (the entry's primitive or patch)

@@ -11,6 +11,8 @@ from .types import Array, Numeric, StructType, Type
 class StatementChecker:
     # ---- function bodies
     def check_function(self, f: FuncSym):
+        if self.own_body is not None:
+            self.own_body(f.decl)        # the parsed body stays untouched (syntax/tree_copy.py)
         self.current = f
         scope = Scope(self.globals)
         for p in f.params:

@@ -15,6 +15,11 @@ if TYPE_CHECKING:
     from typing import Any
 
 
+# The fields semantic analysis fills in ("*": of every class that has them); the parser leaves them at
+# their defaults, and syntax/tree_copy.py copies every other field.
+ANALYSIS_FIELDS = {"*": ("ty", "symbol", "swizzle", "matrix_swizzle"), "Call": ("target",), "InitList": ("ctor",)}
+
+
 # ---- types as written -----------------------------------------------------
 
 @dataclass(slots=True)

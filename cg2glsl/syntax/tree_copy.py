@@ -1,0 +1,143 @@
+"""A translation's own copy of a parsed tree, so one parse serves every entry of a Source.
+
+Sema annotates the tree it checks (`.ty`, `.symbol`, a call's `.target`, swizzles) and rewrites it
+(children wrapped in `ast.Convert`, struct splitting, sampler aliases), so a tree can be checked
+once. `WorkingCopy(module)` gives a translation a tree indistinguishable from a fresh parse while
+the parsed one stays untouched: the top level (structs, typedefs, globals and their initialisers,
+function headers and parameter defaults) is copied at once, a function's body only when sema checks
+the function (`own_body`): most functions of a big header are never reached by an entry. (A Source's
+last translation checks the parsed tree itself: compiler.Source.translate_targets' `last`.)
+
+Each AST class gets a generated copier (built at import, compiled once: records.compiled) that
+copies the syntax fields and leaves the analysis fields (ast.ANALYSIS_FIELDS) at their defaults.
+Spans, strings and the tuples of annotations are immutable and shared. The parser shares a few nodes
+between parents (the TypeRef and qualifier list of `float a, b;`, a declaration's StructDef, the
+sizes of `float[3] a, b;`); the copy shares them the same way (one memo a copy session). Copying
+recurses one frame a level: it runs where sema does, so a tree too deep for the default recursion
+limit is retried in compiler.deep_call.
+"""
+from __future__ import annotations
+
+from ..records import compiled, fields
+from . import ast
+
+# Fields whose nodes the parser may hand to more than one parent: copied once per session (memo).
+_SHARED_CLASSES = (ast.TypeRef, ast.StructDef)
+_SHARED_LISTS = frozenset(("qualifiers", "dims"))      # qualifier lists and array sizes of `float[3] a, b;`
+_ATOM_LISTS = frozenset(("qualifiers", "comments", "items@Annotation"))
+_ATOMS = frozenset(("span", "name", "name_span", "op", "op_span", "kind", "value@Literal", "text", "argument",
+                    "end", "block"))
+_LAZY = "body@Function"
+
+
+def _kind(cls, name: str) -> str:
+    """How a field is copied: 'sema' (left at its default), 'atom' (shared), 'atoms' (a list of atoms),
+    'node', 'nodes' (a list of nodes or None), 'lazy' (a function's body)."""
+    key = f"{name}@{cls.__name__}"
+    if name in ast.ANALYSIS_FIELDS.get(cls.__name__, ()) or name in ast.ANALYSIS_FIELDS["*"]:
+        return "sema"
+    if key == _LAZY:
+        return "lazy"
+    if name in _ATOMS or key in _ATOMS:
+        return "atom"
+    if name in _ATOM_LISTS or key in _ATOM_LISTS:
+        return "atoms"
+    if name in ("args", "items", "decls", "fields", "params", "dims") or key == "body@Block":
+        return "nodes"
+    return "node"
+
+
+def _source(cls) -> str:
+    """`def copy_X(n, memo): return X(...)` for one class."""
+    names = fields(cls)
+    defaults = cls.__record_defaults__
+    kinds = [_kind(cls, n) for n in names]
+    last = max((i for i, k in enumerate(kinds) if k != "sema"), default=-1)
+    args = []
+    for i in range(last + 1):
+        n, k = names[i], kinds[i]
+        v = f"n.{n}"
+        if k == "sema":
+            d = defaults[n]
+            assert d is None or d is False or d is True, (cls, n)
+            args.append(repr(d))
+        elif k == "atom":
+            args.append(v)
+        elif k == "atoms":
+            args.append(f"_list_memo({v}, memo)" if n in _SHARED_LISTS else f"list({v})")
+        elif k == "lazy":
+            args.append(v)                      # the parsed body until own_body copies it
+        elif k == "nodes":
+            one = "_memo(x, memo)" if n in _SHARED_LISTS else "K[x.__class__](x, memo)"
+            args.append(f"[None if x is None else {one} for x in {v}]")
+        else:
+            args.append(f"(None if (v{i} := {v}) is None else K[v{i}.__class__](v{i}, memo))")
+    body = f"    return {cls.__name__}({', '.join(args)})"
+    if issubclass(cls, _SHARED_CLASSES):      # the parser shares these: one copy each a session
+        body = (f"    c = memo.get(id(n))\n    if c is None:\n        c = memo[id(n)] = {cls.__name__}("
+                f"{', '.join(args)})\n    return c")
+    return f"def copy_{cls.__name__}(n, memo):\n{body}\n"
+
+
+def _memo(x, memo):
+    c = memo.get(id(x))
+    if c is None:
+        c = memo[id(x)] = K[x.__class__](x, memo)
+    return c
+
+
+def _list_memo(xs, memo):
+    c = memo.get(id(xs))
+    if c is None:
+        c = memo[id(xs)] = list(xs)
+    return c
+
+
+def _classes():
+    out = []
+    for v in vars(ast).values():
+        if isinstance(v, type) and v.__module__ == ast.__name__ and hasattr(v, "__record_fields__"):
+            out.append(v)
+    return out
+
+
+K: dict = {}
+
+
+def _build() -> None:
+    env = {"K": K, "_memo": _memo, "_list_memo": _list_memo}
+    src = []
+    for cls in _classes():
+        env[cls.__name__] = cls
+        src.append(_source(cls))
+    exec(compiled("\n".join(src), "<cg2glsl.syntax.tree_copy>"), env)
+    for cls in _classes():
+        K[cls] = env[f"copy_{cls.__name__}"]
+
+
+_build()
+
+
+def copy_module(module: ast.Module) -> ast.Module:
+    """A copy of the whole of `module`, every function body included."""
+    work = WorkingCopy(module)
+    for item in work.module.items:
+        if item.__class__ is ast.Function:
+            work.own_body(item)
+    return work.module
+
+
+class WorkingCopy:
+    """`module`: a copy of a parsed module whose function bodies are still the parsed ones until
+    `own_body(function)` copies them (sema calls it before checking a function)."""
+
+    __slots__ = ("module", "_pending")
+
+    def __init__(self, parsed: ast.Module):
+        self.module = K[ast.Module](parsed, {})
+        self._pending = {id(f): f for f in self.module.items
+                         if f.__class__ is ast.Function and f.body is not None}
+
+    def own_body(self, fn: ast.Function) -> None:
+        if self._pending.pop(id(fn), None) is not None:
+            fn.body = K[ast.Block](fn.body, {})

@@ -394,18 +394,22 @@ class ExpressionWriter:
         text = template
         for k, v in fmt.items():
             text = text.replace("{" + k + "}", v)
-        text = re.sub(r"\{(\d)\}", lambda m: self.template_arg(e.args[int(m.group(1))], text, m), text)
-        return text, PREC["primary"]
+        return self.fill_template(text, e.args), PREC["primary"]
+
+    def fill_template(self, text: str, args) -> str:
+        """A template with its {0}, {1}... written as the arguments, left to right (with the
+        parentheses _pieces gives each; a template is split once)."""
+        out = []
+        for piece in _pieces(text):
+            if piece.__class__ is str:
+                out.append(piece)
+            else:
+                out.append(self.expr(args[piece[0]], piece[1]))
+        return "".join(out)
 
     def constant_components(self, e, matrices: bool = False) -> list[float] | None:
         return constant_components(e, matrices)      # lower/constants.py (interface.py reads defaults with it)
 
-    def template_arg(self, arg, template, m):
-        """An argument at a call position of a template needs no parentheses; elsewhere it might."""
-        before = template[:m.start()].rstrip()
-        after = template[m.end():].lstrip()
-        in_call = before.endswith(("(", ",")) and after.startswith((")", ","))
-        return self.expr(arg, PREC["="] if in_call else PREC["postfix"])
 
     def mul(self, e, op):
         # The forms are a table (intrinsics.MUL_FORMS): GLSL sees the transpose of every
@@ -418,8 +422,7 @@ class ExpressionWriter:
             return lowered
         template = itab.MUL_FORMS[form]
         if template.startswith("dot"):
-            text = re.sub(r"\{(\d)\}", lambda m: self.template_arg(e.args[int(m.group(1))], template, m), template)
-            return text, PREC["primary"]
+            return self.fill_template(template, e.args), PREC["primary"]
         # `{1} * {0}`: the left operand binds as * does, the right one tighter
         first, second = (int(x) for x in re.findall(r"\{(\d)\}", template))
         return (f"{self.expr(e.args[first], PREC['*'])} * {self.expr(e.args[second], PREC['*'] + 1)}",
@@ -439,3 +442,31 @@ class ExpressionWriter:
         vt = self.expr(v, PREC["="])
         dots = [f"dot({self.expr(r, PREC['='])}, {vt})" for r in m.args]
         return f"{glsl_vec(t.rows)}({', '.join(dots)})", PREC["primary"]
+
+
+_ARG = re.compile(r"\{(\d)\}")
+_PIECES: dict[str, tuple] = {}
+
+
+def _pieces(text: str) -> tuple:
+    """A template's text split at its {N}: strings, and (N, precedence) for the arguments. An argument
+    at a call position (after `(` or `,`, before `)` or `,`) needs no parentheses; elsewhere it binds as
+    a postfix operand. Templates are few (a table's, with type names put in): remembered."""
+    found = _PIECES.get(text)
+    if found is not None:
+        return found
+    out, last = [], 0
+    for m in _ARG.finditer(text):
+        if m.start() > last:
+            out.append(text[last:m.start()])
+        before = text[:m.start()].rstrip()
+        after = text[m.end():].lstrip()
+        in_call = before.endswith(("(", ",")) and after.startswith((")", ","))
+        out.append((int(m.group(1)), PREC["="] if in_call else PREC["postfix"]))
+        last = m.end()
+    if last < len(text):
+        out.append(text[last:])
+    if len(_PIECES) >= 4096:
+        _PIECES.clear()
+    found = _PIECES[text] = tuple(out)
+    return found

@@ -38,7 +38,7 @@ class MatrixLowering:
     # ---- which types and names are lowered
     def lowers(self, t) -> bool:
         """t is a non-square matrix the target lacks: written as rows."""
-        return isinstance(t, Numeric) and t.is_matrix and t.rows != t.cols and \
+        return t.__class__ is Numeric and t.cols > 0 and t.rows != t.cols and \
             not self.target.has("non_square_matrices")
 
     def matrix_struct(self, t) -> str:

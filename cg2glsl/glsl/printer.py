@@ -95,6 +95,11 @@ class Printer:
         self.comment_done = [False] * len(self.comments)
         self.comment_pos = [c[0] for c in self.comments]     # sorted: bisect, never a scan from the start
         self.first_undone = 0                                # comments before it are all written
+        # one-line comments that trail code, by the offset of their line's start (trailing_comment)
+        self.trailing_at: dict[int, list[int]] = {}
+        for i, c in enumerate(kept):
+            if len(c) > 2 and c[2] and "\n" not in c[1]:
+                self.trailing_at.setdefault(c[0], []).append(i)
         # where each top-level item of the source ends, written or not: a comment goes with the code
         # after it only up to the item before, so one of a dropped function or a header stays out
         ends, last = [], -1
@@ -121,6 +126,7 @@ class Printer:
         # target has none: a temporary filled element by element); None where nothing may go first
         self.hoisted: list[str] | None = None
         self.hoist_count = 0
+        self.numeric_names: dict = {}         # (Numeric, precision) -> GLSL name (Writer.type_name)
         self.matrix_structs: set[tuple] = set()  # (rows, cols) of non-square matrices written as rows
 
     # ---- output helpers
@@ -140,15 +146,13 @@ class Printer:
 
     def trailing_comment(self, offset: int) -> str:
         """`  // ...` for a one-line comment that followed this statement's code in the source."""
-        start = self.line_start(offset)
-        comments = self.comments
-        for i in range(bisect_left(self.comment_pos, start), len(comments)):
-            c = comments[i]
-            if c[0] > start:
-                break
-            if len(c) > 2 and c[2] and not self.comment_done[i] and "\n" not in c[1]:
-                self.comment_done[i] = True
-                return "  " + comment_lines(c[1], self.target.has("utf8_comments"))[0]
+        found = self.trailing_at.get(self.line_start(offset))
+        if found:
+            done = self.comment_done
+            for i in found:
+                if not done[i]:
+                    done[i] = True
+                    return "  " + comment_lines(self.comments[i][1], self.target.has("utf8_comments"))[0]
         return ""
 
     def recovering(self) -> "_Recovering":

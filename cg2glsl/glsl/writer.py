@@ -35,6 +35,16 @@ class Writer(StatementWriter, ExpressionWriter, ArrayFlattening, MatrixLowering,
     """Types, names and top-level declarations; the parts are mixed in."""
     # ---- types
     def type_name(self, t, precision=True) -> str:
+        if t.__class__ is Numeric and (t.cols == 0 or t.rows == t.cols):
+            # a scalar, vector or square matrix: its name depends on the target only
+            key = (t, precision)
+            name = self.numeric_names.get(key)
+            if name is None:
+                name = self.numeric_names[key] = self._type_name(t, precision)
+            return name
+        return self._type_name(t, precision)
+
+    def _type_name(self, t, precision) -> str:
         if isinstance(t, Numeric):
             if t.is_matrix:
                 if t.rows == t.cols:

@@ -97,6 +97,8 @@ def _methods(names):
         values = attrgetter(*names)
 
     def __eq__(self, other):
+        if other is self:
+            return True           # what the tuples' comparison gives (it compares items by identity first)
         if other.__class__ is self.__class__:
             return values(self) == values(other)
         return NotImplemented

@@ -46,10 +46,13 @@ COMPARE_FUNCS = {"<": "lessThan", ">": "greaterThan", "<=": "lessThanEqual", ">=
                  "==": "equal", "!=": "notEqual"}
 
 
+_INFINITIES = (float("inf"), float("-inf"))
+
+
 def fmt_float(v: float) -> str:
     if v != v:
         return "(0.0 / 0.0)"
-    if v in (float("inf"), float("-inf")):
+    if v in _INFINITIES:
         return "(1.0 / 0.0)" if v > 0 else "(-1.0 / 0.0)"
     r = repr(float(v))
     if "e" in r or "E" in r:
@@ -146,7 +149,8 @@ class Printer:
 
     def trailing_comment(self, offset: int) -> str:
         """`  // ...` for a one-line comment that followed this statement's code in the source."""
-        found = self.trailing_at.get(self.line_start(offset))
+        lm = self.line_map
+        found = self.trailing_at.get(lm.line_start(lm.line_of(offset)) if lm is not None else -1)
         if found:
             done = self.comment_done
             for i in found:
@@ -189,12 +193,15 @@ class Printer:
                 opening, self.opening_end = self.opening_end, -1
                 self.comments_before(opening, lo)
             lo = max(lo, self.item_ends[k - 1])
-        own_line = self.line_start(offset)
         done = self.comment_done
         first = self.first_undone
-        while first < len(done) and done[first]:
+        n = len(done)
+        while first < n and done[first]:
             first += 1
         self.first_undone = first
+        if first == n or self.comment_pos[first] > offset:
+            return                    # every comment up to `offset` is written (positions are sorted)
+        own_line = self.line_start(offset)
         comments = self.comments
         for i in range(max(first, bisect_right(self.comment_pos, lo)), len(comments)):
             c = comments[i]

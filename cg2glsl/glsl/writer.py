@@ -94,6 +94,8 @@ class Writer(StatementWriter, ExpressionWriter, ArrayFlattening, MatrixLowering,
         return name
 
     def dims(self, t) -> str:
+        if not isinstance(t, Array):
+            return ""
         out = ""
         if self.flattens(t):
             t = flat_type(t)           # `float2 crd[4][4]` -> `vec2 crd[16]` (flatten.py)

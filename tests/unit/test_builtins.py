@@ -185,3 +185,21 @@ def test_tex1dlod_es_no_duplicate():
 
 def test_tex1d_grad_es():
     assert not isinstance(glsl_expr("tex1D(s1, x, y, z)", "300es"), Error)
+
+
+def test_overload_memo_is_keyed_by_argument_types():
+    """sema remembers a built-in call's overload by (name, argument types) (sema/builtins._BEST): the
+    same built-ins called with other argument types, resolved from the memo, read as when each call
+    is resolved afresh (abs(int) on GLSL 1.10 is a helper form, abs(float) the plain one)."""
+    from cg2glsl.sema import builtins
+    exprs = [("abs(i)", "int"), ("abs(x)", "float"), ("abs(a)", "float4"), ("max(i2, i2)", "int2"),
+             ("max(u2, v2)", "float2"), ("dot(u3, v3)", "float"), ("dot(a, b)", "float"), ("lerp(a, b, x)", "float4")]
+    fresh = {}
+    for e, rtype in exprs:
+        builtins._BEST.clear()
+        fresh[e] = glsl_expr(e, "110", rtype)
+        assert isinstance(fresh[e], str), fresh[e]
+    assert fresh["abs(i)"] != fresh["abs(x)"].replace("x", "i")
+    for e, rtype in reversed(exprs):       # the memo now holds every one of them
+        assert glsl_expr(e, "110", rtype) == fresh[e], e
+    assert len(builtins._BEST) >= len(exprs)

@@ -32,7 +32,7 @@ from ..records import fields, is_record
 from ..sema import calls
 from ..sema.symbols import FuncSym
 from ..sema.types import Numeric
-from ..sema.walk import children
+from ..sema.walk import child_list
 from ..syntax import ast
 from ..tables.intrinsics import TEXTURE_DIMS, Intrinsic
 from . import ops
@@ -156,7 +156,7 @@ class Plan:
                 o = self.expression(e)
                 if o is not None:
                     ops_[id(e)] = (e, o)
-            stack.extend(children(e))
+            stack.extend(child_list(e))
 
     # ---- the decisions
     def top(self, e):

@@ -19,6 +19,20 @@ def children(e):
         yield from e.items
 
 
+def child_list(e):
+    """children(e) at once, as a sequence (for the walks that push them on a stack: no generator)."""
+    fields = EXPR_FIELDS.get(type(e))
+    if fields is not None:
+        return [getattr(e, f) for f in fields]
+    if isinstance(e, (ast.Call, ast.Construct)):
+        if isinstance(e, ast.Call) and e.method_of is not None:
+            return [*e.args, e.method_of]
+        return e.args
+    if isinstance(e, (ast.Comma, ast.InitList)):
+        return e.items
+    return ()
+
+
 def stmts(s):
     """Every statement under `s`."""
     stack = [s]

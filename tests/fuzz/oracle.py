@@ -65,7 +65,7 @@ def translate(text: str, entry: str = "main", stage: str | None = None, *, path:
     old = signal.signal(signal.SIGPROF, _alarm)
     signal.setitimer(signal.ITIMER_PROF, budget)
     try:
-        results = Source(text, path).translate_targets(entry, list(targets), stage=stage)
+        results = Source(text, path).translate_targets(entry, list(targets), stage=stage, last=True)
     except _Hang:
         return None, Verdict("hang", time.perf_counter() - t0, [f"no result within {budget:g} s of CPU time"]), 0.0
     except BaseException as e:  # noqa: BLE001 - a fuzzer reports everything

@@ -23,11 +23,13 @@ At the end every temporary file left in the run's private temporary folder (the 
 output folders; on /dev/shm where there is one) is counted: the count is exact however busy the machine
 is. Files left by a worker that was killed are counted apart (the kill left them, not the compiler).
 
-Speed: the summary gives the CPU time per case over every process of the run (workers, their
-glslangValidator runs, this one) and the count that implies for 10 minutes on idle cores, then the
-workers' CPU per case by phase. On a machine shared with other work a case costs more CPU than on an
-idle one (measured: the same cases ~25% more at load 9.6 than at load 6 on 2 cores), so the figure for
-idle cores is a lower bound. --profile DIR writes each worker's cProfile stats (compiler internals).
+Speed: the summary gives the CPU time per case over every process of the run (this one, the workers,
+their glslangValidator runs), the measured count for 10 minutes beside the count projected for idle
+cores (cases per CPU-second x cores x 600 s), each against the goal of 50,000, and the CPU a case by
+kind (generated, libretro, other real shaders) and phase. On a machine shared with other work a case
+costs more CPU than on an idle one (measured: the same cases ~25% more at load 9.6 than at load 6 on 2
+cores), so the projection is if anything low. The workers tell the parent which case they are on
+through shared memory (no message a case); --profile DIR writes each worker's cProfile stats.
 
 Every bad input is saved under build/fuzz/ as NAME.cg with NAME.txt (what happened and how to
 replay it). Exit status 1 when anything bad was found. Deterministic for a given --seed: case i
@@ -61,6 +63,7 @@ OUT = Path(__file__).resolve().parents[2] / "build" / "fuzz"
 BATCH = 128             # cases per batch: their GLSL (some 230 shaders) goes to one glslangValidator process,
                         # whose start (~28 ms of CPU) is then ~0.2 ms a case
 CACHE_TOKENS = 3_000_000    # include-cache room in a worker (see _worker); ~150 bytes a token
+GOAL = 50_000           # cases in 10 minutes (#12)
 GRACE = 0.2             # the parent kills a worker this share of --budget (at least 1 s) past it
 _TICK = os.sysconf("SC_CLK_TCK")
 _LIBRETRO = str(LIBRETRO) + os.sep
@@ -121,7 +124,13 @@ def _inject(kind: str):
     return spin
 
 
-def _worker(conn, args, corpus, tmp: str, out_dir: str):
+def _kind(mode: str, path: str) -> str:
+    return mode if mode == "generated" else ("libretro" if path.startswith(_LIBRETRO) else "other real")
+
+
+def _worker(conn, slot, args, corpus, tmp: str, out_dir: str):
+    """Translate the batches the parent sends. `slot` (shared memory) holds the case being translated and
+    the worker's CPU time when it began (-1: none), for the parent's hang watch: no message per case."""
     os.environ["TMPDIR"] = tempfile.tempdir = tmp
     signal.signal(signal.SIGINT, signal.SIG_IGN)           # the parent stops the workers on Ctrl-C
     # A worker translates libretro's shared headers thousands of times: the compiler's include cache
@@ -149,11 +158,13 @@ def _worker(conn, args, corpus, tmp: str, out_dir: str):
                 prof.dump_stats(os.path.join(args.profile, f"worker-{os.getpid()}.prof"))
             return
         cases = []
-        cpu = Counter()                                     # CPU seconds of this batch by phase
+        cpu = Counter()                     # CPU seconds of this batch by (kind, phase); cases by (kind, "cases")
         for i in batch:
-            conn.send(("start", i))
             t = clock()
+            slot[1] = t
+            slot[0] = i
             mode, text, entry, stage, path = make_case(args.seed, i, corpus)
+            kind = _kind(mode, path)
             t1 = clock()
             Source.translate_targets = _inject(args.inject[i]) if i in args.inject else real
             results, bad, seconds = translate(text, entry, stage, path=path, budget=args.budget)
@@ -165,13 +176,12 @@ def _worker(conn, args, corpus, tmp: str, out_dir: str):
                     leaks = _write_outputs(results, out_dir)
                 except BaseException as e:  # noqa: BLE001 - writing what translated must not fail either
                     bad = Verdict("crash", seconds, ["writing the outputs: " + "".join(traceback.format_exception(e))])
-            cpu["mutate/generate"] += t1 - t
-            kind = mode if mode == "generated" else ("libretro" if path.startswith(_LIBRETRO) else "other real")
-            cpu[f"translate {kind}"] += t2 - t1
-            cpu[f"cases {kind}"] += 1
-            cpu["write outputs"] += clock() - t2
+            cpu[kind, "mutate/generate"] += t1 - t
+            cpu[kind, "translate"] += t2 - t1
+            cpu[kind, "cases"] += 1
+            cpu[kind, "write outputs"] += clock() - t2
             cases.append((i, mode, text, entry, stage, path, results, bad, seconds, leaks))
-        conn.send(("validating", None))
+        slot[0] = -1
         t, c0 = clock(), _children_cpu()
         items, owner = [], []
         for k, c in enumerate(cases):
@@ -179,11 +189,12 @@ def _worker(conn, args, corpus, tmp: str, out_dir: str):
                 for r in to_validate(c[6]):
                     items.append((r.stage, r.glsl))
                     owner.append(k)
+                    cpu[_kind(c[1], c[5]), "shaders"] += 1
         per_case: list[list] = [[] for _ in cases]
         for k, v in zip(owner, validate_all(items)):
             per_case[k].append(v)
-        cpu["validate (glslangValidator)"] += _children_cpu() - c0
-        cpu["validate (worker)"] += clock() - t
+        cpu["all", "glslangValidator"] += _children_cpu() - c0
+        cpu["all", "validate (worker)"] += clock() - t
         t = clock()
         report = []
         for k, (i, mode, text, entry, stage, path, results, bad, seconds, leaks) in enumerate(cases):
@@ -193,9 +204,8 @@ def _worker(conn, args, corpus, tmp: str, out_dir: str):
             bad_case = v.bad or v.kind == "leak" or (mode == "generated" and v.kind == "rejected")
             report.append((i, mode, v.kind, v.seconds, v.messages[:5] if bad_case else [],
                            text if bad_case else "", entry, stage, path))
-        cpu["judge"] += clock() - t
-        cpu["shaders validated"] += len(items)
-        conn.send(("done", (report, cpu)))
+        cpu["all", "judge"] += clock() - t
+        conn.send((report, cpu))
 
 
 # ---------------------------------------------------------------- parent side
@@ -205,11 +215,15 @@ class _Worker:
     wid: int
     proc: object
     conn: object
+    slot: object            # shared with the worker: (case being translated or -1, its CPU time then)
     tmp: str
     out: str
     batch: list | None = None
-    current: int | None = None
-    cpu0: float = 0.0
+
+    @property
+    def current(self) -> int | None:
+        i = int(self.slot[0])
+        return i if i >= 0 and self.batch else None
 
 
 def _children_cpu() -> float:
@@ -283,14 +297,16 @@ def main(argv=None) -> int:
         os.makedirs(tmp, exist_ok=True)
         os.makedirs(out, exist_ok=True)
         parent, child = ctx.Pipe()
-        proc = ctx.Process(target=_worker, args=(child, args, corpus, tmp, out), daemon=True)
+        slot = ctx.RawArray("d", [-1.0, 0.0])
+        proc = ctx.Process(target=_worker, args=(child, slot, args, corpus, tmp, out), daemon=True)
         proc.start()
         child.close()
-        return _Worker(wid, proc, parent, tmp, out)
+        return _Worker(wid, proc, parent, slot, tmp, out)
 
     def give(w: _Worker):
         nonlocal next_i
-        w.batch, w.current = None, None
+        w.batch = None
+        w.slot[0] = -1
         if retry:
             w.batch = retry[:args.batch]
             del retry[:args.batch]
@@ -340,23 +356,18 @@ def main(argv=None) -> int:
             for conn in wait(list(busy), timeout=0.2):
                 w = busy[conn]
                 try:
-                    what, data = conn.recv()
+                    report, cpu = conn.recv()
                 except (EOFError, OSError):
                     workers[workers.index(w)] = replace(
                         w, "crash", "the worker process died (exit status {exit}) on this case")
                     continue
-                if what == "start":
-                    w.current, w.cpu0 = data, _cpu(w.proc.pid)
-                elif what == "validating":
-                    w.current = None
-                else:
-                    for row in data[0]:
-                        record(*row)
-                    phases.update(data[1])
-                    give(w)
+                for row in report:
+                    record(*row)
+                phases.update(cpu)
+                give(w)
             limit = args.budget + max(1.0, GRACE * args.budget)
             for k, w in enumerate(workers):
-                if w.batch and w.current is not None and _cpu(w.proc.pid) - w.cpu0 > limit:
+                if w.current is not None and _cpu(w.proc.pid) - w.slot[1] > limit:
                     workers[k] = replace(w, "hang", f"no result within {limit:g} s of CPU time (the worker's "
                                                     "timer could not stop it): the worker was killed")
             if time.monotonic() - last_load > 10:
@@ -379,29 +390,47 @@ def main(argv=None) -> int:
         shutil.rmtree(private, ignore_errors=True)
     dur = time.monotonic() - t0
     rate = counts["cases"] / max(dur, 1e-9)
-    print(f"fuzz: {dur / 60:.1f} min, {counts['cases']} cases ({rate:.1f}/s, {rate * 600:.0f} per 10 min, "
-          f"{len(workers)} worker{'s' * (len(workers) != 1)}; {sum(per_mode['generated'].values())} generated, "
-          f"{sum(per_mode['mutated'].values())} mutated, {len(corpus)} real shaders to mutate)")
+    by_kind = Counter({k: int(n) for (k, what), n in phases.items() if what == "cases"})
+    print(f"fuzz: {dur / 60:.1f} min, {counts['cases']} cases ({rate:.1f}/s, {len(workers)} "
+          f"worker{'s' * (len(workers) != 1)}; " + ", ".join(f"{k} {n}" for k, n in by_kind.most_common())
+          + f"; {len(corpus)} real shaders to mutate)")
     # CPU of everything the run did (this process, the workers, their glslangValidator runs), so the
     # figure for an idle machine does not depend on what else was running
     t = os.times()
-    cpu = t.user + t.system + t.children_user + t.children_system
-    per_case = cpu / max(counts["cases"], 1)
+    own, children = t.user + t.system, t.children_user + t.children_system
+    n = max(counts["cases"], 1)
+    per_case = (own + children) / n
     cores = min(len(workers), os.cpu_count() or 1)
-    print(f"  CPU {per_case * 1000:.1f} ms a case (all processes), i.e. ~{600 * cores / max(per_case, 1e-9):.0f} "
-          f"per 10 min on {cores} idle core{'s' * (cores != 1)} (at least); load average {sum(loads) / len(loads):.1f} "
-          f"during the run on {os.cpu_count()} cores; workers' peak memory "
-          f"{resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss // 1024} MB")
-    done = sum(per_mode["generated"].values()) + sum(per_mode["mutated"].values())
+    load = sum(loads) / len(loads)
+    print(f"  CPU {per_case * 1000:.1f} ms a case over all processes (this one {own / n * 1000:.1f}, workers "
+          f"{(children - phases['all', 'glslangValidator']) / n * 1000:.1f}, glslangValidator "
+          f"{phases['all', 'glslangValidator'] / n * 1000:.1f}); load average {load:.1f} on {os.cpu_count()} "
+          f"cores; workers' peak memory {resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss // 1024} MB")
+    # the goal (#12): 50,000 cases in 10 minutes. The measured count depends on what else ran; the
+    # projection is what the same CPU a case gives on idle cores (a loaded machine also costs more CPU
+    # a case, so it is if anything low)
+    # a run ends when its last batches do, a little after --minutes: the rate is over the whole run
+    measured = rate * 600
+    projected = 600 * cores / max(per_case, 1e-9)
+
+    def verdict(x):
+        return "meets the goal" if x >= GOAL else "short of the goal"
+    print(f"  10 minutes, goal {GOAL:,} cases: measured {measured:,.0f} ({counts['cases']} cases in {dur:.0f} s, "
+          f"x 600 s) at load {load:.1f}: {verdict(measured)}; projected for {cores} idle core{'s' * (cores != 1)} "
+          f"({cores} x 600 s / {per_case * 1000:.1f} ms) {projected:,.0f}: {verdict(projected)}")
     if phases:
-        kinds = [k[6:] for k in phases if k.startswith("cases ")]
-        print("  CPU by phase, ms a case: " + ", ".join(
-            f"{k} {1000 * v / max(done, 1):.1f}" for k, v in phases.items()
-            if not k.startswith(("cases ", "translate ")) and k != "shaders validated")
-            + f"; {phases['shaders validated'] / max(done, 1):.2f} shaders a case validated")
-        print("  translate (3 targets), ms a case of its kind: " + ", ".join(
-            f"{k} {1000 * phases['translate ' + k] / phases['cases ' + k]:.1f} ({phases['cases ' + k]} cases)"
-            for k in kinds))
+        shaders = sum(v for (k, what), v in phases.items() if what == "shaders")
+        per_shader = (phases["all", "glslangValidator"] + phases["all", "validate (worker)"]) / max(shaders, 1)
+        judge = phases["all", "judge"] / max(sum(by_kind.values()), 1)
+        print(f"  CPU by kind, ms a case (validation {per_shader * 1000:.2f} ms a shader, judging "
+              f"{judge * 1000:.2f} a case, this process {own / n * 1000:.2f} a case):")
+        for k, m in by_kind.most_common():
+            ph = {what: 1000 * v / m for (kk, what), v in phases.items() if kk == k}
+            val = ph.get("shaders", 0) / 1000 * per_shader * 1000
+            total = sum(v for w, v in ph.items() if w not in ("cases", "shaders")) + val + 1000 * (judge + own / n)
+            print(f"    {k:10s} {total:5.1f} ({m} cases): mutate/generate {ph.get('mutate/generate', 0):.1f}, "
+                  f"translate (3 targets) {ph.get('translate', 0):.1f}, write outputs {ph.get('write outputs', 0):.1f}, "
+                  f"validate {val:.1f} ({ph.get('shaders', 0) / 1000:.2f} shaders)")
     for mode, c in per_mode.items():
         print(f"  {mode:9s}: " + ", ".join(f"{k} {n}" for k, n in sorted(c.items())))
     print(f"  crashes {counts['crash']}, internal errors {counts['internal']}, hangs {counts['hang']}, "

@@ -5,6 +5,7 @@
 from __future__ import annotations
 
 import random
+import re
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -88,6 +89,11 @@ def test_long_run_counts_every_kind_of_failure(tmp_path):
     out = r.stdout + r.stderr
     assert r.returncode == 1, out
     assert "crashes 2, internal errors 0, hangs 2, generated programs rejected 0, temp files left 0" in out, out
+    # the projection for idle cores is cases per CPU-second x cores x 600 s, from the CPU a case printed
+    per_case = float(re.search(r"CPU ([\d.]+) ms a case over all processes", out).group(1))
+    projected = int(re.search(r"projected for 2 idle cores \(2 x 600 s / [\d.]+ ms\) ([\d,]+)", out)
+                    .group(1).replace(",", ""))
+    assert abs(projected - 1200 / (per_case / 1000)) <= 0.01 * projected, out
     saved = sorted(p.name.split("-")[0] for p in tmp_path.glob("*.cg"))
     assert saved == ["crash", "crash", "hang", "hang"], out
     infos = "".join(p.read_text() for p in tmp_path.glob("*.txt"))

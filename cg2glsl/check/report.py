@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass
-from xml.sax.saxutils import escape, quoteattr
 
 from .runner import FileReport, Issue
 
@@ -126,11 +125,13 @@ def to_json(reports: list[FileReport], s: Summary) -> str:
 
 
 def _xml_text(s: str) -> str:
+    from xml.sax.saxutils import escape      # here: it imports urllib and http.client (~10 ms) for every format
     # XML 1.0 cannot carry most control characters, whatever the escaping
     return escape("".join(ch if ch in "\t\n\r" or ord(ch) >= 32 else f"\\x{ord(ch):02x}" for ch in s))
 
 
 def junit(reports: list[FileReport], s: Summary) -> str:
+    from xml.sax.saxutils import quoteattr
     cases = []
     failures = errors = 0
     for rep in reports:

@@ -10,6 +10,7 @@ the order of the Jobs whatever the number of workers.
 from __future__ import annotations
 
 import dataclasses
+import gc
 import multiprocessing
 import os
 import signal
@@ -137,6 +138,8 @@ def check_file(job: Job) -> FileReport:
     """Translate, validate, link and render one file as `job` says. Never raises."""
     t0 = time.perf_counter()
     rep = FileReport(job.path)
+    gc_was_on = gc.isenabled()
+    gc.disable()      # as compiler._GC_NOTE: all of a file's objects live until it is done (discovery's parse too)
     try:
         _check(job, rep)
     except _Refused as e:
@@ -148,6 +151,9 @@ def check_file(job: Job) -> FileReport:
         where = f" at {tb[-1].filename.rsplit('/', 1)[-1]}:{tb[-1].lineno}" if tb else ""
         rep.issues.append(_plain(job.path, f"internal error: {type(e).__name__}: {e}{where}", code="internal",
                                  notes=[f"this is a bug in cg2glsl; please report it with the input file {job.path}"]))
+    finally:
+        if gc_was_on:
+            gc.enable()
     rep.seconds = time.perf_counter() - t0
     return rep
 
@@ -233,14 +239,14 @@ def _case(job: Job, r, seconds: float) -> Case:
 VALIDATE_BATCH = 64
 
 
-def validate_deferred(jobs: list[Job], reports: list[FileReport], workers: int = 1) -> None:
-    """Validate every deferred translation, VALIDATE_BATCH shaders per glslangValidator process,
-    `workers` processes at a time."""
+def validate_deferred(jobs: list[Job], reports: list[FileReport], workers: int = 1, batch: int = 0) -> None:
+    """Validate every deferred translation of `reports`, `batch` (default VALIDATE_BATCH * workers)
+    shaders at a time, in up to `workers` glslangValidator processes side by side."""
     from ..compiler import attach_validation
     from ..tools import glslang
     by_path = {j.path: j for j in jobs}
     todo = [(rep, idx, r) for rep in reports for idx, r in rep.unvalidated]
-    step = VALIDATE_BATCH * max(1, workers)
+    step = batch or VALIDATE_BATCH * max(1, workers)
     for start in range(0, len(todo), step):
         chunk = todo[start:start + step]
         for (rep, idx, r), v in zip(chunk, glslang.validate_many([(r.stage, r.glsl) for _, _, r in chunk],
@@ -250,6 +256,42 @@ def validate_deferred(jobs: list[Job], reports: list[FileReport], workers: int =
             rep.cases[idx] = _case(by_path.get(rep.path) or Job(rep.path, []), r, seconds)
     for rep in reports:
         rep.unvalidated = []
+
+
+class _EarlyValidation:
+    """Validation of the files already checked, in a thread, from the moment a worker finds no
+    file left to take: glslangValidator then runs on the core that worker freed, beside the
+    workers still busy, instead of after all of them. run_jobs validates the files that were
+    still being checked then, beside this thread if it is not done."""
+
+    def __init__(self, jobs: list[Job], workers: int):
+        self.jobs, self.workers = jobs, workers
+        self.thread = None
+        self.claimed: set[int] = set()      # id() of the reports the thread validates
+        self.error: BaseException | None = None
+
+    def start(self, done: list[FileReport]) -> None:
+        if self.thread is not None or self.workers < 2:
+            return
+        todo = [rep for rep in done if rep.unvalidated]
+        if not todo:
+            return
+        import threading
+
+        def run():
+            try:       # batches as big as the end's, in workers - 1 processes: the workers still busy have the rest
+                validate_deferred(self.jobs, todo, self.workers - 1, batch=VALIDATE_BATCH * self.workers)
+            except BaseException as e:    # ValidatorMissing and the like: raised again by join()
+                self.error = e
+        self.claimed = {id(rep) for rep in todo}
+        self.thread = threading.Thread(target=run, name="cg2glsl-validate", daemon=True)
+        self.thread.start()
+
+    def join(self) -> None:
+        if self.thread is not None:
+            self.thread.join()
+            if self.error is not None:
+                raise self.error
 
 
 def _pairs(job: Job, rep: FileReport, results) -> list[tuple[str, str]]:
@@ -366,6 +408,9 @@ def _worker(conn) -> None:
     # a running glslangValidator is killed by subprocess on the way out.
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    # What the parent loaded (grammar, tables, modules) is never garbage: out of the collector's
+    # sight, a collection does not walk it, nor copy its pages for writing the GC's own headers.
+    gc.freeze()
     try:
         while True:
             item = conn.recv()
@@ -419,12 +464,14 @@ def run_jobs(jobs: list[Job], *, workers: int = 1, timeout: float | None = 60.0,
         return []
     jobs = [dataclasses.replace(j, defer_validation=True) if j.validate and not (j.link or j.render) else j
             for j in jobs]
-    reports = _run_jobs(jobs, workers=workers, timeout=timeout, on_done=on_done)
-    validate_deferred(jobs, reports, workers)
+    early = _EarlyValidation(jobs, workers)
+    reports = _run_jobs(jobs, workers=workers, timeout=timeout, on_done=on_done, on_idle=early.start)
+    validate_deferred(jobs, [rep for rep in reports if rep.unvalidated and id(rep) not in early.claimed], workers)
+    early.join()
     return reports
 
 
-def _run_jobs(jobs: list[Job], *, workers: int, timeout: float | None, on_done) -> list[FileReport]:
+def _run_jobs(jobs: list[Job], *, workers: int, timeout: float | None, on_done, on_idle=None) -> list[FileReport]:
     if workers <= 1 and not timeout:
         out = []
         for job in jobs:
@@ -451,6 +498,8 @@ def _run_jobs(jobs: list[Job], *, workers: int, timeout: float | None, on_done) 
             slot.conn.send((slot.idx, jobs[slot.idx]))
         else:
             slot.idx = None
+            if on_idle:          # no file left for this worker: what is done can be validated now
+                on_idle([r for r in results if r is not None])
 
     def finish(idx, rep):
         results[idx] = rep

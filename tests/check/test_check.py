@@ -333,3 +333,58 @@ def test_unreadable_and_oversized_files(project, monkeypatch):
     doc = json.loads(run(["--format", "json", "--no-validate", "--timeout", "0"], project).output)
     assert all(f["issues"][0]["code"] == "limit" and "larger than 10 bytes" in f["issues"][0]["message"]
                for f in doc["files"])
+
+
+REJECTED = "float4 main(float4 c : COLOR, uniform float4 reject_me) : COLOR { return c * reject_me; }\n"
+# A glslangValidator that rejects any shader naming reject_me (at its line) and passes the others,
+# in glslangValidator's own output format: which file a verdict belongs to is only told by the name line.
+REJECTING_VALIDATOR = r'''#!{python}
+import sys
+bad = False
+for name in sys.argv[1:]:
+    lines = open(name).read().split("\n")
+    hits = [i + 1 for i, l in enumerate(lines) if "reject_me" in l]
+    print(name)
+    if hits:
+        bad = True
+        print(f"ERROR: 0:{{hits[0]}}: 'reject_me' : rejected by the test validator")
+        print("ERROR: 1 compilation errors.  No code generated.")
+    print()
+sys.exit(2 if bad else 0)
+'''
+
+
+def test_batched_validation_keeps_each_verdict_with_its_file(project, tmp_path, monkeypatch):
+    """Files are validated many to a glslangValidator process, part of them while the last files are still
+    being checked (runner._EarlyValidation): each rejection must stay with its own file and entry."""
+    import sys
+    from cg2glsl.check import runner
+    tool = tmp_path / "glslangValidator"
+    tool.write_text(REJECTING_VALIDATOR.format(python=sys.executable))
+    tool.chmod(0o755)
+    monkeypatch.setenv("CG2GLSL_GLSLANG", str(tool))
+    rejected = {f"f{i}.cg" for i in (1, 6, 7)}
+    for i in range(8):
+        (project / "shaders" / f"f{i}.cg").write_text(REJECTED if f"f{i}.cg" in rejected else GOOD)
+    claimed = []
+    start = runner._EarlyValidation.start
+
+    def spy(self, done):
+        start(self, done)
+        claimed.append(len(self.claimed))
+    monkeypatch.setattr(runner._EarlyValidation, "start", spy)
+    docs = {jobs: run(["--format", "json", "--target", "330,110", "--jobs", jobs], project) for jobs in ("1", "2", "3")}
+    assert claimed and max(claimed) >= 1          # --jobs 2 and 3 validated some files before the last was done
+    for r in docs.values():
+        assert r.exit_code == 1
+        doc = json.loads(r.output)
+        failed = {os.path.basename(f["path"]) for f in doc["files"] if not f["ok"]}
+        assert failed == rejected
+        for f in doc["files"]:
+            if os.path.basename(f["path"]) in rejected:
+                assert [(c["target"], c["ok"]) for c in f["cases"]] == [("330", False), ("110", False)]
+                for c in f["cases"]:
+                    (issue,) = c["issues"]
+                    assert "rejected by the test validator" in issue["message"] and issue["code"] == "internal"
+                    assert issue["line"] == 1 and issue["file"].endswith(os.path.basename(f["path"]))
+    assert _stable(docs["1"].output) == _stable(docs["2"].output) == _stable(docs["3"].output)

@@ -125,8 +125,9 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
         lm.macros = frozenset(defines)
         return Preprocessed(text, lm, comments=_comments(lm), header_comments=_header(text))
     try:
-        from pcpp import Preprocessor, OutputDirective, Action
-        _speed_up_pcpp()
+        from pcpp import OutputDirective, Action
+        from .pcpp_fast import Fast, install
+        install()
         from . import include_cache      # only where pcpp runs (a cold start without directives needs neither)
     except ImportError as e:  # pragma: no cover - a dependency of the package
         lm = LineMap.identity(text, path)
@@ -152,7 +153,7 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
     recorders: list[include_cache.Recorder] = []     # the headers being recorded, outermost first
     config = (tuple(include_dirs), root)
 
-    class _Cpp(Preprocessor):
+    class _Cpp(Fast):
         def on_error(self, file, line, msg):
             m = re.match(r"Could not evaluate expression due to (\w+)\((.*)\) \(passed to evaluator: '(.*)'\)$", msg)
             if m:
@@ -415,19 +416,18 @@ class _BudgetedOutput(io.StringIO):
             raise _TooLarge()
         return super().write(s)
 
-
-def _copy_token(tok):
-    """pcpp copies every token of every macro expansion with copy.copy; without a __copy__ that
-    takes copy's generic reduce path, three times slower than copying the attributes."""
-    new = object.__new__(type(tok))
-    new.__dict__.update(tok.__dict__)
-    return new
-
-
-def _speed_up_pcpp():
-    from pcpp.ply.ply.lex import LexToken
-    if getattr(LexToken, "__copy__", None) is not _copy_token:
-        LexToken.__copy__ = _copy_token
+    def writelines(self, parts):
+        """A line at once (pcpp_fast.Fast.write), stopping exactly where token-by-token writes would."""
+        try:
+            s = "".join(parts)
+        except TypeError:
+            s = None
+        if s is None or self.written + len(s) > MAX_EXPANDED_CHARS:
+            for p in parts:
+                self.write(p)
+            return
+        self.written += len(s)
+        super().write(s)
 
 
 def _strip_markers(text: str, path: str, shown, events):

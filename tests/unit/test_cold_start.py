@@ -31,11 +31,12 @@ DIRECTIVES = "#define SCALE 2.0\n" + PLAIN.replace("* tint", "* tint * SCALE")
 NEVER = {"click", "lark", "numpy", "moderngl", "PIL", "pcpp", "dataclasses", "inspect", "typing", "pathlib",
          "threading", "ast", "tokenize", "urllib", "json", "logging", "argparse", "tomllib", "runpy",
          "contextlib", "unicodedata",
-         "cg2glsl.cli", "cg2glsl.include_cache"}
+         "cg2glsl.cli", "cg2glsl.include_cache", "cg2glsl.pcpp_fast"}
 # ... nor on the validated one: glslangValidator runs through os.posix_spawn (tools/glslang.validate_one)
 NOT_FOR_VALIDATION = {"subprocess", "tempfile", "shutil", "selectors", "random", "bz2", "lzma"}
 # what pcpp itself imports (its command-line module and ply): ~22 ms of CPU, only where a file has directives
-PCPP_OWN = {"pcpp", "ply", "argparse", "ast", "inspect", "tokenize", "contextlib", "cg2glsl.include_cache"}
+PCPP_OWN = {"pcpp", "ply", "argparse", "ast", "inspect", "tokenize", "contextlib", "cg2glsl.include_cache",
+            "cg2glsl.pcpp_fast"}
 
 
 def _imports(args, cwd, *, python_m=False):

@@ -1,0 +1,321 @@
+"""Faster stand-ins for three pcpp internals, each producing exactly what pcpp's own code produces.
+
+This is the ONE place that reaches into pcpp's internals (preprocess.py's hooks use only its
+documented overridable methods). pcpp 1.30 spends most of its time per token in plain Python;
+the stand-ins keep its algorithms and only cut that overhead:
+
+- `LexToken.__copy__`: pcpp copies every token of every macro expansion with copy.copy, which
+  for a class without __copy__ takes copy's generic reduce path (~3x slower than copying the
+  attributes). The class patched is the one pcpp's lexer really makes: pcpp imports ply as the
+  top-level module `ply.lex` (a sys.path trick in pcpp/parser.py), not `pcpp.ply.ply.lex`.
+- `Fast.group_lines`: pcpp lexes each file with ply's Lexer.token(), one Python call per token
+  plus a rule function call for most of them. This loop runs ply's own master regex (the lexer's
+  single compiled `lexre`) and does what ply and pcpp's rule functions do, inline for the rules
+  it knows (whitespace, line continuation, integer, // comment) and through the rule function
+  itself for the others (string, char, block comment); a position no rule matches goes to ply's
+  own token() (its literals and t_error). The tokens carry the same attributes, in the same order.
+- `Fast.write`: pcpp's write() asks token() for every token (a method call and a try block each)
+  and writes each token's text separately; this one iterates the token generator directly and
+  hands each output line to `oh.writelines()` at once (the same strings in the same order).
+
+tests/unit/test_pcpp_fast.py compares each stand-in with pcpp's own code on tricky inputs and
+fails when the installed pcpp's versions of the replaced functions change (a hash of their
+source), so an upgrade is checked before it is trusted; pyproject.toml pins pcpp to 1.30.x.
+"""
+from __future__ import annotations
+
+import copy
+import sys
+
+import pcpp.parser as _rules
+from pcpp import Preprocessor
+from pcpp.parser import LexToken
+
+_new = object.__new__
+
+
+def _copy_token(tok):
+    new = _new(type(tok))
+    new.__dict__.update(tok.__dict__)
+    return new
+
+
+def install() -> None:
+    """Give pcpp's LexToken a __copy__ (idempotent)."""
+    if LexToken.__dict__.get("__copy__") is not _copy_token:
+        LexToken.__copy__ = _copy_token
+
+
+class Fast(Preprocessor):
+    """pcpp's Preprocessor with group_lines() and write() done in fewer Python operations."""
+
+    def group_lines(self, input, abssource):
+        lexer = self.lexer
+        if lexer.lexignore or len(lexer.lexre) != 1 or lexer.lexstate != "INITIAL":
+            yield from super().group_lines(input, abssource)     # a lexer this loop was not written for
+            return
+        lex = lexer.clone()
+        lines = [x.rstrip() for x in input.splitlines()]
+        data = "\n".join(lines)
+        lex.input(data)
+        lex.lineno = 1
+        lexre, index = lex.lexre[0]
+        match = lexre.match
+        t_WS = self.t_WS
+        ws, linecont, integer, comment2 = _rules.t_CPP_WS, _rules.t_CPP_LINECONT, _rules.CPP_INTEGER, _rules.t_CPP_COMMENT2
+        n = len(data)
+        pos = 0
+        lineno = 1
+        current_line = []
+        append = current_line.append
+        while pos < n:
+            m = match(data, pos)
+            if m is None:
+                # no rule matches: ply's own token() (literals, then t_error) from here
+                lex.lexpos, lex.lineno = pos, lineno
+                tok = lex.token()
+                pos, lineno = lex.lexpos, lex.lineno
+                if tok is None:
+                    break
+                tok.source = abssource
+            else:
+                func, typ = index[m.lastindex]
+                v = m.group()
+                end = m.end()
+                tok = _new(LexToken)
+                if func is None:
+                    if not typ:            # an ignored token (pcpp's lexer has none)
+                        pos = end
+                        continue
+                    tok.__dict__ = {"value": v, "lineno": lineno, "lexpos": pos, "type": typ, "source": abssource}
+                    pos = end
+                elif func is ws:
+                    tok.__dict__ = {"value": v, "lineno": lineno, "lexpos": pos, "type": typ, "lexer": lex,
+                                    "source": abssource}
+                    pos = end
+                    if v == "\n":
+                        lineno += 1
+                        append(tok)
+                        yield current_line
+                        current_line = []
+                        append = current_line.append
+                        continue
+                elif func is integer or func is comment2:
+                    tok.__dict__ = {"value": v, "lineno": lineno, "lexpos": pos, "type": typ, "lexer": lex,
+                                    "source": abssource}
+                    pos = end
+                elif func is linecont:
+                    tok.__dict__ = {"value": v[1:-1], "lineno": lineno, "lexpos": pos, "type": typ, "lexer": lex,
+                                    "source": abssource}
+                    pos = end
+                    lineno += 1
+                else:
+                    # any other rule function, called as ply calls it
+                    tok.__dict__ = {"value": v, "lineno": lineno, "lexpos": pos, "type": typ, "lexer": lex}
+                    lex.lineno, lex.lexmatch, lex.lexpos = lineno, m, end
+                    tok = func(tok)
+                    pos, lineno = lex.lexpos, lex.lineno
+                    if not tok:
+                        continue
+                    tok.source = abssource
+            append(tok)
+            if tok.type in t_WS and tok.value == "\n":
+                yield current_line
+                current_line = []
+                append = current_line.append
+        lex.lexpos, lex.lineno = pos, lineno
+        if current_line:
+            nltok = copy.copy(current_line[-1])
+            nltok.type = self.t_NEWLINE
+            nltok.value = "\n"
+            current_line.append(nltok)
+            yield current_line
+
+    def expand_macros(self, tokens, expanding_from=[]):
+        """pcpp's expand_macros(), with the tokens that cannot start an expansion (not an identifier,
+        or one that names no macro, __LINE__ or __COUNTER__) passed over in a tight loop: for them
+        pcpp's loop body only sets self.linemacro and resets it, which nothing reads in between.
+        Token copies call _copy_token directly (what copy.copy calls once install() ran)."""
+        for tok in tokens:
+            if not hasattr(tok, 'expanded_from'):
+                tok.expanded_from = []
+        macros = self.macros
+        t_ID = self.t_ID
+        special = (('__LINE__',) if self.expand_linemacro else ()) + (('__COUNTER__',) if self.expand_countermacro else ())
+        i = 0
+        while i < len(tokens):
+            t = tokens[i]
+            if t.type != t_ID or (t.value not in macros and t.value not in special):
+                i += 1
+                continue
+            if self.linemacrodepth == 0:
+                self.linemacro = t.lineno
+            self.linemacrodepth = self.linemacrodepth + 1
+            if t.value in self.macros and t.value not in t.expanded_from and t.value not in expanding_from:
+                # Yes, we found a macro match
+                m = self.macros[t.value]
+                if m.arglist is None:
+                    # A simple macro
+                    rep = [_copy_token(_x) for _x in m.value]
+                    ex = self.expand_macros(rep, expanding_from + [t.value])
+                    for e in ex:
+                        e.source = t.source
+                        e.lineno = t.lineno
+                        if not hasattr(e, 'expanded_from'):
+                            e.expanded_from = []
+                        e.expanded_from.append(t.value)
+                    tokens[i:i+1] = ex
+                else:
+                    # A macro with arguments
+                    j = i + 1
+                    while j < len(tokens) and (tokens[j].type in self.t_WS or tokens[j].type in self.t_COMMENT):
+                        j += 1
+                    # A function like macro without an invocation list is to be ignored
+                    if j == len(tokens) or tokens[j].value != '(':
+                        i = j
+                    else:
+                        tokcount, args, positions = self.collect_args(tokens[j:], True)
+                        if tokcount == 0:
+                            # Unclosed parameter list, just bail out
+                            break
+                        if (not m.variadic
+                            # A no arg or single arg consuming macro is permitted to be expanded with nothing
+                            and (args != [[]] or len(m.arglist) > 1)
+                            and len(args) != len(m.arglist)):
+                            self.on_error(t.source, t.lineno, "Macro %s requires %d arguments but was passed %d" % (t.value, len(m.arglist), len(args)))
+                            i = j + tokcount
+                        elif m.variadic and len(args) < len(m.arglist)-1:
+                            if len(m.arglist) > 2:
+                                self.on_error(t.source, t.lineno, "Macro %s must have at least %d arguments" % (t.value, len(m.arglist)-1))
+                            else:
+                                self.on_error(t.source, t.lineno, "Macro %s must have at least %d argument" % (t.value, len(m.arglist)-1))
+                            i = j + tokcount
+                        else:
+                            if m.variadic:
+                                if len(args) == len(m.arglist)-1:
+                                    args.append([])
+                                else:
+                                    args[len(m.arglist)-1] = tokens[j+positions[len(m.arglist)-1]:j+tokcount-1]
+                                    del args[len(m.arglist):]
+                            else:
+                                # If we called a single arg macro with empty, fake extend args
+                                while len(args) < len(m.arglist):
+                                    args.append([])
+                            # Get macro replacement text
+                            rep = self.macro_expand_args(m, args)
+                            ex = self.expand_macros(rep, expanding_from + [t.value])
+                            for e in ex:
+                                e.source = t.source
+                                e.lineno = t.lineno
+                                if not hasattr(e, 'expanded_from'):
+                                    e.expanded_from = []
+                                e.expanded_from.append(t.value)
+                            # GCC's and clang's space between an expansion with arguments and an identifier
+                            if len(tokens) > j+tokcount and tokens[j+tokcount].type in self.t_ID:
+                                newtok = _copy_token(tokens[j+tokcount])
+                                newtok.type = self.t_SPACE
+                                newtok.value = ' '
+                                ex.append(newtok)
+                            tokens[i:j+tokcount] = ex
+                self.linemacrodepth = self.linemacrodepth - 1
+                if self.linemacrodepth == 0:
+                    self.linemacro = 0
+                continue
+            elif self.expand_linemacro and t.value == '__LINE__':
+                t.type = self.t_INTEGER
+                t.value = self.t_INTEGER_TYPE(self.linemacro)
+            elif self.expand_countermacro and t.value == '__COUNTER__':
+                t.type = self.t_INTEGER
+                t.value = self.t_INTEGER_TYPE(self.countermacro)
+                self.countermacro += 1
+            i += 1
+            self.linemacrodepth = self.linemacrodepth - 1
+            if self.linemacrodepth == 0:
+                self.linemacro = 0
+        return tokens
+
+    def write(self, oh=sys.stdout):
+        """pcpp's write(), line for line, with the token loop inlined and one writelines() per line."""
+        t_WS, t_SPACE, t_LINECONT, t_COMMENT1 = self.t_WS, self.t_SPACE, self.t_LINECONT, self.t_COMMENT1
+        ignore = self.ignore
+        state = [0, None, 0]           # lastlineno, lastsource, blanklines
+        writelines = oh.writelines
+
+        def line(toks, all_ws):
+            lastlineno, lastsource, blanklines = state
+            if all_ws:
+                # Remove preceding whitespace so it becomes just a LF
+                if len(toks) > 1:
+                    toks = [toks[-1]]
+                state[2] = blanklines + toks[0].value.count('\n')
+                return
+            # Filter out line continuations, collapsing before and after if needs be
+            for n in range(len(toks) - 1, -1, -1):
+                if toks[n].type in t_LINECONT:
+                    if n > 0 and n < len(toks) - 2 and toks[n-1].type in t_WS and toks[n+1].type in t_WS:
+                        if toks[n-1].type not in t_LINECONT:
+                            toks[n-1].value = toks[n-1].value[0]
+                            del toks[n:n+2]
+                    else:
+                        del toks[n]
+            emitlinedirective = (blanklines > 6) and self.line_directive is not None
+            if hasattr(toks[0], 'source'):
+                if lastsource is None:
+                    if toks[0].source is not None:
+                        emitlinedirective = True
+                    lastsource = toks[0].source
+                elif lastsource != toks[0].source:
+                    emitlinedirective = True
+                    lastsource = toks[0].source
+            # Replace consecutive whitespace in output with a single space except at any indent
+            first_ws = None
+            for n in range(len(toks) - 1, -1, -1):
+                tok = toks[n]
+                if first_ws is None:
+                    if tok.type in t_SPACE or len(tok.value) == 0:
+                        first_ws = n
+                else:
+                    if tok.type not in t_SPACE and len(tok.value) > 0:
+                        m = n + 1
+                        while m != first_ws:
+                            del toks[m]
+                            first_ws -= 1
+                        first_ws = None
+                        if self.compress > 0:
+                            if toks[m].value and toks[m].value[0] == ' ':
+                                toks[m].value = ' '
+            parts = []
+            if not self.compress > 1 and not emitlinedirective:
+                newlinesneeded = toks[0].lineno - lastlineno - 1
+                if newlinesneeded > 6 and self.line_directive is not None:
+                    emitlinedirective = True
+                elif newlinesneeded > 0:
+                    parts.extend(['\n'] * newlinesneeded)
+            lastlineno = toks[0].lineno
+            if emitlinedirective and self.line_directive is not None:
+                parts.append(self.line_directive + ' ' + str(lastlineno)
+                             + ('' if lastsource is None else (' "' + lastsource + '"')) + '\n')
+            for tok in toks:
+                if tok.type == t_COMMENT1:
+                    lastlineno += tok.value.count('\n')
+            state[:] = lastlineno, lastsource, 0
+            parts.extend([tok.value for tok in toks])
+            writelines(parts)
+
+        toks = []
+        all_ws = True
+        parser = self.parser
+        for tok in parser:
+            if tok.type in ignore:
+                continue
+            toks.append(tok)
+            value = tok.value
+            if value and value[0] == '\n':
+                line(toks, all_ws)
+                toks = []
+                all_ws = True
+            elif all_ws and tok.type not in t_WS:
+                all_ws = False
+        self.parser = None
+        if toks:
+            line(toks, all_ws)

@@ -1,0 +1,143 @@
+"""cg2glsl/pcpp_fast.py's stand-ins for pcpp internals give exactly what pcpp's own code gives,
+and the pcpp installed is the one they were written against."""
+from __future__ import annotations
+
+import hashlib
+import inspect
+import io
+from importlib.metadata import version
+from pathlib import Path
+
+import pytest
+
+pcpp = pytest.importorskip("pcpp")
+from pcpp import Preprocessor                      # noqa: E402
+import pcpp.parser as rules                         # noqa: E402
+
+from cg2glsl import preprocess as pp                # noqa: E402
+from cg2glsl.pcpp_fast import Fast, install         # noqa: E402
+
+EXAMPLES = Path("/usr/share/doc/nvidia-cg-doc/examples/OpenGL")
+
+# The source of every pcpp/ply function pcpp_fast replaces or imitates, as written in pcpp 1.30.
+# A change here means pcpp changed under us: compare its new code with pcpp_fast.py before updating.
+KNOWN = {
+    "Preprocessor.group_lines": (Preprocessor.group_lines, "50e78c510a5cf3cf"),
+    "Preprocessor.write": (Preprocessor.write, "5a23ab84fbc5e5d5"),
+    "Preprocessor.expand_macros": (Preprocessor.expand_macros, "6115f15523af5c73"),
+    "Lexer.token": (rules.lex.Lexer.token, "6cd08a5fff33895c"),
+    "Lexer.clone": (rules.lex.Lexer.clone, "160caa35ceae752d"),
+    "t_CPP_WS": (rules.t_CPP_WS, "15e0ea870062e456"),
+    "t_CPP_LINECONT": (rules.t_CPP_LINECONT, "a2c33084624d9bc7"),
+    "CPP_INTEGER": (rules.CPP_INTEGER, "0648a69a941e331f"),
+    "t_CPP_COMMENT2": (rules.t_CPP_COMMENT2, "0636bca8ba5fde1d"),
+}
+
+
+def test_pcpp_version_is_the_one_pcpp_fast_was_written_for():
+    assert version("pcpp").startswith("1.30"), version("pcpp")
+
+
+@pytest.mark.parametrize("name", sorted(KNOWN))
+def test_pcpp_internals_unchanged(name):
+    fn, digest = KNOWN[name]
+    assert hashlib.sha1(inspect.getsource(fn).encode()).hexdigest()[:16] == digest, name
+
+
+def test_lexer_shape_and_token_class():
+    lexer = Preprocessor().lexer
+    assert len(lexer.lexre) == 1 and lexer.lexignore == "" and lexer.lexstate == "INITIAL"
+    lexer.input("x")
+    tok = lexer.token()
+    install()
+    # the class pcpp's lexer makes is the one install() patched (pcpp imports ply as `ply.lex`)
+    assert type(tok) is rules.LexToken and type(tok).__copy__ is not None
+
+
+TRICKY = [
+    "a\\  \nb", "\"str\\\ning\" x", "'c' L'\\n' '", "@ $ ` \u00e9 \x0c x", "/* a\n b */ c // d\n",
+    "1.5e3f 0x1FUL 07 .5 1e5 3.f", "x", "", "\n\n", "\"unterminated\n", "/* unterminated", "a ?? b ??= c", "\\",
+    "a\\\n", "x;\r\ny\t \n\n\n\n\n\n\n\n\nz", "->-=--<<=>>=||&&!=^=*=/=+=++%=##",
+]
+
+MACROS = """#define STR(x) #x
+#define CAT(a, b) a ## b
+#define V(...) f(__VA_ARGS__)
+#define W(a, ...) g(a, ## __VA_ARGS__)
+#define L __LINE__
+#define SELF SELF + 1
+#define F(x) (x * 2)
+#define G F
+#define E()
+STR(a  "b"  \\n) CAT(x, 1) CAT(1, .5) V() V(1, 2) W(1) W(1, 2, 3) L SELF G(3) G F (4) F E() __COUNTER__ __COUNTER__
+F(F(1)) F((1, 2)) F(1, 2) W() CAT(+, +) STR() __LINE__ /* c */ F /* c */ (5) F
+(6)
+#if defined(F) && L > 3 || UNDEFINED
+yes __FILE__
+#elif 1
+no
+#else
+no
+#endif
+#undef F
+F(1)
+
+
+
+a  b   c
+
+
+
+d
+"""
+
+
+def _lines(cpp, text):
+    out = []
+    for line in cpp.group_lines(text, "/x/y.cg"):
+        out.append([tuple((k, "LEXER" if k == "lexer" else v) for k, v in t.__dict__.items()) for t in line])
+    return out
+
+
+def _texts():
+    yield from TRICKY
+    yield MACROS
+    for p in sorted(EXAMPLES.glob("**/*.cg"))[:40]:
+        yield p.read_text(encoding="utf-8", errors="replace")
+
+
+@pytest.mark.parametrize("text", list(_texts()))
+def test_group_lines_same_tokens(text):
+    install()
+    assert _lines(Fast(), text) == _lines(Preprocessor(), text)
+
+
+def _run(cls, text):
+    cpp = cls()
+    errors = []
+    cpp.on_error = lambda file, line, msg: errors.append((file, line, msg))
+    cpp.line_directive, cpp.compress = "#line", 0
+    out = io.StringIO()
+    cpp.parse(text, source="t.cg")
+    cpp.write(out)
+    return out.getvalue(), errors, cpp.countermacro
+
+
+@pytest.mark.parametrize("text", [MACROS, *TRICKY, MACROS.replace("\n", "\\\n", 3)])
+def test_expansion_and_output_same(text):
+    install()
+    assert _run(Fast, text) == _run(Preprocessor, text)
+
+
+def test_budgeted_writelines_stops_where_token_writes_stop(monkeypatch):
+    monkeypatch.setattr(pp, "MAX_EXPANDED_CHARS", 10)
+    for first in (["x"], ["x", "y"], []):
+        a, b = pp._BudgetedOutput(), pp._BudgetedOutput()
+        parts = ["abc", "", "defg", "hij", "k"]
+        with pytest.raises(pp._TooLarge):
+            for p in first + parts:
+                a.write(p)
+        with pytest.raises(pp._TooLarge):
+            b.writelines(first)
+            b.writelines(parts)
+        assert a.getvalue() == b.getvalue() and len(a.getvalue()) >= 8

@@ -50,11 +50,14 @@ class Parser:
         self.rules = [(origin, size, None if expand1 and size == 1 and include in (None, ((0, False),))
                        else _callback(transformer, name, expand1, include))
                       for origin, size, name, expand1, include in tables["rules"]]
+        # (state below, top state, lookahead) -> top state where that run of passthroughs ends
+        self.chains: dict[tuple, int] = {}
 
     def parse(self, tokens, eof):
         """Feed `tokens` (any iterable) then `eof` (the `$END` token); the start rule's value, or ParseError."""
         states = self.states
         rules = self.rules
+        chains = self.chains
         state = self.start
         stack = [state]            # states; values[i] is the value that led into stack[i + 1]
         values = []
@@ -69,11 +72,16 @@ class Parser:
                 if action >= 0:
                     stack.append(action)
                     values.append(tok)
+                    state = action
                     actions = states[action]
                     break
                 origin, size, callback = rules[~action]
-                if callback is None:          # unit passthrough: only the state changes
-                    state = stack[-1] = states[stack[-2]][origin]
+                if callback is None:          # a run of unit passthroughs: only the top state changes
+                    key = (stack[-2], state, ttype)
+                    state = chains.get(key)
+                    if state is None:
+                        state = chains[key] = self._chain(stack[-2], origin, ttype)
+                    stack[-1] = state
                 else:
                     if size:
                         children = values[-size:]
@@ -106,6 +114,22 @@ class Parser:
             if state == end:
                 return values[-1]
             actions = states[state]
+
+    def _chain(self, below, origin, ttype):
+        """The top state after a run of unit passthroughs that starts by reducing to `origin` over `below`.
+
+        Each step only replaces the top state (goto from `below`), so where the run ends depends on
+        `below`, the state it starts in and the lookahead alone: parse() keeps it in `chains`."""
+        states = self.states
+        rules = self.rules
+        while True:
+            state = states[below][origin]
+            action = states[state].get(ttype)
+            if action is None or action >= 0:
+                return state
+            origin, _size, callback = rules[~action]
+            if callback is not None:
+                return state
 
 
 def _expected(actions) -> set[str]:

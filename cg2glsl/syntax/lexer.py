@@ -74,6 +74,10 @@ _MASTER = re.compile(r"""[ \t\r\n\f\v]*(?:
 _PRECISE_ATTR = re.compile(r"\[\s*precise\s*\]")
 
 
+class Rewrite(Exception):
+    """tokenize(..., texture_words=...) met `TEXTURE_WORD name` at brace depth 0: a token pass has work."""
+
+
 class LexError(Exception):
     def __init__(self, message: str, pos: int, length: int = 1):
         super().__init__(message)
@@ -113,8 +117,11 @@ _WORDS = {**{t: "TYPE_NAME" for t in BUILTIN_TYPES}, **{q: "QUALIFIER" for q in 
 _SPACE = re.compile(r"[ \t\r\n\f\v]*")
 
 
-def tokenize(text, type_names: set[str] | None = None, comments: list | None = None):
-    """Tokens of `text`; identifiers declared as struct/typedef names lex as TYPE_NAME after that."""
+def tokenize(text, type_names: set[str] | None = None, comments: list | None = None, texture_words=None):
+    """Tokens of `text`; identifiers declared as struct/typedef names lex as TYPE_NAME after that.
+
+    `texture_words` (for parsing straight from the lexer): raise Rewrite at an identifier that follows
+    one of these words at brace depth 0, where drop_effect_state would set a declaration aside."""
     user_types = set() if type_names is None else type_names
     pos = 0
     n = len(text)
@@ -165,6 +172,9 @@ def tokenize(text, type_names: set[str] | None = None, comments: list | None = N
             if prev_type == "STRUCT" and ttype == "IDENT":
                 user_types.add(value)      # `struct Light {` declares a type for what follows
             if ttype == "IDENT":
+                if prev_type == "IDENT" and texture_words is not None and depth == 0 \
+                        and last_ident[0] in texture_words:
+                    raise Rewrite()
                 last_ident = (value, pos)
         elif kind == "op" and value == "[" and prev_type in (None, "_SEMI", "LBRACE", "RBRACE") \
                 and _PRECISE_ATTR.match(text, pos):

@@ -11,13 +11,13 @@ several errors. CgFX render state (techniques, passes, `sampler_state`,
 """
 from __future__ import annotations
 
-import re
+import gc
 
 from ..diagnostics import Sink
 from ..source import Span
 from . import ast
 from .lalr import ParseError, Parser, load_tables
-from .lexer import LexError, Token, tokenize
+from .lexer import LexError, Rewrite, Token, tokenize
 from .tokens import EFFECT_BLOCKS, EFFECT_TEXTURE_TYPES, drop_effect_state, merge_precise, merge_unsigned
 
 
@@ -480,17 +480,31 @@ def _describe_token(tok: Token) -> str:
 
 def parse(text: str, sink: Sink) -> ast.Module | None:
     """Parse preprocessed Cg text. Reports syntax errors into `sink`; None if any."""
+    gc_was_on = gc.isenabled()
+    gc.disable()      # the tokens and the tree all stay alive: the collector would only traverse them
+    try:
+        return _parse(text, sink)
+    finally:
+        if gc_was_on:
+            gc.enable()
+
+
+def _parse(text: str, sink: Sink) -> ast.Module | None:
     parser = get_parser()
-    if _STREAMABLE.search(text) is None:
-        # Nothing to rewrite in the token list: parse straight from the lexer, so the tokens
-        # are never all alive at once (a 1 MiB program has 330,000 of them). Any error, lexical
-        # or syntactic, and the text is parsed again the careful way below, which reports it.
+    words = [w for w in _REWRITE_WORDS if w in text]   # str `in`: far cheaper than a regex over the text
+    if not words:
+        # Nothing for the token passes to do (the lexer checks the one case the words cannot
+        # tell: `texture NAME` at the top, see EFFECT_TEXTURE_TYPES): parse straight from the
+        # lexer, so the tokens are never all alive at once (a 1 MiB program has 330,000 of
+        # them). Any error, lexical or syntactic, and the text is parsed again the careful way
+        # below, which reports it.
         comments: list[tuple[int, str]] = []
         try:
-            module = parser.parse(tokenize(text, comments=comments), Token("$END", "", 0, None, None, None, None, 0))
+            module = parser.parse(tokenize(text, comments=comments, texture_words=EFFECT_TEXTURE_TYPES),
+                                  Token("$END", "", 0, None, None, None, None, 0))
             module.comments = comments
             return module
-        except (LexError, ParseError, _BlockError):
+        except (LexError, ParseError, _BlockError, Rewrite):
             pass
     # Lex up front: lexical errors get their own message, and the parser then
     # only sees well-formed tokens (interactive recovery needs that).
@@ -500,12 +514,18 @@ def parse(text: str, sink: Sink) -> ast.Module | None:
     except LexError as e:
         sink.error(Span(e.pos, e.pos + e.length), str(e), code="syntax")
         return None
-    tokens = merge_precise(merge_unsigned(drop_effect_state(tokens)))
-    for t in tokens:
-        if t.type == "IDENT" and t == "interface":
-            sink.error(_span(t), "Cg interfaces are not supported (they have no GLSL equivalent; "
-                       "rewrite the interface methods as ordinary functions)", code="unsupported")
-            return None
+    tokens = drop_effect_state(tokens)
+    # the other passes only where their words occur in the text (a word absent from it is no token)
+    if "unsigned" in words:
+        tokens = merge_unsigned(tokens)
+    if "precise" in words:
+        tokens = merge_precise(tokens)
+    if "interface" in words:
+        for t in tokens:
+            if t.type == "IDENT" and t == "interface":
+                sink.error(_span(t), "Cg interfaces are not supported (they have no GLSL equivalent; "
+                           "rewrite the interface methods as ordinary functions)", code="unsupported")
+                return None
     module = _parse_tokens(parser, tokens, text, sink)
     if module is not None:
         module.comments = comments
@@ -525,10 +545,15 @@ def _parse_tokens(parser: Parser, tokens: list[Token], text: str, sink: Sink) ->
     dropped = [False] * len(tokens)
     errors = 0
     while True:
-        live = [i for i, d in enumerate(dropped) if not d]
+        if errors:
+            live = [i for i, d in enumerate(dropped) if not d]
+            toks = [tokens[i] for i in live]
+        else:                  # the first try: every token (no copies)
+            live = range(len(tokens))
+            toks = tokens
         failed_at = None
         try:
-            result = parser.parse([tokens[i] for i in live], Token("$END", "", 0, None, None, None, None, 0))
+            result = parser.parse(toks, Token("$END", "", 0, None, None, None, None, 0))
             return None if errors else result
         except _BlockError as e:
             sink.error(e.span, str(e), code="unsupported")
@@ -542,13 +567,13 @@ def _parse_tokens(parser: Parser, tokens: list[Token], text: str, sink: Sink) ->
             expected = e.expected
             prev = tokens[live[k - 1]] if not at_end and k > 0 else (tokens[live[-1]] if live and at_end else None)
             errors += 1
-            unknown = None if at_end else _unknown_type([tokens[i] for i in live], k, expected)
+            unknown = None if at_end else _unknown_type(toks, k, expected)
             if unknown is not None:
                 sink.error(_span(unknown), _unknown_type_message(unknown, tokens), code="syntax")
             else:
                 _report(sink, tok, prev, expected, text, at_end)
             if at_end:
-                opened = _unclosed_braces([tokens[i] for i in live], text)
+                opened = _unclosed_braces(toks, text)
                 if opened:
                     from ..diagnostics import Diagnostic, Severity
                     sink.add(Diagnostic(Severity.NOTE, "this '{' is never closed", _span(opened[-1]), code="syntax"))
@@ -685,5 +710,6 @@ def _unclosed_braces(toks: list[Token], text: str) -> list[Token]:
 
 # Words that make parse() rewrite or check the token list (drop_effect_state, merge_unsigned,
 # merge_precise, the interface check): a text without any of them is parsed straight from the lexer.
-_STREAMABLE = re.compile(r"\b(?:%s)\b" % "|".join(sorted(
-    EFFECT_BLOCKS | EFFECT_TEXTURE_TYPES | {"sampler_state", "unsigned", "interface", "precise"})))
+# The texture words (`texture t <...> = ...;` is set aside) are no reason alone: they are common
+# names (`sampler2D texture`), and the lexer spots the declaration form itself.
+_REWRITE_WORDS = ("technique", "sampler_state", "unsigned", "precise", "interface")   # technique finds technique10

@@ -59,16 +59,23 @@ _OPERATORS = [
 ]
 OPERATOR_TYPES = dict(_OPERATORS)
 
-# Leading whitespace is part of each match (one regex call a token, not two).
+# Leading whitespace is part of each match (one regex call a token, not two). The groups
+# most tokens take come first; the operators are the multi-character ones (longest first) and
+# one character class for the rest, which the regex engine tries at once.
 _MASTER = re.compile(r"""[ \t\r\n\f\v]*(?:
-  (?P<comment>//[^\n]*|/\*(?:[^*]|\*(?!/))*\*/)
-| (?P<unclosed>/\*)
+  (?P<ident>[A-Za-z_][A-Za-z0-9_]*)
 | (?P<float>(?:(?:\d+\.\d*|\.\d+)(?:[eE][+-]?\d+)?|\d+[eE][+-]?\d+)[fFhHxX]?|\d+[fFhHxX](?![A-Za-z0-9_]))
+| (?P<comment>//[^\n]*|/\*(?:[^*]|\*(?!/))*\*/)
+| (?P<unclosed>/\*)
 | (?P<int>0[xX][0-9a-fA-F]+[uU]?|\d+[uU]?)
-| (?P<ident>[A-Za-z_][A-Za-z0-9_]*)
 | (?P<string>"(?:\\.|[^"\\\n])*")
-| (?P<op>""" + "|".join(re.escape(op) for op, _ in _OPERATORS) + r"""))
+| (?P<op>""" + "|".join(re.escape(op) for op, _ in _OPERATORS if len(op) > 1)
+                     + "|[" + "".join(re.escape(op) for op, _ in _OPERATORS if len(op) == 1) + r"""]))
 """, re.VERBOSE)
+_G = _MASTER.groupindex       # tokenize dispatches on m.lastindex (an int) rather than the group's name
+# operators that need no more than their type (not brackets or ';', which the lexer tracks)
+_PLAIN_OPERATORS = {op: t for op, t in _OPERATORS
+                    if t not in ("LBRACE", "RBRACE", "_LPAREN", "_RPAREN", "_SEMI", "_LBRACKET")}
 
 
 _PRECISE_ATTR = re.compile(r"\[\s*precise\s*\]")
@@ -125,9 +132,12 @@ def tokenize(text, type_names: set[str] | None = None, comments: list | None = N
     user_types = set() if type_names is None else type_names
     pos = 0
     n = len(text)
-    match = _MASTER.match
+    scan = _MASTER.scanner(text).match      # each match starts where the last one ended
     words = _WORDS.get
+    plain = _PLAIN_OPERATORS.get
     new = str.__new__
+    g_ident, g_float, g_comment, g_int, g_string, g_op = (
+        _G["ident"], _G["float"], _G["comment"], _G["int"], _G["string"], _G["op"])
     prev_type = None           # the previous significant token type, to spot `struct NAME`
     typedef_depth = None       # brace depth at which a `typedef` is open
     depth = 0
@@ -135,7 +145,7 @@ def tokenize(text, type_names: set[str] | None = None, comments: list | None = N
     parens = 0
     shadowed: dict[str, tuple[int, bool]] = {}   # struct name -> (brace depth, declared in parentheses)
     while pos < n:
-        m = match(text, pos)
+        m = scan()
         if m is None:
             pos = _SPACE.match(text, pos).end()
             if pos == n:
@@ -143,21 +153,43 @@ def tokenize(text, type_names: set[str] | None = None, comments: list | None = N
             ch = text[pos]
             shown = repr(ch) if ch.isprintable() else f"\\x{ord(ch):02x}"
             raise LexError(f"invalid character {shown} in program text", pos)
-        kind = m.lastgroup
+        kind = m.lastindex
         end = m.end()
-        if kind == "comment":
-            if comments is not None:
-                comments.append((m.start(kind), m.group(kind)))
-            pos = end
-            continue
-        value = m.group(kind)
-        pos = end - len(value)
-        if kind == "ident":
-            ttype = words(value)
-            if ttype is None and value[:6] == "PATCH_" and _PATCH.match(value):
-                ttype = "QUALIFIER"             # PATCH_1 ... PATCH_32 (gp5 tessellation)
+        if kind == g_op:
+            value = m.group(kind)
+            pos = end - len(value)
+            ttype = plain(value)
             if ttype is None:
-                if value in user_types:
+                ttype = OPERATOR_TYPES[value]
+                if ttype == "_LPAREN":
+                    parens += 1
+                elif ttype == "_RPAREN":
+                    parens = max(0, parens - 1)
+                elif ttype == "_SEMI":
+                    if typedef_depth is not None and depth == typedef_depth:
+                        if last_ident is not None:
+                            user_types.add(last_ident[0])
+                        typedef_depth = None
+                elif ttype == "LBRACE":
+                    depth += 1
+                elif ttype == "RBRACE":
+                    depth -= 1
+                    for name, (d, param) in list(shadowed.items()):
+                        if depth < d or (param and depth == d):   # its block (or function body) ended
+                            del shadowed[name]
+                elif prev_type in (None, "_SEMI", "LBRACE", "RBRACE") and _PRECISE_ATTR.match(text, pos):
+                    # `[precise] float4 p = ...;` (cgc's attribute form) is the `precise` qualifier
+                    end = _PRECISE_ATTR.match(text, pos).end()
+                    ttype, value = "QUALIFIER", "precise"
+                    scan = _MASTER.scanner(text, end).match
+        elif kind == g_ident:
+            value = m.group(kind)
+            pos = end - len(value)
+            ttype = words(value)
+            if ttype is None:
+                if value[:6] == "PATCH_" and _PATCH.match(value):
+                    ttype = "QUALIFIER"             # PATCH_1 ... PATCH_32 (gp5 tessellation)
+                elif value in user_types:
                     # a struct name is also a plain identifier where it cannot be a type,
                     # as cgc reads it: a member after `.`, a name being declared
                     # (`float2 prev;`, `blur_coords blur_coords`) and, in that scope, its uses
@@ -169,45 +201,34 @@ def tokenize(text, type_names: set[str] | None = None, comments: list | None = N
                         ttype = "TYPE_NAME"
                 else:
                     ttype = "IDENT"
-            if prev_type == "STRUCT" and ttype == "IDENT":
-                user_types.add(value)      # `struct Light {` declares a type for what follows
-            if ttype == "IDENT":
-                if prev_type == "IDENT" and texture_words is not None and depth == 0 \
-                        and last_ident[0] in texture_words:
-                    raise Rewrite()
-                last_ident = (value, pos)
-        elif kind == "op" and value == "[" and prev_type in (None, "_SEMI", "LBRACE", "RBRACE") \
-                and _PRECISE_ATTR.match(text, pos):
-            # `[precise] float4 p = ...;` (cgc's attribute form) is the `precise` qualifier
-            end = _PRECISE_ATTR.match(text, pos).end()
-            ttype, value = "QUALIFIER", "precise"
-        elif kind == "op":
-            ttype = OPERATOR_TYPES[value]
-            if ttype == "LBRACE":
-                depth += 1
-            elif ttype == "RBRACE":
-                depth -= 1
-                for name, (d, param) in list(shadowed.items()):
-                    if depth < d or (param and depth == d):   # its block (or function body) ended
-                        del shadowed[name]
-            elif ttype == "_LPAREN":
-                parens += 1
-            elif ttype == "_RPAREN":
-                parens = max(0, parens - 1)
-            elif ttype == "_SEMI" and typedef_depth is not None and depth == typedef_depth:
-                if last_ident is not None:
-                    user_types.add(last_ident[0])
-                typedef_depth = None
-        elif kind == "float":
+                if ttype == "IDENT":
+                    if prev_type == "STRUCT":
+                        user_types.add(value)      # `struct Light {` declares a type for what follows
+                    elif prev_type == "IDENT" and texture_words is not None and depth == 0 \
+                            and last_ident[0] in texture_words:
+                        raise Rewrite()
+                    last_ident = (value, pos)
+            elif ttype == "TYPEDEF":
+                typedef_depth = depth
+        elif kind == g_float:
+            value = m.group(kind)
+            pos = end - len(value)
             ttype = "FLOAT_LIT"
-        elif kind == "int":
+        elif kind == g_comment:
+            if comments is not None:
+                comments.append((m.start(kind), m.group(kind)))
+            pos = end
+            continue
+        elif kind == g_int:
+            value = m.group(kind)
+            pos = end - len(value)
             ttype = "INT_LIT"
-        elif kind == "string":
+        elif kind == g_string:
+            value = m.group(kind)
+            pos = end - len(value)
             ttype = "STRING"
         else:  # unclosed comment
-            raise LexError("unterminated /* comment", pos, 2)
-        if ttype == "TYPEDEF":
-            typedef_depth = depth
+            raise LexError("unterminated /* comment", m.start(kind), 2)
         tok = new(Token, value)        # Token(ttype, value, pos, ..., end) without the call
         tok.type = ttype
         tok.start_pos = pos

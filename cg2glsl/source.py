@@ -32,6 +32,45 @@ class Location:
     macro: str | None = None  # the offset lies in the expansion of this macro
 
 
+class OwnLines:
+    """The origins of a text that is its own source: line i is (path, i + 1), made when asked for
+    (as a list of pairs, a 1 MiB program's 40,000 lines would hold ~4 MiB until it is written).
+    A read-only sequence that compares equal to the list it stands for."""
+    __slots__ = ("path", "n")
+
+    def __init__(self, path: str, n: int):
+        self.path = path
+        self.n = n
+
+    def __len__(self) -> int:
+        return self.n
+
+    def __getitem__(self, i):
+        if isinstance(i, slice):
+            return [(self.path, j + 1) for j in range(*i.indices(self.n))]
+        if i < 0:
+            i += self.n
+        if not 0 <= i < self.n:
+            raise IndexError("line index out of range")
+        return (self.path, i + 1)
+
+    def __iter__(self):
+        path = self.path
+        return ((path, i) for i in range(1, self.n + 1))
+
+    def __eq__(self, other):
+        if isinstance(other, OwnLines):
+            return (self.path, self.n) == (other.path, other.n)
+        if isinstance(other, (list, tuple)):
+            return len(other) == self.n and all(a == b for a, b in zip(self, other))
+        return NotImplemented
+
+    __hash__ = None
+
+    def __repr__(self):
+        return repr(list(self))
+
+
 class LineMap:
     """Offsets of the preprocessed text -> original file, line and column.
 
@@ -61,7 +100,7 @@ class LineMap:
     @classmethod
     def identity(cls, text: str, path: str) -> "LineMap":
         n = text.count("\n") + 1
-        return cls(text, [(path, i + 1) for i in range(n)], {path: text})
+        return cls(text, OwnLines(path, n), {path: text})
 
     def line_of(self, offset: int) -> int:
         """0-based line index of `offset` in the preprocessed text."""

@@ -61,3 +61,20 @@ def test_line_and_file_macros(tmp_path):
     r = Source(main.read_text(), str(main)).translate("main")
     assert r.ok, [d.message for d in r.diagnostics]
     assert "return 2.0;" in r.glsl and "* 4.0 +" in r.glsl
+
+
+def test_own_lines_stand_for_the_list_of_pairs():
+    """LineMap.identity's origins (source.OwnLines) read, compare and pickle as the list they replace."""
+    import pickle
+    from cg2glsl.source import LineMap
+    text = "a\nb\n\nc"
+    lm = LineMap.identity(text, "f.cg")
+    pairs = [("f.cg", i + 1) for i in range(4)]
+    o = lm.origins
+    assert o == pairs and pairs == o and not (o != pairs) and list(o) == pairs and len(o) == 4
+    assert o[0] == ("f.cg", 1) and o[-1] == ("f.cg", 4) and o[1:3] == pairs[1:3]
+    assert o != pairs[:3] and o != [("g.cg", i + 1) for i in range(4)]
+    with pytest.raises(IndexError):
+        o[4]
+    assert pickle.loads(pickle.dumps(o)) == pairs
+    assert lm.locate(text.index("c")).line == 4

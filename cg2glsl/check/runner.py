@@ -196,6 +196,8 @@ def _check(job: Job, rep: FileReport) -> None:
                                    uniform_defaults=job.uniform_defaults, last=i == len(entries) - 1)
         dt = (time.perf_counter() - t) / max(1, len(rs))
         results.extend((r, dt) for r in rs)
+        if i < len(entries) - 1:
+            gc.collect(0)     # paused by check_file: this entry's cycles go now (the young ones only: cheap)
 
     deferred = job.validate and job.defer_validation and not (job.link or job.render)
     if job.validate and not deferred:

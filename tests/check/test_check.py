@@ -388,3 +388,23 @@ def test_batched_validation_keeps_each_verdict_with_its_file(project, tmp_path, 
                     assert "rejected by the test validator" in issue["message"] and issue["code"] == "internal"
                     assert issue["line"] == 1 and issue["file"].endswith(os.path.basename(f["path"]))
     assert _stable(docs["1"].output) == _stable(docs["2"].output) == _stable(docs["3"].output)
+
+
+def test_check_file_pauses_the_collector_and_gives_it_back(project, monkeypatch):
+    """check_file pauses the cyclic GC for a file (its tree lives until the file is done) and
+    collects each entry's cycles itself: the collector is on again afterwards, even after a bug."""
+    import gc
+    from cg2glsl.check import runner
+    seen = []
+    collect = gc.collect
+    monkeypatch.setattr(gc, "collect", lambda *a: seen.append((gc.isenabled(), a)) or collect(*a))
+    rep = runner.check_file(runner.Job(str(project / "shaders" / "pair.cg"), ["330"], validate=False))
+    assert rep.ok and [c.entry for c in rep.cases] == ["vs", "fs"]
+    assert gc.isenabled() and seen == [(False, (0,))]        # after vs, not after the last entry
+
+    def bug(job, rep):
+        assert not gc.isenabled()
+        raise RuntimeError("boom")
+    monkeypatch.setattr(runner, "_check", bug)
+    rep = runner.check_file(runner.Job("x.cg", ["330"]))
+    assert rep.issues[0].code == "internal" and "boom" in rep.issues[0].message and gc.isenabled()

@@ -66,9 +66,10 @@ class Parser:
         for index, tok in enumerate(tokens):
             ttype = tok.type
             while True:
-                action = actions.get(ttype)
-                if action is None:
-                    raise ParseError(index, tok, _expected(actions))
+                try:
+                    action = actions[ttype]       # a subscript, not .get(): the loop's hottest line
+                except KeyError:
+                    raise ParseError(index, tok, _expected(actions)) from None
                 if action >= 0:
                     stack.append(action)
                     values.append(tok)

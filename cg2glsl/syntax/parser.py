@@ -50,6 +50,20 @@ def _span_of(node) -> Span | None:
     return getattr(node, "span", None)
 
 
+def _join2(a, b) -> Span:
+    """_join(a, b) for two nodes with spans (the operands of an operator), without its loop."""
+    try:
+        sa = a.span
+        sb = b.span
+        start, end, s2, e2 = sa.start, sa.end, sb.start, sb.end
+    except AttributeError:       # a token, or a node without a span: the general case
+        return _join(a, b)
+    sp = _new(Span)
+    _set_start(sp, s2 if s2 < start else start)
+    _set_end(sp, e2 if e2 > end else end)
+    return sp
+
+
 def _join(*nodes) -> Span:
     """The span from the first to the last of `nodes` (tokens or nodes; None and span-less ones skipped)."""
     start = end = None
@@ -164,10 +178,17 @@ class _Build:
 
     def declarator(self, c):
         name = c[0]
-        dims = [d.expr for d in c[1:] if isinstance(d, _Dim)]
-        sem = next((d for d in c[1:] if isinstance(d, ast.Semantic)), None)
-        ann = next((d for d in c[1:] if isinstance(d, ast.Annotation)), None)
-        init = next((d.value for d in c[1:] if isinstance(d, _Init)), None)
+        dims = []
+        sem = ann = init = None
+        for d in c[1:]:                 # one pass; the first of each kind, as next() would take it
+            if isinstance(d, _Dim):
+                dims.append(d.expr)
+            elif isinstance(d, ast.Semantic):
+                sem = d if sem is None else sem
+            elif isinstance(d, ast.Annotation):
+                ann = d if ann is None else ann
+            elif isinstance(d, _Init):
+                init = d.value if init is None else init
         return ast.VarDecl(span=_span(name), qualifiers=[], type=None, name=str(name), name_span=_span(name),
                            dims=dims, semantic=sem, annotation=ann, init=init)
 
@@ -315,7 +336,7 @@ class _Build:
 
     def assign(self, c):
         target, op, value = c
-        return ast.Assign(_join(target, value), str(op), target, value)
+        return ast.Assign(_join2(target, value), str(op), target, value)
 
     def ternary(self, c):
         cond, _q, a, b = c
@@ -323,7 +344,7 @@ class _Build:
 
     def binary(self, c):
         left, op, right = c
-        return ast.Binary(_join(left, right), str(op), left, right, op_span=_span(op))
+        return ast.Binary(_join2(left, right), str(op), left, right, op_span=_span(op))
 
     def unary(self, c):
         op, operand = c
@@ -348,7 +369,7 @@ class _Build:
         return _ArrayType(ast.TypeRef(str(c[0]), _span(c[0])), [d.expr for d in c[1:]])
 
     def index(self, c):
-        return ast.Index(_join(c[0], c[1]), c[0], c[1])
+        return ast.Index(_join2(c[0], c[1]), c[0], c[1])
 
     def member(self, c):
         base, name = c

@@ -12,7 +12,7 @@ from cg2glsl.records import FrozenInstanceError, fields
 from cg2glsl.source import Span
 from cg2glsl.syntax import ast
 from cg2glsl.syntax.lexer import Token
-from cg2glsl.syntax.parser import _join, _make_span, _span, parse
+from cg2glsl.syntax.parser import _join, _join2, _make_span, _span, parse
 
 
 def test_span_has_the_two_fields_the_maker_sets():
@@ -37,6 +37,15 @@ def test_token_and_join_spans():
     assert _span(a) == Span(4, 6)
     assert _join(b, a) == Span(4, 11)
     assert _join() == Span(0, 0)
+
+
+def test_join2_is_join_of_two():
+    a = Token("IDENT", "ab", 4, None, None, None, None, 6)
+    n = ast.Name(Span(8, 9), "x")
+    wide = ast.Name(Span(2, 20), "y")
+    no_span = ast.Name(None, "z")
+    for x, y in [(n, wide), (wide, n), (a, n), (n, a), (no_span, n), (n, no_span), (no_span, no_span)]:
+        assert _join2(x, y) == _join(x, y), (x, y)
 
 
 def test_parsed_spans_cover_their_text():

@@ -231,7 +231,12 @@ def comment_lines(text: str, utf8: bool = False) -> list[str]:
         # a `\` ending a // comment would continue it onto the next GLSL line: keep it from the end
         line = text.rstrip()
         return [line + " " if line.endswith("\\") else line]
-    # keep block comments as written, re-indented by the writer
+    # keep block comments as written, re-indented by the writer; a `*/` inside one can only come from
+    # the ASCII spelling (`*÷` -> `*/`) and would end the comment early: it stays apart
+    closed = text.endswith("*/") and len(text) >= 4
+    inner = text[2:-2] if closed else text[2:]
+    if "*/" in inner:
+        text = text[:2] + inner.replace("*/", "* /") + ("*/" if closed else "")
     lines = text.split("\n")
     out = [lines[0].rstrip()]
     for l in lines[1:]:

@@ -35,6 +35,16 @@ def test_comment_text_per_target(target, want):
     assert r.ok and f"// {want}" in r.glsl and "?" not in r.glsl.split("void main()")[0].split("precision")[-1]
 
 
+@pytest.mark.parametrize("target", ["110", "330", "100es", "450"])
+def test_a_spelled_character_never_ends_a_block_comment(target):
+    # `*÷` spells `*/` in ASCII: inside a block comment it would end the comment and leave its text as code
+    src = "float4 main(float4 c : COLOR) : COLOR\n{\n  /* a *÷ b\n     x *⁄ y */\n  return c;\n}\n"
+    r = Source(src, "c.cg").translate("main", target=target)
+    assert r.ok, r.diagnostics
+    comment = r.glsl[r.glsl.index("/*"):r.glsl.index("return")]
+    assert comment.count("*/") == 1 and comment.rstrip().endswith("*/")
+
+
 def test_bom_crlf_and_latin1_bytes():
     data = FRAG.format(comment="© é").replace("\n", "\r\n").encode("latin-1")
     text = read_text(data)                     # not UTF-8: every byte a Latin-1 character

@@ -34,6 +34,18 @@ from pcpp.parser import LexToken
 _new = object.__new__
 
 
+def _from_macro(ex, t):
+    """pcpp's marking of an expansion's tokens (in both of expand_macros' branches): the invocation's
+    place, and the macro in each token's history."""
+    for e in ex:
+        e.source = t.source
+        e.lineno = t.lineno
+        if not hasattr(e, 'expanded_from'):
+            e.expanded_from = []
+        e.expanded_from.append(t.value)
+    return ex
+
+
 def _copy_token(tok):
     new = _new(type(tok))
     new.__dict__.update(tok.__dict__)
@@ -157,13 +169,7 @@ class Fast(Preprocessor):
                 if m.arglist is None:
                     # A simple macro
                     rep = [_copy_token(_x) for _x in m.value]
-                    ex = self.expand_macros(rep, expanding_from + [t.value])
-                    for e in ex:
-                        e.source = t.source
-                        e.lineno = t.lineno
-                        if not hasattr(e, 'expanded_from'):
-                            e.expanded_from = []
-                        e.expanded_from.append(t.value)
+                    ex = _from_macro(self.expand_macros(rep, expanding_from + [t.value]), t)
                     tokens[i:i+1] = ex
                 else:
                     # A macro with arguments
@@ -203,13 +209,7 @@ class Fast(Preprocessor):
                                     args.append([])
                             # Get macro replacement text
                             rep = self.macro_expand_args(m, args)
-                            ex = self.expand_macros(rep, expanding_from + [t.value])
-                            for e in ex:
-                                e.source = t.source
-                                e.lineno = t.lineno
-                                if not hasattr(e, 'expanded_from'):
-                                    e.expanded_from = []
-                                e.expanded_from.append(t.value)
+                            ex = _from_macro(self.expand_macros(rep, expanding_from + [t.value]), t)
                             # GCC's and clang's space between an expansion with arguments and an identifier
                             if len(tokens) > j+tokcount and tokens[j+tokcount].type in self.t_ID:
                                 newtok = _copy_token(tokens[j+tokcount])

@@ -12,13 +12,13 @@ input, never a traceback.
 """
 from __future__ import annotations
 
-import gc
 import re
 import sys
 from itertools import accumulate
 from .records import dataclass, field
 
 from .diagnostics import Diagnostic, Severity, Sink, TooManyErrors
+from .gcpause import gc_paused
 from .preprocess import MAX_SOURCE_BYTES, Preprocessed, preprocess
 from .source import LineMap
 
@@ -60,17 +60,13 @@ class Source:
             self.pre_diags.append(Diagnostic(Severity.ERROR, f"source is larger than {MAX_SOURCE_BYTES} bytes",
                                              code="limit", file=path))
             return
-        gc_was_on = gc.isenabled()
-        gc.disable()          # see _GC_NOTE: pcpp's tokens all stay alive until it ends too
-        try:
-            self.pre = preprocess(text, path, defines=defines, include_dirs=include_dirs,
-                                  include_root=include_root)
-            self.pre_diags = list(self.pre.diagnostics)
-        except Exception as e:  # pragma: no cover - defensive
-            self.pre_diags.append(_internal(e, path))
-        finally:
-            if gc_was_on:
-                gc.enable()
+        with gc_paused():       # see _GC_NOTE: pcpp's tokens all stay alive until it ends too
+            try:
+                self.pre = preprocess(text, path, defines=defines, include_dirs=include_dirs,
+                                      include_root=include_root)
+                self.pre_diags = list(self.pre.diagnostics)
+            except Exception as e:  # pragma: no cover - defensive
+                self.pre_diags.append(_internal(e, path))
 
     @property
     def line_map(self) -> LineMap | None:
@@ -126,21 +122,17 @@ class Source:
         Python's default recursion allows (a flat sum of thousands of terms, a thousand
         nested blocks) is translated again in a thread with a large stack and recursion
         limit (see deep_call), so only nesting beyond sema's MAX_DEPTH is an error."""
-        gc_was_on = gc.isenabled()
-        gc.disable()          # see _GC_NOTE
-        try:
-            if self.pre is not None and _nesting(self.pre.text) > DIRECT_DEEP_NESTING:
-                # surely too deep for the default limit: no first attempt that fails half-way
+        with gc_paused():       # see _GC_NOTE
+            try:
+                if self.pre is not None and _nesting(self.pre.text) > DIRECT_DEEP_NESTING:
+                    # surely too deep for the default limit: no first attempt that fails half-way
+                    return deep_call(self._translate_targets, entry, targets, stage, max_errors, naming, deep=True,
+                                     options=options, uniform_defaults=uniform_defaults, last=last)
+                return self._translate_targets(entry, targets, stage, max_errors, naming, deep=False,
+                                               options=options, uniform_defaults=uniform_defaults, last=last)
+            except _TooDeepForDefaults:
                 return deep_call(self._translate_targets, entry, targets, stage, max_errors, naming, deep=True,
                                  options=options, uniform_defaults=uniform_defaults, last=last)
-            return self._translate_targets(entry, targets, stage, max_errors, naming, deep=False, options=options,
-                                           uniform_defaults=uniform_defaults, last=last)
-        except _TooDeepForDefaults:
-            return deep_call(self._translate_targets, entry, targets, stage, max_errors, naming, deep=True,
-                             options=options, uniform_defaults=uniform_defaults, last=last)
-        finally:
-            if gc_was_on:
-                gc.enable()
 
     def _translate_targets(self, entry, targets, stage, max_errors, naming, deep: bool, options=None,
                            uniform_defaults: str = "const", last: bool = False) -> list[Result]:

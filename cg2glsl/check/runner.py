@@ -19,6 +19,7 @@ import time
 import traceback
 from dataclasses import dataclass, field
 
+from ..gcpause import gc_paused
 from ..preprocess import MAX_SOURCE_BYTES
 
 
@@ -138,22 +139,18 @@ def check_file(job: Job) -> FileReport:
     """Translate, validate, link and render one file as `job` says. Never raises."""
     t0 = time.perf_counter()
     rep = FileReport(job.path)
-    gc_was_on = gc.isenabled()
-    gc.disable()      # as compiler._GC_NOTE: all of a file's objects live until it is done (discovery's parse too)
-    try:
-        _check(job, rep)
-    except _Refused as e:
-        rep.issues.append(_plain(job.path, str(e), code=e.code))
-    except OSError as e:
-        rep.issues.append(_plain(job.path, f"cannot read: {e.strerror or e}", code="io"))
-    except Exception as e:  # a bug in cg2glsl or in this command: say so, keep going
-        tb = traceback.extract_tb(e.__traceback__)
-        where = f" at {tb[-1].filename.rsplit('/', 1)[-1]}:{tb[-1].lineno}" if tb else ""
-        rep.issues.append(_plain(job.path, f"internal error: {type(e).__name__}: {e}{where}", code="internal",
-                                 notes=[f"this is a bug in cg2glsl; please report it with the input file {job.path}"]))
-    finally:
-        if gc_was_on:
-            gc.enable()
+    with gc_paused():      # as compiler._GC_NOTE: all of a file's objects live until it is done (discovery's parse too)
+        try:
+            _check(job, rep)
+        except _Refused as e:
+            rep.issues.append(_plain(job.path, str(e), code=e.code))
+        except OSError as e:
+            rep.issues.append(_plain(job.path, f"cannot read: {e.strerror or e}", code="io"))
+        except Exception as e:  # a bug in cg2glsl or in this command: say so, keep going
+            tb = traceback.extract_tb(e.__traceback__)
+            where = f" at {tb[-1].filename.rsplit('/', 1)[-1]}:{tb[-1].lineno}" if tb else ""
+            rep.issues.append(_plain(job.path, f"internal error: {type(e).__name__}: {e}{where}", code="internal",
+                                     notes=[f"this is a bug in cg2glsl; please report it with the input file {job.path}"]))
     rep.seconds = time.perf_counter() - t0
     return rep
 

@@ -11,9 +11,9 @@ several errors (syntax/recovery.py). CgFX render state (techniques, passes, `sam
 """
 from __future__ import annotations
 
-import gc
 
 from ..diagnostics import Sink
+from ..gcpause import gc_paused
 from ..source import Span
 from . import ast
 from .lalr import ParseError, Parser, load_tables
@@ -475,13 +475,8 @@ def get_parser() -> Parser:
 
 def parse(text: str, sink: Sink) -> ast.Module | None:
     """Parse preprocessed Cg text. Reports syntax errors into `sink`; None if any."""
-    gc_was_on = gc.isenabled()
-    gc.disable()      # the tokens and the tree all stay alive: the collector would only traverse them
-    try:
+    with gc_paused():      # the tokens and the tree all stay alive: the collector would only traverse them
         return _parse(text, sink)
-    finally:
-        if gc_was_on:
-            gc.enable()
 
 
 def _parse(text: str, sink: Sink) -> ast.Module | None:

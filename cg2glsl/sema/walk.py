@@ -9,18 +9,13 @@ EXPR_FIELDS = {ast.Binary: ("left", "right"), ast.Unary: ("operand",), ast.Assig
 
 
 def children(e):
-    for f in EXPR_FIELDS.get(type(e), ()):
-        yield getattr(e, f)
-    if isinstance(e, (ast.Call, ast.Construct)):
-        yield from e.args
-        if isinstance(e, ast.Call) and e.method_of is not None:
-            yield e.method_of
-    elif isinstance(e, (ast.Comma, ast.InitList)):
-        yield from e.items
+    """The expressions directly under `e`, in source order."""
+    return iter(child_list(e))
 
 
 def child_list(e):
-    """children(e) at once, as a sequence (for the walks that push them on a stack: no generator)."""
+    """children(e) at once, as a sequence (for the walks that push them on a stack: no generator).
+    A node's own list may be returned: read it, never change it."""
     fields = EXPR_FIELDS.get(type(e))
     if fields is not None:
         return [getattr(e, f) for f in fields]

@@ -14,6 +14,7 @@ edit can never run against stale tables.
 from __future__ import annotations
 
 import os
+from functools import partial
 
 GRAMMAR = os.path.join(os.path.dirname(__file__), "cg.lark")     # os.path: pathlib costs ~3 ms to import
 
@@ -83,6 +84,9 @@ class Parser:
                     if state is None:
                         state = chains[key] = self._chain(stack[-2], origin, ttype)
                     stack[-1] = state
+                elif size == 1:               # the commonest reduction: replace the top in place
+                    values[-1] = callback([values[-1]])
+                    state = stack[-1] = states[stack[-2]][origin]
                 else:
                     if size:
                         children = values[-size:]
@@ -138,11 +142,13 @@ def _expected(actions) -> set[str]:
 
 
 def _callback(transformer, name, expand1, include):
-    """lark's wrapper chain for one rule: ChildFilter(ExpandSingleChild(method))."""
+    """lark's wrapper chain for one rule: ChildFilter(ExpandSingleChild(method)).
+
+    The commonest filters (one to three children kept, a left-recursive list extended by one)
+    get closures of their own: one call a reduction instead of a filter loop and a method call."""
     method = getattr(transformer, name, None)
     if method is None:
-        def method(children, _name=name):
-            return Tree(_name, children)
+        method = partial(Tree, name)         # Tree(name, children)
     if expand1:
         inner = method
 
@@ -150,12 +156,30 @@ def _callback(transformer, name, expand1, include):
             return children[0] if len(children) == 1 else _inner(children)
     if include is None:
         return method
-    if len(include) == 1 and not include[0][1]:
-        i = include[0][0]
-        return lambda children, _m=method: _m([children[i]])
+    picks = [i for i, _ in include]
     if not any(x for _, x in include):
-        picks = [i for i, _ in include]
-        return lambda children, _m=method: _m([children[i] for i in picks])
+        if len(picks) == 1:
+            i, = picks
+            return lambda c, _m=method: _m([c[i]])
+        if len(picks) == 2:
+            i, j = picks
+            return lambda c, _m=method: _m([c[i], c[j]])
+        if len(picks) == 3:
+            i, j, k = picks
+            return lambda c, _m=method: _m([c[i], c[j], c[k]])
+        return lambda c, _m=method: _m([c[i] for i in picks])
+    if include == ((0, True),):
+        return lambda c, _m=method: _m(c[0].children)
+    if include in (((0, True), (1, False)), ((0, True), (2, False))):
+        i = include[1][0]
+
+        def extended(c, _m=method):
+            out = c[0].children      # lark reuses the inlined rule's list (left recursion stays linear)
+            out.append(c[i])
+            return _m(out)
+        return extended
+    if include == ((0, False), (1, True)):
+        return lambda c, _m=method: _m([c[0], *c[1].children])
 
     def filtered(children, _m=method):
         out = []

@@ -8,6 +8,7 @@ named groups is also faster than lark's per-terminal matching.
 from __future__ import annotations
 
 import re
+from itertools import chain
 
 
 from ..tables.glsl_spellings import GLSL_TYPE_ALIASES
@@ -40,7 +41,6 @@ QUALIFIERS = {"const", "static", "uniform", "extern", "in", "out", "inout", "var
               "POINT_OUT", "LINE_OUT", "TRIANGLE_OUT",
               "gp4gp", "gp5gp", "gp5tcp", "gp5tep", "TRIANGLES", "QUADS", "ISOLINES", "POINT_MODE",
               "SPACE_EQUAL", "SPACE_FRACTIONAL_EVEN", "SPACE_FRACTIONAL_ODD", "ORDER_CW", "ORDER_CCW"}
-_PATCH = re.compile(r"PATCH_([1-9]|[12][0-9]|3[0-2])$")
 
 # Longest operators first: the regex alternation takes the first that matches.
 _OPERATORS = [
@@ -58,24 +58,26 @@ _OPERATORS = [
     ("{", "LBRACE"), ("}", "RBRACE"),
 ]
 OPERATOR_TYPES = dict(_OPERATORS)
+_PUNCTUATION = {op: t for op, t in _OPERATORS if op in ",.:]()[;{}"}
 
 # Leading whitespace is part of each match (one regex call a token, not two). The groups
-# most tokens take come first; the operators are the multi-character ones (longest first) and
-# one character class for the rest, which the regex engine tries at once.
+# most tokens take come first. Punctuation has groups of its own, split by whether the lexer
+# tracks it (brackets, ';', braces) or not, so neither needs its text looked up to be typed;
+# the operators are the multi-character ones (longest first) and one class for the rest.
 _MASTER = re.compile(r"""[ \t\r\n\f\v]*(?:
   (?P<ident>[A-Za-z_][A-Za-z0-9_]*)
 | (?P<float>(?:(?:\d+\.\d*|\.\d+)(?:[eE][+-]?\d+)?|\d+[eE][+-]?\d+)[fFhHxX]?|\d+[fFhHxX](?![A-Za-z0-9_]))
+| (?P<punct>[,.:\]])
+| (?P<tracked>[()\[;{}])
 | (?P<comment>//[^\n]*|/\*(?:[^*]|\*(?!/))*\*/)
 | (?P<unclosed>/\*)
 | (?P<int>0[xX][0-9a-fA-F]+[uU]?|\d+[uU]?)
 | (?P<string>"(?:\\.|[^"\\\n])*")
-| (?P<op>""" + "|".join(re.escape(op) for op, _ in _OPERATORS if len(op) > 1)
-                     + "|[" + "".join(re.escape(op) for op, _ in _OPERATORS if len(op) == 1) + r"""]))
+| (?P<op><<=?|>>=?|&&|\|\||\+\+|--|[-+*/%&|^<>=!]=?|[~?]))
 """, re.VERBOSE)
 _G = _MASTER.groupindex       # tokenize dispatches on m.lastindex (an int) rather than the group's name
-# operators that need no more than their type (not brackets or ';', which the lexer tracks)
-_PLAIN_OPERATORS = {op: t for op, t in _OPERATORS
-                    if t not in ("LBRACE", "RBRACE", "_LPAREN", "_RPAREN", "_SEMI", "_LBRACKET")}
+# every operator or punctuation spelling is one of _OPERATORS (tests/unit/test_lexer_fast.py)
+_STATEMENT_START = (None, "_SEMI", "LBRACE", "RBRACE")     # where `[precise]` may stand
 
 
 _PRECISE_ATTR = re.compile(r"\[\s*precise\s*\]")
@@ -119,120 +121,168 @@ class Token(str):
         return (Token, (self.type, str(self), self.start_pos, None, None, None, None, self.end_pos))
 
 
+# tokenize(..., shared_punctuation=True): the punctuation the grammar drops, one token each
+_SHARED = {op: Token(t, op, 0, None, None, None, None, 0) for op, t in _PUNCTUATION.items() if t[0] == "_"}
+
 # identifier text -> token type, for the words that are not IDENT
-_WORDS = {**{t: "TYPE_NAME" for t in BUILTIN_TYPES}, **{q: "QUALIFIER" for q in QUALIFIERS}, **KEYWORDS}
+# (PATCH_1 ... PATCH_32, gp5 tessellation qualifiers, are listed too: no pattern match per identifier)
+_WORDS = {**{t: "TYPE_NAME" for t in BUILTIN_TYPES}, **{q: "QUALIFIER" for q in QUALIFIERS},
+          **{f"PATCH_{i}": "QUALIFIER" for i in range(1, 33)}, **KEYWORDS}
 _SPACE = re.compile(r"[ \t\r\n\f\v]*")
 
 
-def tokenize(text, type_names: set[str] | None = None, comments: list | None = None, texture_words=None):
-    """Tokens of `text`; identifiers declared as struct/typedef names lex as TYPE_NAME after that.
+def tokenize(text, type_names: set[str] | None = None, comments: list | None = None, texture_words=None,
+             shared_punctuation: bool = False):
+    """Tokens of `text` (an iterator); identifiers declared as struct/typedef names lex as TYPE_NAME after that.
 
     `texture_words` (for parsing straight from the lexer): raise Rewrite at an identifier that follows
-    one of these words at brace depth 0, where drop_effect_state would set a declaration aside."""
+    one of these words at brace depth 0, where drop_effect_state would set a declaration aside.
+    `shared_punctuation`: the punctuation the grammar drops (`;` `,` `(` `)` `[` `]` `.` `:`, never a
+    child of a rule) is one shared token per spelling, without positions: for a parse that only
+    builds the tree (a syntax error there is reported by parsing again, from real tokens)."""
+    # The tokens come in lists of a few hundred (cut at a `;` or brace), flattened in C: a
+    # generator resumed once a token cost ~10 % of a parse.
+    return chain.from_iterable(_chunks(text, type_names, comments, texture_words, shared_punctuation))
+
+
+def _chunks(text, type_names, comments, texture_words, shared_punctuation):
     user_types = set() if type_names is None else type_names
-    pos = 0
     n = len(text)
-    scan = _MASTER.scanner(text).match      # each match starts where the last one ended
     words = _WORDS.get
-    plain = _PLAIN_OPERATORS.get
+    op_type = OPERATOR_TYPES.__getitem__
     new = str.__new__
-    g_ident, g_float, g_comment, g_int, g_string, g_op = (
-        _G["ident"], _G["float"], _G["comment"], _G["int"], _G["string"], _G["op"])
+    g_ident, g_float, g_punct, g_tracked, g_comment, g_int, g_string, g_op = (
+        _G["ident"], _G["float"], _G["punct"], _G["tracked"], _G["comment"], _G["int"], _G["string"], _G["op"])
     prev_type = None           # the previous significant token type, to spot `struct NAME`
     typedef_depth = None       # brace depth at which a `typedef` is open
     depth = 0
-    last_ident = None
+    last_ident = None          # the text of the last IDENT
     parens = 0
     shadowed: dict[str, tuple[int, bool]] = {}   # struct name -> (brace depth, declared in parentheses)
-    while pos < n:
-        m = scan()
-        if m is None:
-            pos = _SPACE.match(text, pos).end()
-            if pos == n:
-                break
-            ch = text[pos]
-            shown = repr(ch) if ch.isprintable() else f"\\x{ord(ch):02x}"
-            raise LexError(f"invalid character {shown} in program text", pos)
-        kind = m.lastindex
-        end = m.end()
-        if kind == g_op:
-            value = m.group(kind)
-            pos = end - len(value)
-            ttype = plain(value)
-            if ttype is None:
-                ttype = OPERATOR_TYPES[value]
-                if ttype == "_LPAREN":
+    shared = _SHARED if shared_punctuation else {}
+    out: list[Token] = []
+    put = out.append
+    end = 0
+    scanner = _MASTER.scanner(text)
+    while True:
+        # iter(match, None): the loop runs in C until the text ends or nothing matches; it starts
+        # again (a new scanner) only after `[precise]`, which the lexer reads as one token
+        for m in iter(scanner.match, None):
+            kind = m.lastindex
+            end = m.end()
+            if kind == g_ident:
+                value = m.group(kind)
+                pos = end - len(value)
+                ttype = words(value)
+                if ttype is None:
+                    if value in user_types:
+                        # a struct name is also a plain identifier where it cannot be a type,
+                        # as cgc reads it: a member after `.`, a name being declared
+                        # (`float2 prev;`, `blur_coords blur_coords`) and, in that scope, its uses
+                        if prev_type in ("_DOT", "TYPE_NAME") or value in shadowed:
+                            ttype = "IDENT"
+                            if prev_type == "TYPE_NAME" and value not in shadowed:
+                                shadowed[value] = (depth, parens > 0)
+                        else:
+                            ttype = "TYPE_NAME"
+                    else:
+                        ttype = "IDENT"
+                    if ttype == "IDENT":
+                        if prev_type == "STRUCT":
+                            user_types.add(value)      # `struct Light {` declares a type for what follows
+                        elif prev_type == "IDENT" and texture_words is not None and depth == 0 \
+                                and last_ident in texture_words:
+                            raise Rewrite()
+                        last_ident = value
+                elif ttype == "TYPEDEF":
+                    typedef_depth = depth
+            elif kind == g_punct:
+                pos = end - 1
+                value = text[pos]
+                ttype = _PUNCTUATION[value]
+                tok = shared.get(value)
+                if tok is not None:
+                    put(tok)
+                    prev_type = ttype
+                    continue
+            elif kind == g_tracked:
+                pos = end - 1
+                value = text[pos]
+                ttype = _PUNCTUATION[value]
+                if value == "(":
                     parens += 1
-                elif ttype == "_RPAREN":
-                    parens = max(0, parens - 1)
-                elif ttype == "_SEMI":
+                elif value == ")":
+                    if parens:
+                        parens -= 1
+                elif value == ";":
                     if typedef_depth is not None and depth == typedef_depth:
                         if last_ident is not None:
-                            user_types.add(last_ident[0])
+                            user_types.add(last_ident)
                         typedef_depth = None
-                elif ttype == "LBRACE":
+                    if len(out) > 256:
+                        yield out
+                        out = []
+                        put = out.append
+                elif value == "{":
                     depth += 1
-                elif ttype == "RBRACE":
+                elif value == "}":
                     depth -= 1
                     for name, (d, param) in list(shadowed.items()):
                         if depth < d or (param and depth == d):   # its block (or function body) ended
                             del shadowed[name]
-                elif prev_type in (None, "_SEMI", "LBRACE", "RBRACE") and _PRECISE_ATTR.match(text, pos):
-                    # `[precise] float4 p = ...;` (cgc's attribute form) is the `precise` qualifier
-                    end = _PRECISE_ATTR.match(text, pos).end()
-                    ttype, value = "QUALIFIER", "precise"
-                    scan = _MASTER.scanner(text, end).match
-        elif kind == g_ident:
-            value = m.group(kind)
-            pos = end - len(value)
-            ttype = words(value)
-            if ttype is None:
-                if value[:6] == "PATCH_" and _PATCH.match(value):
-                    ttype = "QUALIFIER"             # PATCH_1 ... PATCH_32 (gp5 tessellation)
-                elif value in user_types:
-                    # a struct name is also a plain identifier where it cannot be a type,
-                    # as cgc reads it: a member after `.`, a name being declared
-                    # (`float2 prev;`, `blur_coords blur_coords`) and, in that scope, its uses
-                    if prev_type in ("_DOT", "TYPE_NAME") or value in shadowed:
-                        ttype = "IDENT"
-                        if prev_type == "TYPE_NAME" and value not in shadowed:
-                            shadowed[value] = (depth, parens > 0)
-                    else:
-                        ttype = "TYPE_NAME"
-                else:
-                    ttype = "IDENT"
-                if ttype == "IDENT":
-                    if prev_type == "STRUCT":
-                        user_types.add(value)      # `struct Light {` declares a type for what follows
-                    elif prev_type == "IDENT" and texture_words is not None and depth == 0 \
-                            and last_ident[0] in texture_words:
-                        raise Rewrite()
-                    last_ident = (value, pos)
-            elif ttype == "TYPEDEF":
-                typedef_depth = depth
-        elif kind == g_float:
-            value = m.group(kind)
-            pos = end - len(value)
-            ttype = "FLOAT_LIT"
-        elif kind == g_comment:
-            if comments is not None:
-                comments.append((m.start(kind), m.group(kind)))
-            pos = end
-            continue
-        elif kind == g_int:
-            value = m.group(kind)
-            pos = end - len(value)
-            ttype = "INT_LIT"
-        elif kind == g_string:
-            value = m.group(kind)
-            pos = end - len(value)
-            ttype = "STRING"
-        else:  # unclosed comment
-            raise LexError("unterminated /* comment", m.start(kind), 2)
-        tok = new(Token, value)        # Token(ttype, value, pos, ..., end) without the call
-        tok.type = ttype
-        tok.start_pos = pos
-        tok.end_pos = end
-        yield tok
-        prev_type = ttype
-        pos = end
+                    if len(out) > 256:
+                        yield out
+                        out = []
+                        put = out.append
+                elif prev_type in _STATEMENT_START:         # "["
+                    attr = _PRECISE_ATTR.match(text, pos)
+                    if attr is not None:
+                        # `[precise] float4 p = ...;` (cgc's attribute form) is the `precise` qualifier
+                        end = attr.end()
+                        put(Token("QUALIFIER", "precise", pos, None, None, None, None, end))
+                        prev_type = "QUALIFIER"
+                        break                                # go on scanning after the `]`
+                tok = shared.get(value)
+                if tok is not None:
+                    put(tok)
+                    prev_type = ttype
+                    continue
+            elif kind == g_op:
+                value = m.group(kind)
+                pos = end - len(value)
+                ttype = op_type(value)
+            elif kind == g_float:
+                value = m.group(kind)
+                pos = end - len(value)
+                ttype = "FLOAT_LIT"
+            elif kind == g_comment:
+                if comments is not None:
+                    comments.append((m.start(kind), m.group(kind)))
+                continue
+            elif kind == g_int:
+                value = m.group(kind)
+                pos = end - len(value)
+                ttype = "INT_LIT"
+            elif kind == g_string:
+                value = m.group(kind)
+                pos = end - len(value)
+                ttype = "STRING"
+            else:  # unclosed comment
+                raise LexError("unterminated /* comment", m.start(kind), 2)
+            tok = new(Token, value)        # Token(ttype, value, pos, ..., end) without the call
+            tok.type = ttype
+            tok.start_pos = pos
+            tok.end_pos = end
+            put(tok)
+            prev_type = ttype
+        else:
+            # no token at `end`: the end of the text (maybe after white space), or a character
+            # that starts none
+            pos = _SPACE.match(text, end).end()
+            if pos == n:
+                yield out
+                return
+            ch = text[pos]
+            shown = repr(ch) if ch.isprintable() else f"\\x{ord(ch):02x}"
+            raise LexError(f"invalid character {shown} in program text", pos)
+        scanner = _MASTER.scanner(text, end)

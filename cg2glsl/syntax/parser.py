@@ -490,7 +490,8 @@ def _parse(text: str, sink: Sink) -> ast.Module | None:
         # below, which reports it.
         comments: list[tuple[int, str]] = []
         try:
-            module = parser.parse(tokenize(text, comments=comments, texture_words=EFFECT_TEXTURE_TYPES),
+            module = parser.parse(tokenize(text, comments=comments, texture_words=EFFECT_TEXTURE_TYPES,
+                                           shared_punctuation=True),
                                   Token("$END", "", 0, None, None, None, None, 0))
             module.comments = comments
             return module

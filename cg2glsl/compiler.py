@@ -182,6 +182,8 @@ class Source:
                 continue
             r.stage = prog.stage
             self._write(prog, r, max_errors, naming, deep, uniform_defaults)
+        if prog is not None:
+            prog.release()      # see _GC_NOTE
         return results
 
     def _write(self, prog, r: Result, max_errors: int, naming=None, deep: bool = True,
@@ -190,12 +192,14 @@ class Source:
         from .glsl.writer import Unsupported, Writer
         from .lower.lower import lower
         sink = Sink(max_errors)
+        w = None
         try:
             target = naming.target if naming is not None and r.target == naming.target.name else tg.get(r.target)
             plan = lower(prog, target)
-            out = Writer(prog, target, sink, self.pre.comments, self.pre.header_comments,
-                         self.pre.line_map, naming=naming, parameters=self.pre.parameters,
-                         uniform_defaults=uniform_defaults, plan=plan).write()
+            w = Writer(prog, target, sink, self.pre.comments, self.pre.header_comments,
+                       self.pre.line_map, naming=naming, parameters=self.pre.parameters,
+                       uniform_defaults=uniform_defaults, plan=plan)
+            out = w.write()
         except (Unsupported, TooManyErrors):
             out = None
         except RecursionError:
@@ -206,6 +210,8 @@ class Source:
         except Exception as e:
             sink.items.append(_internal(e, self.path))
             out = None
+        if w is not None:
+            w.iface = None      # the writer and its interface refer to each other: a cycle (_GC_NOTE)
         r.diagnostics += sink.items
         if out is not None and not sink.has_errors:
             r.glsl = out.text
@@ -252,6 +258,10 @@ def attach_validation(r: Result, v) -> None:
 # alive until it ends (tokens, AST, types); CPython's cyclic collector would traverse them
 # again and again as they accumulate, which made a 1 MiB program quadratic (38 s instead of
 # 3 s). The collector is paused during a translation and resumed after it.
+# What a translation leaves behind should then go by reference counting, not wait for the collector:
+# the first collection after the pause walks every object the pause let accumulate (0.2 s after a
+# 1 MiB program). So the cycles sema makes (a symbol and its declaration) are broken when the last
+# target is written (Program.release), and so is the writer's with its interface.
 
 
 class _TooDeepForDefaults(Exception):

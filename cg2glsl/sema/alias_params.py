@@ -47,6 +47,7 @@ def parameterize(checker, g: VarSym, functions, entry) -> bool:
     for f in reach:
         decl = ast.Param([], ast.TypeRef(g.type.cg(), g.span), g.name, g.span, [], None, None)
         p = decl.symbol = VarSym(g.name, g.type, "param", g.span, "in", decl=decl, used=True)
+        checker.symbols.append(p)
         f.params.append(p)
         params[f] = p
     for f in functions:

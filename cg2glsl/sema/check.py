@@ -24,7 +24,7 @@ from .dead_uniforms import unread_uniforms_to_globals
 from .expressions import ExpressionChecker
 from .samplers import GenericSamplers
 from .statements import StatementChecker
-from .symbols import ERROR, FuncSym, Program, Scope, VarSym
+from .symbols import ERROR, FuncSym, Program, Scope, VarSym, release_symbols
 from .types import Array, Numeric, Sampler, StructType, Type
 
 __all__ = ["FuncSym", "Program", "VarSym", "analyze"]
@@ -40,7 +40,14 @@ def analyze(module: ast.Module, entry_name: str, stage: str | None, sink: Sink,
     """`options`: cgc-style profile options for geometry and tessellation entries (sema/stages.py).
     `own_body(function)`: called before a function's body is checked, where `module` is a working copy
     whose bodies are copied on demand (syntax/tree_copy.py); None where the tree is sema's to annotate."""
-    return _Checker(module, sink, ST.parse_options(options), own_body).run(entry_name, stage)
+    checker = _Checker(module, sink, ST.parse_options(options), own_body)
+    prog = None
+    try:
+        prog = checker.run(entry_name, stage)
+        return prog
+    finally:
+        if prog is None:
+            release_symbols(checker.symbols)     # no program: nothing reads them (Program.release)
 
 
 class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
@@ -80,6 +87,7 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
         self.sampler_locals: set = set()      # locals holding samplers (sema/aliases.py)
         self.dead = 0                         # > 0 inside a branch a static condition rules out
         self.unresolved = 0                   # names left unresolved there (not errors: cgc's rule)
+        self.symbols: list = []               # every symbol with a `decl` (Program.symbols)
 
     # ---- diagnostics
     def error(self, span, msg, notes=None):
@@ -142,7 +150,7 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
             return None
         return Program(self.module, entry, self.stage, used_funcs, used_structs, used_globals,
                        self.shadow_samplers,
-                       self.member_reads, self.stage_info)
+                       self.member_reads, self.stage_info, self.symbols)
 
     def prescan_entry(self, name: str, stage: str | None):
         """The entry's declaration before anything is declared, for its profile modifiers (which size
@@ -157,25 +165,25 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
         """Callees before callers (GLSL needs a function declared before its use), else source
         order; None after reporting recursion, which neither Cg profiles nor GLSL allow."""
         order: list[FuncSym] = []
-        state: dict = {}
-
-        def visit(f, path):
-            state[f] = "active"
-            for callee, span in sorted(self.calls.get(f, []), key=lambda c: c[0].order):
-                st = state.get(callee)
-                if st == "active":
-                    chain = " -> ".join(x.name for x in path + [callee])
-                    self.error(span, f"recursive call of '{callee.name}' ({chain}): Cg and GLSL have no recursion")
-                    return False
-                if st is None and not visit(callee, path + [callee]):
-                    return False
-            state[f] = "done"
-            order.append(f)
-            return True
-
-        if not visit(entry, [entry]):
+        if not self._visit_calls(entry, [entry], {}, order):
             return None
         return order
+
+    def _visit_calls(self, f, path, state, order) -> bool:
+        """call_order's depth-first walk (a method, not a closure: a recursive closure is a cycle that
+        would keep the checker and its tree alive until the collector runs, see Program.symbols)."""
+        state[f] = "active"
+        for callee, span in sorted(self.calls.get(f, []), key=lambda c: c[0].order):
+            st = state.get(callee)
+            if st == "active":
+                chain = " -> ".join(x.name for x in path + [callee])
+                self.error(span, f"recursive call of '{callee.name}' ({chain}): Cg and GLSL have no recursion")
+                return False
+            if st is None and not self._visit_calls(callee, path + [callee], state, order):
+                return False
+        state[f] = "done"
+        order.append(f)
+        return True
 
     def infer_stage(self, entry: FuncSym) -> str:
         """Its profile modifiers' stage; else vertex if the entry outputs POSITION; fragment if
@@ -217,19 +225,11 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
             roots.add(f.ret)
             roots.update(p.type for p in f.params)
         seen: list[StructType] = []
-
-        def visit(t):
-            if isinstance(t, Array):
-                visit(t.elem)
-            elif isinstance(t, StructType) and t not in seen:
-                for fl in t.fields:
-                    visit(fl.type)
-                seen.append(t)
         for t in self.struct_order:
             if t in roots:
-                visit(t)
+                _visit_struct(t, seen)
         for t in roots:
-            visit(t)
+            _visit_struct(t, seen)
         return seen
 
     # ---- declarations
@@ -284,6 +284,7 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
                 except Fail:
                     d.init = None
         d.symbol = sym
+        self.symbols.append(sym)
         if d.name in self.globals.names:
             self.error(d.name_span, f"redefinition of '{d.name}'")
         self.globals.names[d.name] = sym
@@ -302,6 +303,8 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
             params.append(v)
         sym = FuncSym(fn.name, params, ret, fn, fn.semantic, order=self.next_order())
         fn.symbol = sym
+        self.symbols += params
+        self.symbols.append(sym)
         overloads = self.functions.setdefault(fn.name, [])
         for other in overloads:
             if [p.type for p in other.params] == [p.type for p in params]:
@@ -426,3 +429,13 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
         for p in f.params:
             if p.kind != "uniform" and p.direction == "in" and T.holds_sampler(p.type):
                 p.kind = "uniform"
+
+
+def _visit_struct(t, seen: list) -> None:
+    """used_structs' walk: `t`'s structs into `seen`, each after the structs its members use."""
+    if isinstance(t, Array):
+        _visit_struct(t.elem, seen)
+    elif isinstance(t, StructType) and t not in seen:
+        for fl in t.fields:
+            _visit_struct(fl.type, seen)
+        seen.append(t)

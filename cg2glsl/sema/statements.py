@@ -177,6 +177,7 @@ class StatementChecker:
         if is_const and "static" in q and isinstance(t, Numeric) and t.is_scalar and d.init is not None:
             sym.const_value = self.fold(d.init)   # cgc folds a local `static const`, not a plain `const`
         d.symbol = sym
+        self.symbols.append(sym)
         scope.names[d.name] = sym
         if T.holds_sampler(t):
             self.sampler_locals.add(sym)

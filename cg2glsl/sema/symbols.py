@@ -53,6 +53,22 @@ class Program:
     shadow_samplers: set = field(default_factory=set)   # VarSym ids used with shadow lookups
     member_reads: set = field(default_factory=set)  # (StructType, field name) the code reads
     stage_info: "StageInfo | None" = None           # geometry and tessellation facts (sema/stages.py)
+    # every symbol sema made with a `decl`: each is a cycle with its declaration (`decl.symbol`), which
+    # would keep the whole checked tree alive until a full collection; release() breaks them
+    symbols: list = field(default_factory=list)
+
+    def release(self) -> None:
+        """Break the symbols' cycles with their declarations once nothing reads the program any more
+        (compiler.Source._translate_targets, after the last target is written): the tree is then freed
+        as its last reference goes, not by the cyclic collector, which would walk all of it first."""
+        release_symbols(self.symbols)
+
+
+def release_symbols(symbols: list) -> None:
+    """Program.release for the symbols of an analysis that gave no program."""
+    for s in symbols:
+        s.decl = None
+    symbols.clear()
 
 
 class Scope:

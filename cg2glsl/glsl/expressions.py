@@ -21,22 +21,36 @@ DERIVATIVES = ("ddx", "ddy", "fwidth", "dFdx", "dFdy")   # GLSL ES 1.00: GL_OES_
 
 class ExpressionWriter:
     def expr(self, e, min_prec: int = 0) -> str:
-        text, prec = self.expr_p(e)
+        m = _X.get(e.__class__)
+        text, prec = m(self, e) if m is not None else self._x_method(e)(e)
         if prec < min_prec:
             return f"({text})"
         return text
 
     def expr_p(self, e) -> tuple[str, int]:
+        m = _X.get(e.__class__)
+        return m(self, e) if m is not None else self._x_method(e)(e)
+
+    def _x_method(self, e):
+        """The x_ method that writes `e`'s class (remembered in _X: one dict lookup a node after)."""
         m = getattr(self, "x_" + type(e).__name__)
-        return m(e)
+        _X[e.__class__] = getattr(type(self), m.__name__)
+        return m
 
     def x_Literal(self, e):
         t = e.ty
         if e.kind == "bool" or (isinstance(t, Numeric) and t.is_bool):
             return ("true" if e.value else "false"), PREC["primary"]
         if isinstance(t, Numeric) and t.is_float:
-            text = fmt_float(float(e.value))
-            return text, PREC["primary"] if not text.startswith(("-", "(")) else PREC["unary"]
+            v = float(e.value)
+            text = _FLOAT_TEXT.get(v) if v else None     # 0.0 and -0.0 are one key: never remembered
+            if text is None:
+                text = fmt_float(v)
+                if v and v == v:
+                    if len(_FLOAT_TEXT) >= 4096:
+                        _FLOAT_TEXT.clear()
+                    _FLOAT_TEXT[v] = text
+            return text, _PRIMARY if not text.startswith(("-", "(")) else _UNARY
         v = int(e.value)
         if isinstance(t, Numeric) and t.base == "uint" and self.target.integer_ops:
             return f"{v}u", PREC["primary"]
@@ -46,11 +60,12 @@ class ExpressionWriter:
 
     def x_Name(self, e):
         sym = e.symbol
-        if self.lowers(e.ty) or isinstance(sym, VarSym) and isinstance(sym.type, T.Array) and self.row_uniform(sym):
+        if self.rows_matrices and (self.lowers(e.ty) or isinstance(sym, VarSym) and isinstance(sym.type, T.Array)
+                                   and self.row_uniform(sym)):
             whole = self.matrix_name(e)
             if whole is not None:
                 return whole
-        return self.local_name(sym) if sym.glsl is None else sym.glsl, PREC["primary"]
+        return self.local_name(sym) if sym.glsl is None else sym.glsl, _PRIMARY
 
     def x_Comma(self, e):
         return ", ".join(self.expr(i, PREC["="]) for i in e.items), PREC[","]
@@ -166,9 +181,15 @@ class ExpressionWriter:
     def x_Binary(self, e):
         op = e.op
         lt, rt, t = e.left.ty, e.right.ty, e.ty
-        if self.lowers(t) or self.lowers(lt) or self.lowers(rt):
+        if self.rows_matrices and (self.lowers(t) or self.lowers(lt) or self.lowers(rt)):
             return self.matrix_binary(e)
         how = self.plan.op(e)          # VectorLogic or Through (lower/lower.py), else the operator itself
+        if how is None and op in _ARITHMETIC:
+            # the commonest case first (what the chain below gives `+ - * /` without an operation)
+            if op == "*" and lt.is_matrix and rt.is_matrix:
+                return f"matrixCompMult({self.expr(e.left)}, {self.expr(e.right)})", _PRIMARY
+            p = PREC[op]
+            return f"{self.expr(e.left, p)} {op} {self.expr(e.right, p + 1)}", p
         if op in COMPARE_FUNCS:
             if how is not None:
                 return f"{COMPARE_FUNCS[op]}({self.expr(e.left)}, {self.expr(e.right)})", PREC["primary"]
@@ -372,7 +393,7 @@ class ExpressionWriter:
         lowered = self.matrix_transpose(e) if row.name == "transpose" else None
         if lowered is not None:
             return lowered
-        if any(self.lowers(a.ty) for a in e.args):
+        if self.rows_matrices and any(self.lowers(a.ty) for a in e.args):
             self.unsupported(e.span, f"{row.name}() of a non-square matrix needs {needs('non_square_matrices', self.target.es)}")
         form = self.plan.op(e)          # the template (lower/lower.py: Cg's meaning, the target's form)
         if type(form) is ops.Refused:
@@ -386,15 +407,16 @@ class ExpressionWriter:
             self.extensions.add(self.target.extensions["derivatives"])
         if row.name in DERIVATIVES and self.prog.stage != "fragment":
             self.unsupported(e.span, f"{row.name}() is only available in fragment programs")
-        t0 = e.args[0].ty if e.args else None
-        fmt = {
-            "T": self.type_name(e.ty, False) if isinstance(e.ty, Numeric) else "",
-            "T0f": self.type_name(t0.with_base("float"), False) if isinstance(t0, Numeric) else "",
-        }
         text = template
-        for k, v in fmt.items():
-            text = text.replace("{" + k + "}", v)
-        return self.fill_template(text, e.args), PREC["primary"]
+        if "{T" in template or self.rows_matrices:      # (type_name may declare a matrix struct there)
+            t0 = e.args[0].ty if e.args else None
+            fmt = {
+                "T": self.type_name(e.ty, False) if isinstance(e.ty, Numeric) else "",
+                "T0f": self.type_name(t0.with_base("float"), False) if isinstance(t0, Numeric) else "",
+            }
+            for k, v in fmt.items():
+                text = text.replace("{" + k + "}", v)
+        return self.fill_template(text, e.args), _PRIMARY
 
     def fill_template(self, text: str, args) -> str:
         """A template with its {0}, {1}... written as the arguments, left to right (with the
@@ -445,6 +467,10 @@ class ExpressionWriter:
 
 
 _ARG = re.compile(r"\{(\d)\}")
+_X: dict = {}                # node class -> ExpressionWriter.x_<class>
+_FLOAT_TEXT: dict = {}       # float -> fmt_float's text (a program's literals are few and repeat)
+_PRIMARY, _UNARY = PREC["primary"], PREC["unary"]
+_ARITHMETIC = frozenset(("+", "-", "*", "/"))
 _PIECES: dict[str, tuple] = {}
 
 

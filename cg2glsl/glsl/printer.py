@@ -76,6 +76,9 @@ class Printer:
         self.parameters = list(parameters)   # #pragma parameter lines (preprocess.Parameter), kept in the output
         self.naming = naming          # an interface naming profile for a host (glsl/retroarch.py), or None
         self.target = target
+        # non-square matrices are written as rows of vectors here (matrices.py): where not, no type is
+        # lowered, and the writer's hot paths skip asking (MatrixLowering.lowers is False for every type)
+        self.rows_matrices = not target.has("non_square_matrices")
         self.sink = sink
         self.helpers_needed: dict[str, set] = {}
         self.extensions: set[str] = set()
@@ -98,11 +101,15 @@ class Printer:
         self.comment_done = [False] * len(self.comments)
         self.comment_pos = [c[0] for c in self.comments]     # sorted: bisect, never a scan from the start
         self.first_undone = 0                                # comments before it are all written
-        # one-line comments that trail code, by the offset of their line's start (trailing_comment)
+        # one-line comments that trail code, by the index of their line (each stands at its line's
+        # start: trailing_comment); emit() finds its line with one bisect of the line starts
         self.trailing_at: dict[int, list[int]] = {}
+        self.line_starts = line_map._line_starts if line_map is not None else None
         for i, c in enumerate(kept):
-            if len(c) > 2 and c[2] and "\n" not in c[1]:
-                self.trailing_at.setdefault(c[0], []).append(i)
+            if len(c) > 2 and c[2] and "\n" not in c[1] and line_map is not None:
+                line = line_map.line_of(c[0])
+                if line_map.line_start(line) == c[0]:
+                    self.trailing_at.setdefault(line, []).append(i)
         # where each top-level item of the source ends, written or not: a comment goes with the code
         # after it only up to the item before, so one of a dropped function or a header stays out
         ends, last = [], -1
@@ -138,9 +145,14 @@ class Printer:
             pending, self.hoisted = self.hoisted, []
             for t in pending:
                 self.lines.append(("    " * self.indent + t, span))
-        line = "    " * self.indent + text if text else ""
-        if span is not None and text and self.comments:
-            line += self.trailing_comment(span.start)
+        if text:
+            line = "    " * self.indent + text
+            if span is not None and self.trailing_at:
+                found = self.trailing_at.get(bisect_right(self.line_starts, span.start) - 1)
+                if found:
+                    line += self._trailing(found)
+        else:
+            line = ""
         self.lines.append((line, span))
 
     def line_start(self, offset: int) -> int:
@@ -149,14 +161,17 @@ class Printer:
 
     def trailing_comment(self, offset: int) -> str:
         """`  // ...` for a one-line comment that followed this statement's code in the source."""
-        lm = self.line_map
-        found = self.trailing_at.get(lm.line_start(lm.line_of(offset)) if lm is not None else -1)
-        if found:
-            done = self.comment_done
-            for i in found:
-                if not done[i]:
-                    done[i] = True
-                    return "  " + comment_lines(self.comments[i][1], self.target.has("utf8_comments"))[0]
+        if not self.trailing_at:
+            return ""
+        found = self.trailing_at.get(bisect_right(self.line_starts, offset) - 1)
+        return self._trailing(found) if found else ""
+
+    def _trailing(self, found: list) -> str:
+        done = self.comment_done
+        for i in found:
+            if not done[i]:
+                done[i] = True
+                return "  " + comment_lines(self.comments[i][1], self.target.has("utf8_comments"))[0]
         return ""
 
     def recovering(self) -> "_Recovering":
@@ -187,6 +202,16 @@ class Printer:
     def comments_before(self, offset: int, lo: int = -1):
         """Write the comments not yet written between the top-level item before `offset` (or `lo`)
         and `offset`: those directly before or inside code that is written, never a dropped one's."""
+        done = self.comment_done
+        first = self.first_undone
+        n = len(done)
+        while first < n and done[first]:
+            first += 1
+        self.first_undone = first
+        if first == n or self.comment_pos[first] > offset:
+            # every comment up to `offset` is written (positions are sorted); the opening ones too, which
+            # lie before the first item (the opening_end step below would write nothing)
+            return
         k = bisect_left(self.item_ends, offset)
         if k:
             if self.opening_end >= 0:

@@ -7,7 +7,7 @@ from ..syntax import ast
 from ..lower import ops
 from ..lower.lower import has_side_effects
 from .flatten import flat_type
-from .printer import PREC
+from .printer import PREC, Unsupported
 
 
 class StatementWriter:
@@ -39,8 +39,12 @@ class StatementWriter:
     def write_stmt(self, s):
         if s is None:
             return
-        with self.recovering():
+        indent, n = self.indent, len(self.lines)     # what self.recovering() does, without its object
+        try:
             self._write_stmt(s)
+        except Unsupported:
+            self.indent = indent
+            del self.lines[n:]
 
     def _write_stmt(self, s):
         self.cur_span = s.span

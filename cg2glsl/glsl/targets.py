@@ -20,7 +20,18 @@ class Target:
     without: frozenset = frozenset()   # features this target leaves out although its version has them
 
     def has(self, feature: str) -> bool:
-        """In the core language of this version."""
+        """In the core language of this version (remembered: a target is immutable, and the writer
+        asks at every node)."""
+        memo = self.__dict__.get("_has_memo")
+        if memo is None:
+            memo = {}
+            object.__setattr__(self, "_has_memo", memo)      # not a field: eq, hash and repr stay the fields'
+        found = memo.get(feature)
+        if found is None:
+            found = memo[feature] = self._has_feature(feature)
+        return found
+
+    def _has_feature(self, feature: str) -> bool:
         if feature in self.without:
             return False
         f = FEATURES[feature]

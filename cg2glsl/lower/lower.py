@@ -26,6 +26,8 @@ when the writer asks for it and counted in `Plan.late`, which tests keep at 0.
 """
 from __future__ import annotations
 
+from operator import attrgetter
+
 from ..glsl.bitwise import BINARY as BITWISE
 from ..glsl.features import needs
 from ..records import fields, is_record
@@ -43,6 +45,9 @@ NOT, COMPARE_VECTORS, AND, OR, XOR = (ops.VectorLogic(h) for h in ("not", "compa
 MIX, MIX_CAST, SELECT = (ops.VectorLogic(h) for h in ("mix", "mix_cast", "select"))
 COMPARE = frozenset(("<", ">", "<=", ">=", "==", "!="))
 _DECIDED = frozenset((ast.Call, ast.Assign, ast.Binary, ast.Unary, ast.Ternary))   # nodes with operations
+# the commonest nodes' children at C speed (sema/walk.child_list gives the same, in the same order)
+_PAIRS = {ast.Binary: attrgetter("left", "right"), ast.Assign: attrgetter("target", "value"),
+          ast.Index: attrgetter("base", "index"), ast.Ternary: attrgetter("cond", "then", "other")}
 
 
 def lower(prog, target) -> "Plan":
@@ -148,15 +153,22 @@ class Plan:
         self.statements[id(e)] = (e, self.top(e))
 
     def exprs(self, e):
+        """Decide every node under `e`; a node without an operation is kept too (with None), so the
+        writer's op() finds it instead of deciding it again."""
         stack = [e]
         ops_ = self.ops
+        expression = self.expression
+        pair = _PAIRS.get
         while stack:
             e = stack.pop()
-            if type(e) in _DECIDED:
-                o = self.expression(e)
-                if o is not None:
-                    ops_[id(e)] = (e, o)
-            stack.extend(child_list(e))
+            tp = e.__class__
+            if tp in _DECIDED:
+                ops_[id(e)] = (e, expression(e))
+            get = pair(tp)
+            if get is not None:
+                stack += get(e)
+            else:
+                stack += child_list(e)
 
     # ---- the decisions
     def top(self, e):
@@ -238,9 +250,7 @@ class Plan:
                 return ops.Refused(f"'{e.op}' on a bool target with side effects (write the target to a "
                                    "variable first)")
             value = ast.Binary(e.span, bop, e.target, e.value, ty=tt)
-            o = self.binary(value)
-            if o is not None:
-                self.ops[id(value)] = (value, o)
+            self.ops[id(value)] = (value, self.binary(value))
             return ops.Expand(value)
         return None
 

@@ -8,23 +8,29 @@ folder, the name it is shown by, the macros and `#pragma once` entries it
 looks up before it sets them itself (each one's definition, or its absence), and
 the files its own #includes open. The key holds the first few; the names it
 looked up are compared on every hit, and so are the files it opened (their
-stat: size, mtime, inode). A hit replays what the header did: the tokens it
-produced (fresh copies), the macros it defined or removed, the `#pragma
-once` entries it added, the files it opened (for the line map and the
-"In file included from" chains), and its share of the macro-expansion budget.
+stat: size, mtime, inode). Every header is a key of its own, at any depth (the
+main file's, and the ones those include), so a file seen once still reuses the
+deep headers it shares with files before it. A hit replays what the header did:
+the text pcpp's write() made of its tokens, written at once (pcpp_fast.Capture
+says when that text is the same wherever the header comes; elsewhere it is
+processed afresh), the macros it defined or removed, the `#pragma once` entries
+it added, the files it opened (for the line map and the "In file included from"
+chains), and its share of the macro-expansion budget. Recording keeps the text
+write() produced anyway, and logs the macro look-ups.
 
 Only clean runs are stored: no diagnostic, no include that failed, no
 __COUNTER__, __DATE__ or __TIME__ in the text, not cut short. Anything else
 is processed afresh every time.
 
-It is off unless a process turns it on (`enable()`, or `CG2GLSL_INCLUDE_CACHE=1`):
-recording a header (a packed copy of every token, the macro look-ups logged) and
-checking a hit cost more than they save when each file is seen once. Measured over
-libretro-dev's 356 files in one process (`Source(text, path)`, CPU time, three
-runs each): 22.7-28.3 s without the cache, 28.8-34.2 s with it (34.3 s recording
-only a header's second sighting), the same text every time. The fuzzer, which preprocesses the same files
-again and again, turns it on (about 19 % less CPU a case). `CG2GLSL_NO_INCLUDE_CACHE=1`
-turns it off whatever a process asked (tests compare both ways).
+It is off unless a process turns it on (`enable()`, or `CG2GLSL_INCLUDE_CACHE=1`);
+the commands that handle many files in one process do (check, translate of several
+files, benchmarks.batch, the fuzzer). Measured over libretro-dev's 356 files, each
+once in one process (`Source(text, path)`, CPU time, three interleaved runs each,
+medians): 16.4 s without the cache, 3.5 s with it, the same results. A single file
+with nothing to reuse pays ~9 % more for the recording (the 45-file sample with the
+cache cleared before each file: 1.96 s off, 2.17 s on), so a one-file run leaves it
+off. `CG2GLSL_NO_INCLUDE_CACHE=1` turns it off whatever a process asked (tests
+compare both ways).
 """
 from __future__ import annotations
 
@@ -34,7 +40,7 @@ from .records import dataclass, field
 
 MAX_KEYS = 256
 MAX_PER_KEY = 8                  # states a header is kept for (different macros looked up)
-MAX_TOKENS = 1_000_000           # tokens held in all (some 150 bytes each)
+MAX_CHARS = 16_000_000          # characters held in all (text, and the files its #includes opened)
 _CACHE: dict = {}
 _held = [0]
 _KEYS: dict = {}                 # each distinct tuple of token attribute names, shared
@@ -47,6 +53,13 @@ _on = [os.environ.get("CG2GLSL_INCLUDE_CACHE") == "1"]
 def enable(on: bool = True) -> None:
     """Turn the cache on for this process (for work that preprocesses the same files many times)."""
     _on[0] = on
+
+
+def for_files(n: int) -> None:
+    """A process about to preprocess `n` files turns the cache on where there is more than one (the
+    headers they share are then processed once); for a single file recording would only cost."""
+    if n > 1:
+        enable()
 
 
 def enabled() -> bool:
@@ -169,13 +182,13 @@ class Opened:
 class Entry:
     macro_deps: dict                   # name -> _macro_sig when first looked up (None: not defined)
     once_deps: dict                    # path -> (listed, guard) when first looked up
-    tokens: tuple                      # (token class, [each token's attributes])
+    capture: object                    # pcpp_fast.Capture: the text write() made of its tokens
     defined: dict                      # macro name -> Macro the header left (defined or redefined)
     removed: list
     once: dict                         # #pragma once entries added
     opened: list                       # Opened, in order
     expanded: int                      # tokens it pushed through macro expansion
-    lastdirective: dict | None
+    lastdirective: tuple | None
 
 
 @dataclass
@@ -199,6 +212,20 @@ class Recorder:
                 self.macro_deps[name] = _macro_sig(dict.get(table, name))
         elif name not in self.once_deps:
             self.once_deps[name] = (dict.__contains__(table, name), dict.get(table, name))
+
+    def took(self, e: Entry) -> None:
+        """A header it includes was replayed: what that one looked up first (and this one has not set
+        itself) this one depends on too, and what that one set is this one's own from then on."""
+        written = self.written
+        for n, sig in e.macro_deps.items():
+            if ("macros", n) not in written:
+                self.macro_deps.setdefault(n, sig)
+        for n, dep in e.once_deps.items():
+            if ("once", n) not in written:
+                self.once_deps.setdefault(n, dep)
+        written.update(("macros", n) for n in e.defined)
+        written.update(("macros", n) for n in e.removed)
+        written.update(("once", n) for n in e.once)
 
 
 def _matches(e: Entry, macros: dict, once: dict) -> bool:
@@ -227,13 +254,14 @@ def lookup(k, macros: dict, once: dict):
 
 
 def _size(e: Entry) -> int:
-    return len(e.tokens[1])
+    """Characters it holds: its text and the files its #includes opened."""
+    return len(e.capture.text) + sum(len(o.data) for o in e.opened if o.data is not None)
 
 
 def store(k, e: Entry) -> None:
-    if _size(e) > MAX_TOKENS // 4:
+    if _size(e) > MAX_CHARS // 4:
         return
-    while _CACHE and (len(_CACHE) >= MAX_KEYS or _held[0] + _size(e) > MAX_TOKENS):
+    while _CACHE and (len(_CACHE) >= MAX_KEYS or _held[0] + _size(e) > MAX_CHARS):
         _held[0] -= sum(_size(x) for x in _CACHE.pop(next(iter(_CACHE))))     # the oldest header goes
     entries = _CACHE.setdefault(k, [])
     if len(entries) >= MAX_PER_KEY:

@@ -17,6 +17,11 @@ the stand-ins keep its algorithms and only cut that overhead:
 - `Fast.write`: pcpp's write() asks token() for every token (a method call and a try block each)
   and writes each token's text separately; this one iterates the token generator directly and
   hands each output line to `oh.writelines()` at once (the same strings in the same order).
+  It also understands `Mark`s, pseudo-tokens the include cache sends down the token stream (their
+  type is in `ignore`, so pcpp's own token() passes over them): a pair around a header being
+  recorded, for which it keeps the text the header's lines were written as, and a replay mark,
+  for which it writes a header's stored text at once where that is what the header's tokens would
+  have been written as (see `Mark`).
 
 tests/unit/test_pcpp_fast.py compares each stand-in with pcpp's own code on tricky inputs and
 fails when the installed pcpp's versions of the replaced functions change (a hash of their
@@ -56,6 +61,44 @@ def install() -> None:
     """Give pcpp's LexToken a __copy__ (idempotent)."""
     if LexToken.__dict__.get("__copy__") is not _copy_token:
         LexToken.__copy__ = _copy_token
+
+
+MARK = "CG2GLSL_MARK"
+
+
+class Capture:
+    """The text write() produced for a header's tokens, and what it needs to be valid elsewhere.
+
+    write() keeps (lastlineno, lastsource, blanklines) between lines. A header's tokens start and end
+    on a line boundary (pcpp flushes the includer's pending lines before an #include, and every line
+    ends in a newline token); where its first non-blank line comes from another file than the line
+    written before it, write() starts it with a `#line N "file"` marker whatever the state was, so its
+    text and the state after it depend on the header alone. A header with no non-blank line writes
+    nothing and adds its blank lines to `blanklines`."""
+    __slots__ = ("start", "blank0", "first", "ok", "text", "state", "blanks")
+
+    def __init__(self, start, blank0, ok):
+        self.start, self.blank0, self.ok = start, blank0, ok
+        self.first = _UNSET          # the source of the first non-blank line (then each line's text)
+        self.text = None             # set when the capture is valid: the text, and the state after it
+        self.state = None            # (lastlineno, lastsource, 0) after it, or None: nothing written
+        self.blanks = 0              # blank lines, where nothing was written
+
+
+_UNSET = object()
+
+
+class Mark:
+    """A pseudo-token for Fast.write: "start" and "end" around a header being recorded (write()
+    hangs a Capture on the start mark, and completes it at the end mark), or
+    "replay" with a completed Capture: write() writes its text at once and sets `used` where the
+    conditions above hold (a line boundary, the previous line from another file than the header's
+    first, the output's size budget), else leaves `used` False and the header must be processed."""
+    __slots__ = ("kind", "capture", "used")
+    type = MARK
+
+    def __init__(self, kind, capture=None):
+        self.kind, self.capture, self.used = kind, capture, False
 
 
 class Fast(Preprocessor):
@@ -235,11 +278,16 @@ class Fast(Preprocessor):
         return tokens
 
     def write(self, oh=sys.stdout):
-        """pcpp's write(), line for line, with the token loop inlined and one writelines() per line."""
+        """pcpp's write(), line for line, with the token loop inlined and one writelines() per line
+        (and the include cache's Marks: see Capture)."""
         t_WS, t_SPACE, t_LINECONT, t_COMMENT1 = self.t_WS, self.t_SPACE, self.t_LINECONT, self.t_COMMENT1
         ignore = self.ignore
         state = [0, None, 0]           # lastlineno, lastsource, blanklines
         writelines = oh.writelines
+        room = getattr(oh, "room", None)
+        captures = []                  # the header captures open, outermost first
+        pending = []                   # those without a non-blank line yet
+        captured = []                  # what was written since the outermost one began
 
         def line(toks, all_ws):
             lastlineno, lastsource, blanklines = state
@@ -259,6 +307,14 @@ class Fast(Preprocessor):
                     else:
                         del toks[n]
             emitlinedirective = (blanklines > 6) and self.line_directive is not None
+            if pending:
+                # a capture's first line: valid elsewhere only if a change of file starts it
+                src = getattr(toks[0], 'source', _UNSET)
+                for c in pending:
+                    c.first = src
+                    if src is _UNSET or lastsource == src or self.line_directive is None:
+                        c.ok = False
+                pending.clear()
             if hasattr(toks[0], 'source'):
                 if lastsource is None:
                     if toks[0].source is not None:
@@ -301,12 +357,54 @@ class Fast(Preprocessor):
             state[:] = lastlineno, lastsource, 0
             parts.extend([tok.value for tok in toks])
             writelines(parts)
+            if captures:
+                captured.extend(parts)
+
+        def mark(m, boundary):
+            kind = m.kind
+            if kind == "start":
+                m.capture = c = Capture(len(captured), state[2], boundary)
+                captures.append(c)
+                pending.append(c)
+            elif kind == "end":
+                if not captures:
+                    return
+                m.capture = c = captures.pop()          # headers nest: the innermost one ends
+                if c in pending:
+                    pending.remove(c)
+                if c.ok and boundary:
+                    c.text = "".join(captured[c.start:])
+                    if c.first is _UNSET:
+                        c.blanks = state[2] - c.blank0
+                    else:
+                        c.state = tuple(state)
+                if not captures:
+                    captured.clear()
+            else:
+                c = m.capture
+                if not boundary or (c.first is not _UNSET and state[1] == c.first):
+                    return
+                if c.text and room is not None and room() < len(c.text):
+                    return                       # past the size limit: the tokens stop where it is
+                m.used = True
+                if c.first is _UNSET:
+                    state[2] += c.blanks
+                    return
+                for p in pending:
+                    p.first = c.first
+                pending.clear()
+                writelines([c.text])
+                if captures:
+                    captured.append(c.text)
+                state[:] = c.state
 
         toks = []
         all_ws = True
         parser = self.parser
         for tok in parser:
             if tok.type in ignore:
+                if tok.type == MARK:
+                    mark(tok, not toks)
                 continue
             toks.append(tok)
             value = tok.value

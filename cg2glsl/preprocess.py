@@ -126,7 +126,7 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
         return Preprocessed(text, lm, comments=_comments(lm), header_comments=_header(text))
     try:
         from pcpp import OutputDirective, Action
-        from .pcpp_fast import Fast, install
+        from .pcpp_fast import MARK, Fast, Mark, install
         install()
         from . import include_cache      # only where pcpp runs (a cold start without directives needs neither)
     except ImportError as e:  # pragma: no cover - a dependency of the package
@@ -226,8 +226,7 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
 
         # ---- headers seen before in the same state are replayed (include_cache.py says when)
         def parsegen(self, input, source=None, abssource=None):
-            # only headers #included by the main file are recorded (theirs are recorded as part of them)
-            if self.include_depth != 1 or not include_cache.enabled() or include_cache.volatile(input):
+            if self.include_depth == 0 or not include_cache.enabled() or include_cache.volatile(input):
                 return super().parsegen(input, source, abssource)
             return self._cached(input, source, abssource)
 
@@ -235,8 +234,12 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
             k = include_cache.key(self, input, source, abssource, shown(abssource), config)
             hit = include_cache.lookup(k, self.macros, self.include_once)
             if hit is not None and self.expanded_tokens + hit.expanded <= self.token_budget:
-                yield from self._replay(hit)
-                return
+                mark = Mark("replay", hit.capture)
+                yield mark                  # write() writes the header's text at once where it can
+                if mark.used:
+                    self._replay(hit)
+                    return
+                # not here (see pcpp_fast.Capture): processed afresh, and the entry it has is kept
             rec = include_cache.Recorder(len(self.chain))
             if not recorders:              # look-ups are noted only while some header is being recorded
                 self.macros = include_cache.logged(self.macros, recorders, "macros")
@@ -244,23 +247,24 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
             recorders.append(rec)
             macros0, once0 = dict(self.macros), dict(self.include_once)
             n_diags, rc, exp0, counter0 = len(diags), self.return_code, self.expanded_tokens, self.countermacro
-            toks, proto, finished = [], None, False
+            start, finished = Mark("start"), False
             try:
-                for tok in super().parsegen(input, source, abssource):
-                    proto = type(tok)
-                    toks.append(include_cache.pack(tok))
-                    yield tok
+                yield start                 # write() keeps the text of what follows, up to the end mark
+                yield from super().parsegen(input, source, abssource)
+                yield Mark("end")
                 finished = True
             finally:
                 recorders.remove(rec)
                 if not recorders:
                     self.macros, self.include_once = dict(self.macros), dict(self.include_once)
-            if not (finished and rec.clean and len(diags) == n_diags and self.return_code == rc
-                    and self.countermacro == counter0):
+            cap = start.capture
+            if not (finished and hit is None and cap is not None and cap.text is not None and rec.clean
+                    and len(diags) == n_diags
+                    and self.return_code == rc and self.countermacro == counter0):
                 return
             last = self.lastdirective
             include_cache.store(k, include_cache.Entry(
-                rec.macro_deps, rec.once_deps, (proto, toks),
+                rec.macro_deps, rec.once_deps, cap,
                 {n: m for n, m in self.macros.items() if dict.get(macros0, n) is not m},
                 [n for n in macros0 if not dict.__contains__(self.macros, n)],
                 {p: g for p, g in self.include_once.items() if not dict.__contains__(once0, p)
@@ -269,10 +273,7 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
 
         def _replay(self, e):
             for rec in recorders:          # a header being recorded depends on what this one looked up
-                for n, sig in e.macro_deps.items():
-                    rec.macro_deps.setdefault(n, sig)
-                for n, dep in e.once_deps.items():
-                    rec.once_deps.setdefault(n, dep)
+                rec.took(e)
             for n in e.removed:
                 self.macros.pop(n, None)
             self.macros.update(e.defined)
@@ -281,9 +282,6 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
             here = tuple(self.chain)
             for o in e.opened:
                 self._note(o, here + o.chain if o.data is not None else None)
-            proto, toks = e.tokens
-            for packed in toks:
-                yield include_cache.unpack(proto, packed)
             if e.lastdirective is not None:
                 self.lastdirective = include_cache.unpack(*e.lastdirective)
 
@@ -357,7 +355,7 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
         cpp.define(f"{name} {value}")
     out = _BudgetedOutput()
     try:
-        cpp.parse(text, source=path)
+        cpp.parse(text, source=path, ignore={MARK})
         cpp.write(out)
     except _TooLarge:
         diags.append(Diagnostic(Severity.ERROR, f"macro expansion exceeds {MAX_EXPANDED_CHARS} characters "
@@ -415,6 +413,10 @@ class _BudgetedOutput(io.StringIO):
         if self.written > MAX_EXPANDED_CHARS:
             raise _TooLarge()
         return super().write(s)
+
+    def room(self) -> int:
+        """Characters that may still be written (pcpp_fast.Fast.write asks before a header's text)."""
+        return MAX_EXPANDED_CHARS - self.written
 
     def writelines(self, parts):
         """A line at once (pcpp_fast.Fast.write), stopping exactly where token-by-token writes would."""

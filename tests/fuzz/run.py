@@ -62,7 +62,7 @@ from .oracle import Verdict, classify, to_validate, translate, validate_all
 OUT = Path(__file__).resolve().parents[2] / "build" / "fuzz"
 BATCH = 128             # cases per batch: their GLSL (some 230 shaders) goes to one glslangValidator process,
                         # whose start (~28 ms of CPU) is then ~0.2 ms a case
-CACHE_TOKENS = 3_000_000    # include-cache room in a worker (see _worker); ~150 bytes a token
+CACHE_CHARS = 40_000_000    # include-cache room in a worker (see _worker), in characters of header text
 GOAL = 50_000           # cases in 10 minutes (#12)
 GRACE = 0.2             # the parent kills a worker this share of --budget (at least 1 s) past it
 _TICK = os.sysconf("SC_CLK_TCK")
@@ -135,12 +135,12 @@ def _worker(conn, slot, args, corpus, tmp: str, out_dir: str):
     signal.signal(signal.SIGINT, signal.SIG_IGN)           # the parent stops the workers on Ctrl-C
     # A worker translates libretro's shared headers thousands of times: the compiler's include cache
     # (replaying a header seen before in the same state; off by default, where each file is seen once)
-    # is turned on, with room for all of them. With its default size a header that includes others (tens
-    # of thousands of tokens a state) pushes the rest out and libretro cases cost 22-36% more CPU; the
+    # is turned on, with room for all of them. With its default size a header that includes others (hundreds
+    # of thousands of characters a state) pushes the rest out and libretro cases cost 22-36% more CPU; the
     # mutated file itself is always preprocessed afresh.
     from cg2glsl import include_cache
     include_cache.enable()
-    include_cache.MAX_TOKENS = max(include_cache.MAX_TOKENS, CACHE_TOKENS)
+    include_cache.MAX_CHARS = max(include_cache.MAX_CHARS, CACHE_CHARS)
     include_cache.MAX_KEYS = max(include_cache.MAX_KEYS, 1024)
     from cg2glsl.compiler import Source
     real = Source.translate_targets

@@ -120,3 +120,84 @@ def test_libretro_sample_and_mutations(monkeypatch):
     want = [_sig(preprocess(t, p)) for p, t in cases]
     monkeypatch.delenv("CG2GLSL_NO_INCLUDE_CACHE")
     assert [_sig(preprocess(t, p)) for p, t in cases] == want
+
+
+def _ways_in_turn(monkeypatch, cases):
+    """Each (text, path) preprocessed in turn without the cache, then in turn with it (cold), then again
+    (warm): the three lists of results."""
+    monkeypatch.setenv("CG2GLSL_NO_INCLUDE_CACHE", "1")
+    off = [_sig(preprocess(t, p)) for t, p in cases]
+    monkeypatch.delenv("CG2GLSL_NO_INCLUDE_CACHE")
+    include_cache.clear()
+    return off, [_sig(preprocess(t, p)) for t, p in cases], [_sig(preprocess(t, p)) for t, p in cases]
+
+
+def _count_hits(monkeypatch):
+    hits = []
+    real = include_cache.lookup
+
+    def lookup(k, macros, once):
+        e = real(k, macros, once)
+        hits.append((os.path.basename(k[2]), e is not None))
+        return e
+    monkeypatch.setattr(include_cache, "lookup", lookup)
+    return hits
+
+
+def test_a_header_right_after_itself_is_written_as_its_tokens_are(monkeypatch, tmp_path):
+    """An unguarded header included twice in a row: the second copy's first line follows a line of the
+    same file, so pcpp writes no #line marker before it and numbers on from the first copy; its text
+    stored from a first sighting elsewhere (which starts with a marker) must not be used there."""
+    (tmp_path / "a.h").write_text("float4 twice(float4 x) { return x; }\n")
+    (tmp_path / "two.h").write_text('#include "a.h"\n#include "a.h"\nfloat two;\n')
+    (tmp_path / "wrap.h").write_text('#include "a.h"\n')
+    cases = [('#include "a.h"\nfloat gap;\n#include "a.h"\n#include "a.h"\n', str(tmp_path / "m1.cg")),
+             ('#include "two.h"\n#include "two.h"\n\n\n\n\n\n\n\n\n#include "a.h"\n', str(tmp_path / "m2.cg"))]
+    off, cold, warm = _ways_in_turn(monkeypatch, cases)
+    assert off == cold == warm
+    assert cold[0][7].count((str(tmp_path / "a.h"), 1)) == 2     # pcpp's numbering: 1, then 1, 2 in a row
+    # a.h's first sighting at this depth follows a line of its own (from wrap.h's copy): not kept
+    cases = [('#include "wrap.h"\n#include "a.h"\n', str(tmp_path / "m3.cg")),
+             ('float gap;\n#include "a.h"\n', str(tmp_path / "m4.cg"))]
+    off, cold, warm = _ways_in_turn(monkeypatch, cases)
+    assert off == cold == warm
+
+
+def test_headers_that_write_only_blank_lines(monkeypatch, tmp_path):
+    """Their blank lines count towards the 7 after which pcpp writes a #line marker instead of newlines."""
+    (tmp_path / "defs.h").write_text("#define K 2.0\n\n\n\n\n#define L (K * K)\n\n\n\n\n#define M 1\n")
+    (tmp_path / "use.h").write_text('#include "defs.h"\nfloat use() { return L; }\n')
+    cases = [(f'{pre}#include "defs.h"\n{mid}#include "use.h"\nfloat4 main() : COLOR {{ return L; }}\n',
+              str(tmp_path / f"m{i}.cg")) for i, (pre, mid) in enumerate([("", ""), ("\n" * 9, ""), ("", "\n" * 9),
+                                                                             ("float a;\n", "float b;\n")])]
+    cases += [(f'float a;\n#include "defs.h"\nfloat b;\n', str(tmp_path / "m.cg"))] * 2
+    off, cold, warm = _ways_in_turn(monkeypatch, cases)
+    assert off == cold == warm
+
+
+def test_a_header_replayed_inside_one_being_recorded(monkeypatch, tmp_path):
+    """wrap.h is recorded while the inner.h it includes is replayed: wrap.h depends on the macro that
+    inner.h looked up, so with another value of it wrap.h is not replayed (it would say N 1)."""
+    (tmp_path / "inner.h").write_text("float inner() { return N; }\n")
+    (tmp_path / "wrap1.h").write_text('#include "inner.h"\n')
+    (tmp_path / "wrap2.h").write_text('#include "inner.h"\nfloat w2;\n')
+    (tmp_path / "own.h").write_text('#define N 5\n#include "inner.h"\n')
+    hits = _count_hits(monkeypatch)
+    texts = ['#define N 1\n#include "wrap1.h"\n', '#define N 1\n#include "wrap2.h"\n',
+             '#define N 2\n#include "wrap2.h"\n', '#define N 7\n#include "own.h"\n', '#define N 8\n#include "own.h"\n']
+    off, cold, warm = _ways_in_turn(monkeypatch, [(t, str(tmp_path / "m.cg")) for t in texts])
+    assert off == cold == warm
+    assert "return 2" in cold[2][0] and "return 5" in cold[4][0]
+    assert hits[:9] == [("wrap1.h", False), ("inner.h", False), ("wrap2.h", False), ("inner.h", True),
+                        ("wrap2.h", False), ("inner.h", False), ("own.h", False), ("inner.h", False),
+                        ("own.h", True)]  # own.h sets N itself: the value before it does not matter
+
+
+def test_the_size_limit_stops_a_replay_where_it_stops_the_tokens(monkeypatch, tmp_path):
+    from cg2glsl import preprocess as pp
+    monkeypatch.setattr(pp, "MAX_EXPANDED_CHARS", 3000)
+    (tmp_path / "big.h").write_text("".join(f"float v{i} = {i}.0;\n" for i in range(30)))
+    text = "".join(f'#include "big.h"\nfloat sep{i};\n' for i in range(12))
+    off, cold, warm = _ways_in_turn(monkeypatch, [(text, str(tmp_path / "m.cg"))] * 2)
+    assert off == cold == warm
+    assert any("exceeds 3000 characters" in d[1] for d in warm[0][1])

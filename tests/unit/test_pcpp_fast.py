@@ -15,7 +15,7 @@ from pcpp import Preprocessor                      # noqa: E402
 import pcpp.parser as rules                         # noqa: E402
 
 from cg2glsl import preprocess as pp                # noqa: E402
-from cg2glsl.pcpp_fast import Fast, install         # noqa: E402
+from cg2glsl.pcpp_fast import MARK, Fast, Mark, install  # noqa: E402
 
 EXAMPLES = Path("/usr/share/doc/nvidia-cg-doc/examples/OpenGL")
 
@@ -141,3 +141,51 @@ def test_budgeted_writelines_stops_where_token_writes_stop(monkeypatch):
             b.writelines(first)
             b.writelines(parts)
         assert a.getvalue() == b.getvalue() and len(a.getvalue()) >= 8
+
+
+def _written(stream):
+    """Fast.write() over a stream of lines of tokens and Marks."""
+    cpp = Fast()
+    cpp.line_directive, cpp.compress, cpp.ignore = "#line", 0, {MARK}
+    cpp.parser = iter([t for part in stream for t in (part if isinstance(part, list) else [part])])
+    out = io.StringIO()
+    cpp.write(out)
+    return out.getvalue()
+
+
+def _toks(text, source):
+    return [t for line in Fast().group_lines(text, source) for t in line]
+
+
+HEADER = "float4 h(float4 x)\n{ return x; }\n\n\n"
+
+
+def test_write_keeps_a_headers_text_and_replays_it_only_where_its_tokens_give_that_text():
+    install()
+    start = Mark("start")
+    whole = _written([_toks("float a;\n", "/m.cg"), start, _toks(HEADER, "/h.h"), Mark("end"),
+                      _toks("float b;\n", "/m.cg")])
+    cap = start.capture
+    assert cap.text == '#line 1 "/h.h"\nfloat4 h(float4 x)\n{ return x; }\n' and cap.state == (2, "/h.h", 1)
+    for before, after in (("float a;\n", "float b;\n"), ("\n" * 9 + "float a;\n", ""), ("", "\n\nfloat b;\n")):
+        marks = []
+
+        def stream():
+            marks.append(Mark("replay", cap))
+            return [_toks(before, "/m.cg"), marks[-1], _toks(after, "/m.cg")]
+        want = _written([_toks(before, "/m.cg"), _toks(HEADER, "/h.h"), _toks(after, "/m.cg")])
+        assert _written(stream()) == want and marks[-1].used
+    assert whole == _written([_toks("float a;\n", "/m.cg"), _toks(HEADER, "/h.h"), _toks("float b;\n", "/m.cg")])
+    # after a line of the header's own file (no #line marker there), or in the middle of a line: not used
+    for before in (_toks(HEADER, "/h.h"), _toks("float a;", "/m.cg")[:-1]):
+        m = Mark("replay", cap)
+        _written([before, m])
+        assert not m.used
+    # a capture that began in the middle of a line, or after a line of its own file, is not kept
+    for before in (_toks("float a;", "/m.cg")[:-1], _toks(HEADER, "/h.h")):
+        start = Mark("start")
+        _written([before, start, _toks(HEADER, "/h.h"), Mark("end")])
+        assert start.capture.text is None
+    start = Mark("start")                     # ... or ended in the middle of one
+    _written([_toks("float a;\n", "/m.cg"), start, _toks("float h;\n", "/h.h")[:-1], Mark("end")])
+    assert start.capture.text is None

@@ -245,6 +245,9 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
     rel = mirrored_paths(files, root) if out_dir else {}
 
     opts = _profile_options(profile_options, max_vertices)
+    if len(files) > 1:
+        from . import include_cache
+        include_cache.for_files(len(files))     # before the workers fork: they inherit it
     work = [(path, entry, stage, tlist, defs, list(include_dirs), include_root, max_errors, opts, uniform_defaults)
             for path in files]
     if jobs > 1 and len(files) > 1:
@@ -378,6 +381,9 @@ def validate(files, entry, stage, targets, defines, include_dirs, include_root, 
                 raise click.UsageError(f"{path}: cannot tell the stage from '{ext}'; pass --stage")
     diags = _Diags(diag_format, color)
     failed = total = tool_failed = 0
+    if len(files) - len(stages) > 1:
+        from . import include_cache
+        include_cache.for_files(len(files) - len(stages))
     try:
         for path in files:
             if path not in stages:

@@ -402,7 +402,7 @@ def _render(job: Job, rep: FileReport, results) -> None:
 
 # ----------------------------------------------------------------------------- many files
 
-def _worker(conn) -> None:
+def _worker(conn, files: int = 1) -> None:
     # SIGTERM unwinds like an exception, so temporary folders are removed and
     # a running glslangValidator is killed by subprocess on the way out.
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
@@ -410,6 +410,8 @@ def _worker(conn) -> None:
     # What the parent loaded (grammar, tables, modules) is never garbage: out of the collector's
     # sight, a collection does not walk it, nor copy its pages for writing the GC's own headers.
     gc.freeze()
+    from .. import include_cache
+    include_cache.for_files(files)     # the headers the files share are processed once a worker
     try:
         while True:
             item = conn.recv()
@@ -422,9 +424,9 @@ def _worker(conn) -> None:
 
 
 class _Slot:
-    def __init__(self, mp):
+    def __init__(self, mp, files: int = 1):
         self.conn, child = mp.Pipe()
-        self.proc = mp.Process(target=_worker, args=(child,), daemon=True)
+        self.proc = mp.Process(target=_worker, args=(child, files), daemon=True)
         self.proc.start()
         child.close()
         self.idx: int | None = None
@@ -471,7 +473,10 @@ def run_jobs(jobs: list[Job], *, workers: int = 1, timeout: float | None = 60.0,
 
 
 def _run_jobs(jobs: list[Job], *, workers: int, timeout: float | None, on_done, on_idle=None) -> list[FileReport]:
+    files = len({j.path for j in jobs})
     if workers <= 1 and not timeout:
+        from .. import include_cache
+        include_cache.for_files(files)
         out = []
         for job in jobs:
             out.append(check_file(job))
@@ -487,7 +492,7 @@ def _run_jobs(jobs: list[Job], *, workers: int, timeout: float | None, on_done, 
     mp = _context(any(j.render or j.link for j in jobs))
     results: list[FileReport | None] = [None] * len(jobs)
     pending = list(range(len(jobs)))[::-1]
-    slots = [_Slot(mp) for _ in range(min(workers, len(jobs)))]
+    slots = [_Slot(mp, files) for _ in range(min(workers, len(jobs)))]
     from multiprocessing.connection import wait
 
     def give(slot):
@@ -540,7 +545,7 @@ def _run_jobs(jobs: list[Job], *, workers: int, timeout: float | None, on_done, 
                 else:
                     continue
                 s.stop(graceful=False)
-                slots[i] = _Slot(mp)
+                slots[i] = _Slot(mp, files)
                 give(slots[i])
     finally:
         for s in slots:

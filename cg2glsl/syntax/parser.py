@@ -64,6 +64,35 @@ def _join2(a, b) -> Span:
     return sp
 
 
+def _join_token(tok: Token, node) -> Span:
+    """_join(tok, node), in either order (it takes the least start and the greatest end)."""
+    start, end = tok.start_pos, tok.end_pos
+    sp = getattr(node, "span", None)
+    if sp is not None:
+        a, b = sp.start, sp.end
+        start = a if a < start else start
+        end = b if b > end else end
+    sp = _new(Span)
+    _set_start(sp, start)
+    _set_end(sp, end)
+    return sp
+
+
+def _join_args(first: Span, args) -> Span:
+    """_join(first token, *args) for a call or constructor: its name's span and its arguments'."""
+    start, end = first.start, first.end
+    for a in args:
+        sp = getattr(a, "span", None)
+        if sp is not None:
+            a, b = sp.start, sp.end
+            start = a if a < start else start
+            end = b if b > end else end
+    sp = _new(Span)
+    _set_start(sp, start)
+    _set_end(sp, end)
+    return sp
+
+
 def _join(*nodes) -> Span:
     """The span from the first to the last of `nodes` (tokens or nodes; None and span-less ones skipped)."""
     start = end = None
@@ -84,6 +113,8 @@ def _join(*nodes) -> Span:
 
 
 _FLOAT_SUFFIX = "fFhHxX"
+# the classes the commonest builders make, as globals (no module attribute lookup a node)
+_Name, _Literal, _Binary, _Call, _TypeRef = ast.Name, ast.Literal, ast.Binary, ast.Call, ast.TypeRef
 
 
 class _Build:
@@ -100,11 +131,14 @@ class _Build:
         return c[0]
 
     def qualifiers(self, toks):
-        return _Quals(str(t) for t in toks)
+        return _Quals(map(str, toks))
 
     def named_type(self, c):
         tok = c[0]
-        return ast.TypeRef(str(tok), _span(tok))
+        sp = _new(Span)             # _span(tok), inline: one of the commonest rules
+        _set_start(sp, tok.start_pos)
+        _set_end(sp, tok.end_pos)
+        return _TypeRef(str(tok), sp)
 
     def template_type(self, c):
         outer, _lt, inner, _gt = c
@@ -189,8 +223,9 @@ class _Build:
                 ann = d if ann is None else ann
             elif isinstance(d, _Init):
                 init = d.value if init is None else init
-        return ast.VarDecl(span=_span(name), qualifiers=[], type=None, name=str(name), name_span=_span(name),
-                           dims=dims, semantic=sem, annotation=ann, init=init)
+        # the span is _decls' to set (from the type to the initializer): the name's stands in
+        sp = _span(name)
+        return ast.VarDecl(sp, [], None, str(name), sp, dims, sem, ann, init)
 
     def _decls(self, c):
         quals, (tref, *decls) = _split_quals(c)
@@ -201,7 +236,9 @@ class _Build:
         for d in decls:
             d.qualifiers = quals
             d.type = tref
-            d.span = _join(tref, d.name_span, d.init)
+            # from the type to the initializer (_join(tref, d.name_span, d.init) before: a Span, the
+            # name's, has no `.span` and was never part of it)
+            d.span = _join(tref) if d.init is None else _join2(tref, d.init)
         return quals, tref, decls
 
     def global_decl(self, c):
@@ -264,11 +301,17 @@ class _Build:
 
     def param(self, c):
         quals, (tref, name, *rest) = _split_quals(c)
-        dims = [d.expr for d in rest if isinstance(d, _Dim)]
+        dims = []
+        sem = default = None
+        for d in rest:                  # one pass; the first of each kind, as next() would take it
+            if isinstance(d, _Dim):
+                dims.append(d.expr)
+            elif isinstance(d, ast.Semantic):
+                sem = d if sem is None else sem
+            elif isinstance(d, _Init):
+                default = d.value if default is None else default
         if isinstance(tref, _ArrayType):
             dims, tref = dims + tref.dims, tref.tref
-        sem = next((d for d in rest if isinstance(d, ast.Semantic)), None)
-        default = next((d.value for d in rest if isinstance(d, _Init)), None)
         return ast.Param(quals, tref, str(name), _span(name), dims, sem, default)
 
     def void_param(self, c):
@@ -344,19 +387,22 @@ class _Build:
 
     def binary(self, c):
         left, op, right = c
-        return ast.Binary(_join2(left, right), str(op), left, right, op_span=_span(op))
+        op_span = _new(Span)        # _span(op), inline
+        _set_start(op_span, op.start_pos)
+        _set_end(op_span, op.end_pos)
+        return _Binary(_join2(left, right), str(op), left, right, None, op_span)
 
     def unary(self, c):
         op, operand = c
-        return ast.Unary(_join(op, operand), str(op), operand)
+        return ast.Unary(_join_token(op, operand), str(op), operand)
 
     def pre_incdec(self, c):
         op, operand = c
-        return ast.Unary(_join(op, operand), str(op) + "pre", operand)
+        return ast.Unary(_join_token(op, operand), str(op) + "pre", operand)
 
     def post_incdec(self, c):
         operand, op = c
-        return ast.Unary(_join(operand, op), str(op) + "post", operand)
+        return ast.Unary(_join_token(op, operand), str(op) + "post", operand)
 
     def cast(self, c):
         tref, operand = c
@@ -373,11 +419,12 @@ class _Build:
 
     def member(self, c):
         base, name = c
-        return ast.Member(_join(base, name), base, str(name), _span(name))
+        return ast.Member(_join_token(name, base), base, str(name), _span(name))
 
     def call(self, c):
         name, args = c
-        return ast.Call(_join(name, *args), str(name), args, _span(name))
+        name_span = _span(name)
+        return _Call(_join_args(name_span, args), str(name), args, name_span)
 
     def method_call(self, c):
         base, name, args = c
@@ -385,8 +432,8 @@ class _Build:
 
     def construct(self, c):
         name, args = c
-        tref = ast.TypeRef(str(name), _span(name))
-        return ast.Construct(_join(name, *args), tref, args)
+        tref = _TypeRef(str(name), _span(name))
+        return ast.Construct(_join_args(tref.span, args), tref, args)
 
     def array_construct(self, c):
         at, args = c
@@ -399,20 +446,29 @@ class _Build:
         return [a for a in c if a is not None]
 
     def name(self, c):
-        return ast.Name(_span(c[0]), str(c[0]))
+        tok = c[0]
+        sp = _new(Span)             # _span(tok), inline: the commonest rule of all
+        _set_start(sp, tok.start_pos)
+        _set_end(sp, tok.end_pos)
+        return _Name(sp, str(tok))
 
     def paren(self, c):
         return c[0]
 
     def float_lit(self, c):
-        text = str(c[0])
-        body = text.rstrip(_FLOAT_SUFFIX)
-        return ast.Literal(_span(c[0]), "float", float(body), text)
+        tok = c[0]
+        text = str(tok)
+        sp = _new(Span)             # _span(tok), inline
+        _set_start(sp, tok.start_pos)
+        _set_end(sp, tok.end_pos)
+        return _Literal(sp, "float", float(text.rstrip(_FLOAT_SUFFIX)), text)
 
     def int_lit(self, c):
         text = str(c[0])
         body = text.rstrip("uU")
-        if body.lower().startswith("0x"):
+        if body[0] != "0":              # the common case: neither hex nor octal
+            value = int(body)
+        elif body.lower().startswith("0x"):
             value = int(body, 16)
         elif len(body) > 1 and body.startswith("0") and body.isdigit() and all(ch in "01234567" for ch in body):
             value = int(body, 8)

@@ -11,6 +11,11 @@ The tables keep lark's own semantics: each rule records what lark's
 ParseTreeBuilder would do with its children (drop `_TERMINALS`, inline
 `_rules`, `?rule` with one child passes it through, `-> alias` names the
 callback), taken from lark's own helpers so the two cannot disagree.
+
+The gotos after which runs of unit rules follow (`?unary: postfix`, one child passed through, no
+callback) are marked: each step of such a run only replaces the top state, so where it ends
+depends on the state below, the goto's symbol and the lookahead alone, and the parser takes the
+run in one step (syntax/lalr.py). Such a goto is ~k in STATES, its target FOLDS[k][2].
 """
 from __future__ import annotations
 
@@ -61,8 +66,30 @@ def build(grammar_text: str) -> dict:
     for s in order:
         states.append({str(sym): number[arg] if action is Shift else ~rule_index[arg]
                        for sym, (action, arg) in sorted(table.states[s].items())})
+    nonterminals = {str(rule.origin.name) for rule in lark.rules}
+    folds = mark_unit_runs(states, rules, nonterminals)
     return {"grammar": grammar_text, "start": 0, "end": number[table.end_states["start"]],
-            "rules": tuple(rules), "states": tuple(states)}
+            "rules": tuple(rules), "states": tuple(states), "folds": folds}
+
+
+def is_unit(rule) -> bool:
+    """A `?rule` reduced from one kept child passes it through: no callback (syntax/lalr.py)."""
+    _origin, size, _name, expand1, include = rule
+    return expand1 and size == 1 and include in (None, ((0, False),))
+
+
+def mark_unit_runs(states: list[dict], rules, nonterminals) -> tuple:
+    """Mark (in place) each goto whose target reduces a unit rule on some lookahead: ~k, k indexing
+    the (state below, symbol, target) returned."""
+    unit = {i for i, rule in enumerate(rules) if is_unit(rule)}
+    folds = []
+    for below, actions in enumerate(states):
+        for sym, target in actions.items():
+            if sym in nonterminals and any(a < 0 and ~a in unit for a in states[target].values()):
+                folds.append((below, sym, target))
+    for k, (below, sym, _target) in enumerate(folds):
+        states[below][sym] = ~k
+    return tuple(folds)
 
 
 def render(t: dict) -> str:
@@ -75,8 +102,13 @@ def render(t: dict) -> str:
              "RULES = ("]
     rules = [f"{r!r}," for r in t["rules"]]
     lines += ["    " + " ".join(rules[i:i + 4]) for i in range(0, len(rules), 4)]   # four a line: the file stays short
-    lines += [")", "# per state: symbol -> next state (shift/goto) or ~rule (reduce)", "STATES = ("]
+    lines += [")", "# per state: terminal -> next state (shift) or ~rule (reduce); nonterminal -> next state",
+              "# (goto) or ~k: a goto after which unit rules may follow, to FOLDS[k] = (state, symbol, target)",
+              "STATES = ("]
     lines += [f"    {s!r}," for s in t["states"]]
+    lines += [")", "FOLDS = ("]
+    folds = [f"{f!r}," for f in t["folds"]]
+    lines += ["    " + " ".join(folds[i:i + 6]) for i in range(0, len(folds), 6)]
     lines += [")", ""]
     return "\n".join(lines)
 

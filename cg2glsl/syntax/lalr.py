@@ -46,12 +46,19 @@ class Parser:
         self.states = tables["states"]
         self.start = tables["start"]
         self.end = tables["end"]
+        # a goto marked ~k (gen_tables.mark_unit_runs): FOLDS[k] = (state below, symbol, target);
+        # runs[k]: lookahead -> the state where the unit rules after it end, filled as met
+        self.folds = tables.get("folds", ())
+        self.runs: list[dict] = [{} for _ in self.folds]
         # A `?rule` reduced from one kept child passes that child through unchanged (most of
         # the precedence cascade: unary -> multiplicative -> ... -> expr): no call, callback None.
+        # A run of them after a marked goto is taken in one step (runs); elsewhere (after a
+        # shift: never in cg.lark) through `chains`.
         self.rules = [(origin, size, None if expand1 and size == 1 and include in (None, ((0, False),))
                        else _callback(transformer, name, expand1, include))
                       for origin, size, name, expand1, include in tables["rules"]]
-        # (state below, top state, lookahead) -> top state where that run of passthroughs ends
+        # A run the tables did not fold (one after a shift; none in cg.lark): (state below, top
+        # state, lookahead) -> top state where it ends, remembered as met
         self.chains: dict[tuple, int] = {}
 
     def parse(self, tokens, eof):
@@ -59,6 +66,7 @@ class Parser:
         states = self.states
         rules = self.rules
         chains = self.chains
+        runs = self.runs
         state = self.start
         stack = [state]            # states; values[i] is the value that led into stack[i + 1]
         values = []
@@ -74,20 +82,16 @@ class Parser:
                 if action >= 0:
                     stack.append(action)
                     values.append(tok)
-                    state = action
                     actions = states[action]
                     break
                 origin, size, callback = rules[~action]
-                if callback is None:          # a run of unit passthroughs: only the top state changes
-                    key = (stack[-2], state, ttype)
-                    state = chains.get(key)
-                    if state is None:
-                        state = chains[key] = self._chain(stack[-2], origin, ttype)
-                    stack[-1] = state
-                elif size == 1:               # the commonest reduction: replace the top in place
+                if size == 1 and callback is not None:   # the commonest reduction: the top replaced
                     values[-1] = callback([values[-1]])
-                    state = stack[-1] = states[stack[-2]][origin]
-                else:
+                    state = states[stack[-2]][origin]
+                    if state < 0:                         # unit rules may follow: where they end
+                        state = runs[~state].get(ttype) or self._run(~state, ttype)
+                    stack[-1] = state
+                elif callback is not None:
                     if size:
                         children = values[-size:]
                         del stack[-size:]
@@ -96,16 +100,25 @@ class Parser:
                         children = []
                     values.append(callback(children))
                     state = states[stack[-1]][origin]
+                    if state < 0:
+                        state = runs[~state].get(ttype) or self._run(~state, ttype)
                     stack.append(state)
+                else:                             # an unfolded run of unit passthroughs
+                    key = (stack[-2], stack[-1], ttype)
+                    state = chains.get(key)
+                    if state is None:
+                        state = chains[key] = self._chain(stack[-2], origin, ttype)
+                    stack[-1] = state
                 actions = states[state]
         end = self.end
-        while True:
+        while True:                   # at the end, one step at a time (the goto to `end` accepts)
             action = actions.get("$END")
-            if action is None or action >= 0:     # lark never shifts $END: the goto to `end` accepts
+            if action is None or action >= 0:     # lark never shifts $END
                 raise ParseError(index + 1, eof, _expected(actions))
             origin, size, callback = rules[~action]
             if callback is None:
-                state = stack[-1] = states[stack[-2]][origin]
+                state = self._target(states[stack[-2]][origin])
+                stack[-1] = state
             else:
                 if size:
                     children = values[-size:]
@@ -114,11 +127,22 @@ class Parser:
                 else:
                     children = []
                 values.append(callback(children))
-                state = states[stack[-1]][origin]
+                state = self._target(states[stack[-1]][origin])
                 stack.append(state)
             if state == end:
                 return values[-1]
             actions = states[state]
+
+    def _target(self, goto: int) -> int:
+        """A goto's target state, marked (~k) or not."""
+        return self.folds[~goto][2] if goto < 0 else goto
+
+    def _run(self, k: int, ttype: str) -> int:
+        """Where the unit rules after marked goto k end on lookahead `ttype` (the target if none
+        follows), remembered in runs[k]."""
+        below, origin, _target = self.folds[k]
+        state = self.runs[k][ttype] = self._chain(below, origin, ttype)
+        return state
 
     def _chain(self, below, origin, ttype):
         """The top state after a run of unit passthroughs that starts by reducing to `origin` over `below`.
@@ -128,7 +152,7 @@ class Parser:
         states = self.states
         rules = self.rules
         while True:
-            state = states[below][origin]
+            state = self._target(states[below][origin])
             action = states[state].get(ttype)
             if action is None or action >= 0:
                 return state
@@ -204,7 +228,7 @@ def load_tables() -> dict:
     try:
         from . import cg_tables as t
         if t.GRAMMAR == grammar:
-            return {"start": t.START, "end": t.END, "rules": t.RULES, "states": t.STATES}
+            return {"start": t.START, "end": t.END, "rules": t.RULES, "states": t.STATES, "folds": t.FOLDS}
     except ImportError:          # pragma: no cover - only while the file is being regenerated
         pass
     return _rebuilt(grammar)

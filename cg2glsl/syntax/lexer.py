@@ -67,8 +67,8 @@ _PUNCTUATION = {op: t for op, t in _OPERATORS if op in ",.:]()[;{}"}
 _MASTER = re.compile(r"""[ \t\r\n\f\v]*(?:
   (?P<ident>[A-Za-z_][A-Za-z0-9_]*)
 | (?P<float>(?:(?:\d+\.\d*|\.\d+)(?:[eE][+-]?\d+)?|\d+[eE][+-]?\d+)[fFhHxX]?|\d+[fFhHxX](?![A-Za-z0-9_]))
-| (?P<punct>[,.:\]])
-| (?P<tracked>[()\[;{}])
+| (?P<punct>[,.:])
+| (?P<tracked>[()\[\];{}])
 | (?P<comment>//[^\n]*|/\*(?:[^*]|\*(?!/))*\*/)
 | (?P<unclosed>/\*)
 | (?P<int>0[xX][0-9a-fA-F]+[uU]?|\d+[uU]?)
@@ -135,8 +135,10 @@ def tokenize(text, type_names: set[str] | None = None, comments: list | None = N
              shared_punctuation: bool = False):
     """Tokens of `text` (an iterator); identifiers declared as struct/typedef names lex as TYPE_NAME after that.
 
-    `texture_words` (for parsing straight from the lexer): raise Rewrite at an identifier that follows
-    one of these words at brace depth 0, where drop_effect_state would set a declaration aside.
+    `texture_words` (for parsing straight from the lexer, no token pass run): raise Rewrite where a
+    pass would have work: at an identifier that follows one of these words at brace depth 0, where
+    drop_effect_state would set a declaration aside, and at a `[ precise ]` not read as one token
+    (merge_precise's).
     `shared_punctuation`: the punctuation the grammar drops (`;` `,` `(` `)` `[` `]` `.` `:`, never a
     child of a rule) is one shared token per spelling, without positions: for a parse that only
     builds the tree (a syntax error there is reported by parsing again, from real tokens)."""
@@ -234,6 +236,10 @@ def _chunks(text, type_names, comments, texture_words, shared_punctuation):
                         yield out
                         out = []
                         put = out.append
+                elif value == "]":
+                    if prev_type == "QUALIFIER" and texture_words is not None and out[-1] == "precise" \
+                            and len(out) > 1 and out[-2].type == "_LBRACKET":
+                        raise Rewrite()                 # `[ precise ]` where merge_precise would merge it
                 elif prev_type in _STATEMENT_START:         # "["
                     attr = _PRECISE_ATTR.match(text, pos)
                     if attr is not None:

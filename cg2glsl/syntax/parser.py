@@ -538,9 +538,10 @@ def parse(text: str, sink: Sink) -> ast.Module | None:
 def _parse(text: str, sink: Sink) -> ast.Module | None:
     parser = get_parser()
     words = [w for w in _REWRITE_WORDS if w in text]   # str `in`: far cheaper than a regex over the text
-    if not words:
-        # Nothing for the token passes to do (the lexer checks the one case the words cannot
-        # tell: `texture NAME` at the top, see EFFECT_TEXTURE_TYPES): parse straight from the
+    if not words or words == ["precise"]:
+        # Nothing for the token passes to do (the lexer checks the cases the words cannot
+        # tell: `texture NAME` at the top, see EFFECT_TEXTURE_TYPES, and a `[ precise ]` it did
+        # not read as one token itself, as it does where a statement starts): parse straight from the
         # lexer, so the tokens are never all alive at once (a 1 MiB program has 330,000 of
         # them). Any error, lexical or syntactic, and the text is parsed again the careful way
         # below, which reports it.

@@ -116,3 +116,38 @@ def test_lexical_errors_after_many_chunks():
     assert e.value.pos == text.index("@")
     with pytest.raises(LexError, match="unterminated"):
         list(tokenize("float a;\n" * 1000 + "/* open"))
+
+
+PRECISE = [
+    "void f() { [precise] float a = 1.0; }",                           # the lexer's one token
+    "void f() { [ /* c */ precise ] float a = 1.0; }",                  # merge_precise's (a comment inside)
+    "float g([precise] float x) { return x; }",                         # not where a statement starts
+    "void f() { float a[2]; a[ [precise] 0 ] = 1.0; }",                 # a syntax error either way
+    "precise float h(precise float x) { precise float y = x; return y; }",
+]
+
+
+@pytest.mark.parametrize("text", PRECISE)
+def test_precise_straight_from_the_lexer_as_after_merge_precise(text):
+    """parse() takes a text whose only rewrite word is `precise` straight from the lexer: the same
+    tree and diagnostics as the token list after merge_precise (the way such texts went before)."""
+    from cg2glsl.diagnostics import Sink
+    from cg2glsl.syntax.parser import get_parser, parse
+    from cg2glsl.syntax.recovery import parse_tokens
+    from cg2glsl.syntax.tokens import merge_precise
+    fast_sink, careful_sink = Sink(), Sink()
+    fast = parse(text, fast_sink)
+    comments = []
+    careful = parse_tokens(get_parser(), merge_precise(list(tokenize(text, comments=comments))), text,
+                           careful_sink)
+    if careful is not None:
+        careful.comments = comments
+    assert repr(fast) == repr(careful)
+    assert [(d.span, d.message) for d in fast_sink.items] == [(d.span, d.message) for d in careful_sink.items]
+
+
+def test_bracketed_precise_sends_the_text_the_careful_way():
+    from cg2glsl.syntax.lexer import Rewrite
+    with pytest.raises(Rewrite):
+        list(tokenize("float g([precise] float x);", texture_words=set()))
+    assert len(list(tokenize("void f() { [precise] float a; }", texture_words=set()))) == 10

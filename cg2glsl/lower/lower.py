@@ -46,8 +46,11 @@ MIX, MIX_CAST, SELECT = (ops.VectorLogic(h) for h in ("mix", "mix_cast", "select
 COMPARE = frozenset(("<", ">", "<=", ">=", "==", "!="))
 _DECIDED = frozenset((ast.Call, ast.Assign, ast.Binary, ast.Unary, ast.Ternary))   # nodes with operations
 # the commonest nodes' children at C speed (sema/walk.child_list gives the same, in the same order)
-_PAIRS = {ast.Binary: attrgetter("left", "right"), ast.Assign: attrgetter("target", "value"),
-          ast.Index: attrgetter("base", "index"), ast.Ternary: attrgetter("cond", "then", "other")}
+_LEAVES = frozenset((ast.Name, ast.Literal))
+_MANY = {ast.Binary: attrgetter("left", "right"), ast.Assign: attrgetter("target", "value"),
+         ast.Index: attrgetter("base", "index"), ast.Ternary: attrgetter("cond", "then", "other"),
+         ast.Construct: attrgetter("args")}
+_ONE = {ast.Unary: attrgetter("operand"), ast.Convert: attrgetter("operand"), ast.Member: attrgetter("base")}
 
 
 def lower(prog, target) -> "Plan":
@@ -158,15 +161,21 @@ class Plan:
         stack = [e]
         ops_ = self.ops
         expression = self.expression
-        pair = _PAIRS.get
+        many, one = _MANY.get, _ONE.get
         while stack:
             e = stack.pop()
             tp = e.__class__
+            if tp in _LEAVES:
+                continue
             if tp in _DECIDED:
                 ops_[id(e)] = (e, expression(e))
-            get = pair(tp)
+            get = many(tp)
             if get is not None:
                 stack += get(e)
+                continue
+            get = one(tp)
+            if get is not None:
+                stack.append(get(e))
             else:
                 stack += child_list(e)
 

@@ -9,10 +9,14 @@ from .symbols import ERROR, SWIZZLE_SETS, FuncSym, Unresolved, VarSym
 from .types import Array, Numeric, Sampler, StructType, Type
 
 
+_CHECK: dict = {}          # node class -> ExpressionChecker.expr_<class>
+_LITERAL_TYPES = {"float": T.FLOAT, "int": T.INT, "bool": T.BOOL}
+
+
 class ExpressionChecker:
     # ---- conversions
     def convert(self, e, t):
-        if e.ty == t:
+        if e.ty is t or e.ty == t:
             return e
         if isinstance(e, ast.Ternary) and isinstance(t, Numeric) and isinstance(e.ty, Numeric) \
                 and e.cond.ty.is_scalar and (e.ty.rows, e.ty.cols) == (t.rows, t.cols):
@@ -35,7 +39,7 @@ class ExpressionChecker:
     def coerce(self, e, t: Type, span, explicit=False):
         """Make expression `e` a value of type `t` as Cg would implicitly (or by cast)."""
         s = e.ty
-        if s == t:
+        if s is t or s == t:
             return e
         if isinstance(s, Numeric) and isinstance(t, Numeric):
             if s.is_float and t.is_float and (s.rows, s.cols) == (t.rows, t.cols):
@@ -79,16 +83,22 @@ class ExpressionChecker:
             if self.depth > self.MAX_DEPTH:
                 self.sink.error(e.span, f"expression nested more than {self.MAX_DEPTH} deep", code="limit")
                 raise Fail()
-            method = getattr(self, "expr_" + type(e).__name__)
-            out = method(e, scope)
+            method = _CHECK.get(e.__class__)
+            out = method(self, e, scope) if method is not None else self._check_method(e)(e, scope)
             if out.ty is None:
                 out.ty = ERROR
             return out
         finally:
             self.depth -= 1
 
+    def _check_method(self, e):
+        """The expr_ method that checks `e`'s class (remembered in _CHECK: one dict lookup a node after)."""
+        m = getattr(self, "expr_" + type(e).__name__)
+        _CHECK[e.__class__] = getattr(type(self), m.__name__)
+        return m
+
     def expr_Literal(self, e, scope):
-        e.ty = {"float": T.FLOAT, "int": T.INT, "bool": T.BOOL}[e.kind]
+        e.ty = _LITERAL_TYPES[e.kind]
         if e.kind == "float" and e.text[-1:] in "hH":
             e.ty = T.HALF
         elif e.kind == "float" and e.text[-1:] in "xX":
@@ -565,7 +575,7 @@ class ExpressionChecker:
 
     def conversion_cost(self, s: Type, t: Type) -> int | None:
         """How far Cg must stretch to pass an `s` where a `t` is expected (None: it can't)."""
-        if s == t:
+        if s is t or s == t:
             return 0
         if isinstance(s, Numeric) and isinstance(t, Numeric):
             if (s.rows, s.cols) == (t.rows, t.cols):

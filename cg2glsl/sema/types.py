@@ -16,6 +16,7 @@ from ..tables.glsl_spellings import GLSL_TYPE_ALIASES
 # qualifiers); int/uint/bool keep their own meaning.
 FLOAT_BASES = ("float", "half", "fixed", "double")
 BASES = FLOAT_BASES + ("int", "uint", "bool")
+_NUMERICS: dict = {}      # (base, rows, cols) -> its one Numeric
 
 
 @dataclass(frozen=True, slots=True)
@@ -33,46 +34,61 @@ class Void(Type):
         return "void"
 
 
-@dataclass(frozen=True, slots=True)
 class Numeric(Type):
-    base: str          # one of BASES
-    rows: int = 0      # 0 = scalar; vector size; or matrix rows
-    cols: int = 0      # 0 unless a matrix
+    """`Numeric(base, rows=0, cols=0)`: a frozen record of those three fields, as the other types are
+    (eq, hash and repr of the fields, FrozenInstanceError on assignment), written by hand because
+    every expression makes and compares them: each (base, rows, cols) is made once (interned: `a is b`
+    wherever `a == b`, so comparisons may try identity first) with its properties computed then, as
+    plain attributes."""
+    __slots__ = ("base", "rows", "cols", "is_scalar", "is_vector", "is_matrix", "size", "components",
+                 "is_float", "is_bool", "is_int", "_hash")
+    __record_fields__ = ("base", "rows", "cols")      # records.fields / is_record see a record
+    __record_defaults__ = {"rows": 0, "cols": 0}
+    __record_factories__: dict = {}
+    __match_args__ = ("base", "rows", "cols")
 
-    @property
-    def is_scalar(self):
-        return self.rows == 0
+    # base: one of BASES; rows: 0 = scalar, a vector's size, or a matrix's rows; cols: 0 unless a matrix
+    def __new__(cls, base: str, rows: int = 0, cols: int = 0):
+        key = (base, rows, cols)
+        t = _NUMERICS.get(key)
+        if t is not None and t.rows.__class__ is rows.__class__ and t.cols.__class__ is cols.__class__:
+            return t
+        t = object.__new__(cls)
+        put = object.__setattr__
+        put(t, "base", base)
+        put(t, "rows", rows)
+        put(t, "cols", cols)
+        put(t, "is_scalar", rows == 0)
+        put(t, "is_vector", rows > 0 and cols == 0)
+        put(t, "is_matrix", cols > 0)
+        put(t, "size", 1 if rows == 0 else rows)          # component count of a vector (1 for a scalar)
+        put(t, "components", rows * cols if cols > 0 else (1 if rows == 0 else rows))
+        put(t, "is_float", base in FLOAT_BASES)
+        put(t, "is_bool", base == "bool")
+        put(t, "is_int", base in ("int", "uint"))
+        put(t, "_hash", hash(key))
+        if rows.__class__ is int and cols.__class__ is int and key not in _NUMERICS:
+            _NUMERICS[key] = t
+        return t
 
-    @property
-    def is_vector(self):
-        return self.rows > 0 and self.cols == 0
+    def __init__(self, base: str, rows: int = 0, cols: int = 0):
+        pass                                    # made in __new__
 
-    @property
-    def is_matrix(self):
-        return self.cols > 0
+    def __eq__(self, other):
+        if other is self:
+            return True
+        if other.__class__ is self.__class__:
+            return self.base == other.base and self.rows == other.rows and self.cols == other.cols
+        return NotImplemented
 
-    @property
-    def size(self) -> int:
-        """Component count of a vector (1 for a scalar)."""
-        return 1 if self.rows == 0 else self.rows
+    def __hash__(self):
+        return self._hash
 
-    @property
-    def components(self) -> int:
-        if self.is_matrix:
-            return self.rows * self.cols
-        return self.size
+    def __repr__(self):
+        return f"Numeric(base={self.base!r}, rows={self.rows!r}, cols={self.cols!r})"
 
-    @property
-    def is_float(self):
-        return self.base in FLOAT_BASES
-
-    @property
-    def is_bool(self):
-        return self.base == "bool"
-
-    @property
-    def is_int(self):
-        return self.base in ("int", "uint")
+    def __reduce__(self):
+        return (Numeric, (self.base, self.rows, self.cols))
 
     def with_base(self, base: str) -> "Numeric":
         return Numeric(base, self.rows, self.cols)

@@ -278,10 +278,11 @@ _STEP = {"(": 1, "[": 1, "{": 1, ")": -1, "]": -1, "}": -1}
 
 def _nesting(text: str) -> int:
     """The deepest nesting of brackets in `text` (comments included: erring high costs only a thread)."""
-    found = _BRACKET.findall(text)
-    if len(found) <= 2 * DIRECT_DEEP_NESTING:
-        return len(found) // 2
-    return max(accumulate(map(_STEP.__getitem__, found)), default=0)
+    count = text.count
+    n = count("(") + count(")") + count("[") + count("]") + count("{") + count("}")   # C scans, no list
+    if n <= 2 * DIRECT_DEEP_NESTING:
+        return n // 2
+    return max(accumulate(map(_STEP.__getitem__, _BRACKET.findall(text))), default=0)
 
 
 DEEP_RECURSION_LIMIT = 400_000

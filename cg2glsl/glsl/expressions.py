@@ -21,6 +21,9 @@ DERIVATIVES = ("ddx", "ddy", "fwidth", "dFdx", "dFdy")   # GLSL ES 1.00: GL_OES_
 
 class ExpressionWriter:
     def expr(self, e, min_prec: int = 0) -> str:
+        if e.__class__ is _NAME and not self.rows_matrices and min_prec <= _PRIMARY:
+            sym = e.symbol              # x_Name where no matrix is lowered: the name, which binds tightest
+            return self.local_name(sym) if sym.glsl is None else sym.glsl
         m = _X.get(e.__class__)
         text, prec = m(self, e) if m is not None else self._x_method(e)(e)
         if prec < min_prec:
@@ -468,6 +471,7 @@ class ExpressionWriter:
 
 _ARG = re.compile(r"\{(\d)\}")
 _X: dict = {}                # node class -> ExpressionWriter.x_<class>
+_NAME = ast.Name
 _FLOAT_TEXT: dict = {}       # float -> fmt_float's text (a program's literals are few and repeat)
 _PRIMARY, _UNARY = PREC["primary"], PREC["unary"]
 _ARITHMETIC = frozenset(("+", "-", "*", "/"))

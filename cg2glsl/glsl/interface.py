@@ -10,6 +10,8 @@ tool reads `--reflect` and never our GLSL.
 """
 from __future__ import annotations
 
+import re
+
 from ..diagnostics import Diagnostic, Severity
 from ..records import dataclass
 
@@ -47,6 +49,9 @@ class Slot:
         if self.auto:
             out["assigned"] = True      # no semantic in the source: free_slots chose it
         return out
+
+
+_NUMBERED = re.compile(r"^(TEXCOORD|TEX|ATTR)(\d+)$")      # a semantic that numbers its slots
 
 
 class Interface:
@@ -146,8 +151,7 @@ class Interface:
         slots.append(slot)
 
     def add_slot(self, slots, path, semantic, t, access, span, sym=None, field_of=None):
-        import re
-        m = re.match(r"^(TEXCOORD|TEX|ATTR)(\d+)$", semantic.upper())
+        m = _NUMBERED.match(semantic.upper())
         if isinstance(t, Array) and t.size and isinstance(t.elem, Numeric) and not t.elem.is_matrix and m:
             # `float3 v[4] : TEXCOORD0` takes TEXCOORD0..3, one element each (as cgc binds it)
             for i in range(t.size):

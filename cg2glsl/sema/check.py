@@ -28,6 +28,7 @@ from .symbols import ERROR, FuncSym, Program, Scope, VarSym, release_symbols
 from .types import Array, Numeric, Sampler, StructType, Type
 
 __all__ = ["FuncSym", "Program", "VarSym", "analyze"]
+_BUILTIN = T._BUILTIN_CACHE
 
 _FOLD_OPS = {"+": lambda a, b: a + b, "-": lambda a, b: a - b, "*": lambda a, b: a * b, "/": lambda a, b: a / b,
              "<": lambda a, b: a < b, ">": lambda a, b: a > b, "<=": lambda a, b: a <= b,
@@ -324,7 +325,7 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
             t = self.declare_struct(tref.struct)
         else:
             name = tref.name
-            t = T.builtin_type(name)
+            t = _BUILTIN.get(name) or T.builtin_type(name)      # (a cached None: not a built-in name)
             if t is None:
                 t = self.structs.get(name) or self.typedefs.get(name)
             if t is None:

@@ -10,6 +10,7 @@ from .types import Array, Numeric, Sampler, StructType, Type
 
 
 _CHECK: dict = {}          # node class -> ExpressionChecker.expr_<class>
+_NAME, _LITERAL = ast.Name, ast.Literal
 _LITERAL_TYPES = {"float": T.FLOAT, "int": T.INT, "bool": T.BOOL}
 
 
@@ -78,6 +79,13 @@ class ExpressionChecker:
 
     # ---- expressions
     def check_expr(self, e, scope, statement=False):
+        cls = e.__class__
+        if (cls is _NAME or cls is _LITERAL) and self.depth < self.MAX_DEPTH:
+            # a leaf, not at the depth limit: what the general path below does, without its bookkeeping
+            out = self.expr_Name(e, scope) if cls is _NAME else self.expr_Literal(e, scope)
+            if out.ty is None:
+                out.ty = ERROR
+            return out
         self.depth += 1
         try:
             if self.depth > self.MAX_DEPTH:

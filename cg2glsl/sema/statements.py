@@ -8,6 +8,9 @@ from .symbols import Scope, TooDeep, Unresolved, VarSym
 from .types import Array, Numeric, StructType, Type
 
 
+_NONE = frozenset()
+
+
 class StatementChecker:
     # ---- function bodies
     def check_function(self, f: FuncSym):
@@ -146,12 +149,13 @@ class StatementChecker:
 
     def declare_local(self, d: ast.VarDecl, scope: Scope):
         t = self.resolve_type(d.type, d.dims, scope)
-        q = set(d.qualifiers)
-        if "uniform" in q:
-            self.error(d.name_span, f"local variable '{d.name}' cannot be uniform")
-        for bad in ("in", "out", "inout"):
-            if bad in q:
-                self.error(d.name_span, f"'{bad}' is only valid on parameters, not on local variable '{d.name}'")
+        q = set(d.qualifiers) if d.qualifiers else _NONE
+        if q:
+            if "uniform" in q:
+                self.error(d.name_span, f"local variable '{d.name}' cannot be uniform")
+            for bad in ("in", "out", "inout"):
+                if bad in q:
+                    self.error(d.name_span, f"'{bad}' is only valid on parameters, not on local variable '{d.name}'")
         if d.semantic is not None and self.stage != "geometry":
             self.warn(d.semantic.span, f"semantic '{d.semantic.name}' on local variable '{d.name}' is ignored")
         is_const = "const" in q

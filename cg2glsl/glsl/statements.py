@@ -60,16 +60,17 @@ class StatementWriter:
             self.hoisted = None
 
     def _write_stmt_body(self, s):
-        if isinstance(s, ast.Block):
+        cls = s.__class__
+        if cls is ast.Block:
             self.write_block(s)
-        elif isinstance(s, ast.DeclStmt):
+        elif cls is ast.DeclStmt:
             if s.struct is not None and s.struct.symbol is not None and s.struct.symbol not in self.struct_names:
                 self.unsupported(s.span, "a struct declared inside a function")
             for d in s.decls:
                 self.write_local(d)
-        elif isinstance(s, ast.ExprStmt):
+        elif cls is ast.ExprStmt:
             self.write_expr_stmt(s.expr, s.span)
-        elif isinstance(s, ast.If):
+        elif cls is ast.If:
             self.emit(f"if ({self.expr(s.cond)})", s.span)
             self.hoisted = None
             self.write_body(s.then)
@@ -83,7 +84,7 @@ class StatementWriter:
             if other is not None:
                 self.emit("else")
                 self.write_body(other)
-        elif isinstance(s, ast.For):
+        elif cls is ast.For:
             init = self.for_init(s.init)
             self.hoisted = [] if not self.target.array_constructors and \
                 self.loop_invariant_arrays(s.cond, s.step) else None
@@ -92,23 +93,23 @@ class StatementWriter:
             self.emit(f"for ({init}; {cond}; {step})", s.span)
             self.hoisted = None
             self.write_body(s.body)
-        elif isinstance(s, ast.While):
+        elif cls is ast.While:
             self.hoisted = [] if not self.target.array_constructors and self.loop_invariant_arrays(s.cond) else None
             self.emit(f"while ({self.expr(s.cond)})", s.span)
             self.hoisted = None
             self.write_body(s.body)
-        elif isinstance(s, ast.DoWhile):
+        elif cls is ast.DoWhile:
             self.emit("do", s.span)
             self.write_body(s.body)
             self.emit(f"while ({self.expr(s.cond)});")
-        elif isinstance(s, ast.Jump):
+        elif cls is ast.Jump:
             self.emit(f"{s.kind};", s.span)
-        elif isinstance(s, ast.Return):
+        elif cls is ast.Return:
             if s.value is None:
                 self.emit("return;", s.span)
             else:
                 self.emit(f"return {self.expr(s.value)};", s.span)
-        elif isinstance(s, ast.Empty):
+        elif cls is ast.Empty:
             pass
 
     def for_init(self, init) -> str:

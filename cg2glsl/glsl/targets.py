@@ -11,6 +11,27 @@ from ..records import dataclass
 from .features import FEATURES, version_name
 
 
+class _Has:
+    """`target.integer_ops` is `target.has("integer_ops")` (or `.available(...)`), read once and kept in
+    the instance's __dict__ (a non-data descriptor: the kept value is found first after that)."""
+    __slots__ = ("feature", "name", "available")
+
+    def __init__(self, feature: str, available: bool = False):
+        self.feature = feature
+        self.available = available
+        self.name = feature
+
+    def __set_name__(self, owner, name):
+        self.name = name
+
+    def __get__(self, obj, owner=None):
+        if obj is None:
+            return self
+        found = obj.available(self.feature) if self.available else obj.has(self.feature)
+        obj.__dict__[self.name] = found           # not a field: eq, hash and repr stay the fields'
+        return found
+
+
 @dataclass(frozen=True)
 class Target:
     name: str                      # what --target takes
@@ -90,24 +111,24 @@ class Target:
         return f"#version {self.version}" + (f" {self.profile}" if self.profile and self.version >= 150 else "")
 
     # ---- shorthands the writer reads often
-    in_out = property(lambda self: self.has("in_out"))
-    frag_out_variable = property(lambda self: self.has("frag_out_variable"))
-    layout_locations = property(lambda self: self.has("layout_locations"))
-    modern_texture = property(lambda self: self.has("modern_texture"))
-    non_square_matrices = property(lambda self: self.has("non_square_matrices"))
-    array_constructors = property(lambda self: self.has("array_constructors"))
-    integer_ops = property(lambda self: self.has("integer_ops"))
-    builtin_round = property(lambda self: self.has("builtins_130"))
-    mix_bvec = property(lambda self: self.has("mix_bvec"))
-    transpose = property(lambda self: self.has("transpose"))
-    texture_rect = property(lambda self: self.available("texture_rect"))
-    texture_1d = property(lambda self: self.has("texture_1d"))
-    texture_3d = property(lambda self: self.has("texture_3d"))
-    shadow_samplers = property(lambda self: self.has("shadow_samplers"))
-    const_global_arrays = property(lambda self: self.has("const_global_arrays"))
-    matrix_from_matrix = property(lambda self: self.has("matrix_from_matrix"))
-    uniform_initializers = property(lambda self: self.has("uniform_initializers"))
-    precision = property(lambda self: self.has("precision"))
+    in_out = _Has("in_out")
+    frag_out_variable = _Has("frag_out_variable")
+    layout_locations = _Has("layout_locations")
+    modern_texture = _Has("modern_texture")
+    non_square_matrices = _Has("non_square_matrices")
+    array_constructors = _Has("array_constructors")
+    integer_ops = _Has("integer_ops")
+    builtin_round = _Has("builtins_130")
+    mix_bvec = _Has("mix_bvec")
+    transpose = _Has("transpose")
+    texture_rect = _Has("texture_rect", available=True)
+    texture_1d = _Has("texture_1d")
+    texture_3d = _Has("texture_3d")
+    shadow_samplers = _Has("shadow_samplers")
+    const_global_arrays = _Has("const_global_arrays")
+    matrix_from_matrix = _Has("matrix_from_matrix")
+    uniform_initializers = _Has("uniform_initializers")
+    precision = _Has("precision")
     # explicit-LOD names: texture2DLod (ARB_shader_texture_lod) / texture2DLodEXT (EXT_shader_texture_lod)
     frag_lod_suffix = property(lambda self: "EXT" if self.es else "")
     grad_suffix = property(lambda self: "EXT" if self.es else "ARB")

@@ -114,23 +114,24 @@ class Plan:
                 self.stmt(body)
 
     def stmt(self, s):
+        cls = s.__class__
         if s is None:
             return
-        if isinstance(s, ast.Block):
+        if cls is ast.Block:
             for x in s.body:
                 self.stmt(x)
-        elif isinstance(s, ast.ExprStmt):
+        elif cls is ast.ExprStmt:
             self.top_level(s.expr)
             self.exprs(s.expr)
-        elif isinstance(s, ast.DeclStmt):
+        elif cls is ast.DeclStmt:
             for d in s.decls:
                 if d.init is not None:
                     self.exprs(d.init)
-        elif isinstance(s, ast.If):
+        elif cls is ast.If:
             self.exprs(s.cond)
             self.stmt(s.then)
             self.stmt(s.other)
-        elif isinstance(s, ast.For):
+        elif cls is ast.For:
             init = s.init          # written as an expression: no statement-only construct there
             if isinstance(init, ast.ExprStmt):
                 self.exprs(init.expr)
@@ -143,7 +144,7 @@ class Plan:
         elif isinstance(s, (ast.While, ast.DoWhile)):
             self.exprs(s.cond)
             self.stmt(s.body)
-        elif isinstance(s, ast.Return):
+        elif cls is ast.Return:
             if s.value is not None:
                 self.exprs(s.value)
 

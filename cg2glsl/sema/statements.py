@@ -44,13 +44,18 @@ class StatementChecker:
     def always_returns(self, s, depth=0) -> bool:
         if depth > self.MAX_DEPTH:        # checked code is never deeper; stay bounded anyway
             return True
-        if isinstance(s, ast.Return):
+        cls = s.__class__
+        if cls is ast.Return:
             return True
-        if isinstance(s, ast.Jump) and s.kind == "discard":
+        if cls is ast.Jump and s.kind == "discard":
             return True
-        if isinstance(s, ast.Block):
-            return any(self.always_returns(x, depth + 1) for x in s.body)
-        if isinstance(s, ast.If):
+        if cls is ast.Block:
+            depth += 1
+            for x in s.body:
+                if self.always_returns(x, depth):
+                    return True
+            return False
+        if cls is ast.If:
             return s.other is not None and self.always_returns(s.then, depth + 1) and \
                 self.always_returns(s.other, depth + 1)
         return False
@@ -75,22 +80,23 @@ class StatementChecker:
             self.stmt_depth -= 1
 
     def _check_stmt(self, s, scope):
-        if isinstance(s, ast.Block):
+        cls = s.__class__
+        if cls is ast.Block:
             self.check_block_items(s.body, Scope(scope))
-        elif isinstance(s, ast.DeclStmt):
+        elif cls is ast.DeclStmt:
             if s.struct is not None and s.struct.symbol is None:
                 self.declare_struct(s.struct)
             for d in s.decls:
                 self.declare_local(d, scope)
-        elif isinstance(s, ast.ExprStmt):
+        elif cls is ast.ExprStmt:
             s.expr = self.check_expr(s.expr, scope, statement=True)
-        elif isinstance(s, ast.If):
+        elif cls is ast.If:
             s.cond = self.condition(self.check_expr(s.cond, scope))
             live = self.static_truth(s.cond)
             s.then = self.check_arm(s.then, scope, dead=live is False)
             if s.other is not None:
                 s.other = self.check_arm(s.other, scope, dead=live is True)
-        elif isinstance(s, ast.For):
+        elif cls is ast.For:
             inner = Scope(scope)
             if s.init is not None:
                 s.init = self.check_stmt(s.init, inner)
@@ -101,23 +107,23 @@ class StatementChecker:
             self.loop_depth += 1
             s.body = self.check_stmt(s.body, Scope(inner))
             self.loop_depth -= 1
-        elif isinstance(s, ast.While):
+        elif cls is ast.While:
             s.cond = self.condition(self.check_expr(s.cond, scope))
             self.loop_depth += 1
             s.body = self.check_arm(s.body, scope, dead=self.static_truth(s.cond) is False)
             self.loop_depth -= 1
-        elif isinstance(s, ast.DoWhile):
+        elif cls is ast.DoWhile:
             self.loop_depth += 1
             s.body = self.check_stmt(s.body, Scope(scope))
             self.loop_depth -= 1
             s.cond = self.condition(self.check_expr(s.cond, scope))
-        elif isinstance(s, ast.Jump):
+        elif cls is ast.Jump:
             if s.kind in ("break", "continue") and self.loop_depth == 0:
                 self.error(s.span, f"'{s.kind}' outside a loop")
             if s.kind == "discard":
                 if self.stage != "fragment":
                     self.error(s.span, "'discard' is only allowed in fragment programs")
-        elif isinstance(s, ast.Return):
+        elif cls is ast.Return:
             ret = self.current.ret
             if s.value is None:
                 if ret != T.VOID:

@@ -102,7 +102,7 @@ class ExpressionWriter:
     def conversion(self, x, s, t) -> tuple[str, int]:
         if not (isinstance(s, Numeric) and isinstance(t, Numeric)):
             return self.expr_p(x)
-        lowered = self.matrix_conversion(x, s, t)
+        lowered = self.matrix_conversion(x, s, t) if self.rows_matrices else None
         if lowered is not None:
             return lowered
         gs, gt = self.type_name(s, False), self.type_name(t, False)
@@ -248,7 +248,7 @@ class ExpressionWriter:
             refused = self.plan.op(e)       # a store through a matrix swizzle (a statement of its own: SwizzleStore)
             if type(refused) is ops.Refused:
                 self.unsupported(e.span, refused.message)
-        lowered = self.matrix_assign(e)
+        lowered = self.matrix_assign(e) if self.rows_matrices else None      # (None where nothing is lowered)
         if lowered is not None:
             return lowered
         target = self.expr(e.target, PREC["unary"])
@@ -312,9 +312,9 @@ class ExpressionWriter:
 
     def x_Construct(self, e):
         t = e.ty
-        if self.lowers(t):
+        if self.rows_matrices and self.lowers(t):
             return self.matrix_construct(e)
-        args = ", ".join(self.expr(a, PREC["="]) for a in e.args)
+        args = ", ".join([self.expr(a, _ASSIGN) for a in e.args])
         if isinstance(t, StructType):
             return f"{self.struct_names[t]}({args})", PREC["primary"]
         return f"{self.type_name(t, False)}({args})", PREC["primary"]
@@ -334,7 +334,7 @@ class ExpressionWriter:
     def x_Call(self, e):
         tgt = e.target
         if isinstance(tgt, FuncSym):
-            args = ", ".join(self.expr(a, PREC["="]) for a in e.args)
+            args = ", ".join([self.expr(a, _ASSIGN) for a in e.args])
             return f"{tgt.glsl}({args})", PREC["primary"]
         if isinstance(tgt, calls.Mul):
             return self.mul(e, self.plan.op(e))
@@ -473,7 +473,7 @@ _ARG = re.compile(r"\{(\d)\}")
 _X: dict = {}                # node class -> ExpressionWriter.x_<class>
 _NAME = ast.Name
 _FLOAT_TEXT: dict = {}       # float -> fmt_float's text (a program's literals are few and repeat)
-_PRIMARY, _UNARY = PREC["primary"], PREC["unary"]
+_PRIMARY, _UNARY, _ASSIGN = PREC["primary"], PREC["unary"], PREC["="]
 _ARITHMETIC = frozenset(("+", "-", "*", "/"))
 _PIECES: dict[str, tuple] = {}
 

@@ -100,6 +100,7 @@ class Printer:
         self.line_map = line_map
         self.comment_done = [False] * len(self.comments)
         self.comment_pos = [c[0] for c in self.comments]     # sorted: bisect, never a scan from the start
+        self.n_comments = len(self.comments)
         self.first_undone = 0                                # comments before it are all written
         # one-line comments that trail code, by the index of their line (each stands at its line's
         # start: trailing_comment); emit() finds its line with one bisect of the line starts

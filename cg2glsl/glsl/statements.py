@@ -18,7 +18,8 @@ class StatementWriter:
             self.emit(line)
         for s in b.body:
             self.write_stmt(s)
-        self.comments_before(b.span.end)
+        if self.first_undone < self.n_comments and self.comment_pos[self.first_undone] <= b.span.end:
+            self.comments_before(b.span.end)    # (else none is left to write up to there)
         for line in extra_last or []:
             self.emit(line)
         self.indent -= 1
@@ -48,7 +49,8 @@ class StatementWriter:
 
     def _write_stmt(self, s):
         self.cur_span = s.span
-        self.comments_before(s.span.start)
+        if self.first_undone < self.n_comments and self.comment_pos[self.first_undone] <= s.span.start:
+            self.comments_before(s.span.start)  # (else none is left to write up to there)
         # the statements whose expressions run once, before anything else of the statement: an
         # array constructor used as a value may go into a temporary first (GLSL 1.10, ES 1.00)
         if not self.target.array_constructors and isinstance(s, (ast.DeclStmt, ast.ExprStmt, ast.Return, ast.If)) \

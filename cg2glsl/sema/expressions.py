@@ -11,6 +11,10 @@ from .types import Array, Numeric, Sampler, StructType, Type
 
 _CHECK: dict = {}          # node class -> ExpressionChecker.expr_<class>
 _NAME, _LITERAL = ast.Name, ast.Literal
+
+
+def _cost(scored):
+    return scored[0]
 _LITERAL_TYPES = {"float": T.FLOAT, "int": T.INT, "bool": T.BOOL}
 
 
@@ -621,14 +625,16 @@ class ExpressionChecker:
                 scored.append((cost, f))
         if not scored:
             return None
-        scored.sort(key=lambda x: x[0])
+        if len(scored) > 1:
+            scored.sort(key=_cost)
         if len(scored) > 1 and scored[0][0] == scored[1][0]:
             self.error(e.name_span, f"ambiguous call to overloaded function '{e.name}({self.arg_list(e)})'",
                        notes=[f"candidates: {self.describe_user(scored[0][1])}, {self.describe_user(scored[1][1])}"])
             raise Fail()
         f = scored[0][1]
         for i, (a, p) in enumerate(zip(e.args, f.params)):
-            self.generic_samplers.passed(a, p)
+            if p.type.__class__ is not Numeric:     # (a number parameter takes no sampler: passed() ignores it)
+                self.generic_samplers.passed(a, p)
             if p.direction != "in":
                 self.require_lvalue(a, f"argument {i + 1} of '{e.name}' ('{p.direction}' parameter)")
             else:

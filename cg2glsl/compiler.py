@@ -184,6 +184,10 @@ class Source:
             self._write(prog, r, max_errors, naming, deep, uniform_defaults)
         if prog is not None:
             prog.release()      # see _GC_NOTE
+            if last:
+                # the tree goes with the Source (freeing half a million nodes costs ~0.07 s a MiB):
+                # a one-shot `translate FILE` exits first (quick.py), a batch drops each Source in turn
+                self._spent = prog
         return results
 
     def _write(self, prog, r: Result, max_errors: int, naming=None, deep: bool = True,

@@ -56,10 +56,9 @@ def _garbage(translate) -> int:
                          ids=["translated", "sema-error", "recursion"])
 @pytest.mark.parametrize("last", [False, True], ids=["working-copy", "last"])
 def test_translation_leaves_no_cycles(text, ok, last):
-    src = Source(text, "t.cg")
-    src.parse(Sink())
-
-    def translate():
+    def translate():        # the Source goes too (a last translation's tree stays with it)
+        src = Source(text, "t.cg")
+        src.parse(Sink())
         rs = src.translate_targets("main", ["110", "330", "300es"], last=last)
         assert all(r.ok for r in rs) is ok, [str(d) for r in rs for d in r.diagnostics]
     Source(text, "warm.cg").translate_targets("main", ["110", "330", "300es"])   # lazy imports: their garbage

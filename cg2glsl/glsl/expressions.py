@@ -424,13 +424,9 @@ class ExpressionWriter:
     def fill_template(self, text: str, args) -> str:
         """A template with its {0}, {1}... written as the arguments, left to right (with the
         parentheses _pieces gives each; a template is split once)."""
-        out = []
-        for piece in _pieces(text):
-            if piece.__class__ is str:
-                out.append(piece)
-            else:
-                out.append(self.expr(args[piece[0]], piece[1]))
-        return "".join(out)
+        expr = self.expr
+        return "".join([piece if piece.__class__ is str else expr(args[piece[0]], piece[1])
+                        for piece in _pieces(text)])
 
     def constant_components(self, e, matrices: bool = False) -> list[float] | None:
         return constant_components(e, matrices)      # lower/constants.py (interface.py reads defaults with it)

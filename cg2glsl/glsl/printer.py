@@ -137,7 +137,8 @@ class Printer:
         # target has none: a temporary filled element by element); None where nothing may go first
         self.hoisted: list[str] | None = None
         self.hoist_count = 0
-        self.numeric_names: dict = {}         # (Numeric, precision) -> GLSL name (Writer.type_name)
+        self.numeric_names: dict = {}         # id(Numeric) -> (it, its GLSL name) (Writer.type_name)
+        self.numeric_names_plain: dict = {}   # the same without precision qualifiers
         self.matrix_structs: set[tuple] = set()  # (rows, cols) of non-square matrices written as rows
 
     # ---- output helpers

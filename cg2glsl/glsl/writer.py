@@ -36,11 +36,14 @@ class Writer(StatementWriter, ExpressionWriter, ArrayFlattening, MatrixLowering,
     # ---- types
     def type_name(self, t, precision=True) -> str:
         if t.__class__ is Numeric and (t.cols == 0 or t.rows == t.cols):
-            # a scalar, vector or square matrix: its name depends on the target only
-            key = (t, precision)
-            name = self.numeric_names.get(key)
-            if name is None:
-                name = self.numeric_names[key] = self._type_name(t, precision)
+            # a scalar, vector or square matrix: its name depends on the target only (kept by id: the
+            # entry holds the type, so no other takes its id; no hash of the type a lookup)
+            names = self.numeric_names if precision else self.numeric_names_plain
+            hit = names.get(id(t))
+            if hit is not None and hit[0] is t:
+                return hit[1]
+            name = self._type_name(t, precision)
+            names[id(t)] = (t, name)
             return name
         return self._type_name(t, precision)
 
@@ -107,6 +110,8 @@ class Writer(StatementWriter, ExpressionWriter, ArrayFlattening, MatrixLowering,
     def decl(self, t, name: str, sym: VarSym | None = None) -> str:
         if isinstance(t, Sampler) and sym is not None:
             return f"{self.sampler_type(t, sym in self.prog.shadow_samplers)} {name}"
+        if t.__class__ is not Array:
+            return f"{self.type_name(t)} {name}"          # (dims() is "" for it)
         return f"{self.type_name(t)} {name}{self.dims(t)}"
 
     # ---- names

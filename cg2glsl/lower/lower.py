@@ -174,6 +174,9 @@ class Plan:
             if get is not None:
                 stack += get(e)
                 continue
+            if tp is ast.Call and e.method_of is None:
+                stack += e.args
+                continue
             get = one(tp)
             if get is not None:
                 stack.append(get(e))

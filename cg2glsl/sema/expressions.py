@@ -345,10 +345,15 @@ class ExpressionChecker:
         if op == "%" and not (rt.is_float or rt.is_int):
             self.error(e.span, f"operands of '%' must be numbers, not {a} and {b}")
             raise Fail()
-        e.left = self.coerce(e.left, Numeric(rt.base, e.left.ty.rows, e.left.ty.cols) if e.left.ty.is_scalar
-                             else rt, e.left.span, explicit=True)
-        e.right = self.coerce(e.right, Numeric(rt.base, e.right.ty.rows, e.right.ty.cols) if e.right.ty.is_scalar
-                              else rt, e.right.span, explicit=True)
+        # each operand as rt, but a scalar stays a scalar (of rt's base): an operand already so is kept
+        lt = e.left.ty
+        want = (lt if lt.base == rt.base else Numeric(rt.base, lt.rows, lt.cols)) if lt.is_scalar else rt
+        if want is not lt:
+            e.left = self.coerce(e.left, want, e.left.span, explicit=True)
+        lt = e.right.ty
+        want = (lt if lt.base == rt.base else Numeric(rt.base, lt.rows, lt.cols)) if lt.is_scalar else rt
+        if want is not lt:
+            e.right = self.coerce(e.right, want, e.right.span, explicit=True)
         e.ty = rt
         return e
 

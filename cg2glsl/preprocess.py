@@ -367,7 +367,7 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
         diags.append(Diagnostic(Severity.ERROR, f"preprocessor failed: {e}", code="preprocess", file=path))
     expanded, origins, chains, pragmas = _strip_markers(out.getvalue(), path, shown, events)
     sources = {shown(p): t for p, t in sources.items()}
-    macros = frozenset(defines) | {m.group(1) for t in sources.values() for m in _DEFINE.finditer(t)}
+    macros = frozenset(defines).union(*(_scan(t)[2] for t in sources.values()))
     lm = LineMap(expanded, origins, sources, chains, macros)
     params = parameters(pragmas, diags)
     return Preprocessed(expanded, lm, pragmas, diags, includes, _comments(lm), _header(text), params)
@@ -444,7 +444,7 @@ def _strip_markers(text: str, path: str, shown, events):
     lines_out: list[str] = []
     file, line = path, 1
     chain: tuple = ()
-    real_of = {}
+    real_of, shown_of = {}, {}
     next_event = 0
     for raw in text.split("\n"):
         stripped = raw.lstrip()
@@ -454,13 +454,17 @@ def _strip_markers(text: str, path: str, shown, events):
                 line = int(m.group(1))
                 if m.group(2) is not None:
                     marker = m.group(2).replace("\\\\", "\\")
-                    new = shown(marker)
+                    new = shown_of.get(marker)
+                    if new is None:
+                        new = shown_of[marker] = shown(marker)     # a realpath each: once a file
                     if new != file:
                         up = [k for k, (f, _l) in enumerate(chain) if f == new]
                         if up:
                             chain = chain[:up[-1]]
                         else:
-                            real = real_of.setdefault(marker, os.path.realpath(marker))
+                            real = real_of.get(marker)
+                            if real is None:
+                                real = real_of[marker] = os.path.realpath(marker)
                             for k in range(next_event, len(events)):
                                 if events[k][0] == real:
                                     chain, next_event = events[k][1], k + 1
@@ -496,42 +500,68 @@ def _comments(lm: LineMap) -> list[tuple[int, str, bool]]:
             per_file.setdefault(origin[0], []).append(origin[1])
     out = []
     for file, text in lm.sources.items():
-        lines = text.split("\n")
+        found, directives, _names = _scan(text)
         mapped = sorted(per_file.get(file, []))
-        found = list(_COMMENT_SCAN.finditer(text))
-        inside = set()      # lines a block comment continues on: a `#` there is no directive
-        for m in found:
-            if m.group().startswith("/*") and "\n" in m.group():
-                first = text.count("\n", 0, m.start()) + 1
-                inside.update(range(first + 1, first + m.group().count("\n") + 1))
-        directives = [i for i, ln in enumerate(lines, 1) if ln.lstrip().startswith("#") and i not in inside]
-        line = 1
-        last = 0
-        for m in found:
-            line += text.count("\n", last, m.start())
-            last = m.start()
-            tok = m.group()
-            if tok.startswith('"'):
-                continue
-            if lines[line - 1].lstrip().startswith("#"):
-                continue        # a directive's comment goes with it (a #pragma kept in the output included)
+        for line, tok, code_before, last_line in found:
             idx = where.get((file, line))
-            line_start = text.rfind("\n", 0, m.start()) + 1
             # a comment after code on its line stays at the end of that line in the output
-            trailing = idx is not None and text[line_start:m.start()].strip() != ""
+            trailing = idx is not None and code_before
             if idx is None:
                 # a comment-only line the preprocessor dropped: it belongs to the next line that survived
                 k = bisect.bisect_right(mapped, line)
                 if k == len(mapped):
                     continue
                 # a directive between: the comment annotates it, or sits in an inactive #if branch
-                d = bisect.bisect_right(directives, line + tok.count("\n"))
+                d = bisect.bisect_right(directives, last_line)
                 if d < len(directives) and directives[d] < mapped[k]:
                     continue
                 idx = where[(file, mapped[k])]
             out.append((lm.line_start(idx), tok, trailing))
     out.sort(key=lambda c: c[0])
     return out
+
+
+_SCANS: dict[str, tuple] = {}        # a text's comments, directive lines and #define names (headers repeat)
+_SCANNED = [0]
+MAX_SCANNED_CHARS = 8_000_000
+
+
+def _scan(text: str) -> tuple:
+    """What of a source file's text _comments and the macro names need, a pure function of the text:
+    its comments outside directive lines as (line, text, code before it on its line?, its last line),
+    the lines that are directives (outside block comments), and the names it #defines."""
+    got = _SCANS.pop(text, None)
+    if got is not None:
+        _SCANS[text] = got           # the most recently used last: the oldest goes first
+        return got
+    lines = text.split("\n")
+    found = []
+    inside = set()      # lines a block comment continues on: a `#` there is no directive
+    line = 1
+    last = 0
+    for m in _COMMENT_SCAN.finditer(text):
+        tok = m.group()
+        line += text.count("\n", last, m.start())
+        last = m.start()
+        if tok.startswith('"'):
+            continue
+        nl = tok.count("\n")
+        if tok.startswith("/*") and nl:
+            inside.update(range(line + 1, line + nl + 1))
+        if lines[line - 1].lstrip().startswith("#"):
+            continue        # a directive's comment goes with it (a #pragma kept in the output included)
+        line_start = text.rfind("\n", 0, m.start()) + 1
+        found.append((line, tok, text[line_start:m.start()].strip() != "", line + nl))
+    directives = [i for i, ln in enumerate(lines, 1) if ln.lstrip().startswith("#") and i not in inside]
+    got = (found, directives, frozenset(m.group(1) for m in _DEFINE.finditer(text)))
+    while _SCANS and _SCANNED[0] + len(text) > MAX_SCANNED_CHARS:
+        oldest = next(iter(_SCANS))
+        del _SCANS[oldest]
+        _SCANNED[0] -= len(oldest)
+    if len(text) <= MAX_SCANNED_CHARS:
+        _SCANS[text] = got
+        _SCANNED[0] += len(text)
+    return got
 
 
 def _header(text: str) -> list[str]:

@@ -201,3 +201,22 @@ def test_the_size_limit_stops_a_replay_where_it_stops_the_tokens(monkeypatch, tm
     off, cold, warm = _ways_in_turn(monkeypatch, [(text, str(tmp_path / "m.cg"))] * 2)
     assert off == cold == warm
     assert any("exceeds 3000 characters" in d[1] for d in warm[0][1])
+
+
+@pytest.mark.parametrize("room", [0, 300, 8_000_000])
+def test_the_scan_of_a_texts_comments_is_the_same_remembered_or_not(monkeypatch, tmp_path, room):
+    """preprocess._scan keeps each text's comments, directive lines and #define names (least recently
+    used out first): a text remembered, pushed out or too large for the room gives what a fresh scan gives."""
+    from cg2glsl import preprocess as pp
+    _tree(tmp_path)
+    texts = [MAIN.format(pre=p, inc="include/") for p in ("", "#define FAST\n", "/* a\n#define X */\n")]
+    monkeypatch.setattr(pp, "_SCANS", {})
+    monkeypatch.setattr(pp, "_SCANNED", [0])
+    fresh = []
+    for t in texts:
+        pp._SCANS.clear()
+        pp._SCANNED[0] = 0
+        fresh.append(_sig(preprocess(t, str(tmp_path / "main.cg"))))
+    monkeypatch.setattr(pp, "MAX_SCANNED_CHARS", room)
+    assert [_sig(preprocess(t, str(tmp_path / "main.cg"))) for t in texts * 2] == fresh * 2
+    assert pp._SCANNED[0] == sum(map(len, pp._SCANS)) <= room

@@ -14,7 +14,8 @@ edit can never run against stale tables.
 from __future__ import annotations
 
 import os
-from functools import partial
+
+_new = object.__new__
 
 GRAMMAR = os.path.join(os.path.dirname(__file__), "cg.lark")     # os.path: pathlib costs ~3 ms to import
 
@@ -171,8 +172,13 @@ def _callback(transformer, name, expand1, include):
     The commonest filters (one to three children kept, a left-recursive list extended by one)
     get closures of their own: one call a reduction instead of a filter loop and a method call."""
     method = getattr(transformer, name, None)
-    if method is None:
-        method = partial(Tree, name)         # Tree(name, children)
+    tree = method is None                    # lark makes a Tree (the rule's a `__x_star` list, inlined)
+    if tree:
+        def method(children, _name=name):    # Tree(name, children), without the class call
+            t = _new(Tree)
+            t.data = _name
+            t.children = children
+            return t
     if expand1:
         inner = method
 
@@ -196,6 +202,16 @@ def _callback(transformer, name, expand1, include):
         return lambda c, _m=method: _m(c[0].children)
     if include in (((0, True), (1, False)), ((0, True), (2, False))):
         i = include[1][0]
+        if tree and not expand1:
+            def grown(c, _m=method):
+                t = c[0]
+                if t.__class__ is Tree and t.data == name:   # a list rule's tree, one longer: the tree
+                    t.children.append(c[i])                   # itself grows (no one else holds it)
+                    return t
+                out = t.children
+                out.append(c[i])
+                return _m(out)
+            return grown
 
         def extended(c, _m=method):
             out = c[0].children      # lark reuses the inlined rule's list (left recursion stays linear)

@@ -173,7 +173,7 @@ def _chunks(text, type_names, comments, texture_words, shared_punctuation):
             kind = m.lastindex
             end = m.end()
             if kind == g_ident:
-                value = m.group(kind)
+                value = m[kind]                # m[kind], not m.group(kind): no method call
                 pos = end - len(value)
                 ttype = words(value)
                 if ttype is None:
@@ -254,23 +254,23 @@ def _chunks(text, type_names, comments, texture_words, shared_punctuation):
                     prev_type = ttype
                     continue
             elif kind == g_op:
-                value = m.group(kind)
+                value = m[kind]
                 pos = end - len(value)
                 ttype = op_type(value)
             elif kind == g_float:
-                value = m.group(kind)
+                value = m[kind]
                 pos = end - len(value)
                 ttype = "FLOAT_LIT"
             elif kind == g_comment:
                 if comments is not None:
-                    comments.append((m.start(kind), m.group(kind)))
+                    comments.append((m.start(kind), m[kind]))
                 continue
             elif kind == g_int:
-                value = m.group(kind)
+                value = m[kind]
                 pos = end - len(value)
                 ttype = "INT_LIT"
             elif kind == g_string:
-                value = m.group(kind)
+                value = m[kind]
                 pos = end - len(value)
                 ttype = "STRING"
             else:  # unclosed comment

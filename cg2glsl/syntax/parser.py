@@ -443,7 +443,10 @@ class _Build:
         return ast.Bound(_join(c[0], c[1]), c[0], c[1])
 
     def args(self, c):
-        return [a for a in c if a is not None]
+        for a in c:             # an argument is never None, in practice: no copy then
+            if a is None:
+                return [a for a in c if a is not None]
+        return c
 
     def name(self, c):
         tok = c[0]

@@ -108,7 +108,7 @@ def render(t: dict) -> str:
     lines += [f"    {s!r}," for s in t["states"]]
     lines += [")", "FOLDS = ("]
     folds = [f"{f!r}," for f in t["folds"]]
-    lines += ["    " + " ".join(folds[i:i + 6]) for i in range(0, len(folds), 6)]
+    lines += ["    " + " ".join(folds[i:i + 12]) for i in range(0, len(folds), 12)]   # the file stays short
     lines += [")", ""]
     return "\n".join(lines)
 

@@ -250,6 +250,9 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
         include_cache.for_files(len(files))     # before the workers fork: they inherit it
     work = [(path, entry, stage, tlist, defs, list(include_dirs), include_root, max_errors, opts, uniform_defaults)
             for path in files]
+    if len(files) > 1:            # many files share headers: parse their declarations once (decl_memo.py)
+        from .syntax import decl_memo
+        decl_memo.enable()
     if jobs > 1 and len(files) > 1:
         from concurrent.futures import ProcessPoolExecutor
         from .compiler import preload

@@ -12,6 +12,7 @@ input, never a traceback.
 """
 from __future__ import annotations
 
+import os
 import re
 import sys
 from itertools import accumulate
@@ -88,9 +89,13 @@ class Source:
             for d in diags:
                 sink.add(d)
             return module
-        from .syntax.parser import parse
         start = len(sink.items)
-        module = parse(self.pre.text, sink)
+        memo = _decl_memo()
+        if memo is not None:
+            module = memo.parse(self.pre.text, sink)
+        else:
+            from .syntax.parser import parse
+            module = parse(self.pre.text, sink)
         if module is not None and not any(d.is_error for d in sink.items[start:]):
             self._tree = (module, list(sink.items[start:]))
         return module
@@ -221,6 +226,16 @@ class Source:
             r.glsl = out.text
             r.reflection = out.reflection
             r.line_spans = out.line_spans
+
+
+def _decl_memo():
+    """syntax/decl_memo.py where a process turned it on (it is imported only then: a cold start parses once)."""
+    m = sys.modules.get("cg2glsl.syntax.decl_memo")
+    if m is None:
+        if os.environ.get("CG2GLSL_DECL_MEMO") != "1":
+            return None
+        from .syntax import decl_memo as m
+    return m if m.enabled() else None
 
 
 def attach_validation(r: Result, v) -> None:

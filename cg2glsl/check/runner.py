@@ -463,6 +463,9 @@ def run_jobs(jobs: list[Job], *, workers: int = 1, timeout: float | None = 60.0,
     """Check every Job; `timeout` seconds per file (None or 0: no limit, and with one worker, in-process)."""
     if not jobs:
         return []
+    if len(jobs) > 1:             # many files share headers: parse their declarations once (decl_memo.py)
+        from ..syntax import decl_memo
+        decl_memo.enable()
     jobs = [dataclasses.replace(j, defer_validation=True) if j.validate and not (j.link or j.render) else j
             for j in jobs]
     early = _EarlyValidation(jobs, workers)

@@ -132,7 +132,7 @@ _SPACE = re.compile(r"[ \t\r\n\f\v]*")
 
 
 def tokenize(text, type_names: set[str] | None = None, comments: list | None = None, texture_words=None,
-             shared_punctuation: bool = False):
+             shared_punctuation: bool = False, shadowed: dict | None = None):
     """Tokens of `text` (an iterator); identifiers declared as struct/typedef names lex as TYPE_NAME after that.
 
     `texture_words` (for parsing straight from the lexer, no token pass run): raise Rewrite where a
@@ -141,13 +141,15 @@ def tokenize(text, type_names: set[str] | None = None, comments: list | None = N
     (merge_precise's).
     `shared_punctuation`: the punctuation the grammar drops (`;` `,` `(` `)` `[` `]` `.` `:`, never a
     child of a rule) is one shared token per spelling, without positions: for a parse that only
-    builds the tree (a syntax error there is reported by parsing again, from real tokens)."""
+    builds the tree (a syntax error there is reported by parsing again, from real tokens).
+    `type_names` and `shadowed` (a dict) carry the lexer's state from one text to the next (decl_memo.py)."""
     # The tokens come in lists of a few hundred (cut at a `;` or brace), flattened in C: a
     # generator resumed once a token cost ~10 % of a parse.
-    return chain.from_iterable(_chunks(text, type_names, comments, texture_words, shared_punctuation))
+    return chain.from_iterable(_chunks(text, type_names, comments, texture_words, shared_punctuation,
+                                         {} if shadowed is None else shadowed))
 
 
-def _chunks(text, type_names, comments, texture_words, shared_punctuation):
+def _chunks(text, type_names, comments, texture_words, shared_punctuation, shadowed):
     user_types = set() if type_names is None else type_names
     n = len(text)
     words = _WORDS.get
@@ -160,7 +162,7 @@ def _chunks(text, type_names, comments, texture_words, shared_punctuation):
     depth = 0
     last_ident = None          # the text of the last IDENT
     parens = 0
-    shadowed: dict[str, tuple[int, bool]] = {}   # struct name -> (brace depth, declared in parentheses)
+    # shadowed: struct name -> (brace depth, declared in parentheses)
     shared = _SHARED if shared_punctuation else {}
     out: list[Token] = []
     put = out.append

@@ -31,7 +31,7 @@ DIRECTIVES = "#define SCALE 2.0\n" + PLAIN.replace("* tint", "* tint * SCALE")
 NEVER = {"click", "lark", "numpy", "moderngl", "PIL", "pcpp", "dataclasses", "inspect", "typing", "pathlib",
          "threading", "ast", "tokenize", "urllib", "json", "logging", "argparse", "tomllib", "runpy",
          "contextlib", "unicodedata",
-         "cg2glsl.cli", "cg2glsl.include_cache", "cg2glsl.pcpp_fast"}
+         "cg2glsl.cli", "cg2glsl.include_cache", "cg2glsl.pcpp_fast", "cg2glsl.syntax.decl_memo"}
 # ... nor on the validated one: glslangValidator runs through os.posix_spawn (tools/glslang.validate_one)
 NOT_FOR_VALIDATION = {"subprocess", "tempfile", "shutil", "selectors", "random", "bz2", "lzma"}
 # what pcpp itself imports (its command-line module and ply): ~22 ms of CPU, only where a file has directives

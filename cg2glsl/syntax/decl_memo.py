@@ -1,0 +1,345 @@
+"""A process-wide memo of parsed top-level declarations: headers many files include are parsed once.
+
+libretro's shaders pull in the same few thousand lines of header code each (a blur file expands to
+~115k characters, ~29k tokens, nearly all of them the same as its neighbours'), and a process that
+translates many files (`check` over a library, a multi-file `translate`, benchmarks/batch.py,
+preset conversion) would lex and parse that code again for every file. Here the text is split at
+top-level declaration boundaries (a `;` at brace depth 0, or a function body's `}` followed by a
+word that starts a declaration: not `struct S {...} s;`), found by one regular expression that
+skips comments and strings as the lexer does. A region of text seen before is neither lexed nor
+parsed: its stored declarations (and comments) are copied with every offset moved to where the
+region lies now. Only copies are handed out (sema annotates the trees it checks, and
+Source.translate(last=True) checks the tree itself); a region is stored on its second sighting,
+so a file seen once pays for the split and a hash a region, not for copies.
+
+Why a region can be lexed and parsed alone: the grammar is `start: external*` (LALR(1), no
+conflicts) and a region that parses holds whole declarations, so its brackets balance and the
+lexer is at brace and parenthesis depth 0 with no typedef open where it starts, as it would be in
+the whole text. What the lexer carries over is the set of struct and typedef names (a name lexes as
+TYPE_NAME once declared): a stored region keeps the names it contains, which of them were types
+when it was lexed, and the types it declared; a hit needs the same answer now. The one other state,
+a struct name declared as a variable or prototype parameter at the top level (`S S;`, the lexer's
+`shadowed` left over at a boundary), sends the file to the ordinary parse.
+
+Anything unusual sends the whole text to the ordinary parse (parser.parse), so diagnostics stay
+exactly as they are: a region that does not parse alone (an annotation's `<... ; ...>` split in
+two), a syntax or lexical error (its recovery reports several), the words that make the parser
+rewrite tokens (CgFX state, `unsigned`, `precise`, `interface`), a tree too deep to copy.
+
+It is off unless a process turns it on (`enable()`, or `CG2GLSL_DECL_MEMO=1`; `CG2GLSL_NO_DECL_MEMO=1`
+turns it off whatever a process asked): for a single cold `translate` it would only cost. Memory is
+bounded by the tokens of the stored regions (MAX_TOKENS, the least recently used out first).
+"""
+from __future__ import annotations
+
+import os
+import re
+
+from ..records import compiled, fields
+from ..source import Span
+from . import ast
+from .lexer import BUILTIN_TYPES, QUALIFIERS, Token, tokenize
+from .parser import _REWRITE_WORDS, get_parser, parse as plain_parse
+from .tokens import EFFECT_TEXTURE_TYPES
+from .tree_copy import _SHARED_CLASSES, _SHARED_LISTS, _classes, _kind
+
+MAX_TOKENS = 300_000        # tokens of the regions whose trees are held (a libretro blur file: ~29k)
+MAX_SEEN = 200_000          # regions seen once (a hash each) before that record starts afresh
+MAX_STATES = 4              # lexer states (which of its names are types) kept for one region text
+
+_on = [os.environ.get("CG2GLSL_DECL_MEMO") == "1"]
+_MEMO: dict = {}            # region text -> [Entry]; insertion order is use order (a hit moves it last)
+_SEEN: set = set()          # hash of each region text seen once
+_held = [0]                 # tokens of the regions in _MEMO
+stats = {"hits": 0, "stored": 0, "fallbacks": 0}
+
+
+def enable(on: bool = True) -> None:
+    """Turn the memo on for this process (for work that parses many files with shared headers)."""
+    _on[0] = on
+
+
+def enabled() -> bool:
+    return _on[0] and not os.environ.get("CG2GLSL_NO_DECL_MEMO")
+
+
+def clear() -> None:
+    _MEMO.clear()
+    _SEEN.clear()
+    _held[0] = 0
+
+
+def held_tokens() -> int:
+    return _held[0]
+
+
+class Entry:
+    __slots__ = ("items", "comments", "names", "types", "declared", "ntokens")
+
+    def __init__(self, items, comments, names, types, declared, ntokens):
+        self.items = items           # the declarations as parsed at offset 0; never handed out
+        self.comments = comments     # (offset in the region, text)
+        self.names = names           # frozenset: every IDENT or TYPE_NAME spelling in the region
+        self.types = types           # frozenset: those of them that were struct or typedef names before it
+        self.declared = declared     # frozenset: the struct and typedef names it declares
+        self.ntokens = ntokens
+
+
+# ---- splitting ----------------------------------------------------------------------------------
+
+_COMMENT = r"//[^\n]*|/\*(?:[^*]|\*(?!/))*\*/"          # as the lexer reads them
+_SCAN = re.compile(_COMMENT + r'|"(?:\\.|[^"\\\n])*"|([{};])')
+_NEXT_WORD = re.compile(r"(?:[ \t\r\n\f\v]+|" + _COMMENT + r")*([A-Za-z_][A-Za-z0-9_]*)")
+# A `}` at depth 0 ends a declaration (a function body) only where one can start next; after a
+# struct body its declarators follow (`struct S {...} s;`, `} s : BUFFER;`, `};`). A user type name
+# there is not looked at: that region just goes on to the next boundary.
+_STARTS = frozenset(BUILTIN_TYPES | QUALIFIERS | {"struct", "typedef"})
+
+
+def split(text: str) -> list[int] | None:
+    """The end offset of each top-level region, the last one len(text); None where braces do not balance."""
+    ends = []
+    depth = 0
+    word = _NEXT_WORD.match
+    for m in _SCAN.finditer(text):
+        c = m.group(1)
+        if c is None:                   # a comment or a string
+            continue
+        if c == ";":
+            if depth == 0:
+                ends.append(m.end())
+        elif c == "{":
+            depth += 1
+        else:
+            depth -= 1
+            if depth == 0:
+                w = word(text, m.end())
+                if w is not None and w.group(1) in _STARTS:
+                    ends.append(m.end())
+            elif depth < 0:
+                return None
+    if not ends or ends[-1] != len(text):
+        ends.append(len(text))
+    return ends
+
+
+# ---- parsing --------------------------------------------------------------------------------------
+
+_EOF = Token("$END", "", 0, None, None, None, None, 0)
+_NAME_TYPES = ("IDENT", "TYPE_NAME")
+
+
+class _Fallback(Exception):
+    pass
+
+
+def parse(text: str, sink) -> ast.Module | None:
+    """parser.parse(text, sink), with the declarations seen before copied from the memo."""
+    from ..gcpause import gc_paused
+    with gc_paused():
+        try:
+            module = _parse(text)
+        except Exception:                # a syntax error, a tree too deep to copy, anything unusual
+            module = None
+        if module is None:
+            stats["fallbacks"] += 1
+            return plain_parse(text, sink)
+        return module
+
+
+class _State:
+    __slots__ = ("text", "items", "comments", "types", "shadowed", "run")
+
+    def __init__(self, text):
+        self.text = text
+        self.items: list = []
+        self.comments: list = []
+        self.types: set = set()          # the lexer's struct and typedef names so far
+        self.shadowed: dict = {}         # and the names it reads as identifiers where they are declared
+        self.run = None                  # start of the regions not yet lexed (seen once): lexed together
+
+
+def _parse(text: str) -> ast.Module | None:
+    for w in _REWRITE_WORDS:
+        if w in text:
+            return None
+    ends = split(text)
+    if ends is None:
+        return None
+    st = _State(text)
+    memo, seen = _MEMO, _SEEN
+    p = 0
+    for q in ends:
+        region = text[p:q]
+        entries = memo.get(region)
+        if entries is not None:
+            _flush(st, p)
+            types = st.types
+            for e in entries:
+                if e.names & types == e.types:
+                    memo[region] = memo.pop(region)        # most recently used last
+                    st.items += shifted(e.items, p)
+                    st.comments += [(a + p, c) for a, c in e.comments] if e.comments else ()
+                    types |= e.declared
+                    stats["hits"] += 1
+                    break
+            else:
+                _store(st, region, p)
+        else:
+            h = hash(region)
+            if h in seen:
+                seen.discard(h)
+                _flush(st, p)
+                _store(st, region, p)
+            else:
+                if len(seen) >= MAX_SEEN:
+                    seen.clear()
+                seen.add(h)
+                if st.run is None:
+                    st.run = p
+        p = q
+    _flush(st, len(text))
+    return ast.Module(st.items, st.comments)
+
+
+def _lex(st: _State, text: str, comments: list):
+    # shared punctuation (no positions): an error is reported by the ordinary parse, from real tokens
+    return tokenize(text, type_names=st.types, comments=comments, texture_words=EFFECT_TEXTURE_TYPES,
+                    shared_punctuation=True, shadowed=st.shadowed)
+
+
+def _check_shadows(st: _State) -> None:
+    """A struct or typedef name declared at the top level as a variable or prototype parameter (`S S;`)
+    lexes as an identifier from then on (the lexer's `shadowed`): a state no stored region records."""
+    if st.shadowed:
+        raise _Fallback()
+
+
+def _flush(st: _State, stop: int) -> None:
+    """Lex and parse the regions seen once, [st.run, stop), as one text."""
+    start = st.run
+    if start is None:
+        return
+    st.run = None
+    comments: list = []
+    # the text before `start` as spaces: the lexer skips them in one match, and every offset is the real one
+    text = st.text[:stop] if start == 0 else " " * start + st.text[start:stop]
+    items = get_parser().parse(_lex(st, text, comments), _EOF).items
+    st.comments += comments
+    _check_shadows(st)
+    st.items += items
+
+
+def _store(st: _State, region: str, p: int) -> None:
+    """Lex and parse one region alone (at offset 0), keep it, hand out a copy where it lies."""
+    before = frozenset(st.types)
+    comments: list = []
+    tokens = list(_lex(st, region, comments))
+    items = get_parser().parse(tokens, _EOF).items
+    _check_shadows(st)
+    st.items += shifted(items, p)
+    st.comments += [(a + p, c) for a, c in comments]
+    n = len(tokens)
+    if n > MAX_TOKENS // 4:
+        return
+    names = frozenset([str(t) for t in tokens if t.type in _NAME_TYPES])
+    e = Entry(items, comments, names, names & before, frozenset(st.types - before), n)
+    entries = _MEMO.pop(region, None) or []
+    if len(entries) >= MAX_STATES:
+        _held[0] -= entries.pop(0).ntokens
+    while _MEMO and _held[0] + n > MAX_TOKENS:
+        _held[0] -= sum(x.ntokens for x in _MEMO.pop(next(iter(_MEMO))))     # the least recently used
+    entries.append(e)
+    _MEMO[region] = entries
+    _held[0] += n
+    stats["stored"] += 1
+
+
+# ---- copies with spans moved ----------------------------------------------------------------------
+
+_SPANS = frozenset(("span", "name_span", "op_span"))
+_new = object.__new__
+_set_start = Span.start.__set__
+_set_end = Span.end.__set__
+
+
+def _sh(s, d):
+    sp = _new(Span)
+    _set_start(sp, s.start + d)
+    _set_end(sp, s.end + d)
+    return sp
+
+
+def _source(cls) -> str:
+    """`def shift_X(n, memo, d): return X(...)`: tree_copy's copier of X, with every span (and a struct's
+    `end`) moved by d and a function's body copied at once."""
+    names = fields(cls)
+    defaults = cls.__record_defaults__
+    kinds = [_kind(cls, n) for n in names]
+    last = max((i for i, k in enumerate(kinds) if k != "sema"), default=-1)
+    args = []
+    for i in range(last + 1):
+        n, k = names[i], kinds[i]
+        v = f"n.{n}"
+        if k == "sema":
+            args.append(repr(defaults[n]))
+        elif k == "atom":
+            if n in _SPANS:
+                # _sh(v, d) written out: no call frame a span (a libretro header has ~24k of them)
+                args.append(f"(None if (v{i} := {v}) is None else "
+                            f"(_ss(s{i} := _new(Span), v{i}.start + d), _se(s{i}, v{i}.end + d), s{i})[2])")
+            elif n == "end":
+                args.append(f"{v} + d")
+            else:
+                args.append(v)
+        elif k == "atoms":
+            args.append(f"_list_memo({v}, memo)" if n in _SHARED_LISTS else f"list({v})")
+        elif k == "nodes":
+            one = "_memo(x, memo, d)" if n in _SHARED_LISTS else "S[x.__class__](x, memo, d)"
+            args.append(f"[None if x is None else {one} for x in {v}]")
+        else:                                   # a node, or a function's body (copied now)
+            args.append(f"(None if (v{i} := {v}) is None else S[v{i}.__class__](v{i}, memo, d))")
+    body = f"    return {cls.__name__}({', '.join(args)})"
+    if issubclass(cls, _SHARED_CLASSES):
+        body = (f"    c = memo.get(id(n))\n    if c is None:\n        c = memo[id(n)] = {cls.__name__}("
+                f"{', '.join(args)})\n    return c")
+    return f"def shift_{cls.__name__}(n, memo, d):\n{body}\n"
+
+
+def _memo(x, memo, d):
+    c = memo.get(id(x))
+    if c is None:
+        c = memo[id(x)] = S[x.__class__](x, memo, d)
+    return c
+
+
+def _list_memo(xs, memo):
+    c = memo.get(id(xs))
+    if c is None:
+        c = memo[id(xs)] = list(xs)
+    return c
+
+
+S: dict = {}
+
+
+def _build() -> None:
+    assert "end" in fields(ast.StructDef)       # the one offset outside a Span
+    env = {"S": S, "_memo": _memo, "_list_memo": _list_memo, "_new": _new, "_ss": _set_start, "_se": _set_end,
+           "Span": Span}
+    src = []
+    for cls in _classes():
+        env[cls.__name__] = cls
+        src.append(_source(cls))
+    exec(compiled("\n".join(src), "<cg2glsl.syntax.decl_memo>"), env)
+    for cls in _classes():
+        S[cls] = env[f"shift_{cls.__name__}"]
+
+
+_build()
+
+
+def shifted(items: list, d: int) -> list:
+    """Fresh copies of top-level declarations, every offset moved by d (their shared nodes shared alike)."""
+    memo: dict = {}
+    return [S[x.__class__](x, memo, d) for x in items]

@@ -1,0 +1,240 @@
+"""The declaration memo (cg2glsl/syntax/decl_memo.py) changes nothing but speed: a tree built from stored
+declarations is the tree the ordinary parse gives, at whatever offset the declarations lie, and so are
+the diagnostics, the comments and the GLSL."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from cg2glsl import compiler
+from cg2glsl.compiler import Source
+from cg2glsl.diagnostics import Sink, render
+from cg2glsl.syntax import ast, decl_memo
+from cg2glsl.syntax.parser import parse
+
+LIBRETRO = Path(__file__).resolve().parents[2].parent / "shared" / "corpora" / "libretro-dev"
+
+HEADER = """// the header's own comment
+struct Light { float3 dir; /* inside */ float4 colour; };
+struct S { float a; } s_global;
+typedef struct { float2 uv; } Coords;
+static const float K[3] = { 1.0, 2.0, 3.0 };
+float4 shade(Light l, float3 n)   // a trailing comment
+{
+    float d = max(dot(n, l.dir), 0.0);
+    return l.colour * d + K[1] * s_global.a;
+}
+Coords make(float2 uv) { Coords c; c.uv = uv; return c; }
+Light default_light() { Light l; l.dir = float3(0, 0, 1); l.colour = 1; return l; }
+float helper(float x) { return x * 0.5 + 1.0 - (x > 2.0 ? 1.0 : 0.0); }
+"""
+MAIN = """
+float4 main(float3 n : TEXCOORD0, float2 uv : TEXCOORD1) : COLOR
+{
+    Coords c = make(uv);   // uses the header
+    return shade(default_light(), n) * helper(c.uv.x);
+}
+"""
+
+
+@pytest.fixture(autouse=True)
+def _fresh_memo(monkeypatch):
+    monkeypatch.delenv("CG2GLSL_NO_DECL_MEMO", raising=False)
+    monkeypatch.delenv("CG2GLSL_DECL_MEMO", raising=False)
+    decl_memo.clear()
+    decl_memo.enable()
+    yield
+    decl_memo.enable(False)
+    decl_memo.clear()
+
+
+def _both(text):
+    """(memo parse, its diagnostics, plain parse, its diagnostics)"""
+    s1, s2 = Sink(), Sink()
+    a = decl_memo.parse(text, s1)
+    b = parse(text, s2)
+    return a, [str(d) for d in s1.items], b, [str(d) for d in s2.items]
+
+
+def _same(text):
+    a, da, b, db = _both(text)
+    assert a == b
+    assert da == db
+    if b is not None:
+        assert a.comments == b.comments
+    return a
+
+
+def test_a_hit_is_the_fresh_parse_at_another_offset():
+    texts = [HEADER + MAIN, "float pad;\n// moved\n" + HEADER + MAIN, "\n\n\n" + HEADER + MAIN.replace("0.5", "0.25"),
+             "uniform float4 tint;" + HEADER + MAIN]
+    for t in texts:
+        _same(t)
+    hits = decl_memo.stats["hits"]
+    for t in texts:
+        m = _same(t)
+    assert decl_memo.stats["hits"] > hits                        # the header came from the memo
+    shade = next(i for i in m.items if isinstance(i, ast.Function) and i.name == "shade")
+    at = texts[-1].index("shade(Light")
+    assert shade.name_span.start == at and shade.name_span.end == at + len("shade")
+
+
+def test_diagnostics_inside_a_reused_declaration_point_at_the_right_place():
+    header = HEADER.replace("return x * 0.5", "return x * undefined_name")
+    outs = {}
+    for on in (True, False):
+        decl_memo.clear()
+        decl_memo.enable(on)
+        got = []
+        for k in range(4):
+            text = "\n" * k + "float pad%d;\n" % k + header + MAIN
+            r = Source(text, f"f{k}.cg").translate("main", target="330")
+            assert not r.ok
+            got.append([render(d, r.line_map, default_file=f"f{k}.cg") for d in r.diagnostics])
+        outs[on] = got
+    assert outs[True] == outs[False]
+    line = 5 + HEADER.count("\n", 0, HEADER.index("float helper"))        # 3 blank lines, pad, header
+    col = header.split("\n")[line - 5].index("undefined_name") + 1
+    assert f"f3.cg:{line}:{col}: error: undeclared identifier 'undefined_name'" in outs[True][3][0]
+
+
+def test_comments_around_reused_declarations_stay_where_they_were():
+    outs = {}
+    for on in (True, False):
+        decl_memo.clear()
+        decl_memo.enable(on)
+        outs[on] = [Source(f"// file {k}\n" + "/* lead */\n" * k + HEADER + MAIN, f"c{k}.cg")
+                    .translate("main", target="330").glsl for k in range(4)]
+    assert outs[True] == outs[False]
+    assert all(g is not None and "a trailing comment" in g for g in outs[True])
+
+
+@pytest.mark.parametrize("text", [
+    "struct S { float a; } s; float4 main() : COLOR { return s.a; }",
+    "struct S { float a; }; S f() { S x; x.a = 1; return x; } S g() { return f(); } float4 main() : COLOR { return g().a; }",
+    "float4 f() { return 1; } float4 g() { return 2; } struct T { float b; } t; float4 main() : COLOR { return f() + t.b; }",
+    "typedef struct { float a; } P; P p; uniform float4 u; float4 main() : COLOR { return p.a * u; }",
+    "float x = 1;; ; float4 main() : COLOR { return x; } ;",
+    "float a <string UIName = \"a; }\"; > = 1.0; float4 main() : COLOR { return a; }",
+    "/* } ; { */ float b; // ; }\nfloat4 main() : COLOR { return b; }",
+    "float4 main() : COLOR { { return 1; } }\nfloat4 other() : COLOR { return 2; }",
+    "uniform Buf { float4 k; } buf : BUFFER[0]; float4 main() : COLOR { return buf.k; }",
+    "float f(float x);\nfloat f(float x) { return x; }\nfloat4 main() : COLOR { return f(1); }",
+])
+def test_boundaries(text):
+    for _ in range(3):                                  # seen, stored, reused
+        _same(text)
+        _same("float pad;\n" + text)
+
+
+def test_a_region_lexed_in_another_state_is_not_reused():
+    # ` float g = T(1.0);` is a constructor after `typedef float T;` and a call after a function T
+    a = "typedef float T; float g = T(1.0); float4 main() : COLOR { return g; }"
+    b = "float T(float x) { return x; } float g = T(1.0); float4 main() : COLOR { return g; }"
+    for _ in range(3):
+        ma, mb = _same(a), _same(b)
+    assert isinstance(ma.items[1].decls[0].init, ast.Construct)
+    assert isinstance(mb.items[1].decls[0].init, ast.Call)
+
+
+def test_a_struct_name_declared_as_a_variable_sends_the_file_to_the_ordinary_parse():
+    # after `S S;` the lexer reads S as an identifier: ` float g = S(1.0);` is a call there, not a constructor
+    plain = "struct S { float a; }; float v; float g = S(1.0); float4 main() : COLOR { return v; }"
+    shadow = plain.replace("float v;", "float v; S S;")
+    for _ in range(3):
+        _same(plain)
+    for _ in range(3):
+        m = _same(shadow)
+    assert isinstance(m.items[3].decls[0].init, ast.Call)
+
+
+def test_syntax_errors_are_reported_exactly_as_without_the_memo():
+    good = HEADER + MAIN
+    for _ in range(3):
+        _same(good)
+    bad = HEADER.replace("float d = max", "float d = = max") + "float4 broken( { return 1 }\n" + MAIN
+    for _ in range(2):
+        m, da, b, db = _both(bad)
+        assert m is None and b is None and da == db and len(da) >= 2
+
+
+def test_lexical_errors_and_effect_files_fall_back():
+    for text in ["float a; float b = 1 @ 2;", "technique T { pass P { } } float4 main() : COLOR { return 1; }",
+                 "unsigned int u; float4 main() : COLOR { return u; }", "float a; /* never closed"]:
+        for _ in range(3):
+            _same(text)
+
+
+def test_no_sharing_between_hand_outs():
+    text = HEADER + MAIN
+    for _ in range(2):
+        decl_memo.parse(text, Sink())
+    a = decl_memo.parse(text, Sink())
+    b = decl_memo.parse(text, Sink())
+    assert a == b
+
+    def nodes(n, out):
+        if isinstance(n, list):
+            for x in n:
+                nodes(x, out)
+        elif hasattr(n, "__record_fields__") and n.__class__.__module__ == ast.__name__:
+            out.append(n)
+            for f in n.__record_fields__:
+                nodes(getattr(n, f), out)
+        return out
+    na, nb = nodes(a.items, []), nodes(b.items, [])
+    assert len(na) > 100
+    assert not {id(x) for x in na} & {id(x) for x in nb}
+    for x in na:                                       # what sema does to the tree it checks
+        if hasattr(x, "ty"):
+            x.ty = "annotated"
+    for x in na:
+        if isinstance(x, ast.Function) and x.body is not None:
+            x.body.body.clear()
+    assert decl_memo.parse(text, Sink()) == b == parse(text, Sink())
+
+
+def test_the_tree_checked_in_place_is_a_copy():
+    text = HEADER + MAIN
+    first = [Source(text, "t.cg").translate("main", target="330", last=True).glsl for _ in range(4)]
+    decl_memo.enable(False)
+    assert first == [Source(text, "t.cg").translate("main", target="330", last=True).glsl] * 4
+
+
+def test_memory_is_bounded(monkeypatch):
+    monkeypatch.setattr(decl_memo, "MAX_TOKENS", 400)
+    texts = [HEADER.replace("Light", f"Light{k}") + MAIN.replace("Light", f"Light{k}") for k in range(6)]
+    for _ in range(3):
+        for t in texts:
+            _same(t)
+            assert decl_memo.held_tokens() <= 400
+    assert decl_memo.stats["stored"] > 0 and decl_memo.held_tokens() > 0
+
+
+def test_a_tree_too_deep_to_copy_falls_back():
+    text = "float f(float x) { return " + " + ".join(["x"] * 3000) + "; }\nfloat4 main() : COLOR { return f(1); }"
+    before = decl_memo.stats["fallbacks"]
+    for _ in range(3):
+        a, da, b, db = _both(text)
+        assert compiler.deep_call(lambda: a == b) and da == db == []
+    assert decl_memo.stats["fallbacks"] > before
+
+
+def test_off_unless_turned_on(monkeypatch):
+    decl_memo.enable(False)
+    assert compiler._decl_memo() is None
+    decl_memo.enable()
+    assert compiler._decl_memo() is decl_memo
+    monkeypatch.setenv("CG2GLSL_NO_DECL_MEMO", "1")
+    assert compiler._decl_memo() is None
+
+
+@pytest.mark.skipif(not LIBRETRO.is_dir(), reason="../shared/corpora/libretro-dev is absent")
+def test_libretro_blurs_reuse_their_headers():
+    files = sorted((LIBRETRO / "blurs").glob("blur*.cg"))[:4]
+    assert len(files) == 4
+    for f in files:
+        src = Source(f.read_text(encoding="utf-8", errors="replace"), str(f))
+        _same(src.pre.text)
+    assert decl_memo.stats["hits"] > 100

@@ -46,6 +46,8 @@ from .tree_copy import _SHARED_CLASSES, _SHARED_LISTS, _classes, _kind
 MAX_TOKENS = 300_000        # tokens of the regions whose trees are held (a libretro blur file: ~29k)
 MAX_SEEN = 200_000          # regions seen once (a hash each) before that record starts afresh
 MAX_STATES = 4              # lexer states (which of its names are types) kept for one region text
+MIN_CHARS = 4096            # a shorter text is parsed as without the memo: it could gain a millisecond at
+                            # most, and the split and a hash a region cost it ~5 % when nothing is reused
 
 _on = [os.environ.get("CG2GLSL_DECL_MEMO") == "1"]
 _MEMO: dict = {}            # region text -> [Entry]; insertion order is use order (a hit moves it last)
@@ -87,9 +89,14 @@ class Entry:
 
 # ---- splitting ----------------------------------------------------------------------------------
 
-_COMMENT = r"//[^\n]*|/\*(?:[^*]|\*(?!/))*\*/"          # as the lexer reads them
-_SCAN = re.compile(_COMMENT + r'|"(?:\\.|[^"\\\n])*"|([{};])')
-_NEXT_WORD = re.compile(r"(?:[ \t\r\n\f\v]+|" + _COMMENT + r")*([A-Za-z_][A-Za-z0-9_]*)")
+# Comments as the lexer reads them. Every pattern here matches one way only (no backtracking that
+# grows with the text): a line comment runs to the end of its line, the scan's runs of ordinary
+# characters are followed by something that always matches (a lone `"` or `/`, the end of the text).
+_COMMENT = r"//[^\n]*(?![^\n])|/\*(?:[^*]|\*(?!/))*\*/"
+# each match: the characters that matter to no one (in C, at once), then a brace or `;` (group 1), a
+# comment, a string, a lone `"` or `/`, or the end of the text
+_SCAN = re.compile(r'[^{};/"]*(?:([{};])|' + _COMMENT + r'|"(?:\\.|[^"\\\n])*"|["/]|\Z)')
+_NEXT_WORD = re.compile(r"(?:[ \t\r\n\f\v]+(?![ \t\r\n\f\v])|" + _COMMENT + r")*([A-Za-z_][A-Za-z0-9_]*)")
 # A `}` at depth 0 ends a declaration (a function body) only where one can start next; after a
 # struct body its declarators follow (`struct S {...} s;`, `} s : BUFFER;`, `};`). A user type name
 # there is not looked at: that region just goes on to the next boundary.
@@ -142,7 +149,7 @@ def parse(text: str, sink) -> ast.Module | None:
         except Exception:                # a syntax error, a tree too deep to copy, anything unusual
             module = None
         if module is None:
-            stats["fallbacks"] += 1
+            stats["fallbacks"] += len(text) >= MIN_CHARS
             return plain_parse(text, sink)
         return module
 
@@ -160,9 +167,13 @@ class _State:
 
 
 def _parse(text: str) -> ast.Module | None:
+    if len(text) < MIN_CHARS:
+        return None
     for w in _REWRITE_WORDS:
         if w in text:
             return None
+    if text.count("/*") > text.count("*/"):
+        return None                      # a comment left open: a lexical error (and a slow scan)
     ends = split(text)
     if ends is None:
         return None

@@ -42,7 +42,9 @@ float4 main(float3 n : TEXCOORD0, float2 uv : TEXCOORD1) : COLOR
 def _fresh_memo(monkeypatch):
     monkeypatch.delenv("CG2GLSL_NO_DECL_MEMO", raising=False)
     monkeypatch.delenv("CG2GLSL_DECL_MEMO", raising=False)
+    monkeypatch.setattr(decl_memo, "MIN_CHARS", 0)          # these texts are short; a blur file is 115k
     decl_memo.clear()
+    decl_memo.stats.update(hits=0, stored=0, fallbacks=0)
     decl_memo.enable()
     yield
     decl_memo.enable(False)
@@ -219,6 +221,13 @@ def test_a_tree_too_deep_to_copy_falls_back():
         a, da, b, db = _both(text)
         assert compiler.deep_call(lambda: a == b) and da == db == []
     assert decl_memo.stats["fallbacks"] > before
+
+
+def test_short_texts_are_parsed_as_without_the_memo(monkeypatch):
+    monkeypatch.setattr(decl_memo, "MIN_CHARS", len(HEADER + MAIN) + 1)
+    for _ in range(3):
+        _same(HEADER + MAIN)
+    assert decl_memo.stats["hits"] == decl_memo.stats["stored"] == 0 and not decl_memo._SEEN
 
 
 def test_off_unless_turned_on(monkeypatch):

@@ -14,9 +14,9 @@ def main(argv):
     from cg2glsl.compiler import Source, attach_validation
     from cg2glsl import include_cache
     from cg2glsl.syntax import decl_memo
-    decl_memo.enable()            # one process, many files: as `check` and a multi-file `translate` run
     jobs = [line.rstrip("\n").split("\t") for line in sys.stdin if line.strip()]
     include_cache.for_files(len({path for path, _e, _s in jobs}))     # as check and translate of many files do
+    decl_memo.for_files(len({path for path, _e, _s in jobs}))
     results = []
     sources = {}
     for path, entry, stage in jobs:

@@ -248,11 +248,10 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
     if len(files) > 1:
         from . import include_cache
         include_cache.for_files(len(files))     # before the workers fork: they inherit it
+        from .syntax import decl_memo
+        decl_memo.for_files(len(files))
     work = [(path, entry, stage, tlist, defs, list(include_dirs), include_root, max_errors, opts, uniform_defaults)
             for path in files]
-    if len(files) > 1:            # many files share headers: parse their declarations once (decl_memo.py)
-        from .syntax import decl_memo
-        decl_memo.enable()
     if jobs > 1 and len(files) > 1:
         from concurrent.futures import ProcessPoolExecutor
         from .compiler import preload
@@ -387,6 +386,8 @@ def validate(files, entry, stage, targets, defines, include_dirs, include_root, 
     if len(files) - len(stages) > 1:
         from . import include_cache
         include_cache.for_files(len(files) - len(stages))
+        from .syntax import decl_memo
+        decl_memo.for_files(len(files) - len(stages))
     try:
         for path in files:
             if path not in stages:

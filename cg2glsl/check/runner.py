@@ -412,6 +412,8 @@ def _worker(conn, files: int = 1) -> None:
     gc.freeze()
     from .. import include_cache
     include_cache.for_files(files)     # the headers the files share are processed once a worker
+    from ..syntax import decl_memo
+    decl_memo.for_files(files)         # and their declarations parsed once
     try:
         while True:
             item = conn.recv()
@@ -463,9 +465,6 @@ def run_jobs(jobs: list[Job], *, workers: int = 1, timeout: float | None = 60.0,
     """Check every Job; `timeout` seconds per file (None or 0: no limit, and with one worker, in-process)."""
     if not jobs:
         return []
-    if len(jobs) > 1:             # many files share headers: parse their declarations once (decl_memo.py)
-        from ..syntax import decl_memo
-        decl_memo.enable()
     jobs = [dataclasses.replace(j, defer_validation=True) if j.validate and not (j.link or j.render) else j
             for j in jobs]
     early = _EarlyValidation(jobs, workers)
@@ -480,6 +479,8 @@ def _run_jobs(jobs: list[Job], *, workers: int, timeout: float | None, on_done, 
     if workers <= 1 and not timeout:
         from .. import include_cache
         include_cache.for_files(files)
+        from ..syntax import decl_memo
+        decl_memo.for_files(files)
         out = []
         for job in jobs:
             out.append(check_file(job))

@@ -63,8 +63,6 @@ def preset(source, out_dir, target, root, no_validate, quiet):
             raise click.UsageError(f"no .cgp preset under {source}")
     else:
         presets, base = [source], None
-    from ..syntax import decl_memo
-    decl_memo.enable()            # a preset's passes (and a folder's presets) share headers: decl_memo.py
     cache: dict = {}
     written: dict[str, object] = {}
     failed = 0

@@ -39,7 +39,8 @@ from ..records import compiled, fields
 from ..source import Span
 from . import ast
 from .lexer import BUILTIN_TYPES, QUALIFIERS, Token, tokenize
-from .parser import _REWRITE_WORDS, get_parser, parse as plain_parse
+from . import parser
+from .parser import _REWRITE_WORDS, get_parser
 from .tokens import EFFECT_TEXTURE_TYPES
 from .tree_copy import _SHARED_CLASSES, _SHARED_LISTS, _classes, _kind
 
@@ -59,6 +60,13 @@ stats = {"hits": 0, "stored": 0, "fallbacks": 0}
 def enable(on: bool = True) -> None:
     """Turn the memo on for this process (for work that parses many files with shared headers)."""
     _on[0] = on
+
+
+def for_files(n: int) -> None:
+    """A process about to parse `n` files turns the memo on where there is more than one (as
+    include_cache.for_files: the callers are the same)."""
+    if n > 1:
+        enable()
 
 
 def enabled() -> bool:
@@ -150,7 +158,7 @@ def parse(text: str, sink) -> ast.Module | None:
             module = None
         if module is None:
             stats["fallbacks"] += len(text) >= MIN_CHARS
-            return plain_parse(text, sink)
+            return parser.parse(text, sink)       # looked up here: whoever wraps it sees the call
         return module
 
 

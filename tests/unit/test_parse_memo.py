@@ -247,3 +247,11 @@ def test_libretro_blurs_reuse_their_headers():
         src = Source(f.read_text(encoding="utf-8", errors="replace"), str(f))
         _same(src.pre.text)
     assert decl_memo.stats["hits"] > 100
+
+
+def test_on_where_a_process_handles_several_files():
+    decl_memo.enable(False)
+    decl_memo.for_files(1)
+    assert not decl_memo.enabled()
+    decl_memo.for_files(3)
+    assert decl_memo.enabled()

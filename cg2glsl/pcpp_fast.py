@@ -21,7 +21,9 @@ the stand-ins keep its algorithms and only cut that overhead:
   type is in `ignore`, so pcpp's own token() passes over them): a pair around a header being
   recorded, for which it keeps the text the header's lines were written as, and a replay mark,
   for which it writes a header's stored text at once where that is what the header's tokens would
-  have been written as (see `Mark`).
+  have been written as (see `Mark`). And it takes a header's tokens straight from the header's
+  own generator (`Fast.parsegen` hands it over in a "pull" mark) rather than through each
+  includer's parsegen and include(), which only pass them on.
 
 tests/unit/test_pcpp_fast.py compares each stand-in with pcpp's own code on tricky inputs and
 fails when the installed pcpp's versions of the replaced functions change (a hash of their
@@ -93,12 +95,17 @@ class Mark:
     hangs a Capture on the start mark, and completes it at the end mark), or
     "replay" with a completed Capture: write() writes its text at once and sets `used` where the
     conditions above hold (a line boundary, the previous line from another file than the header's
-    first, the output's size budget), else leaves `used` False and the header must be processed."""
+    first, the output's size budget), else leaves `used` False and the header must be processed;
+    or "pull" with a header's token generator in `capture` (see Fast.parsegen)."""
     __slots__ = ("kind", "capture", "used")
     type = MARK
 
     def __init__(self, kind, capture=None):
         self.kind, self.capture, self.used = kind, capture, False
+
+
+def _pull(gen):
+    yield Mark("pull", gen)
 
 
 class Fast(Preprocessor):
@@ -282,6 +289,8 @@ class Fast(Preprocessor):
         (and the include cache's Marks: see Capture)."""
         t_WS, t_SPACE, t_LINECONT, t_COMMENT1 = self.t_WS, self.t_SPACE, self.t_LINECONT, self.t_COMMENT1
         ignore = self.ignore
+        if MARK not in ignore:
+            ignore = self.ignore = {*ignore, MARK}
         state = [0, None, 0]           # lastlineno, lastsource, blanklines
         writelines = oh.writelines
         room = getattr(oh, "room", None)
@@ -400,20 +409,53 @@ class Fast(Preprocessor):
 
         toks = []
         all_ws = True
-        parser = self.parser
-        for tok in parser:
-            if tok.type in ignore:
-                if tok.type == MARK:
-                    mark(tok, not toks)
-                continue
-            toks.append(tok)
-            value = tok.value
-            if value and value[0] == '\n':
-                line(toks, all_ws)
-                toks = []
-                all_ws = True
-            elif all_ws and tok.type not in t_WS:
-                all_ws = False
+        # the generators tokens come from: the main file's, then each header's being taken directly
+        # (a "pull" mark: see parsegen), the innermost last
+        stack = [self.parser]
+        self.pulling = True
+        try:
+            while stack:
+                for tok in stack[-1]:
+                    if tok.type in ignore:
+                        if tok.type == MARK:
+                            if tok.kind == "pull":
+                                stack.append(tok.capture)
+                                break
+                            mark(tok, not toks)
+                        continue
+                    toks.append(tok)
+                    value = tok.value
+                    if value and value[0] == '\n':
+                        line(toks, all_ws)
+                        toks = []
+                        all_ws = True
+                    elif all_ws and tok.type not in t_WS:
+                        all_ws = False
+                else:
+                    stack.pop()
+        except BaseException:
+            for gen in reversed(stack):      # as the exception would have closed them on its way out
+                gen.close()
+            raise
+        finally:
+            self.pulling = False
         self.parser = None
         if toks:
             line(toks, all_ws)
+
+    pulling = False
+
+    def parsegen(self, input, source=None, abssource=None):
+        """pcpp's parsegen(); for a header while write() runs, a generator of one "pull" mark that
+        hands write() the header's own generator. pcpp passes a header's tokens up through the
+        includer's parsegen and include() (`for tok in ...: yield tok`, each include level once a
+        token); write() takes them straight from it instead, in the same order, and the includers
+        go on when it is done, as they would after its last token."""
+        gen = self.file_tokens(input, source, abssource)
+        if self.include_depth and self.pulling and self.passthru_includes is None:
+            return _pull(gen)
+        return gen
+
+    def file_tokens(self, input, source=None, abssource=None):
+        """A file's tokens (pcpp's parsegen): what subclasses override instead of parsegen."""
+        return Preprocessor.parsegen(self, input, source, abssource)

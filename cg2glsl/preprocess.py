@@ -225,9 +225,9 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
                     rec.clean = False
 
         # ---- headers seen before in the same state are replayed (include_cache.py says when)
-        def parsegen(self, input, source=None, abssource=None):
+        def file_tokens(self, input, source=None, abssource=None):
             if self.include_depth == 0 or not include_cache.enabled() or include_cache.volatile(input):
-                return super().parsegen(input, source, abssource)
+                return super().file_tokens(input, source, abssource)
             return self._cached(input, source, abssource)
 
         def _cached(self, input, source, abssource):
@@ -250,7 +250,7 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
             start, finished = Mark("start"), False
             try:
                 yield start                 # write() keeps the text of what follows, up to the end mark
-                yield from super().parsegen(input, source, abssource)
+                yield from super().file_tokens(input, source, abssource)
                 yield Mark("end")
                 finished = True
             finally:

@@ -189,3 +189,33 @@ def test_write_keeps_a_headers_text_and_replays_it_only_where_its_tokens_give_th
     start = Mark("start")                     # ... or ended in the middle of one
     _written([_toks("float a;\n", "/m.cg"), start, _toks("float h;\n", "/h.h")[:-1], Mark("end")])
     assert start.capture.text is None
+
+
+def test_headers_taken_straight_from_their_generator_give_pcpps_output(tmp_path):
+    """Fast.write takes a header's tokens from the header's own generator (a "pull" mark) instead of
+    through every includer: the same text and errors as pcpp's own code, with what the includers do
+    after an #include (__FILE__ back, the search folder dropped) in its place."""
+    install()
+    (tmp_path / "sub").mkdir()
+    (tmp_path / "sub" / "deep.h").write_text('#define DEEP __LINE__\nfloat deep = DEEP; const char* d = __FILE__;\n'
+                                             '#include "missing.h"\n')
+    (tmp_path / "sub" / "mid.h").write_text('#ifndef MID_H\n#define MID_H\n#include "deep.h"\n'
+                                            'float mid = __LINE__; const char* m = __FILE__;\n#endif\n')
+    (tmp_path / "top.h").write_text('#include "sub/mid.h"\nconst char* t = __FILE__;\n#include "sub/mid.h"\n'
+                                    '#include "sub/deep.h"\n#define TOP(x) (x + DEEP)\n')
+    main = ('float a;\n#include "top.h"\nconst char* f = __FILE__; float b = TOP(__LINE__);\n\n\n\n\n\n\n\n\n'
+            '#include "sub/deep.h"\nfloat c = F(1,\n#include "top.h"\n2);\n')
+
+    def run(cls):
+        cpp = cls()
+        errors = []
+        cpp.on_error = lambda file, line, msg: errors.append((file, line, msg))
+        cpp.line_directive, cpp.compress = "#line", 0
+        out = io.StringIO()
+        cpp.parse(main, source=str(tmp_path / "main.cg"))
+        cpp.write(out)
+        return out.getvalue(), errors
+
+    got, want = run(Fast), run(Preprocessor)
+    assert got == want
+    assert got[0].count("deep.h") >= 3 and "top.h" in got[0] and got[1]

@@ -46,14 +46,15 @@ class ExpressionWriter:
             return ("true" if e.value else "false"), PREC["primary"]
         if isinstance(t, Numeric) and t.is_float:
             v = float(e.value)
-            text = _FLOAT_TEXT.get(v) if v else None     # 0.0 and -0.0 are one key: never remembered
-            if text is None:
+            found = _FLOAT_TEXT.get(v) if v else None    # 0.0 and -0.0 are one key: never remembered
+            if found is None:
                 text = fmt_float(v)
+                found = text, _PRIMARY if not text.startswith(("-", "(")) else _UNARY
                 if v and v == v:
                     if len(_FLOAT_TEXT) >= 4096:
                         _FLOAT_TEXT.clear()
-                    _FLOAT_TEXT[v] = text
-            return text, _PRIMARY if not text.startswith(("-", "(")) else _UNARY
+                    _FLOAT_TEXT[v] = found
+            return found
         v = int(e.value)
         if isinstance(t, Numeric) and t.base == "uint" and self.target.integer_ops:
             return f"{v}u", PREC["primary"]
@@ -468,7 +469,7 @@ class ExpressionWriter:
 _ARG = re.compile(r"\{(\d)\}")
 _X: dict = {}                # node class -> ExpressionWriter.x_<class>
 _NAME = ast.Name
-_FLOAT_TEXT: dict = {}       # float -> fmt_float's text (a program's literals are few and repeat)
+_FLOAT_TEXT: dict = {}       # float -> (fmt_float's text, its precedence): a program's literals repeat
 _PRIMARY, _UNARY, _ASSIGN = PREC["primary"], PREC["unary"], PREC["="]
 _ARITHMETIC = frozenset(("+", "-", "*", "/"))
 _PIECES: dict[str, tuple] = {}

@@ -328,7 +328,7 @@ class Interface:
             self.check_es2_limits()
         for u in self.uniforms:
             with w.recovering():
-                if u.type in w.block_types and tg.has("uniform_buffers"):
+                if w.block_types and u.type in w.block_types and tg.has("uniform_buffers"):
                     self.write_block(u)
                 else:
                     self.write_uniform(u)

@@ -57,7 +57,7 @@ class MatrixLowering:
 
     def row_uniform(self, sym) -> bool:
         """A uniform (or uniform array) of a lowered type, declared as cgc does: vectors, one a row."""
-        if not isinstance(sym, VarSym) or sym not in self.iface.uniforms:
+        if not self.rows_matrices or not isinstance(sym, VarSym) or sym not in self.iface.uniforms:
             return False
         t = sym.type.elem if isinstance(sym.type, Array) and not isinstance(sym.type.elem, Array) else sym.type
         return self.lowers(t)

@@ -250,6 +250,22 @@ _LOADER_DIRECTIVE = re.compile(r"#\s*(include|version|extension)\b")
 
 
 def comment_lines(text: str, utf8: bool = False) -> list[str]:
+    """A Cg comment as GLSL comment lines (remembered: a Source's comments are written again for every
+    target and entry, and the answer depends on the text and `utf8` alone)."""
+    key = (text, utf8)
+    found = _COMMENT_LINES.get(key)
+    if found is None:
+        found = _comment_lines(text, utf8)
+        if len(_COMMENT_LINES) >= 4096:
+            _COMMENT_LINES.clear()
+        _COMMENT_LINES[key] = found
+    return list(found)
+
+
+_COMMENT_LINES: dict = {}
+
+
+def _comment_lines(text: str, utf8: bool) -> tuple:
     # GLSL's character set is ASCII before 4.20 (ES 3.00), even in comments: there, spell the text in ASCII
     text = text.replace("\r\n", "\n")
     text = utf8_text(text) if utf8 else ascii_text(text)
@@ -257,7 +273,7 @@ def comment_lines(text: str, utf8: bool = False) -> list[str]:
     if text.startswith("//"):
         # a `\` ending a // comment would continue it onto the next GLSL line: keep it from the end
         line = text.rstrip()
-        return [line + " " if line.endswith("\\") else line]
+        return (line + " " if line.endswith("\\") else line,)
     # keep block comments as written, re-indented by the writer; a `*/` inside one can only come from
     # the ASCII spelling (`*÷` -> `*/`) and would end the comment early: it stays apart
     closed = text.endswith("*/") and len(text) >= 4
@@ -268,7 +284,7 @@ def comment_lines(text: str, utf8: bool = False) -> list[str]:
     out = [lines[0].rstrip()]
     for l in lines[1:]:
         out.append(" " + l.strip() if l.strip().startswith("*") else l.rstrip())
-    return out
+    return tuple(out)
 
 
 class _Recovering:

@@ -130,12 +130,14 @@ class Writer(StatementWriter, ExpressionWriter, ArrayFlattening, MatrixLowering,
                 g.glsl = self._global_unique(g.name, taken)
         # functions: GLSL overloads by parameter types, which half/float share
         sigs: dict[tuple, str] = {}
+        struct_glsl = set(self.struct_names.values())       # (neither changes in the loop)
+        global_glsl = {g.glsl for g in prog.globals}
         for f in prog.functions:
             base = self.namer.safe(f.name)
-            if base in self.struct_names.values() or any(g.glsl == base for g in prog.globals):
+            if base in struct_glsl or base in global_glsl:
                 base = self._global_unique(base + "_fn", taken)
-            key = (base, tuple(self.type_name(p.type, False) + self.dims(p.type)
-                               for p in f.params if not self.is_entry_uniform(f, p)))
+            key = (base, tuple([self.type_name(p.type, False) + self.dims(p.type)
+                                for p in f.params if not self.is_entry_uniform(f, p)]))
             name = base
             n = 1
             while (name,) + key[1:] in sigs:

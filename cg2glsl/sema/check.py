@@ -296,9 +296,12 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
         params = []
         for p in fn.params:
             pt = self.resolve_type(p.type, p.dims)
-            q = set(p.qualifiers)
-            direction = "inout" if "inout" in q else "out" if "out" in q else "in"
-            kind = "uniform" if "uniform" in q else "param"
+            if p.qualifiers:
+                q = set(p.qualifiers)
+                direction = "inout" if "inout" in q else "out" if "out" in q else "in"
+                kind = "uniform" if "uniform" in q else "param"
+            else:
+                direction, kind = "in", "param"
             v = VarSym(p.name, pt, kind, p.span, direction, p.semantic, decl=p)
             p.symbol = v
             params.append(v)

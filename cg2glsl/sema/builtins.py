@@ -8,6 +8,8 @@ rules of their own. Mixed into sema.check's checker.
 """
 from __future__ import annotations
 
+from operator import attrgetter
+
 from ..syntax import ast
 from ..tables import intrinsics as itab
 from . import types as T
@@ -20,6 +22,7 @@ class Fail(Exception):
 
 
 _Fail = Fail
+_TY = attrgetter("ty")
 
 # (name, argument types...) -> best_row's answer: types are immutable, the table is fixed
 _BEST: dict = {}
@@ -51,7 +54,7 @@ class BuiltinCalls:
         """(cost, row, parameter types, result type) of the cheapest row of `rows` (the table's for
         `name`) that takes `args`, or None. It depends on the argument types only: remembered."""
         try:
-            key = (name, *[a.ty for a in args])
+            key = (name, *map(_TY, args))
             return _BEST[key]
         except KeyError:
             pass

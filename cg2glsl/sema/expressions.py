@@ -11,6 +11,7 @@ from .types import Array, Numeric, Sampler, StructType, Type
 
 _CHECK: dict = {}          # node class -> ExpressionChecker.expr_<class>
 _NAME, _LITERAL = ast.Name, ast.Literal
+_SWIZZLES: dict = {}       # (swizzle, vector size) -> its components, for the valid ones (a few hundred at most)
 
 
 def _cost(scored):
@@ -118,7 +119,14 @@ class ExpressionChecker:
         return e
 
     def expr_Name(self, e, scope):
-        sym = scope.lookup(e.name)
+        name = e.name
+        while scope is not None:            # Scope.lookup, inline: names are most of the nodes
+            sym = scope.names.get(name)
+            if sym is not None:
+                break
+            scope = scope.parent
+        else:
+            sym = None
         if sym is None:
             if self.dead:
                 self.unresolved += 1
@@ -182,6 +190,14 @@ class ExpressionChecker:
         raise Fail()
 
     def parse_swizzle(self, name, size, span, bt):
+        found = _SWIZZLES.get((name, size))      # a valid swizzle's components depend on these alone
+        if found is not None:
+            return found
+        comps = self._parse_swizzle(name, size, span, bt)
+        _SWIZZLES[(name, size)] = comps
+        return comps
+
+    def _parse_swizzle(self, name, size, span, bt):
         if len(name) > 4:
             self.error(span, f"invalid swizzle '.{name}': at most 4 components")
             raise Fail()

@@ -116,11 +116,44 @@ class Sampler(Type):
         return f"sampler{self.kind}"
 
 
-@dataclass(frozen=True, slots=True)
 class StructType(Type):
-    name: str
-    fields: tuple            # tuple[Field, ...]
-    uid: int = 0             # two structs of one name (local redefinition) stay distinct
+    """`StructType(name, fields, uid=0)`: a frozen record of those fields (eq, hash and repr of them,
+    FrozenInstanceError on assignment), written by hand to keep its hash: sets and dicts of types and
+    of (struct, member) pairs hash it at every member access, and a record's hash walked every field's
+    type each time."""
+    __slots__ = ("name", "fields", "uid", "_hash")
+    __record_fields__ = ("name", "fields", "uid")
+    __record_defaults__ = {"uid": 0}
+    __record_factories__: dict = {}
+    __match_args__ = ("name", "fields", "uid")
+
+    # name; fields: tuple[Field, ...]; uid: two structs of one name (local redefinition) stay distinct
+    def __init__(self, name: str, fields: tuple, uid: int = 0):
+        put = object.__setattr__
+        put(self, "name", name)
+        put(self, "fields", fields)
+        put(self, "uid", uid)
+        put(self, "_hash", None)
+
+    def __eq__(self, other):
+        if other is self:
+            return True
+        if other.__class__ is self.__class__:
+            return (self.name, self.fields, self.uid) == (other.name, other.fields, other.uid)
+        return NotImplemented
+
+    def __hash__(self):
+        h = self._hash
+        if h is None:
+            h = hash((self.name, self.fields, self.uid))
+            object.__setattr__(self, "_hash", h)
+        return h
+
+    def __repr__(self):
+        return f"StructType(name={self.name!r}, fields={self.fields!r}, uid={self.uid!r})"
+
+    def __reduce__(self):
+        return (StructType, (self.name, self.fields, self.uid))
 
     def field(self, name: str):
         for f in self.fields:

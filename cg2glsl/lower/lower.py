@@ -66,8 +66,9 @@ class Plan:
     def __init__(self, prog, target):
         self.prog = prog
         self.target = target
-        # id(node) -> (node, its operation): the node is held, so no node made up later reuses its id
-        self.ops: dict[int, tuple] = {}           # expressions
+        # id(node) -> (node, its operation), or the node itself where it has none: the node is held, so
+        # no node made up later reuses its id
+        self.ops: dict[int, object] = {}          # expressions
         self.statements: dict[int, tuple] = {}    # expressions standing as statements (operation or None)
         self.tails: dict = {}                     # FuncSym -> ops.ZeroReturn
         self.late = 0                             # nodes lowered on demand (the walk missed them)
@@ -75,10 +76,12 @@ class Plan:
 
     # ---- what the writer asks
     def op(self, e):
-        """The operation of expression `e` (ops.py), None where it is printed as it is. Only nodes with an
-        operation are kept; one the walk did not see (made up by the writer) is decided now and counted."""
+        """The operation of expression `e` (ops.py), None where it is printed as it is. The walk keeps every
+        node it decided; one it did not see (made up by the writer) is decided now and counted."""
         hit = self.ops.get(id(e))
-        if hit is not None and hit[0] is e:
+        if hit is e:
+            return None                # decided: printed as it is
+        if hit is not None and hit.__class__ is tuple and hit[0] is e:
             return hit[1]
         o = self.expression(e)         # a node the walk did not see (one the writer made up): not kept
         if o is not None:
@@ -169,7 +172,8 @@ class Plan:
             if tp in _LEAVES:
                 continue
             if tp in _DECIDED:
-                ops_[id(e)] = (e, expression(e))
+                o = expression(e)
+                ops_[id(e)] = e if o is None else (e, o)
             get = many(tp)
             if get is not None:
                 stack += get(e)
@@ -263,7 +267,8 @@ class Plan:
                 return ops.Refused(f"'{e.op}' on a bool target with side effects (write the target to a "
                                    "variable first)")
             value = ast.Binary(e.span, bop, e.target, e.value, ty=tt)
-            self.ops[id(value)] = (value, self.binary(value))
+            o = self.binary(value)
+            self.ops[id(value)] = value if o is None else (value, o)
             return ops.Expand(value)
         return None
 

@@ -74,6 +74,10 @@ class Plan:
         self.late = 0                             # nodes lowered on demand (the walk missed them)
         self.templates: dict = {}                 # template -> its ops.Builtin (one record each)
 
+    def operations(self):
+        """(node, operation) of each expression the walk decided that has an operation."""
+        return [v for v in self.ops.values() if v.__class__ is tuple]
+
     # ---- what the writer asks
     def op(self, e):
         """The operation of expression `e` (ops.py), None where it is printed as it is. The walk keeps every

@@ -26,7 +26,8 @@ def plan_of(src, target="330", entry="main", stage=None):
 
 
 def of_type(plan, kind, where="ops"):
-    return [o for _node, o in getattr(plan, where).values() if isinstance(o, kind)]
+    pairs = plan.operations() if where == "ops" else getattr(plan, where).values()
+    return [o for _node, o in pairs if isinstance(o, kind)]
 
 
 FRAG = """

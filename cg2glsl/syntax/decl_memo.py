@@ -102,8 +102,9 @@ class Entry:
 # characters are followed by something that always matches (a lone `"` or `/`, the end of the text).
 _COMMENT = r"//[^\n]*(?![^\n])|/\*(?:[^*]|\*(?!/))*\*/"
 # each match: the characters that matter to no one (in C, at once), then a brace or `;` (group 1), a
-# comment, a string, a lone `"` or `/`, or the end of the text
-_SCAN = re.compile(r'[^{};/"]*(?:([{};])|' + _COMMENT + r'|"(?:\\.|[^"\\\n])*"|["/]|\Z)')
+# comment, a string, a lone `"` or `/`, or the end of the text; inside braces `;` matters to no one
+_TOP = re.compile(r'[^{};/"]*(?:([{};])|' + _COMMENT + r'|"(?:\\.|[^"\\\n])*"|["/]|\Z)').match
+_INNER = re.compile(r'[^{}/"]*(?:([{}])|' + _COMMENT + r'|"(?:\\.|[^"\\\n])*"|["/]|\Z)').match
 _NEXT_WORD = re.compile(r"(?:[ \t\r\n\f\v]+(?![ \t\r\n\f\v])|" + _COMMENT + r")*([A-Za-z_][A-Za-z0-9_]*)")
 # A `}` at depth 0 ends a declaration (a function body) only where one can start next; after a
 # struct body its declarators follow (`struct S {...} s;`, `} s : BUFFER;`, `};`). A user type name
@@ -116,25 +117,29 @@ def split(text: str) -> list[int] | None:
     ends = []
     depth = 0
     word = _NEXT_WORD.match
-    for m in _SCAN.finditer(text):
+    top, inner = _TOP, _INNER
+    pos = 0
+    n = len(text)
+    while pos < n:
+        m = top(text, pos) if depth == 0 else inner(text, pos)
+        pos = m.end()
         c = m.group(1)
-        if c is None:                   # a comment or a string
+        if c is None:                   # a comment, a string, a lone character, the end
             continue
         if c == ";":
-            if depth == 0:
-                ends.append(m.end())
+            ends.append(pos)
         elif c == "{":
             depth += 1
         else:
             depth -= 1
             if depth == 0:
-                w = word(text, m.end())
+                w = word(text, pos)
                 if w is not None and w.group(1) in _STARTS:
-                    ends.append(m.end())
+                    ends.append(pos)
             elif depth < 0:
                 return None
-    if not ends or ends[-1] != len(text):
-        ends.append(len(text))
+    if not ends or ends[-1] != n:
+        ends.append(n)
     return ends
 
 

@@ -20,6 +20,18 @@ def update_goldens(request):
     return request.config.getoption("--update-goldens")
 
 
+@pytest.fixture(autouse=True)
+def _declaration_memo_off():
+    """A test that runs `check` or a multi-file `translate` in-process turns the declaration memo on for
+    the process (syntax/decl_memo.for_files); the tests after it start without it, as a new process does."""
+    yield
+    import sys
+    memo = sys.modules.get("cg2glsl.syntax.decl_memo")
+    if memo is not None:
+        memo.enable(False)
+        memo.clear()
+
+
 needs_glslang = pytest.mark.skipif(shutil.which("glslangValidator") is None,
                                    reason="glslangValidator not installed (apt-get install glslang-tools)")
 

@@ -44,7 +44,8 @@ from .parser import _REWRITE_WORDS, get_parser
 from .tokens import EFFECT_TEXTURE_TYPES
 from .tree_copy import _SHARED_CLASSES, _SHARED_LISTS, _classes, _kind
 
-MAX_TOKENS = 300_000        # tokens of the regions whose trees are held (a libretro blur file: ~29k)
+MAX_TOKENS = 200_000        # tokens of the regions whose trees are held (a libretro blur file: ~29k;
+                            # ~200 bytes a token held, tracemalloc: ~40 MiB at most)
 MAX_SEEN = 200_000          # regions seen once (a hash each) before that record starts afresh
 MAX_STATES = 4              # lexer states (which of its names are types) kept for one region text
 MIN_CHARS = 4096            # a shorter text is parsed as without the memo: it could gain a millisecond at

@@ -1,3 +1,4 @@
+import os
 import shutil
 
 import pytest
@@ -21,15 +22,18 @@ def update_goldens(request):
 
 
 @pytest.fixture(autouse=True)
-def _declaration_memo_off():
-    """A test that runs `check` or a multi-file `translate` in-process turns the declaration memo on for
-    the process (syntax/decl_memo.for_files); the tests after it start without it, as a new process does."""
+def _batch_caches_as_a_new_process():
+    """A test that runs `check` or a multi-file `translate` in-process turns the include cache and the
+    declaration memo on for the process (include_cache.for_files, syntax/decl_memo.for_files); the
+    tests after it start with both as a new process has them (off unless the environment says)."""
     yield
     import sys
-    memo = sys.modules.get("cg2glsl.syntax.decl_memo")
-    if memo is not None:
-        memo.enable(False)
-        memo.clear()
+    for name, env in (("cg2glsl.include_cache", "CG2GLSL_INCLUDE_CACHE"),
+                      ("cg2glsl.syntax.decl_memo", "CG2GLSL_DECL_MEMO")):
+        module = sys.modules.get(name)
+        if module is not None:
+            module.enable(os.environ.get(env) == "1")
+            module.clear()
 
 
 needs_glslang = pytest.mark.skipif(shutil.which("glslangValidator") is None,

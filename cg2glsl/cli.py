@@ -256,12 +256,19 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
         from concurrent.futures import ProcessPoolExecutor
         from .compiler import preload
         preload()             # the grammar and every stage loaded once; forked workers inherit them
-        # One file per work item: a file's cost varies 100-fold (its headers), and bigger
-        # chunks left one worker finishing a run of heavy files alone.
+        # One file per work item (a file's cost varies 100-fold: bigger chunks left one worker
+        # finishing a run of heavy files alone), each worker taking the next of its own run of
+        # neighbouring files, so the headers they share are cached by one worker (worksplit.py).
         import multiprocessing
-        fork = multiprocessing.get_context("fork") if "fork" in multiprocessing.get_all_start_methods() else None
-        with ProcessPoolExecutor(max_workers=min(jobs, len(files)), mp_context=fork) as pool:
-            chunks = list(pool.map(_translate_one, work, chunksize=1))
+        from . import worksplit
+        ctx = multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods() else None)
+        workers = min(jobs, len(files))
+        runs = ctx.Array("i", worksplit.split(len(work), workers), lock=False)
+        shared = (work, runs, ctx.Lock(), ctx.Value("i", 0, lock=False))
+        with ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_pool_worker,
+                                 initargs=shared) as pool:
+            done = list(pool.map(_translate_next, range(len(work)), chunksize=1))
+        chunks = [chunk for _idx, chunk in sorted(done, key=lambda d: d[0])]
     else:
         chunks = [_translate_one(w) for w in work]
     results = [r for chunk in chunks for r in chunk]
@@ -311,6 +318,26 @@ def _failure_status(results) -> int:
     if "validator" in codes:
         return ENVIRONMENT
     return FAILED
+
+
+_POOL: list = []        # in a translate --jobs worker: (work, runs, lock, worker number)
+
+
+def _pool_worker(work, runs, lock, count) -> None:
+    with lock:
+        number = count.value
+        count.value += 1
+    _POOL[:] = [work, runs, lock, number]
+
+
+def _translate_next(_call: int):
+    """A pool call: translate the next file of this worker's run (each call takes one, so every file is
+    taken once); (its index, its results)."""
+    from . import worksplit
+    work, runs, lock, number = _POOL
+    with lock:
+        idx = worksplit.take(runs, number)
+    return idx, _translate_one(work[idx])
 
 
 def _translate_one(job):

@@ -495,13 +495,16 @@ def _run_jobs(jobs: list[Job], *, workers: int, timeout: float | None, on_done, 
         pass
     mp = _context(any(j.render or j.link for j in jobs))
     results: list[FileReport | None] = [None] * len(jobs)
-    pending = list(range(len(jobs)))[::-1]
     slots = [_Slot(mp, files) for _ in range(min(workers, len(jobs)))]
+    from .. import worksplit
+    runs = worksplit.split(len(jobs), len(slots))   # each worker's own run of neighbouring files first
     from multiprocessing.connection import wait
 
-    def give(slot):
-        if pending:
-            slot.idx = pending.pop()
+    def give(i):
+        slot = slots[i]
+        idx = worksplit.take(runs, i)
+        if idx is not None:
+            slot.idx = idx
             slot.started = time.monotonic()
             slot.conn.send((slot.idx, jobs[slot.idx]))
         else:
@@ -515,8 +518,8 @@ def _run_jobs(jobs: list[Job], *, workers: int, timeout: float | None, on_done, 
             on_done(rep)
 
     try:
-        for s in slots:
-            give(s)
+        for i in range(len(slots)):
+            give(i)
         while any(s.idx is not None for s in slots):
             busy = [s for s in slots if s.idx is not None]
             wait_for = None
@@ -530,7 +533,7 @@ def _run_jobs(jobs: list[Job], *, workers: int, timeout: float | None, on_done, 
                     try:
                         idx, rep = s.conn.recv()
                         finish(idx, rep)
-                        give(s)
+                        give(i)
                         continue
                     except (EOFError, OSError):
                         code = s.proc.exitcode
@@ -550,7 +553,7 @@ def _run_jobs(jobs: list[Job], *, workers: int, timeout: float | None, on_done, 
                     continue
                 s.stop(graceful=False)
                 slots[i] = _Slot(mp, files)
-                give(slots[i])
+                give(i)
     finally:
         for s in slots:
             s.stop()

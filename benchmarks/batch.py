@@ -11,12 +11,9 @@ import sys
 def main(argv):
     validate = "--validate" in argv
     target = argv[argv.index("--target") + 1] if "--target" in argv else "330"
-    from cg2glsl.compiler import Source, attach_validation
-    from cg2glsl import include_cache
-    from cg2glsl.syntax import decl_memo
+    from cg2glsl.compiler import Source, attach_validation, for_files
     jobs = [line.rstrip("\n").split("\t") for line in sys.stdin if line.strip()]
-    include_cache.for_files(len({path for path, _e, _s in jobs}))     # as check and translate of many files do
-    decl_memo.for_files(len({path for path, _e, _s in jobs}))
+    for_files(len({path for path, _e, _s in jobs}))     # as check and translate of many files do
     results = []
     sources = {}
     for path, entry, stage in jobs:

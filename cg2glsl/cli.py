@@ -246,10 +246,8 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
 
     opts = _profile_options(profile_options, max_vertices)
     if len(files) > 1:
-        from . import include_cache
-        include_cache.for_files(len(files))     # before the workers fork: they inherit it
-        from .syntax import decl_memo
-        decl_memo.for_files(len(files))
+        from .compiler import for_files
+        for_files(len(files))     # before the workers fork: they inherit it
     work = [(path, entry, stage, tlist, defs, list(include_dirs), include_root, max_errors, opts, uniform_defaults)
             for path in files]
     if jobs > 1 and len(files) > 1:
@@ -411,10 +409,8 @@ def validate(files, entry, stage, targets, defines, include_dirs, include_root, 
     diags = _Diags(diag_format, color)
     failed = total = tool_failed = 0
     if len(files) - len(stages) > 1:
-        from . import include_cache
-        include_cache.for_files(len(files) - len(stages))
-        from .syntax import decl_memo
-        decl_memo.for_files(len(files) - len(stages))
+        from .compiler import for_files
+        for_files(len(files) - len(stages))
     try:
         for path in files:
             if path not in stages:

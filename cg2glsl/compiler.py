@@ -228,6 +228,16 @@ class Source:
             r.line_spans = out.line_spans
 
 
+def for_files(n: int) -> None:
+    """A process about to translate `n` files: where there is more than one, the include cache and the
+    declaration memo are turned on, so the headers the files share are preprocessed and parsed once
+    (for a single file recording them would only cost)."""
+    from . import include_cache
+    include_cache.for_files(n)
+    from .syntax import decl_memo
+    decl_memo.for_files(n)
+
+
 def _decl_memo():
     """syntax/decl_memo.py where a process turned it on (it is imported only then: a cold start parses once)."""
     m = sys.modules.get("cg2glsl.syntax.decl_memo")

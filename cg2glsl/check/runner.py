@@ -410,10 +410,8 @@ def _worker(conn, files: int = 1) -> None:
     # What the parent loaded (grammar, tables, modules) is never garbage: out of the collector's
     # sight, a collection does not walk it, nor copy its pages for writing the GC's own headers.
     gc.freeze()
-    from .. import include_cache
-    include_cache.for_files(files)     # the headers the files share are processed once a worker
-    from ..syntax import decl_memo
-    decl_memo.for_files(files)         # and their declarations parsed once
+    from ..compiler import for_files
+    for_files(files)     # the headers the files share are preprocessed and parsed once a worker
     try:
         while True:
             item = conn.recv()
@@ -477,10 +475,8 @@ def run_jobs(jobs: list[Job], *, workers: int = 1, timeout: float | None = 60.0,
 def _run_jobs(jobs: list[Job], *, workers: int, timeout: float | None, on_done, on_idle=None) -> list[FileReport]:
     files = len({j.path for j in jobs})
     if workers <= 1 and not timeout:
-        from .. import include_cache
-        include_cache.for_files(files)
-        from ..syntax import decl_memo
-        decl_memo.for_files(files)
+        from ..compiler import for_files
+        for_files(files)
         out = []
         for job in jobs:
             out.append(check_file(job))

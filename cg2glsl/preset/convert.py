@@ -252,10 +252,8 @@ def convert(pre: Preset, out_dir: str, *, target: str = PORTABLE, base: str | No
     cache = {} if cache is None else cache
     aliases = tuple(pre.aliases)
     luts = tuple(sorted(t.name for t in pre.textures))
-    from .. import include_cache
-    include_cache.for_files(len({os.path.realpath(p.path) for p in pre.passes}))    # passes share headers
-    from ..syntax import decl_memo
-    decl_memo.for_files(len({os.path.realpath(p.path) for p in pre.passes}))
+    from ..compiler import for_files
+    for_files(len({os.path.realpath(p.path) for p in pre.passes}))    # passes share headers
     for p in pre.passes:
         key = pass_key(p.path, target, aliases, luts)
         if key not in cache:

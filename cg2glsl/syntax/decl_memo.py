@@ -35,14 +35,14 @@ from __future__ import annotations
 import os
 import re
 
-from ..records import compiled, fields
+from ..records import fields
 from ..source import Span
 from . import ast
 from .lexer import BUILTIN_TYPES, QUALIFIERS, Token, tokenize
 from . import parser
 from .parser import _REWRITE_WORDS, get_parser
 from .tokens import EFFECT_TEXTURE_TYPES
-from .tree_copy import _SHARED_CLASSES, _SHARED_LISTS, _classes, _kind
+from .tree_copy import _SHARED_CLASSES, _SHARED_LISTS, _kind, _list_memo, generate
 
 MAX_TOKENS = 200_000        # tokens of the regions whose trees are held (a libretro blur file: ~29k;
                             # ~200 bytes a token held, tracemalloc: ~40 MiB at most)
@@ -338,30 +338,11 @@ def _memo(x, memo, d):
     return c
 
 
-def _list_memo(xs, memo):
-    c = memo.get(id(xs))
-    if c is None:
-        c = memo[id(xs)] = list(xs)
-    return c
-
-
+assert "end" in fields(ast.StructDef)       # the one offset outside a Span
 S: dict = {}
-
-
-def _build() -> None:
-    assert "end" in fields(ast.StructDef)       # the one offset outside a Span
-    env = {"S": S, "_memo": _memo, "_list_memo": _list_memo, "_new": _new, "_ss": _set_start, "_se": _set_end,
-           "Span": Span}
-    src = []
-    for cls in _classes():
-        env[cls.__name__] = cls
-        src.append(_source(cls))
-    exec(compiled("\n".join(src), "<cg2glsl.syntax.decl_memo>"), env)
-    for cls in _classes():
-        S[cls] = env[f"shift_{cls.__name__}"]
-
-
-_build()
+S.update(generate("shift", _source, {"S": S, "_memo": _memo, "_list_memo": _list_memo, "_new": _new,
+                                     "_ss": _set_start, "_se": _set_end, "Span": Span},
+                  "<cg2glsl.syntax.decl_memo>"))
 
 
 def shifted(items: list, d: int) -> list:

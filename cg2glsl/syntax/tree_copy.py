@@ -101,21 +101,17 @@ def _classes():
     return out
 
 
+def generate(prefix: str, source_of, env: dict, filename: str) -> dict:
+    """{class: its function} for every AST class, from `source_of(cls)` (the text of `def PREFIX_Class`),
+    compiled once with the names in `env` (tree_copy's copiers, decl_memo's shifting copiers)."""
+    classes = _classes()
+    env.update((cls.__name__, cls) for cls in classes)
+    exec(compiled("\n".join(source_of(cls) for cls in classes), filename), env)
+    return {cls: env[f"{prefix}_{cls.__name__}"] for cls in classes}
+
+
 K: dict = {}
-
-
-def _build() -> None:
-    env = {"K": K, "_memo": _memo, "_list_memo": _list_memo}
-    src = []
-    for cls in _classes():
-        env[cls.__name__] = cls
-        src.append(_source(cls))
-    exec(compiled("\n".join(src), "<cg2glsl.syntax.tree_copy>"), env)
-    for cls in _classes():
-        K[cls] = env[f"copy_{cls.__name__}"]
-
-
-_build()
+K.update(generate("copy", _source, {"K": K, "_memo": _memo, "_list_memo": _list_memo}, "<cg2glsl.syntax.tree_copy>"))
 
 
 def copy_module(module: ast.Module) -> ast.Module:

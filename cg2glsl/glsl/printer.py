@@ -201,16 +201,21 @@ class Printer:
         raise Unsupported()
 
     # ---- comments carried over from the Cg source
-    def comments_before(self, offset: int, lo: int = -1):
-        """Write the comments not yet written between the top-level item before `offset` (or `lo`)
-        and `offset`: those directly before or inside code that is written, never a dropped one's."""
+    def _first_undone(self) -> int:
+        """The index of the first comment not yet written (len when all are), moved past those written since."""
         done = self.comment_done
         first = self.first_undone
         n = len(done)
         while first < n and done[first]:
             first += 1
         self.first_undone = first
-        if first == n or self.comment_pos[first] > offset:
+        return first
+
+    def comments_before(self, offset: int, lo: int = -1):
+        """Write the comments not yet written between the top-level item before `offset` (or `lo`)
+        and `offset`: those directly before or inside code that is written, never a dropped one's."""
+        first = self._first_undone()
+        if first == self.n_comments or self.comment_pos[first] > offset:
             # every comment up to `offset` is written (positions are sorted); the opening ones too, which
             # lie before the first item (the opening_end step below would write nothing)
             return
@@ -220,13 +225,8 @@ class Printer:
                 opening, self.opening_end = self.opening_end, -1
                 self.comments_before(opening, lo)
             lo = max(lo, self.item_ends[k - 1])
-        done = self.comment_done
-        first = self.first_undone
-        n = len(done)
-        while first < n and done[first]:
-            first += 1
-        self.first_undone = first
-        if first == n or self.comment_pos[first] > offset:
+        first = self._first_undone()
+        if first == self.n_comments or self.comment_pos[first] > offset:
             return                    # every comment up to `offset` is written (positions are sorted)
         own_line = self.line_start(offset)
         comments = self.comments

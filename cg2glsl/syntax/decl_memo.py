@@ -42,7 +42,7 @@ from .lexer import BUILTIN_TYPES, QUALIFIERS, Token, tokenize
 from . import parser
 from .parser import _REWRITE_WORDS, get_parser
 from .tokens import EFFECT_TEXTURE_TYPES
-from .tree_copy import _SHARED_CLASSES, _SHARED_LISTS, _kind, _list_memo, generate
+from .tree_copy import _SHARED_CLASSES, _SHARED_LISTS, _copied_fields, _list_memo, generate
 
 MAX_TOKENS = 200_000        # tokens of the regions whose trees are held (a libretro blur file: ~29k;
                             # ~200 bytes a token held, tracemalloc: ~40 MiB at most)
@@ -298,13 +298,9 @@ def _sh(s, d):
 def _source(cls) -> str:
     """`def shift_X(n, memo, d): return X(...)`: tree_copy's copier of X, with every span (and a struct's
     `end`) moved by d and a function's body copied at once."""
-    names = fields(cls)
     defaults = cls.__record_defaults__
-    kinds = [_kind(cls, n) for n in names]
-    last = max((i for i, k in enumerate(kinds) if k != "sema"), default=-1)
     args = []
-    for i in range(last + 1):
-        n, k = names[i], kinds[i]
+    for i, n, k in _copied_fields(cls):
         v = f"n.{n}"
         if k == "sema":
             args.append(repr(defaults[n]))

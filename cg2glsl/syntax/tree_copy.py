@@ -47,15 +47,20 @@ def _kind(cls, name: str) -> str:
     return "node"
 
 
-def _source(cls) -> str:
-    """`def copy_X(n, memo): return X(...)` for one class."""
+def _copied_fields(cls) -> list[tuple[int, str, str]]:
+    """(position, name, kind) of a class's fields up to its last one that is not sema's (the copy passes
+    them positionally; the rest keep their defaults)."""
     names = fields(cls)
-    defaults = cls.__record_defaults__
     kinds = [_kind(cls, n) for n in names]
     last = max((i for i, k in enumerate(kinds) if k != "sema"), default=-1)
+    return [(i, names[i], kinds[i]) for i in range(last + 1)]
+
+
+def _source(cls) -> str:
+    """`def copy_X(n, memo): return X(...)` for one class."""
+    defaults = cls.__record_defaults__
     args = []
-    for i in range(last + 1):
-        n, k = names[i], kinds[i]
+    for i, n, k in _copied_fields(cls):
         v = f"n.{n}"
         if k == "sema":
             d = defaults[n]

@@ -34,7 +34,6 @@ compare both ways).
 """
 from __future__ import annotations
 
-import operator
 import os
 from .records import dataclass, field
 
@@ -43,7 +42,6 @@ MAX_PER_KEY = 8                  # states a header is kept for (different macros
 MAX_CHARS = 16_000_000          # characters held in all (text, and the files its #includes opened)
 _CACHE: dict = {}
 _held = [0]
-_KEYS: dict = {}                 # each distinct tuple of token attribute names, shared
 _VOLATILE = ("__COUNTER__", "__DATE__", "__TIME__")
 
 
@@ -72,28 +70,10 @@ def clear() -> None:
 
 
 def pack(tok) -> tuple:
-    """A token's attributes, compactly: (names, values), the names tuple shared. Its lexer is left out
-    (nothing reads it once lexed) and its macro-expansion history kept as a tuple (only ever searched
-    once a token is output), so the values are atoms and the garbage collector need not walk them."""
-    d = tok.__dict__
-    n = len(d)
-    # pcpp's tokens have exactly these attributes (and a lexer once lexed): one C call for all six
-    if n == 6 or (n == 7 and "lexer" in d):
-        try:
-            values = _ATTRS(tok)
-        except AttributeError:
-            pass
-        else:
-            if type(values[5]) is list:
-                values = values[:5] + (tuple(values[5]),)
-            return _NAMES, values
-    names = tuple(n for n in d if n != "lexer")
-    values = tuple(tuple(v) if type(v) is list else v for n, v in d.items() if n != "lexer")
-    return _KEYS.setdefault(names, names), values
-
-
-_NAMES = ("type", "value", "lineno", "lexpos", "source", "expanded_from")
-_ATTRS = operator.attrgetter(*_NAMES)
+    """A token's attributes, (names, values), for keeping it apart from pcpp (a header's last directive):
+    its lexer is left out (nothing reads it once lexed) and its macro-expansion history kept as a tuple."""
+    names = tuple(n for n in tok.__dict__ if n != "lexer")
+    return names, tuple(tuple(v) if type(v) is list else v for n, v in tok.__dict__.items() if n != "lexer")
 
 
 def unpack(proto, packed):

@@ -232,10 +232,11 @@ def for_files(n: int) -> None:
     """A process about to translate `n` files: where there is more than one, the include cache and the
     declaration memo are turned on, so the headers the files share are preprocessed and parsed once
     (for a single file recording them would only cost)."""
-    from . import include_cache
-    include_cache.for_files(n)
-    from .syntax import decl_memo
-    decl_memo.for_files(n)
+    if n > 1:
+        from . import include_cache
+        include_cache.enable()
+        from .syntax import decl_memo
+        decl_memo.enable()
 
 
 def _decl_memo():

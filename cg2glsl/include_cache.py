@@ -53,13 +53,6 @@ def enable(on: bool = True) -> None:
     _on[0] = on
 
 
-def for_files(n: int) -> None:
-    """A process about to preprocess `n` files turns the cache on where there is more than one (the
-    headers they share are then processed once); for a single file recording would only cost."""
-    if n > 1:
-        enable()
-
-
 def enabled() -> bool:
     return _on[0] and not os.environ.get("CG2GLSL_NO_INCLUDE_CACHE")
 

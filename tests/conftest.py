@@ -24,7 +24,7 @@ def update_goldens(request):
 @pytest.fixture(autouse=True)
 def _batch_caches_as_a_new_process():
     """A test that runs `check` or a multi-file `translate` in-process turns the include cache and the
-    declaration memo on for the process (include_cache.for_files, syntax/decl_memo.for_files); the
+    declaration memo on for the process (compiler.for_files); the
     tests after it start with both as a new process has them (off unless the environment says)."""
     yield
     import sys

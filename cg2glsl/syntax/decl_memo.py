@@ -63,13 +63,6 @@ def enable(on: bool = True) -> None:
     _on[0] = on
 
 
-def for_files(n: int) -> None:
-    """A process about to parse `n` files turns the memo on where there is more than one (as
-    include_cache.for_files: the callers are the same)."""
-    if n > 1:
-        enable()
-
-
 def enabled() -> bool:
     return _on[0] and not os.environ.get("CG2GLSL_NO_DECL_MEMO")
 

@@ -250,8 +250,11 @@ def test_libretro_blurs_reuse_their_headers():
 
 
 def test_on_where_a_process_handles_several_files():
+    from cg2glsl import include_cache
+    from cg2glsl.compiler import for_files
     decl_memo.enable(False)
-    decl_memo.for_files(1)
-    assert not decl_memo.enabled()
-    decl_memo.for_files(3)
-    assert decl_memo.enabled()
+    include_cache.enable(False)
+    for_files(1)
+    assert not decl_memo.enabled() and not include_cache.enabled()
+    for_files(3)
+    assert decl_memo.enabled() and include_cache.enabled()

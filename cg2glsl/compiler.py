@@ -57,6 +57,8 @@ class Source:
         self.pre: Preprocessed | None = None
         self.pre_diags: list[Diagnostic] = []
         self._tree = None             # (module, diagnostics) of the one parse; sema only sees copies of it
+        self._bracket_depth: int | None = None  # _nesting(pre.text), worked out once for all the translations
+        self._layout = None           # the writer's glsl.printer.CommentLayout, the same for every translation
         if len(text) > MAX_SOURCE_BYTES:
             self.pre_diags.append(Diagnostic(Severity.ERROR, f"source is larger than {MAX_SOURCE_BYTES} bytes",
                                              code="limit", file=path))
@@ -68,6 +70,12 @@ class Source:
                 self.pre_diags = list(self.pre.diagnostics)
             except Exception as e:  # pragma: no cover - defensive
                 self.pre_diags.append(_internal(e, path))
+
+    def nesting(self) -> int:
+        """The deepest bracket nesting of the preprocessed text (a scan of it: once a Source)."""
+        if self._bracket_depth is None:
+            self._bracket_depth = _nesting(self.pre.text)
+        return self._bracket_depth
 
     @property
     def line_map(self) -> LineMap | None:
@@ -129,7 +137,7 @@ class Source:
         limit (see deep_call), so only nesting beyond sema's MAX_DEPTH is an error."""
         with gc_paused():       # see _GC_NOTE
             try:
-                if self.pre is not None and _nesting(self.pre.text) > DIRECT_DEEP_NESTING:
+                if self.pre is not None and self.nesting() > DIRECT_DEEP_NESTING:
                     # surely too deep for the default limit: no first attempt that fails half-way
                     return deep_call(self._translate_targets, entry, targets, stage, max_errors, naming, deep=True,
                                      options=options, uniform_defaults=uniform_defaults, last=last)
@@ -198,6 +206,7 @@ class Source:
     def _write(self, prog, r: Result, max_errors: int, naming=None, deep: bool = True,
                uniform_defaults: str = "const"):
         from .glsl import targets as tg
+        from .glsl.printer import CommentLayout
         from .glsl.writer import Unsupported, Writer
         from .lower.lower import lower
         sink = Sink(max_errors)
@@ -205,9 +214,12 @@ class Source:
         try:
             target = naming.target if naming is not None and r.target == naming.target.name else tg.get(r.target)
             plan = lower(prog, target)
+            if self._layout is None:      # the items' spans are the parsed tree's in every translation
+                self._layout = CommentLayout(prog.module.items, self.pre.comments, self.pre.header_comments,
+                                             self.pre.line_map)
             w = Writer(prog, target, sink, self.pre.comments, self.pre.header_comments,
                        self.pre.line_map, naming=naming, parameters=self.pre.parameters,
-                       uniform_defaults=uniform_defaults, plan=plan)
+                       uniform_defaults=uniform_defaults, plan=plan, layout=self._layout)
             out = w.write()
         except (Unsupported, TooManyErrors):
             out = None

@@ -64,10 +64,60 @@ def fmt_float(v: float) -> str:
 
 
 
+class CommentLayout:
+    """Where the source's comments stand among its top-level items: the same for every translation of
+    one Source (its comments, line map and items' spans), so a Source works it out once
+    (compiler.Source._write) and each Printer only adds its own record of the comments written."""
+
+    __slots__ = ("header_comments", "comments", "comment_pos", "trailing_at", "line_starts", "item_ends",
+                 "opening_end")
+
+    def __init__(self, items, comments, header_comments, line_map):
+        header = list(header_comments or [])
+        self.header_comments = header
+        # the header block is printed once, at the top: drop it from the positioned comments
+        remaining = list(header)
+        kept = []
+        for c in sorted(comments or [], key=lambda c: c[0]):
+            if remaining and c[1] == remaining[0]:
+                remaining.pop(0)
+                continue
+            kept.append(c)
+        self.comments = kept
+        self.comment_pos = [c[0] for c in self.comments]     # sorted: bisect, never a scan from the start
+        # one-line comments that trail code, by the index of their line (each stands at its line's
+        # start: trailing_comment); emit() finds its line with one bisect of the line starts
+        self.trailing_at: dict[int, list[int]] = {}
+        self.line_starts = line_map._line_starts if line_map is not None else None
+        for i, c in enumerate(kept):
+            if len(c) > 2 and c[2] and "\n" not in c[1] and line_map is not None:
+                line = line_map.line_of(c[0])
+                if line_map.line_start(line) == c[0]:
+                    self.trailing_at.setdefault(line, []).append(i)
+        # where each top-level item of the source ends, written or not: a comment goes with the code
+        # after it only up to the item before, so one of a dropped function or a header stays out
+        ends, last = [], -1
+        for item in items or ():
+            # a Function's span is its head; its body and a TypeRef's struct have their own
+            for part in (item, getattr(item, "body", None), getattr(item, "struct", None)):
+                span = getattr(part, "span", None)
+                if span is not None:
+                    last = max(last, span.end)
+            ends.append(last)
+        self.item_ends = ends
+        # the comments before the program's first item open it (a file's description) where that item
+        # is the main file's: they go with the first code written, even where that item is not written
+        first = getattr(items[0], "span", None) if items else None
+        self.opening_end = -1
+        if first is not None and line_map is not None and line_map.sources:
+            if line_map.origins[line_map.line_of(first.start)][0] == next(iter(line_map.sources)):
+                self.opening_end = first.start
+
+
 class Printer:
     def __init__(self, prog: Program, target: Target, sink: Sink, comments: list | None = None,
                  header_comments: list | None = None, line_map=None, naming=None, parameters=(),
-                 uniform_defaults: str = "const", plan=None):
+                 uniform_defaults: str = "const", plan=None, layout: "CommentLayout | None" = None):
         self.prog = prog
         # the lowering pass's decisions for this target (lower/lower.py): the writer prints them
         self.plan = plan if plan is not None else lower(prog, target)
@@ -86,50 +136,20 @@ class Printer:
         self.precision_samplers: set[str] = set()
         self.lines: list[tuple[str, Span | None]] = []
         self.indent = 0
-        header = list(header_comments or [])
-        self.header_comments = header
-        # the header block is printed once, at the top: drop it from the positioned comments
-        remaining = list(header)
-        kept = []
-        for c in sorted(comments or [], key=lambda c: c[0]):
-            if remaining and c[1] == remaining[0]:
-                remaining.pop(0)
-                continue
-            kept.append(c)
-        self.comments = kept
+        if layout is None:
+            layout = CommentLayout(getattr(getattr(prog, "module", None), "items", None), comments,
+                                   header_comments, line_map)
+        self.header_comments = layout.header_comments
+        self.comments = layout.comments
         self.line_map = line_map
         self.comment_done = [False] * len(self.comments)
-        self.comment_pos = [c[0] for c in self.comments]     # sorted: bisect, never a scan from the start
+        self.comment_pos = layout.comment_pos
         self.n_comments = len(self.comments)
         self.first_undone = 0                                # comments before it are all written
-        # one-line comments that trail code, by the index of their line (each stands at its line's
-        # start: trailing_comment); emit() finds its line with one bisect of the line starts
-        self.trailing_at: dict[int, list[int]] = {}
-        self.line_starts = line_map._line_starts if line_map is not None else None
-        for i, c in enumerate(kept):
-            if len(c) > 2 and c[2] and "\n" not in c[1] and line_map is not None:
-                line = line_map.line_of(c[0])
-                if line_map.line_start(line) == c[0]:
-                    self.trailing_at.setdefault(line, []).append(i)
-        # where each top-level item of the source ends, written or not: a comment goes with the code
-        # after it only up to the item before, so one of a dropped function or a header stays out
-        ends, last = [], -1
-        for item in getattr(getattr(prog, "module", None), "items", ()):
-            # a Function's span is its head; its body and a TypeRef's struct have their own
-            for part in (item, getattr(item, "body", None), getattr(item, "struct", None)):
-                span = getattr(part, "span", None)
-                if span is not None:
-                    last = max(last, span.end)
-            ends.append(last)
-        self.item_ends = ends
-        items = getattr(getattr(prog, "module", None), "items", None)
-        # the comments before the program's first item open it (a file's description) where that item
-        # is the main file's: they go with the first code written, even where that item is not written
-        first = getattr(items[0], "span", None) if items else None
-        self.opening_end = -1
-        if first is not None and line_map is not None and line_map.sources:
-            if line_map.origins[line_map.line_of(first.start)][0] == next(iter(line_map.sources)):
-                self.opening_end = first.start
+        self.trailing_at = layout.trailing_at
+        self.line_starts = layout.line_starts
+        self.item_ends = layout.item_ends
+        self.opening_end = layout.opening_end
         self.namer = Namer()
         self.cur_span: Span | None = None     # the construct being written, for errors without a span
         self.raw_helpers: dict[str, str] = {}  # helpers written out whole (ES 1D lookups, texCUBEproj)

@@ -168,7 +168,9 @@ class Source:
             if module is not None and not sink.has_errors:
                 if last:
                     self._tree = None     # sema's to annotate; a retry in deep_call parses again
-                    prog = analyze(module, entry, stage, sink, options)
+                    memo = sys.modules.get("cg2glsl.syntax.decl_memo")    # its bodies move as they are checked
+                    prog = analyze(module, entry, stage, sink, options,
+                                   own_body=None if memo is None else memo.own_in_place)
                 else:
                     from .syntax.tree_copy import WorkingCopy
                     work = WorkingCopy(module)

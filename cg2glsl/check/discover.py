@@ -82,6 +82,8 @@ def _walk(node):
             v = getattr(n, name, None)
             if v.__class__ is list or is_record(v):
                 stack.append(v)
+            elif v.__class__ is ast.Shifted:     # a body the declaration memo has not moved: no offset is read here
+                stack.append(v.block)
 
 
 def entry_points(module: ast.Module) -> list[tuple[str, str | None]]:

@@ -311,3 +311,34 @@ class GlobalDecl:
 class Module:
     items: list[Any] = field(default_factory=list)   # StructDef | Typedef | Function | GlobalDecl
     comments: list[tuple[int, str]] = field(default_factory=list)
+
+
+class Shifted:
+    """A function body the declaration memo (syntax/decl_memo.py) handed out unread: the block it stored,
+    parsed at another offset and never handed out itself, and how far its offsets are to move. Whoever
+    checks the body first puts a moved copy in its place (tree_copy.WorkingCopy.own_body, on the tree
+    itself decl_memo.own_in_place): most bodies of a big shared header are never reached by an entry.
+    Of a Block's fields it has only `span` (moved as it is read: the writer reads where every item ends,
+    glsl/printer.py), on purpose: a reader of its statements that skipped that step fails instead of
+    seeing offsets that were not moved (check/discover.py walks `block`, reading no offsets)."""
+    __slots__ = ("block", "shift")
+    copy = None             # (self, memo) -> the moved Block; set by decl_memo, which alone makes these
+
+    def __init__(self, block: Block, shift: int):
+        self.block = block
+        self.shift = shift
+
+    @property
+    def span(self) -> Span:
+        s, d = self.block.span, self.shift
+        return Span(s.start + d, s.end + d)
+
+    def __eq__(self, other):        # compares as the body it stands for (the memo's tests compare trees)
+        if other.__class__ is Shifted:
+            other = other.copy({})
+        return self.copy({}) == other
+
+    __hash__ = None
+
+    def __repr__(self):
+        return f"Shifted(<{len(self.block.body)} statements>, {self.shift:+d})"

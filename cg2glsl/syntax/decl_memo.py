@@ -10,7 +10,10 @@ skips comments and strings as the lexer does. A region of text seen before is ne
 parsed: its stored declarations (and comments) are copied with every offset moved to where the
 region lies now. Only copies are handed out (sema annotates the trees it checks, and
 Source.translate(last=True) checks the tree itself); a region is stored on its second sighting,
-so a file seen once pays for the split and a hash a region, not for copies.
+so a file seen once pays for the split and a hash a region, not for copies. A function's body is
+handed out as the stored one with the move still to make (ast.Shifted), and copied moved only when
+sema checks it (tree_copy.WorkingCopy.own_body; own_in_place for the tree itself): most bodies of a
+big shared header are reached by no entry, and copying them all was ~17 % of a full-corpus batch.
 
 Why a region can be lexed and parsed alone: the grammar is `start: external*` (LALR(1), no
 conflicts) and a region that parses holds whole declarations, so its brackets balance and the
@@ -290,7 +293,7 @@ def _sh(s, d):
 
 def _source(cls) -> str:
     """`def shift_X(n, memo, d): return X(...)`: tree_copy's copier of X, with every span (and a struct's
-    `end`) moved by d and a function's body copied at once."""
+    `end`) moved by d, a function's body left as it is stored with the move to make (ast.Shifted)."""
     defaults = cls.__record_defaults__
     args = []
     for i, n, k in _copied_fields(cls):
@@ -311,7 +314,9 @@ def _source(cls) -> str:
         elif k == "nodes":
             one = "_memo(x, memo, d)" if n in _SHARED_LISTS else "S[x.__class__](x, memo, d)"
             args.append(f"[None if x is None else {one} for x in {v}]")
-        else:                                   # a node, or a function's body (copied now)
+        elif k == "lazy":                       # a function's body: moved when it is checked (ast.Shifted)
+            args.append(f"(None if (v{i} := {v}) is None else _Shifted(v{i}, d))")
+        else:
             args.append(f"(None if (v{i} := {v}) is None else S[v{i}.__class__](v{i}, memo, d))")
     body = f"    return {cls.__name__}({', '.join(args)})"
     if issubclass(cls, _SHARED_CLASSES):
@@ -330,11 +335,22 @@ def _memo(x, memo, d):
 assert "end" in fields(ast.StructDef)       # the one offset outside a Span
 S: dict = {}
 S.update(generate("shift", _source, {"S": S, "_memo": _memo, "_list_memo": _list_memo, "_new": _new,
-                                     "_ss": _set_start, "_se": _set_end, "Span": Span},
+                                     "_ss": _set_start, "_se": _set_end, "Span": Span, "_Shifted": ast.Shifted},
                   "<cg2glsl.syntax.decl_memo>"))
+_shift_block = S[ast.Block]
+ast.Shifted.copy = lambda self, memo: _shift_block(self.block, memo, self.shift)
 
 
 def shifted(items: list, d: int) -> list:
-    """Fresh copies of top-level declarations, every offset moved by d (their shared nodes shared alike)."""
+    """Fresh copies of top-level declarations, every offset moved by d (their shared nodes shared alike);
+    a function's body is the stored one until it is checked (ast.Shifted)."""
     memo: dict = {}
     return [S[x.__class__](x, memo, d) for x in items]
+
+
+def own_in_place(fn: ast.Function) -> None:
+    """sema's own_body where it checks the handed-out tree itself (compiler.Source, `last=True`): the
+    function's body moved where it lies, if the memo handed it out unread."""
+    body = fn.body
+    if body.__class__ is ast.Shifted:
+        fn.body = body.copy({})

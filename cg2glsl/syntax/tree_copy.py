@@ -117,6 +117,7 @@ def generate(prefix: str, source_of, env: dict, filename: str) -> dict:
 
 K: dict = {}
 K.update(generate("copy", _source, {"K": K, "_memo": _memo, "_list_memo": _list_memo}, "<cg2glsl.syntax.tree_copy>"))
+K[ast.Shifted] = lambda n, memo: n.copy(memo)        # a body the memo handed out: moved as it is copied
 
 
 def copy_module(module: ast.Module) -> ast.Module:
@@ -141,4 +142,5 @@ class WorkingCopy:
 
     def own_body(self, fn: ast.Function) -> None:
         if self._pending.pop(id(fn), None) is not None:
-            fn.body = K[ast.Block](fn.body, {})
+            body = fn.body
+            fn.body = K[body.__class__](body, {})         # a Block, or the memo's ast.Shifted

@@ -8,10 +8,13 @@ from pathlib import Path
 import pytest
 
 from cg2glsl import compiler
+from cg2glsl.check.discover import entry_points
 from cg2glsl.compiler import Source
 from cg2glsl.diagnostics import Sink, render
+from cg2glsl.sema.check import analyze
 from cg2glsl.syntax import ast, decl_memo
 from cg2glsl.syntax.parser import parse
+from cg2glsl.syntax.tree_copy import WorkingCopy, copy_module
 
 LIBRETRO = Path(__file__).resolve().parents[2].parent / "shared" / "corpora" / "libretro-dev"
 
@@ -82,7 +85,8 @@ def test_a_hit_is_the_fresh_parse_at_another_offset():
     assert shade.name_span.start == at and shade.name_span.end == at + len("shade")
 
 
-def test_diagnostics_inside_a_reused_declaration_point_at_the_right_place():
+@pytest.mark.parametrize("last", [False, True])      # a working copy's bodies, or the handed-out tree's own
+def test_diagnostics_inside_a_reused_declaration_point_at_the_right_place(last):
     header = HEADER.replace("return x * 0.5", "return x * undefined_name")
     outs = {}
     for on in (True, False):
@@ -91,7 +95,7 @@ def test_diagnostics_inside_a_reused_declaration_point_at_the_right_place():
         got = []
         for k in range(4):
             text = "\n" * k + "float pad%d;\n" % k + header + MAIN
-            r = Source(text, f"f{k}.cg").translate("main", target="330")
+            r = Source(text, f"f{k}.cg").translate("main", target="330", last=last)
             assert not r.ok
             got.append([render(d, r.line_map, default_file=f"f{k}.cg") for d in r.diagnostics])
         outs[on] = got
@@ -101,15 +105,18 @@ def test_diagnostics_inside_a_reused_declaration_point_at_the_right_place():
     assert f"f3.cg:{line}:{col}: error: undeclared identifier 'undefined_name'" in outs[True][3][0]
 
 
-def test_comments_around_reused_declarations_stay_where_they_were():
+@pytest.mark.parametrize("last", [False, True])
+def test_comments_around_reused_declarations_stay_where_they_were(last):
+    # a dropped function's comments stay out: the writer reads where its body ends, never copied (ast.Shifted)
+    dropped = "// about the dropped one\nfloat dropped(float x)\n{\n    // inside the dropped one\n    return x;\n}\n"
     outs = {}
     for on in (True, False):
         decl_memo.clear()
         decl_memo.enable(on)
-        outs[on] = [Source(f"// file {k}\n" + "/* lead */\n" * k + HEADER + MAIN, f"c{k}.cg")
-                    .translate("main", target="330").glsl for k in range(4)]
+        outs[on] = [Source(f"// file {k}\n" + "/* lead */\n" * k + HEADER + dropped + MAIN, f"c{k}.cg")
+                    .translate("main", target="330", last=last).glsl for k in range(4)]
     assert outs[True] == outs[False]
-    assert all(g is not None and "a trailing comment" in g for g in outs[True])
+    assert all(g is not None and "a trailing comment" in g and "dropped" not in g for g in outs[True])
 
 
 @pytest.mark.parametrize("text", [
@@ -175,6 +182,10 @@ def test_no_sharing_between_hand_outs():
     a = decl_memo.parse(text, Sink())
     b = decl_memo.parse(text, Sink())
     assert a == b
+    bodies = [x for x in a.items + b.items if isinstance(x, ast.Function) and x.body is not None]
+    assert len(bodies) == 10 and all(isinstance(x.body, ast.Shifted) for x in bodies)
+    for x in bodies:                                   # moved as sema checks them: nothing shared after
+        decl_memo.own_in_place(x)
 
     def nodes(n, out):
         if isinstance(n, list):
@@ -215,12 +226,75 @@ def test_memory_is_bounded(monkeypatch):
 
 
 def test_a_tree_too_deep_to_copy_falls_back():
-    text = "float f(float x) { return " + " + ".join(["x"] * 3000) + "; }\nfloat4 main() : COLOR { return f(1); }"
+    text = "static const float g = " + " + ".join(["1.0"] * 3000) + ";\nfloat4 main() : COLOR { return g; }"
     before = decl_memo.stats["fallbacks"]
     for _ in range(3):
         a, da, b, db = _both(text)
         assert compiler.deep_call(lambda: a == b) and da == db == []
     assert decl_memo.stats["fallbacks"] > before
+
+
+@pytest.mark.parametrize("last", [False, True])
+def test_a_body_too_deep_to_copy_is_moved_where_sema_recurses(last):
+    # a body is copied when sema checks it, so a deep one goes to compiler.deep_call with the rest of sema
+    body = "float f(float x) { return " + " + ".join(["x"] * 3000) + "; }\nfloat4 main() : COLOR { return f(1); }\n"
+    outs = {}
+    for on in (True, False):
+        decl_memo.clear()
+        decl_memo.enable(on)
+        outs[on] = [Source(f"float pad{k};\n" + body, f"d{k}.cg").translate("main", target="330", last=last)
+                    for k in range(3)]
+        if on:
+            assert decl_memo.stats["hits"] > 0 and decl_memo.stats["fallbacks"] == 0
+    assert [(r.glsl, r.line_spans, r.diagnostics) for r in outs[True]] == \
+        [(r.glsl, r.line_spans, r.diagnostics) for r in outs[False]]
+    assert all(r.ok for r in outs[True])
+
+
+def _functions(module):
+    return {f.name: f for f in module.items if isinstance(f, ast.Function)}
+
+
+@pytest.mark.parametrize("in_place", [False, True])
+def test_a_body_is_copied_moved_when_sema_checks_it_and_only_then(in_place):
+    text = HEADER + "float unused(float x) { float y = x * 3.0; return y; }\n" + MAIN
+    for _ in range(2):
+        decl_memo.parse(text, Sink())                           # seen, stored
+    moved = "uniform float pad;\n\n" + text
+    module = decl_memo.parse(moved, Sink())
+    fns = _functions(module)
+    assert all(isinstance(f.body, ast.Shifted) for f in fns.values())
+    if in_place:                                                # Source.translate(last=True)
+        checked, own = module, decl_memo.own_in_place
+    else:
+        work = WorkingCopy(module)
+        checked, own = work.module, work.own_body
+    assert analyze(checked, "main", None, Sink(), own_body=own) is not None
+    fresh = _functions(parse(moved, Sink()))
+    got = _functions(checked)
+    assert isinstance(got["unused"].body, ast.Shifted)         # reached by no entry: never copied
+    assert got["unused"].body.block is fns["unused"].body.block
+    for name in ("shade", "make", "default_light", "helper", "main"):
+        b, f = got[name].body, fresh[name].body
+        assert b.__class__ is ast.Block and b.span == f.span
+        assert [x.span for x in b.body] == [x.span for x in f.body]
+    if not in_place:                                            # the handed-out tree stays as handed out
+        assert all(isinstance(f.body, ast.Shifted) for f in fns.values())
+    assert copy_module(decl_memo.parse(moved, Sink())) == parse(moved, Sink())
+
+
+def test_entries_are_found_through_bodies_not_yet_moved():
+    # a function with binding semantics that another calls is a helper, not an entry: the call is in a
+    # reused body the memo has not copied
+    text = HEADER + ("float4 vs_helper(float4 p : POSITION) : POSITION { return p * 2.0; }\n"
+                     "float4 vs_main(float4 p : POSITION) : POSITION { return vs_helper(p); }\n") + MAIN
+    want = entry_points(parse(text, Sink()))
+    assert ("vs_main", None) in want and all(n != "vs_helper" for n, _ in want)
+    for k in range(3):
+        module = decl_memo.parse(text, Sink())
+        if k == 2:
+            assert isinstance(_functions(module)["vs_main"].body, ast.Shifted)
+        assert entry_points(module) == want
 
 
 def test_short_texts_are_parsed_as_without_the_memo(monkeypatch):

@@ -108,8 +108,29 @@ def _pull(gen):
     yield Mark("pull", gen)
 
 
+def _directive(line, skip) -> bool:
+    """Whether the tokens of a line so far begin a directive (a `#` first, after blanks and comments)."""
+    for t in line:
+        if t.type not in skip:
+            return t.value == "#"
+    return False
+
+
 class Fast(Preprocessor):
-    """pcpp's Preprocessor with group_lines() and write() done in fewer Python operations."""
+    """pcpp's Preprocessor with group_lines() and write() done in fewer Python operations.
+
+    With `keep_lines` (preprocess.py sets it), two things pcpp does that move code off its source line
+    are done differently, so that each output line holds only code of the source line it is numbered as:
+    a block comment over several lines outside a directive ends its line (pcpp makes it one blank in
+    the line, and the code after it on its last line took its first line's number), the code after it
+    beginning the next line as far in as in the source (group_lines); and the newlines inside a macro
+    invocation's arguments become blanks (pcpp copies them into the expansion once per use of the
+    argument, so every later line was numbered too far on), the code after the invocation's `)`
+    beginning the next line as far in as in the source (expand_macros). Either way the tokens are
+    the same, with newlines where C has blanks between them (C's translation phase 3 makes a comment
+    one blank; a macro's arguments are tokens, newlines among them are blanks)."""
+
+    keep_lines = False
 
     def group_lines(self, input, abssource):
         lexer = self.lexer
@@ -124,6 +145,9 @@ class Fast(Preprocessor):
         lexre, index = lex.lexre[0]
         match = lexre.match
         t_WS = self.t_WS
+        keep_lines = self.keep_lines
+        t_COMMENT1, t_NEWLINE, t_SPACE = self.t_COMMENT1, self.t_NEWLINE, self.t_SPACE
+        skip = (*t_WS, *self.t_COMMENT)
         ws, linecont, integer, comment2 = _rules.t_CPP_WS, _rules.t_CPP_LINECONT, _rules.CPP_INTEGER, _rules.t_CPP_COMMENT2
         n = len(data)
         pos = 0
@@ -180,6 +204,23 @@ class Fast(Preprocessor):
                     if not tok:
                         continue
                     tok.source = abssource
+                    if keep_lines and lineno != tok.lineno and tok.type == t_COMMENT1 and not _directive(current_line, skip):
+                        # a block comment over lines, outside a directive: the line ends where it
+                        # does, and the code after it starts its own line, at its own column
+                        append(tok)
+                        k = v.rfind("\n")
+                        nl = _new(LexToken)
+                        nl.__dict__ = {"value": "\n", "lineno": lineno - 1, "lexpos": tok.lexpos + k,
+                                       "type": t_NEWLINE, "lexer": lex, "source": abssource}
+                        append(nl)
+                        yield current_line
+                        pad = _new(LexToken)
+                        pad.__dict__ = {"value": " " * (len(v) - k - 1), "lineno": lineno,
+                                        "lexpos": tok.lexpos + k + 1, "type": t_SPACE, "lexer": lex,
+                                        "source": abssource}
+                        current_line = [pad]
+                        append = current_line.append
+                        continue
             append(tok)
             if tok.type in t_WS and tok.value == "\n":
                 yield current_line
@@ -234,6 +275,11 @@ class Fast(Preprocessor):
                         if tokcount == 0:
                             # Unclosed parameter list, just bail out
                             break
+                        after = None
+                        if self.keep_lines:
+                            after = self._join_lines(tokens, i + 1, j + tokcount)
+                            if after is not None:
+                                tokcount, args, positions = self.collect_args(tokens[j:], True)
                         if (not m.variadic
                             # A no arg or single arg consuming macro is permitted to be expanded with nothing
                             and (args != [[]] or len(m.arglist) > 1)
@@ -260,8 +306,10 @@ class Fast(Preprocessor):
                             # Get macro replacement text
                             rep = self.macro_expand_args(m, args)
                             ex = _from_macro(self.expand_macros(rep, expanding_from + [t.value]), t)
+                            if after:
+                                ex.extend(after)
                             # GCC's and clang's space between an expansion with arguments and an identifier
-                            if len(tokens) > j+tokcount and tokens[j+tokcount].type in self.t_ID:
+                            elif len(tokens) > j+tokcount and tokens[j+tokcount].type in self.t_ID:
                                 newtok = _copy_token(tokens[j+tokcount])
                                 newtok.type = self.t_SPACE
                                 newtok.value = ' '
@@ -283,6 +331,28 @@ class Fast(Preprocessor):
             if self.linemacrodepth == 0:
                 self.linemacro = 0
         return tokens
+
+    def _join_lines(self, tokens, start, end):
+        """keep_lines: the newlines of an invocation's arguments `tokens[start:end]` as blanks, in place;
+        -> the tokens that take the code after its `)` to the `)`'s line and column (a newline and a
+        blank as wide as the line up to the `)`), or None where it has no newline."""
+        last = None
+        for k in range(start, end):
+            t = tokens[k]
+            if t.value == "\n" and t.type in self.t_WS:
+                blank = tokens[k] = _copy_token(t)
+                blank.type, blank.value = self.t_SPACE, " "
+                last = t
+        if last is None:
+            return None
+        close = tokens[end - 1]
+        if (getattr(close, "expanded_from", None) or getattr(last, "expanded_from", None)
+                or close.source != last.source or close.lexpos <= last.lexpos):
+            return []                # not both from the text of one file: the newlines only go
+        nl, pad = _copy_token(last), _copy_token(close)
+        pad.type, pad.value = self.t_SPACE, " " * (close.lexpos - last.lexpos)
+        nl.expanded_from, pad.expanded_from = [], []
+        return [nl, pad]
 
     def write(self, oh=sys.stdout):
         """pcpp's write(), line for line, with the token loop inlined and one writelines() per line

@@ -154,6 +154,8 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
     config = (tuple(include_dirs), root)
 
     class _Cpp(Fast):
+        keep_lines = True          # each output line holds code of its source line only (see Fast)
+
         def on_error(self, file, line, msg):
             m = re.match(r"Could not evaluate expression due to (\w+)\((.*)\) \(passed to evaluator: '(.*)'\)$", msg)
             if m:

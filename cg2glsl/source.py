@@ -158,6 +158,11 @@ def _align(src: str, pp: str, col: int, macros) -> tuple[int, int, str | None]:
     src_code = _LINE_COMMENT.sub(lambda m: " " * len(m.group()), src)
     a = [(m.start(), m.group()) for m in _TOKEN.finditer(src_code)]
     b = [(m.start(), m.group()) for m in _TOKEN.finditer(pp)]
+    if b:
+        # the source's text before the preprocessed line's first token is not in it: the end of a comment
+        # or macro invocation begun on an earlier line (pcpp_fast.Fast.keep_lines leaves its width blank),
+        # or a macro that expands to nothing
+        a = [t for t in a if t[0] + len(t[1]) > b[0][0]]
     j = next((k for k, (start, t) in enumerate(b) if start + len(t) > col), None)
     if j is None:
         return min(col, len(src)), 0, None

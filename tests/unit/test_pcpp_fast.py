@@ -129,6 +129,51 @@ def test_expansion_and_output_same(text):
     assert _run(Fast, text) == _run(Preprocessor, text)
 
 
+class _KeepLines(Fast):
+    keep_lines = True
+
+
+LINES = MACROS + """#define H(a, b) (a + b)
+H(1,
+  2) qa /* a
+  b */ qb H
+(3, 4) qc
+#define M(a) a a /* c
+ d */ + 1
+M(/* e
+ */ 4) qd /* f */ /* g
+*/ qe
+"""
+
+
+@pytest.mark.parametrize("text", [LINES, MACROS, *TRICKY, MACROS.replace("\n", "\\\n", 3)])
+def test_keep_lines_moves_only_newlines(text):
+    """keep_lines: pcpp's tokens in pcpp's order, and every line's code that is not a macro's expansion
+    on the output line numbered as its source line (a comment or invocation over lines ends its line)."""
+    install()
+    ours, errors, counter = _run(_KeepLines, text)
+    theirs = _run(Preprocessor, text)
+    assert (errors, counter) == theirs[1:]
+
+    def words(out):
+        return [w for ln in out.split("\n") if not ln.startswith("#line") for w in ln.split()]
+    assert words(ours) == words(theirs[0])
+    if text is not LINES:
+        return
+    line, where = 1, {}
+    for ln in ours.split("\n"):
+        if ln.startswith("#line"):
+            line = int(ln.split()[1])
+            continue
+        for w in ln.split():
+            where.setdefault(w, line)
+        line += 1
+    source = text.split("\n")
+    for w in ("qa", "qb", "qc", "qd", "qe"):
+        assert where[w] == next(k for k, ln in enumerate(source, 1) if w in ln.split()), w
+    assert ours != theirs[0]
+
+
 def test_budgeted_writelines_stops_where_token_writes_stop(monkeypatch):
     monkeypatch.setattr(pp, "MAX_EXPANDED_CHARS", 10)
     for first in (["x"], ["x", "y"], []):

@@ -33,11 +33,10 @@ def _both_ways(monkeypatch, text, path="t.cg", entry="main", stage=None):
 SNIPPETS = [
     "float4 main(float4 c : COLOR) : COLOR { return c; }\n",
     "// header\n\n/* multi-line */ float4 main() : COLOR { float a = /* c */  bad; return a  +  oops; }   \n",
-    pytest.param("// header\n\n/* multi\n   line */ float4 main() : COLOR { float a = /* c */  bad; return a  +  oops; }   \n",
-                 marks=pytest.mark.xfail(strict=True, reason=(
-                     "pcpp writes a block comment that spans lines as one blank, so the code after it on its "
-                     "last line is numbered as the comment's first line: the diagnostics point at 3:9, the "
-                     "fast path (rightly) at 4:55. Files with directives take pcpp's path and have this bug"))),
+    "// header\n\n/* multi\n   line */ float4 main() : COLOR { float a = /* c */  bad; return a  +  oops; }   \n",
+    # a comment opening its line, several on a line, CRLF line ends
+    "float4 main() : COLOR {\n   /* a\n      b */  float x = bad;\n  /* c\n */ /* d\n */ return x  + /* e */ oops; }\n",
+    "float4 main() : COLOR {\r\n  float a; /* b\r\n c */ a = bad;\r\n  return a  + /* e */ oops; }\r\n",
     "float4 main(uniform float k) : COLOR {\n\n\n\n\n\n\n\n\n  return k  /* q */ * ; }\n",
     "float4 main() : COLOR { return SCALE; }\n",
 ]

@@ -174,7 +174,8 @@ class Source:
                 else:
                     from .syntax.tree_copy import WorkingCopy
                     work = WorkingCopy(module)
-                    prog = analyze(work.module, entry, stage, sink, options, own_body=work.own_body)
+                    prog = analyze(work.module, entry, stage, sink, options, own_body=work.own_body,
+                                   own_function=work.own_function)
             if prog is not None and naming is not None and not sink.has_errors:
                 naming.lower(prog, lambda span, msg: sink.warning(span, msg, code="host"),
                              lambda span, msg: sink.error(span, msg, code="host"))

@@ -37,11 +37,13 @@ _FOLD_OPS = {"+": lambda a, b: a + b, "-": lambda a, b: a - b, "*": lambda a, b:
 
 
 def analyze(module: ast.Module, entry_name: str, stage: str | None, sink: Sink,
-            options=None, own_body=None) -> Program | None:
+            options=None, own_body=None, own_function=None) -> Program | None:
     """`options`: cgc-style profile options for geometry and tessellation entries (sema/stages.py).
     `own_body(function)`: called before a function's body is checked, where `module` is a working copy
-    whose bodies are copied on demand (syntax/tree_copy.py); None where the tree is sema's to annotate."""
-    checker = _Checker(module, sink, ST.parse_options(options), own_body)
+    whose bodies are copied on demand (syntax/tree_copy.py); None where the tree is sema's to annotate.
+    `own_function(function)`: the working copy's own function in place of a parsed one of `module.items`,
+    called before a function is declared (None: the same tree)."""
+    checker = _Checker(module, sink, ST.parse_options(options), own_body, own_function)
     prog = None
     try:
         prog = checker.run(entry_name, stage)
@@ -57,9 +59,11 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
     # Python's default recursion allows is translated in a deep thread (compiler.deep_call).
     MAX_DEPTH = 20_000
 
-    def __init__(self, module: ast.Module, sink: Sink, options: dict | None = None, own_body=None):
+    def __init__(self, module: ast.Module, sink: Sink, options: dict | None = None, own_body=None,
+                 own_function=None):
         self.module = module
         self.own_body = own_body
+        self.own_function = own_function or _same
         self.options = options or {}
         self.stage_info: ST.StageInfo | None = None
         self.attrib_size: int | None = None   # length of AttribArray<T> (the entry's primitive or patch)
@@ -70,7 +74,11 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
         self.typedefs: dict[str, Type] = {}
         self.globals = Scope()
         self.global_list: list[VarSym] = []
-        self.functions: dict[str, list[FuncSym]] = {}
+        self.functions: dict[str, list[FuncSym]] = {}   # declared; see lookup_functions
+        # name -> [(parsed function, return type, parameter types, order)]: functions whose declaration
+        # waits until a call or the entry names them (_defer)
+        self.deferred: dict[str, list] = {}
+        self.entry_name = ""
         self.current: FuncSym | None = None
         self.stage = "fragment"
         self.shadow_samplers: set = set()
@@ -99,20 +107,23 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
 
     # ---- driver
     def run(self, entry_name: str, stage: str | None) -> Program | None:
+        self.entry_name = entry_name
         fn = self.prescan_entry(entry_name, stage)
         if fn is not None:
             stage = stage or ST.qualifier_stage(fn.qualifiers)
             if stage in ST.STAGES[2:]:
                 self.stage_info = ST.stage_info(fn, stage, self.options, self.sink)
                 self.attrib_size = self.stage_info.array_size
-        for item in self.module.items:
+        for item in self.module.items:      # (own_function replaces the item it is at: the walk goes on)
             try:
                 self.declare_top(item)
             except Fail:
                 pass
-        cands = self.functions.get(entry_name, [])
+        cands = self.lookup_functions(entry_name) or []
         defined = [f for f in cands if f.decl.body is not None]
         if not defined:
+            for name in list(self.deferred):
+                self.lookup_functions(name)
             names = sorted(n for n, fs in self.functions.items() if any(f.decl.body for f in fs))
             hint = f"; functions defined: {', '.join(names)}" if names else ""
             self.sink.error(None, f"entry function '{entry_name}' not found{hint}", code="entry")
@@ -156,8 +167,8 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
     def prescan_entry(self, name: str, stage: str | None):
         """The entry's declaration before anything is declared, for its profile modifiers (which size
         every AttribArray); with several definitions, the one whose modifiers name `stage`."""
-        fns = [it for it in self.module.items if isinstance(it, ast.Function) and it.name == name
-               and it.body is not None]
+        fns = [self.own_function(it) for it in self.module.items if isinstance(it, ast.Function)
+               and it.name == name and it.body is not None]
         if len(fns) > 1:
             fns = [f for f in fns if ST.qualifier_stage(f.qualifiers) == stage] if stage else []
         return fns[0] if len(fns) == 1 else None
@@ -254,7 +265,87 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
             for d in item.decls:
                 self.declare_global(d)
         elif isinstance(item, ast.Function):
-            self.declare_function(item)
+            if not self._defer(item):
+                self.declare_function(self.own_function(item))
+
+    # Functions are declared when first looked up (lookup_functions: a call, the entry), so never where
+    # no entry reaches them (most of a big shared header's), wherever their declaration can wait: their
+    # return and parameter types are names that resolve here, without array sizes (which would check
+    # expressions) or inline structs, and their name is not the entry's. Such a declaration is kept as a
+    # record (parsed function, return type, parameter types, order): the types as they resolve at this
+    # point of the file, its place in the declaration order. Overloads, prototypes and redefinitions
+    # are weighed on the records as declare_function weighs symbols, reporting the same error at the
+    # same point; the records left are the overload list declare_function would have left, and
+    # lookup_functions makes the symbols declare_function would have made. A function of a name that
+    # cannot wait is declared at once, after the records of its name (declare_function weighs it
+    # against them), and so are the later ones of that name.
+    def _defer(self, fn: ast.Function) -> bool:
+        name = fn.name
+        if name == self.entry_name or name in self.functions:
+            return False
+        ret = self._quiet_type(fn.ret)
+        types = [] if ret is not None else None
+        if types is not None:
+            for p in fn.params:
+                t = None if p.dims else self._quiet_type(p.type)
+                if t is None:
+                    types = None
+                    break
+                types.append(t)
+        if types is None:
+            if name in self.deferred:
+                self.lookup_functions(name)
+            return False
+        order = self.next_order()
+        records = self.deferred.get(name)
+        if records is None:
+            self.deferred[name] = [(fn, ret, types, order)]
+            return True
+        for i, other in enumerate(records):
+            if other[2] == types:
+                if other[0].body is None and fn.body is not None:
+                    del records[i]                   # a prototype, now defined
+                    order = other[3]
+                    break
+                if fn.body is None:
+                    return True                      # a later prototype of a defined function
+                if other[0].body is not None:
+                    self.error(fn.name_span, f"redefinition of function '{name}'")
+                    return True
+        records.append((fn, ret, types, order))
+        return True
+
+    def _quiet_type(self, tref: ast.TypeRef):
+        """resolve_type's type for a plain name at the top level, or None where it would report or
+        declare something (an unknown name, an inline struct)."""
+        if tref.struct is not None:
+            return None
+        name = tref.name
+        t = _BUILTIN.get(name) or T.builtin_type(name)
+        if t is None:
+            t = self.structs.get(name) or self.typedefs.get(name)
+            if t is None and name.startswith("AttribArray<"):
+                t = T.Array(T.builtin_type(name[12:-1]) or ERROR, self.attrib_size)
+        return t
+
+    def lookup_functions(self, name: str) -> list[FuncSym] | None:
+        """The declared functions called `name` (None: no function has that name), declaring the deferred
+        ones (_defer)."""
+        fs = self.functions.get(name)
+        if fs is None and name in self.deferred:
+            fs = self.functions[name] = []
+            for parsed, ret, types, order in self.deferred.pop(name):
+                fn = self.own_function(parsed)
+                params = [self._param_symbol(p, t) for p, t in zip(fn.params, types)]
+                sym = FuncSym(name, params, ret, fn, fn.semantic, order=order)
+                fn.symbol = sym
+                self.symbols += params
+                self.symbols.append(sym)
+                fs.append(sym)
+        return fs
+
+    def has_function(self, name: str) -> bool:
+        return name in self.functions or name in self.deferred
 
     def declare_global(self, d: ast.VarDecl):
         t = self.resolve_type(d.type, d.dims)
@@ -295,16 +386,7 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
         ret = self.resolve_type(fn.ret, [])
         params = []
         for p in fn.params:
-            pt = self.resolve_type(p.type, p.dims)
-            if p.qualifiers:
-                q = set(p.qualifiers)
-                direction = "inout" if "inout" in q else "out" if "out" in q else "in"
-                kind = "uniform" if "uniform" in q else "param"
-            else:
-                direction, kind = "in", "param"
-            v = VarSym(p.name, pt, kind, p.span, direction, p.semantic, decl=p)
-            p.symbol = v
-            params.append(v)
+            params.append(self._param_symbol(p, self.resolve_type(p.type, p.dims)))
         sym = FuncSym(fn.name, params, ret, fn, fn.semantic, order=self.next_order())
         fn.symbol = sym
         self.symbols += params
@@ -322,6 +404,18 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
                     self.error(fn.name_span, f"redefinition of function '{fn.name}'")
                     return
         overloads.append(sym)
+
+    @staticmethod
+    def _param_symbol(p: ast.Param, pt: Type) -> VarSym:
+        if p.qualifiers:
+            q = set(p.qualifiers)
+            direction = "inout" if "inout" in q else "out" if "out" in q else "in"
+            kind = "uniform" if "uniform" in q else "param"
+        else:
+            direction, kind = "in", "param"
+        v = VarSym(p.name, pt, kind, p.span, direction, p.semantic, decl=p)
+        p.symbol = v
+        return v
 
     def resolve_type(self, tref: ast.TypeRef, dims, scope: Scope | None = None) -> Type:
         if tref.struct is not None:
@@ -433,6 +527,10 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
         for p in f.params:
             if p.kind != "uniform" and p.direction == "in" and T.holds_sampler(p.type):
                 p.kind = "uniform"
+
+
+def _same(fn):
+    return fn
 
 
 def _visit_struct(t, seen: list) -> None:

@@ -131,7 +131,7 @@ class ExpressionChecker:
             if self.dead:
                 self.unresolved += 1
                 raise Unresolved()
-            if e.name in self.functions or e.name in itab.ALL_NAMES:
+            if self.has_function(e.name) or e.name in itab.ALL_NAMES:
                 self.error(e.span, f"'{e.name}' is a function; call it with (...)")
             else:
                 self.error(e.span, f"undeclared identifier '{e.name}'")
@@ -558,11 +558,11 @@ class ExpressionChecker:
         if e.method_of is not None:
             self.error(e.name_span, f"method call '.{e.name}()' is not supported (Cg interfaces are not translated)")
             raise Fail()
-        if e.name in ("emitVertex", "restartStrip") and e.name not in self.functions:
+        if e.name in ("emitVertex", "restartStrip") and not self.has_function(e.name):
             from .stages import check_emit
             return check_emit(self, e, scope)
         e.args = [self.check_expr(a, scope) for a in e.args]
-        user = self.functions.get(e.name)
+        user = self.lookup_functions(e.name)
         if user:
             best = self.resolve_user(e, user)
             if best is not None:

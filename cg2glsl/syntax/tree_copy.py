@@ -123,22 +123,42 @@ K[ast.Shifted] = lambda n, memo: n.copy(memo)        # a body the memo handed ou
 def copy_module(module: ast.Module) -> ast.Module:
     """A copy of the whole of `module`, every function body included."""
     work = WorkingCopy(module)
-    for item in work.module.items:
+    for item in list(work.module.items):
         if item.__class__ is ast.Function:
-            work.own_body(item)
+            work.own_body(work.own_function(item))
     return work.module
 
 
 class WorkingCopy:
-    """`module`: a copy of a parsed module whose function bodies are still the parsed ones until
-    `own_body(function)` copies them (sema calls it before checking a function)."""
+    """`module`: a copy of a parsed module whose functions are still the parsed ones until
+    `own_function(function)` puts a copy of its head in their place (sema calls it as it declares a
+    function: one that no entry reaches is never declared, sema/check.py's deferred functions), and
+    whose bodies are the parsed ones until `own_body(function)` copies them (sema calls it before
+    checking a function). The parsed functions in `module.items` meanwhile are read, never annotated.
+    One memo serves the whole session, so the parser's sharing is kept across items copied at any time."""
 
-    __slots__ = ("module", "_pending")
+    __slots__ = ("module", "_heads", "_pending", "_memo")
 
     def __init__(self, parsed: ast.Module):
-        self.module = K[ast.Module](parsed, {})
-        self._pending = {id(f): f for f in self.module.items
-                         if f.__class__ is ast.Function and f.body is not None}
+        memo = self._memo = {}
+        items = [it if it.__class__ is ast.Function else K[it.__class__](it, memo) for it in parsed.items]
+        self.module = ast.Module(items, list(parsed.comments))
+        self._heads = {id(it): i for i, it in enumerate(parsed.items) if it.__class__ is ast.Function}
+        self._pending: dict = {}
+
+    def own_function(self, fn: ast.Function) -> ast.Function:
+        """The copy's own `fn` (a parsed function of `module.items`, or one already owned), its head copied
+        once."""
+        i = self._heads.get(id(fn))
+        if i is None:
+            return fn                   # the copy's own already
+        items = self.module.items
+        if items[i] is not fn:
+            return items[i]             # owned before
+        c = items[i] = K[ast.Function](fn, self._memo)
+        if c.body is not None:
+            self._pending[id(c)] = c
+        return c
 
     def own_body(self, fn: ast.Function) -> None:
         if self._pending.pop(id(fn), None) is not None:

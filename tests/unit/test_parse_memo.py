@@ -265,11 +265,11 @@ def test_a_body_is_copied_moved_when_sema_checks_it_and_only_then(in_place):
     fns = _functions(module)
     assert all(isinstance(f.body, ast.Shifted) for f in fns.values())
     if in_place:                                                # Source.translate(last=True)
-        checked, own = module, decl_memo.own_in_place
+        checked, own, head = module, decl_memo.own_in_place, None
     else:
         work = WorkingCopy(module)
-        checked, own = work.module, work.own_body
-    assert analyze(checked, "main", None, Sink(), own_body=own) is not None
+        checked, own, head = work.module, work.own_body, work.own_function
+    assert analyze(checked, "main", None, Sink(), own_body=own, own_function=head) is not None
     fresh = _functions(parse(moved, Sink()))
     got = _functions(checked)
     assert isinstance(got["unused"].body, ast.Shifted)         # reached by no entry: never copied

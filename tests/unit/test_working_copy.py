@@ -154,16 +154,20 @@ def test_a_copy_is_the_parsed_tree_node_for_node_and_shares_nothing_mutable(path
     assert not _mutables(copy) & _mutables(module)
 
 
-def test_a_working_copy_copies_a_body_when_sema_asks():
+def test_a_working_copy_copies_a_head_and_a_body_when_sema_asks():
     module = parse("float f(float x) { return x * 2; }\nfloat g(float x) { return x; }\n", Sink())
     work = WorkingCopy(module)
-    f, g = work.module.items
+    assert work.module.items == module.items and all(a is b for a, b in zip(work.module.items, module.items))
+    f = work.own_function(module.items[0])
+    assert f is not module.items[0] and work.module.items[0] is f and same_tree(f, module.items[0])
+    assert f.params[0] is not module.items[0].params[0] and f.params[0].type is not module.items[0].params[0].type
+    assert work.own_function(module.items[0]) is f and work.own_function(f) is f    # once only
     assert f.body is module.items[0].body                 # not copied yet
     work.own_body(f)
     assert f.body is not module.items[0].body and same_tree(f.body, module.items[0].body)
     copied = f.body
     work.own_body(f)                                       # once only: sema's annotations stay
-    assert f.body is copied and g.body is module.items[1].body
+    assert f.body is copied and work.module.items[1] is module.items[1]
 
 
 def test_the_parser_shares_what_the_copy_must_share():

@@ -1,0 +1,104 @@
+"""Sema declares a function when a call or the entry first names it (sema/check.py, _defer): the output and
+every diagnostic must be what declaring each function where it stands gives. Checked against that eager
+declaration (`_defer` patched to decline every function), on programs that weigh overloads, prototypes,
+redefinitions, types redefined after a use and names that cannot wait, and on every test input."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from cg2glsl.check.discover import entry_points
+from cg2glsl.compiler import Source
+from cg2glsl.diagnostics import Sink
+from cg2glsl.preprocess import read_text
+from cg2glsl.sema import check
+from cg2glsl.sema.check import analyze
+from cg2glsl.syntax.parser import parse
+from cg2glsl.syntax.tree_copy import WorkingCopy
+
+HERE = Path(__file__).resolve().parents[1]
+
+CASES = {
+    "redefined_unreached": "float f(float x) { return x; }\nfloat f(float x) { return 2 * x; }\n"
+                           "float4 main() : COLOR { return 0; }\n",
+    # a defined function takes its prototype's place in the order: written before b
+    "prototype_then_definition": "float f(float x);\nfloat b(float x) { return x + 1; }\n"
+                                 "float4 main(float2 uv : TEXCOORD0) : COLOR { return b(uv.x) + f(uv.y); }\n"
+                                 "float f(float x) { return x * 3; }\nfloat f(float x);\n",
+    "ambiguous": "float f(float x, int y) { return x; }\nfloat f(int x, float y) { return y; }\n"
+                 "float4 main() : COLOR { return f(1, 1); }\n",
+    "overloads_in_order": "float3 f(float3 x) { return x; }\nfloat f(float x) { return x + 1; }\n"
+                          "float4 f(float4 x) { return x.wzyx; }\n"
+                          "float4 main(float4 c : COLOR0) : COLOR { return f(c) + f(c.x) + f(c.xyz).x; }\n",
+    "struct_redefined_after_use": "struct S { float a; };\nfloat g(S s) { return s.a; }\n"
+                                  "struct S { float b; };\n"
+                                  "float4 main() : COLOR { S t; t.a = 1; return g(t); }\n",
+    "unknown_type_unreached": "float h(Foo x) { return 1; }\nfloat h(float x) { return x; }\n"
+                              "float4 main() : COLOR { return h(2.0); }\n",
+    "cannot_wait_after_records": "float k(float x) { return x; }\nfloat k(float x[2]) { return x[1]; }\n"
+                                 "float k(float x) { return 0; }\n"
+                                 "float4 main() : COLOR { float a[2] = {1, 2}; return k(a) + k(1.0); }\n",
+    "global_initializer": "float early(float x) { return x * 2; }\nstatic float e = early(2);\n"
+                          "static float l = late(2);\nfloat late(float x) { return x; }\n"
+                          "float4 main() : COLOR { return e + l; }\n",
+    "entry_missing": "float a1(float x) { return x; }\nfloat b2(float2 x) { return x.y; }\nfloat b2(float x);\n"
+                     "float proto_only(float x);\n",
+    "function_as_value": "float f(float x) { return x; }\nfloat4 main() : COLOR { return f; }\n",
+    "local_struct_shadows": "struct P { float v; };\nfloat use(P p) { return p.v; }\n"
+                            "float4 main() : COLOR { struct P { float2 w; }; P q; q.w = 1; P0 r; return 0; }\n",
+    "unreached_errors_in_body": "float bad(float x) { return y; }\nfloat4 main() : COLOR { return 1; }\n",
+}
+
+
+def _outcome(text, path, entry, stage, last, eager, monkeypatch):
+    with monkeypatch.context() as m:
+        if eager:
+            m.setattr(check._Checker, "_defer", lambda self, fn: False)
+        src = Source(text, path)
+        if not last:
+            src.translate_targets(entry, ["330"], stage=stage)     # so the second is a working copy's too
+        rs = src.translate_targets(entry, ["330", "100es"], stage=stage, last=last)
+    return [(r.glsl, [str(d) for d in r.diagnostics]) for r in rs]
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+@pytest.mark.parametrize("last", [False, True])
+def test_deferred_declaration_gives_what_eager_declaration_gives(name, last, monkeypatch):
+    text = CASES[name]
+    lazy = _outcome(text, f"{name}.cg", "main", None, last, False, monkeypatch)
+    assert lazy == _outcome(text, f"{name}.cg", "main", None, last, True, monkeypatch)
+    said = "\n".join(d for _, ds in lazy for d in ds)
+    expected = {"redefined_unreached": "redefinition of function 'f'", "ambiguous": "ambiguous call",
+                "unknown_type_unreached": "unknown type 'Foo'", "entry_missing": "functions defined: a1, b2",
+                "function_as_value": "is a function", "global_initializer": "undeclared function 'late'"}
+    if name in expected:
+        assert expected[name] in said
+    if name in ("prototype_then_definition", "overloads_in_order"):
+        assert all(glsl for glsl, _ in lazy)
+
+
+def _inputs():
+    return sorted((HERE / "in").glob("*.cg")) + sorted((HERE / "errors").glob("*.cg"))
+
+
+@pytest.mark.parametrize("path", _inputs(), ids=lambda p: p.name)
+def test_every_test_input_is_the_same_declared_either_way(path, monkeypatch):
+    text = read_text(path.read_bytes())
+    module = Source(text, str(path)).parse(Sink())
+    entries = (entry_points(module) if module is not None else []) or [("main", None)]
+    for entry, stage in entries:
+        lazy = _outcome(text, str(path), entry, stage, False, False, monkeypatch)
+        assert lazy == _outcome(text, str(path), entry, stage, False, True, monkeypatch), entry
+
+
+def test_a_function_no_entry_reaches_is_neither_declared_nor_copied():
+    module = parse("float unused(float x) { return x; }\nfloat used(float x) { return x; }\n"
+                   "float4 main() : COLOR { return used(1); }\n", Sink())
+    work = WorkingCopy(module)
+    prog = analyze(work.module, "main", None, Sink(), own_body=work.own_body, own_function=work.own_function)
+    assert prog is not None and [f.name for f in prog.functions] == ["used", "main"]
+    unused, used, main = work.module.items
+    assert unused is module.items[0] and unused.symbol is None            # still the parsed one, unread
+    assert used is not module.items[1] and used.symbol is prog.functions[0]
+    assert module.items[1].symbol is None and module.items[2].symbol is None   # the parsed tree untouched

@@ -13,8 +13,8 @@ input, never a traceback.
 from __future__ import annotations
 
 import os
-import re
 import sys
+from array import array
 from itertools import accumulate
 from .records import dataclass, field
 
@@ -317,17 +317,18 @@ class _TooDeepForDefaults(Exception):
 # out at about 250 nested blocks or 350 nested parentheses); shallower programs that still run out
 # (a flat sum of thousands of terms is a deep tree without brackets) are retried there.
 DIRECT_DEEP_NESTING = 200
-_BRACKET = re.compile(r"[][(){}]")
-_STEP = {"(": 1, "[": 1, "{": 1, ")": -1, "]": -1, "}": -1}
+# every byte but a bracket (deleted), and the brackets as steps up (1) or down (255: -1 as a signed byte)
+_NOT_BRACKETS = bytes(c for c in range(256) if chr(c) not in "[](){}")
+_STEPS = bytes.maketrans(b"([{)]}", b"\x01\x01\x01\xff\xff\xff")
 
 
 def _nesting(text: str) -> int:
-    """The deepest nesting of brackets in `text` (comments included: erring high costs only a thread)."""
-    count = text.count
-    n = count("(") + count(")") + count("[") + count("]") + count("{") + count("}")   # C scans, no list
-    if n <= 2 * DIRECT_DEEP_NESTING:
-        return n // 2
-    return max(accumulate(map(_STEP.__getitem__, _BRACKET.findall(text))), default=0)
+    """The deepest nesting of brackets in `text` (comments included: erring high costs only a thread).
+    The brackets are picked out at C speed (UTF-8 encodes no other character with a bracket's byte)."""
+    brackets = text.encode("utf-8", "surrogatepass").translate(None, _NOT_BRACKETS)
+    if len(brackets) <= 2 * DIRECT_DEEP_NESTING:
+        return len(brackets) // 2
+    return max(accumulate(array("b", brackets.translate(_STEPS))), default=0)
 
 
 DEEP_RECURSION_LIMIT = 400_000

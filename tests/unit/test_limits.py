@@ -305,3 +305,27 @@ def test_missing_return_of_struct_still_validates():
     r = _translate(src)
     attach_validation(r, glslang.validate(r.stage, r.glsl))
     assert r.ok, [d.message for d in r.diagnostics]
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_bracket_scan_finds_the_deepest_nesting(seed):
+    """compiler._nesting picks the brackets out of the encoded text: whatever else a text holds (letters
+    of other scripts, emoji, a lone surrogate), its answer is a plain walk's over the characters."""
+    import random
+    from cg2glsl.compiler import DIRECT_DEEP_NESTING, _nesting
+    rng = random.Random(seed)
+    other = ["a", " ", "\n", "é", "中", "\U0001F600", "\udc80", "//"]
+    for size in (10, 2 * DIRECT_DEEP_NESTING + 1, 5000):
+        for _ in range(20):
+            depth = rng.randrange(size)
+            chars = ["([{"[rng.randrange(3)] for _ in range(depth)] + [")]}"[rng.randrange(3)] for _ in range(depth)]
+            chars += [rng.choice(other) for _ in range(size)] + [rng.choice("()[]{}") for _ in range(size // 3)]
+            if rng.random() < 0.5:
+                rng.shuffle(chars)
+            text = "".join(chars)
+            level = best = 0
+            for c in text:
+                level += (c in "([{") - (c in ")]}")
+                best = max(best, level)
+            brackets = sum(c in "()[]{}" for c in text)
+            assert _nesting(text) == (best if brackets > 2 * DIRECT_DEEP_NESTING else brackets // 2)

@@ -8,6 +8,13 @@
 
 Nothing is written except the report (stdout or an atomically written --output file).
 """
-from .command import check
-
 __all__ = ["check"]
+
+
+def __getattr__(name):
+    # The command (click, config, report, runner) is imported only when asked for: translate
+    # --entry auto imports discover.py, which must not cost every worker's first file ~15 ms.
+    if name == "check":
+        from .command import check
+        return check
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -88,6 +88,16 @@ def test_validated_translation_to_stdout(tmp_path):
     assert not _top(mods) & (NEVER | NOT_FOR_VALIDATION), sorted(_top(mods) & (NEVER | NOT_FOR_VALIDATION))
 
 
+
+def test_entry_auto_brings_check_discover_not_the_check_command(tmp_path):
+    """--entry auto finds entry points with check/discover.py; the check command (its config, report and
+    runner: ~15 ms in every --jobs worker's first file) stays unimported."""
+    (tmp_path / "f.cg").write_text(PLAIN)
+    code, _, mods = _imports(["translate", "f.cg", "--entry", "auto", "--no-validate", "--out-dir", "o"], tmp_path)
+    assert code == 0 and "cg2glsl.check.discover" in mods
+    assert not mods & {"cg2glsl.check.command", "cg2glsl.check.config", "cg2glsl.check.runner", "tomllib"}
+
+
 def test_errors_still_go_through_click(tmp_path):
     (tmp_path / "bad.cg").write_text("float4 main() : COLOR { return nothing; }\n")
     code, _, mods = _imports(["translate", "bad.cg", "--no-validate"], tmp_path)

@@ -41,6 +41,9 @@ import sys
 # system refused to write it (environment, 3).
 USAGE_ERRNOS = {errno.ENOENT, errno.ENOTDIR, errno.EISDIR, errno.ENAMETOOLONG, errno.ELOOP}
 TEMP_TAG = ".cg2glsl-tmp"
+# From SYNC_MIN outputs on, staging fsyncs SYNC_WINDOW temporary files at a time from SYNC_THREADS
+# threads (a window bounds the files held open); fewer are staged one by one without a thread.
+SYNC_MIN, SYNC_WINDOW, SYNC_THREADS = 8, 64, 8
 
 
 class OutputError(Exception):
@@ -112,9 +115,7 @@ class Outputs:
         self._done = True
         try:
             self._resolve()
-            for e in self._entries:
-                if e.kind == "file":
-                    self._stage(e)
+            self._stage_all([e for e in self._entries if e.kind == "file"])
             for e in self._entries:
                 if e.kind == "file":
                     try:
@@ -217,7 +218,53 @@ class Outputs:
             raise OutputError(e.path, f"cannot write: {_first_non_folder(folder)} is not a folder", 2)
         raise OutputError(e.path, f"cannot write: folder {os.path.dirname(e.path) or folder} does not exist", 2)
 
+    def _stage_all(self, entries: list[_Entry]) -> None:
+        """Stage every entry, in order; many at once are written in windows whose fsyncs run side by side.
+
+        One fsync after another waits for one journal commit after another (168 outputs: 65 ms on
+        a quiet disk, 1.1 s while other processes write); issued together, the filesystem commits
+        them in a few. The error raised is the one a one-by-one staging would meet first."""
+        if len(entries) < SYNC_MIN:
+            for e in entries:
+                self._stage(e)
+            return
+        for at in range(0, len(entries), SYNC_WINDOW):
+            opened: list[tuple[_Entry, int]] = []
+            errors: list[OSError | None] = []
+            failed = None
+            try:
+                for e in entries[at:at + SYNC_WINDOW]:
+                    try:
+                        opened.append((e, self._write_tmp(e)))
+                    except OutputError as err:
+                        failed = err
+                        break
+                errors = _sync_all([fd for _e, fd in opened])
+            finally:
+                for i, (_e, fd) in enumerate(opened):
+                    try:
+                        os.close(fd)
+                    except OSError as err:    # as in _stage, a failing close is what is reported
+                        if i < len(errors):
+                            errors[i] = err
+            for (e, _fd), err in zip(opened, errors):
+                if err is not None:
+                    raise OutputError.from_os(e.path, err) from None
+            if failed is not None:
+                raise failed
+
     def _stage(self, e: _Entry) -> None:
+        fd = self._write_tmp(e)
+        try:
+            try:
+                os.fsync(fd)
+            finally:
+                os.close(fd)
+        except OSError as err:
+            raise OutputError.from_os(e.path, err) from None
+
+    def _write_tmp(self, e: _Entry) -> int:
+        """A temporary file beside e's destination with its data and mode, still open (e.tmp names it)."""
         folder = os.path.dirname(e.dest) or "."
         base = os.path.basename(e.dest)
         flags = os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0)
@@ -234,14 +281,12 @@ class Outputs:
             raise OutputError(e.path, "cannot create a temporary file beside it")
         e.tmp = tmp
         try:
-            try:
-                _write_all(fd, e.data)
-                os.fchmod(fd, e.mode)
-                os.fsync(fd)
-            finally:
-                os.close(fd)
+            _write_all(fd, e.data)
+            os.fchmod(fd, e.mode)
         except OSError as err:
+            os.close(fd)
             raise OutputError.from_os(e.path, err) from None
+        return fd
 
     def _write_direct(self, e: _Entry) -> None:
         try:
@@ -269,6 +314,38 @@ class Outputs:
         else:
             out.write(e.data.decode("utf-8", "replace"))
             out.flush()
+
+
+def _sync_all(fds: list[int]) -> list[OSError | None]:
+    """fsync every fd, SYNC_THREADS at a time (fsync releases the GIL); each one's error or None.
+    Anything else a thread meets is raised here (the first fd's in order)."""
+    import threading
+    errors: list[OSError | None] = [None] * len(fds)
+    other: list[BaseException | None] = [None] * len(fds)
+
+    def sync(first: int) -> None:
+        for i in range(first, len(fds), SYNC_THREADS):
+            try:
+                os.fsync(fds[i])
+            except OSError as err:
+                errors[i] = err
+            except BaseException as err:     # never lost in a thread: the commit must not go on
+                other[i] = err
+                return
+    threads = [threading.Thread(target=sync, args=(k,), daemon=True) for k in range(min(SYNC_THREADS, len(fds)))]
+    for t in threads:
+        t.start()
+    try:
+        for t in threads:
+            t.join()
+    except BaseException:        # Ctrl-C: let the fsyncs end before their fds are closed under them
+        for t in threads:
+            t.join()
+        raise
+    for i, err in enumerate(other):
+        if err is not None and all(e is None for e in errors[:i]):
+            raise err
+    return errors
 
 
 def _write_all(fd: int, data: bytes) -> None:

@@ -190,3 +190,74 @@ def test_read_only_folder(tmp_path):
         assert ei.value.exit_code == 3
     finally:
         d.chmod(0o755)
+
+
+# ---- many outputs: fsyncs side by side, windowed, errors as a one-by-one staging meets them -----------
+
+def _many(tmp_path, n):
+    return {tmp_path / f"{i:03}.frag": f"out {i}\n" for i in range(n)}
+
+
+def test_many_outputs_are_each_fsynced_before_any_rename_and_at_most_a_window_open(tmp_path, monkeypatch):
+    real_fsync, real_replace = os.fsync, os.replace
+    synced, open_at_once = set(), []
+
+    def fsync(fd):
+        synced.add(os.readlink(f"/proc/self/fd/{fd}"))
+        open_at_once.append(len(os.listdir("/proc/self/fd")))
+        real_fsync(fd)
+
+    def replace(src, dst):
+        assert len(synced) == n and os.path.abspath(src) in synced     # every temporary synced first
+        real_replace(src, dst)
+    n = 2 * outputs.SYNC_WINDOW + 5
+    monkeypatch.setattr(os, "fsync", fsync)
+    monkeypatch.setattr(os, "replace", replace)
+    before = len(os.listdir("/proc/self/fd"))
+    files = _many(tmp_path, n)
+    write_all(files)
+    assert all(p.read_text() == text for p, text in files.items())
+    assert sorted(os.listdir(tmp_path)) == sorted(p.name for p in files)
+    assert max(open_at_once) <= before + outputs.SYNC_WINDOW + outputs.SYNC_THREADS
+
+
+def test_many_outputs_fsync_side_by_side(tmp_path, monkeypatch):
+    import threading
+    real_fsync = os.fsync
+    both = threading.Barrier(2, timeout=10)       # passes only if two fsyncs wait at once
+
+    def fsync(fd):
+        both.wait()
+        real_fsync(fd)
+    monkeypatch.setattr(os, "fsync", fsync)
+    write_all(_many(tmp_path, 16))
+    assert len(os.listdir(tmp_path)) == 16
+
+
+@pytest.mark.parametrize("sync_fails,write_fails,expected", [
+    (5, 9, 5),         # an fsync fails before a later write does: one by one, the fsync is met first
+    (9, 5, 5),         # a write fails first: the later fsync would never have run
+    (70, None, 70),    # in the second window
+])
+def test_many_outputs_report_the_error_met_first_and_write_nothing(tmp_path, monkeypatch, sync_fails,
+                                                                   write_fails, expected):
+    real_fsync, real_write = os.fsync, outputs._write_all
+    names = {}
+
+    def fsync(fd):
+        if os.readlink(f"/proc/self/fd/{fd}").split("/")[-1].startswith(f".{sync_fails:03}.frag"):
+            raise OSError(errno.EIO, os.strerror(errno.EIO))
+        real_fsync(fd)
+
+    def write(fd, data):
+        if write_fails is not None and data == f"out {write_fails}\n".encode():
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+        real_write(fd, data)
+    monkeypatch.setattr(os, "fsync", fsync)
+    monkeypatch.setattr(outputs, "_write_all", write)
+    with pytest.raises(OutputError) as ei:
+        write_all(_many(tmp_path, 80))
+    assert ei.value.path == str(tmp_path / f"{expected:03}.frag")
+    reason = "Input/output error (EIO)" if expected == sync_fails else "No space left on device (ENOSPC)"
+    assert str(ei.value).endswith(f"error: cannot write: {reason}")
+    assert os.listdir(tmp_path) == []

@@ -255,14 +255,15 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
         from .compiler import preload
         preload()             # the grammar and every stage loaded once; forked workers inherit them
         # One file per work item (a file's cost varies 100-fold: bigger chunks left one worker
-        # finishing a run of heavy files alone), each worker taking the next of its own run of
-        # neighbouring files, so the headers they share are cached by one worker (worksplit.py).
+        # finishing a run of heavy files alone), each worker taking the next of its own run: files
+        # that share headers together, the costliest first (worksplit.py).
         import multiprocessing
         from . import worksplit
         ctx = multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods() else None)
         workers = min(jobs, len(files))
-        runs = ctx.Array("i", worksplit.split(len(work), workers), lock=False)
-        shared = (work, runs, ctx.Lock(), ctx.Value("i", 0, lock=False))
+        order, bounds = worksplit.plan([(path, include_dirs) for path in files], workers)
+        runs = ctx.Array("i", bounds, lock=False)
+        shared = (work, order, runs, ctx.Lock(), ctx.Value("i", 0, lock=False), not no_validate)
         with ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_pool_worker,
                                  initargs=shared) as pool:
             done = list(pool.map(_translate_next, range(len(work)), chunksize=1))
@@ -318,24 +319,32 @@ def _failure_status(results) -> int:
     return FAILED
 
 
-_POOL: list = []        # in a translate --jobs worker: (work, runs, lock, worker number)
+_POOL: list = []        # in a translate --jobs worker: (work, order, runs, lock, validating, worker number)
 
 
-def _pool_worker(work, runs, lock, count) -> None:
+def _pool_worker(work, order, runs, lock, count, validating) -> None:
     with lock:
         number = count.value
         count.value += 1
-    _POOL[:] = [work, runs, lock, number]
+    _POOL[:] = [work, order, runs, lock, validating, number]
 
 
 def _translate_next(_call: int):
     """A pool call: translate the next file of this worker's run (each call takes one, so every file is
     taken once); (its index, its results)."""
     from . import worksplit
-    work, runs, lock, number = _POOL
+    work, order, runs, lock, validating, number = _POOL
     with lock:
-        idx = worksplit.take(runs, number)
-    return idx, _translate_one(work[idx])
+        idx = order[worksplit.take(runs, number)]
+    results = _translate_one(work[idx])
+    for r in results:
+        # What the parent does not read is not sent back (a file's line map pickles to ~50 KB):
+        # the line map renders diagnostics, the line spans map validator messages onto Cg lines.
+        if not validating:
+            r.line_spans = []
+            if not r.diagnostics:
+                r.line_map = None
+    return idx, results
 
 
 def _translate_one(job):

@@ -57,3 +57,23 @@ def test_validation_batches_side_by_side_keep_each_verdict_with_its_shader():
     verdicts = glslang.validate_many(items, jobs=3)
     assert [not v.ok for v in verdicts] == [i % 7 == 3 for i in range(len(items))]
     assert all(v.messages for v in verdicts if not v.ok)
+
+
+def test_jobs_render_diagnostics_as_one_process_does(tmp_path):
+    """Workers send back only what the parent reads (a line map only with diagnostics): errors inside
+    an included header, warnings and clean files must print the same, text and JSON."""
+    (tmp_path / "h.h").write_text("float4 helper(float4 v) { return v; }\nfloat bad() { return nope; }\n")
+    (tmp_path / "a.cg").write_text('#include "h.h"\nfloat4 main(float4 c : COLOR0) : COLOR { return helper(c) + bad(); }\n')
+    (tmp_path / "b.cg").write_text("float4 main(float4 c : COLOR0) : COLOR { float3 t = c; return float4(t, 1); }\n")
+    files = [str(tmp_path / "a.cg"), str(tmp_path / "b.cg")] + [str(ROOT / "tests/in" / n) for n in INPUTS[:3]]
+    for fmt in ("text", "json"):
+        seen = []
+        for jobs in (1, 2):
+            p = subprocess.run([sys.executable, "-m", "cg2glsl", "translate", *files, "--no-validate", "--diagnostics-format", fmt,
+                                "--out-dir", str(tmp_path / "out"), "--jobs", str(jobs)], capture_output=True,
+                               text=True, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)})
+            seen.append((p.returncode, p.stderr))
+        assert seen[0] == seen[1]
+        assert seen[0][0] == 1 and "h.h:2:22" in seen[0][1] and "a.cg:1" in seen[0][1]
+        assert "bad() { return nope; }" in seen[0][1] and "truncation" in seen[0][1]
+    assert not (tmp_path / "out").exists()

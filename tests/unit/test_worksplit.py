@@ -1,4 +1,5 @@
 """worksplit: which file a --jobs worker takes next (its own run of neighbours first, then another's back)."""
+import os
 import random
 
 import pytest
@@ -37,3 +38,83 @@ def test_a_worker_takes_its_own_run_in_order_then_the_last_of_the_longest_run_le
 def test_a_worker_numbered_past_the_runs_shares_one():
     bounds = worksplit.split(4, 2)
     assert worksplit.take(bounds, 3) == 2           # a replacement worker: 3 % 2 -> run 1
+
+
+# ---- plan: files that share headers together, the costliest first ------------------------------------
+
+def _plan_ok(order, bounds, n):
+    assert sorted(order) == list(range(n))
+    assert bounds[0] == 0 and bounds[-1] == n
+    assert all(bounds[2 * k + 1] == bounds[2 * k + 2] for k in range(len(bounds) // 2 - 1))
+
+
+def test_plan_keeps_the_files_of_one_header_with_one_worker(tmp_path):
+    (tmp_path / "x.h").write_text("float x_f(float v) { return v; }\n" * 300)
+    (tmp_path / "y.h").write_text("float y_f(float v) { return v; }\n" * 300)
+    names = ["1a.cg", "2b.cg", "3a.cg", "4b.cg", "5a.cg", "6b.cg"]    # sorted order interleaves the two
+    for n in names:
+        (tmp_path / n).write_text(f'#include "{"x" if n[1] == "a" else "y"}.h"\nfloat4 main() : COLOR {{ return 1; }}\n')
+    items = [(str(tmp_path / n), ()) for n in sorted(names)]
+    order, bounds = worksplit.plan(items, 2)
+    _plan_ok(order, bounds, len(items))
+    runs = [{os.path.basename(items[i][0])[1] for i in order[bounds[2 * k]:bounds[2 * k + 1]]} for k in range(2)]
+    assert sorted(runs) == [{"a"}, {"b"}]
+    # contiguous runs of the sorted list would have mixed them
+    assert {n[1] for n in sorted(names)[:3]} == {"a", "b"}
+
+
+def test_plan_starts_each_run_with_its_costliest_file_and_balances_the_runs(tmp_path):
+    (tmp_path / "inc").mkdir()
+    (tmp_path / "inc/big.h").write_text("// a long header\n" * 4000)
+    (tmp_path / "heavy.cg").write_text('#include <big.h>\nfloat4 main() : COLOR { return 1; }\n')
+    for k in range(6):
+        (tmp_path / f"small{k}.cg").write_text("float4 main() : COLOR { return 1; }\n")
+    items = [(str(p), [str(tmp_path / "inc")]) for p in sorted(tmp_path.glob("*.cg"))]
+    order, bounds = worksplit.plan(items, 2)
+    _plan_ok(order, bounds, len(items))
+    heavy = next(i for i, (p, _) in enumerate(items) if p.endswith("heavy.cg"))
+    assert order[0] == heavy                                    # the dearest file starts first
+    assert bounds[1] - bounds[0] == 1                           # ... alone: the small ones balance it
+    # an angled include searches only -I folders: without one, heavy.cg is as cheap as the others
+    order, bounds = worksplit.plan([(p, ()) for p, _ in items], 2)
+    assert abs((bounds[1] - bounds[0]) - (bounds[3] - bounds[2])) <= 1
+
+
+def test_plan_follows_nested_includes_and_ignores_commented_ones(tmp_path):
+    (tmp_path / "lib").mkdir()
+    (tmp_path / "lib/deep.h").write_text("// x\n" * 20000)
+    (tmp_path / "lib/top.h").write_text('#include "deep.h"\n')
+    (tmp_path / "nested.cg").write_text('  #  include "lib/top.h"\nfloat4 main() : COLOR { return 1; }\n')
+    (tmp_path / "commented.cg").write_text('//#include "lib/deep.h"\n/* x */ #include "lib/deep.h"\n'
+                                           'float4 main() : COLOR { return 1; }\n')
+    scan = worksplit._Scanner()
+    assert set(scan.headers(str(tmp_path / "nested.cg"), ())) == {str(tmp_path / "lib/top.h"),
+                                                                  str(tmp_path / "lib/deep.h")}
+    assert scan.headers(str(tmp_path / "commented.cg"), ()) == {}
+
+
+def test_plan_never_reads_stdin_a_fifo_or_a_missing_file(tmp_path):
+    import threading
+    fifo = tmp_path / "stuck.cg"
+    os.mkfifo(fifo)
+    (tmp_path / "ok.cg").write_text("float4 main() : COLOR { return 1; }\n")
+    items = [("-", ()), (str(fifo), ()), (str(tmp_path / "missing.cg"), ()), (str(tmp_path / "ok.cg"), ())]
+    got = []
+    t = threading.Thread(target=lambda: got.append(worksplit.plan(items, 3)), daemon=True)
+    t.start()
+    t.join(10)
+    if t.is_alive():                       # unblock the thread: a writer end lets open() return
+        os.close(os.open(fifo, os.O_WRONLY | os.O_NONBLOCK))
+        pytest.fail("plan opened the FIFO")
+    order, bounds = got[0]
+    _plan_ok(order, bounds, len(items))
+
+
+def test_every_planned_file_is_handed_out_once():
+    rng = random.Random(5)
+    items = [(f"/nonexistent/{k}.cg", ()) for k in range(23)]
+    order, bounds = worksplit.plan(items, 3)
+    taken = []
+    while (pos := worksplit.take(bounds, rng.randrange(3))) is not None:
+        taken.append(order[pos])
+    assert sorted(taken) == list(range(23))

@@ -493,12 +493,14 @@ def _run_jobs(jobs: list[Job], *, workers: int, timeout: float | None, on_done, 
     results: list[FileReport | None] = [None] * len(jobs)
     slots = [_Slot(mp, files) for _ in range(min(workers, len(jobs)))]
     from .. import worksplit
-    runs = worksplit.split(len(jobs), len(slots))   # each worker's own run of neighbouring files first
+    # each worker's own run first: files that share headers together, the costliest first
+    order, runs = worksplit.plan([(j.path, j.include_dirs) for j in jobs], len(slots))
     from multiprocessing.connection import wait
 
     def give(i):
         slot = slots[i]
-        idx = worksplit.take(runs, i)
+        pos = worksplit.take(runs, i)
+        idx = None if pos is None else order[pos]
         if idx is not None:
             slot.idx = idx
             slot.started = time.monotonic()

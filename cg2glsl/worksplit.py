@@ -1,15 +1,16 @@
 """Which file a worker takes next: its own run of files first, then another's from the back.
 
 A worker's include cache and declaration memo serve only the files that worker handles, so files
-that include the same headers should go to one worker, and the costly ones should start first so
-that what is left at the end, when workers take from each other, is cheap. `plan` estimates each
-file's cost from a textual scan of its #include lines (sizes of the file and of the headers it
-reaches; a header a worker has already seen costs a fraction the second time: COST) and deals
-the files, dearest first: each to the worker that has seen most of its headers while that worker
-stays within its share of the work (the total were every header parsed once, over the workers),
-else to the worker that would finish it soonest; each worker's run is its files in that order. `take` hands out the next of a
-worker's own run, else the last (cheapest) file of the longest run left, so no worker idles while
-files remain. Only the order changes: every file is still translated exactly once, by one worker.
+that include the same headers should go to one worker. `plan` orders the files by folder and name
+(neighbours share headers, and macro settings the include cache keys a header by) and cuts that
+list into one contiguous run a worker, from an estimate of each file's cost: a textual scan of
+its #include lines gives the sizes of the file and of the headers it reaches (COST: a header a
+run has seen before costs a fraction the second time). A cut falls where the longest run is
+shortest, counting what a cut between two files that share headers costs (the second run parses
+them again) and counting header-less files as free to move: in each run they go last, since they
+cost the same in any worker. `take` hands out the next of a worker's own run, else the last file
+of the longest run left, so no worker idles while files remain. Only the order changes: every
+file is still translated exactly once, by one worker.
 
 The runs live in a flat list `bounds` = [start0, end0, start1, end1, ...] over the positions of
 the planned order: a plain list where one process hands out the files (check), a shared array
@@ -61,6 +62,7 @@ class _Scanner:
     def __init__(self):
         self.sizes: dict[str, int] = {}
         self.includes: dict[str, list[tuple[bytes | None, bytes | None]]] = {}
+        self.resolved: dict[tuple, list[str]] = {}
 
     def size(self, path: str) -> int:
         """The size of a regular file, else -1."""
@@ -93,23 +95,33 @@ class _Scanner:
             self.includes[path] = found
         return found
 
+    def direct(self, path: str, include_dirs) -> list[str]:
+        """The files `path`'s #include lines name, resolved as the preprocessor does (quoted: the
+        including file's folder, then -I; angled: -I only)."""
+        key = (path, include_dirs)
+        found = self.resolved.get(key)
+        if found is None:
+            found = []
+            for quoted, angled in self.names(path):
+                name = os.fsdecode(quoted or angled)
+                for folder in ([os.path.dirname(path)] if quoted else []) + list(include_dirs):
+                    cand = os.path.normpath(os.path.join(folder, name))
+                    if self.size(cand) >= 0:
+                        found.append(cand)
+                        break
+            self.resolved[key] = found
+        return found
+
     def headers(self, path: str, include_dirs) -> dict[str, int]:
-        """Every header `path` reaches through #include lines the preprocessor would resolve the same way
-        (quoted: the including file's folder, then -I; angled: -I only), with its size; conditions ignored."""
+        """Every header `path` reaches through #include lines, with its size (conditions ignored)."""
+        include_dirs = tuple(include_dirs)
         out: dict[str, int] = {}
         todo = [path]
         while todo:
-            here = todo.pop()
-            for quoted, angled in self.names(here):
-                name = os.fsdecode(quoted or angled)
-                for folder in ([os.path.dirname(here)] if quoted else []) + list(include_dirs):
-                    cand = os.path.normpath(os.path.join(folder, name))
-                    size = self.size(cand)
-                    if size >= 0:
-                        if cand not in out and cand != path:
-                            out[cand] = size
-                            todo.append(cand)
-                        break
+            for cand in self.direct(todo.pop(), include_dirs):
+                if cand not in out and cand != path:
+                    out[cand] = self.sizes[cand]
+                    todo.append(cand)
         return out
 
 
@@ -117,36 +129,46 @@ def plan(items, workers: int) -> tuple[list[int], list[int]]:
     """(order, bounds) for `items` = [(path, include_dirs)]: order[position] is an index into items and
     bounds are the workers' runs over positions (see the module docstring)."""
     scan = _Scanner()
+    n = len(items)
+    byname = sorted(range(n), key=lambda i: os.path.split(os.path.abspath(items[i][0])) if items[i][0] != "-" else ("", ""))
     own, heads = [], []
-    for path, include_dirs in items:
+    for i in byname:
+        path, include_dirs = items[i]
         readable = path != "-" and scan.size(path) >= 0
         own.append(max(scan.size(path), 0) if readable else 0)
         heads.append(scan.headers(path, include_dirs) if readable else {})
-    n = len(items)
-    cold = [COST_FILE + COST_OWN * own[i] + COST_NEW * sum(heads[i].values()) for i in range(n)]
-    # The work were every header parsed once, shared out evenly: what each worker should end near.
-    sizes: dict[str, int] = {}
-    for h in heads:
-        sizes.update(h)
-    target = (sum(COST_FILE + COST_OWN * own[i] + COST_SEEN * sum(heads[i].values()) for i in range(n))
-              + (COST_NEW - COST_SEEN) * sum(sizes.values())) / workers
-    loads = [0.0] * workers
-    seen: list[set] = [set() for _ in range(workers)]
-    runs: list[list[int]] = [[] for _ in range(workers)]
-    for i in sorted(range(n), key=lambda i: -cold[i]):       # dearest first (stable: ties keep input order)
-        h = heads[i]
-        shared = [sum(s for p, s in h.items() if p in seen[w]) for w in range(workers)]
-        costs = [cold[i] - (COST_NEW - COST_SEEN) * shared[w] for w in range(workers)]
-        # the worker that has seen the most of its headers, while that keeps it near its share;
-        # else the one that would finish it first
-        w = max(range(workers), key=lambda k: (shared[k], -loads[k]))
-        if not shared[w] or loads[w] + costs[w] > target:
-            w = min(range(workers), key=lambda k: (loads[k] + costs[k], k))
-        loads[w] += costs[w]
-        seen[w].update(h)
-        runs[w].append(i)
+    # Each file's cost in that order in one process (a header an earlier file included costs COST_SEEN),
+    # summed separately for files with headers (they stay in their run) and without (free to move).
+    fixed, free = [0.0], [0.0]
+    seen: set = set()
+    for k in range(n):
+        total = sum(heads[k].values())
+        new = sum(size for p, size in heads[k].items() if p not in seen)
+        seen.update(heads[k])
+        cost = COST_FILE + COST_OWN * own[k] + COST_SEEN * (total - new) + COST_NEW * new
+        fixed.append(fixed[-1] + (cost if heads[k] else 0.0))
+        free.append(free[-1] + (0.0 if heads[k] else cost))
+    # Cutting between k-1 and k makes the next run see their shared headers afresh.
+    cut_cost = [0.0] + [COST_NEW * sum(size for h, size in heads[k].items() if h in heads[k - 1])
+                        for k in range(1, n)] + [0.0]
+    cuts = [0]
+    for w in range(workers - 1, 0, -1):            # w workers left after this run
+        a = cuts[-1]
+
+        def makespan(k):
+            """The longest any worker of [a, n) would take cut at k, header-less files shared out at the end."""
+            rest = fixed[n] - fixed[k] + cut_cost[k]
+            return max(fixed[k] - fixed[a], rest / w, (rest + fixed[k] - fixed[a] + free[n] - free[a]) / (w + 1))
+        share = (fixed[n] - fixed[a] + free[n] - free[a]) / (w + 1)
+        cuts.append(min(range(a, n + 1), key=lambda k: (
+            makespan(k), cut_cost[k], abs(fixed[k] - fixed[a] + free[k] - free[a] - share), k)))
+    cuts.append(n)
     order, bounds = [], []
-    for run in runs:
+    for w in range(workers):
+        # Files with headers first, in name order (neighbours share macro settings too, and the include
+        # cache serves a header by the macros it depends on); header-less files last: they cost the same
+        # in any worker, the ones another worker takes from the back.
+        run = sorted(range(cuts[w], cuts[w + 1]), key=lambda k: (not heads[k], k))
         bounds += [len(order), len(order) + len(run)]
-        order += run
+        order += [byname[k] for k in run]
     return order, bounds

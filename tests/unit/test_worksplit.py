@@ -49,35 +49,44 @@ def _plan_ok(order, bounds, n):
 
 
 def test_plan_keeps_the_files_of_one_header_with_one_worker(tmp_path):
-    (tmp_path / "x.h").write_text("float x_f(float v) { return v; }\n" * 300)
-    (tmp_path / "y.h").write_text("float y_f(float v) { return v; }\n" * 300)
-    names = ["1a.cg", "2b.cg", "3a.cg", "4b.cg", "5a.cg", "6b.cg"]    # sorted order interleaves the two
-    for n in names:
-        (tmp_path / n).write_text(f'#include "{"x" if n[1] == "a" else "y"}.h"\nfloat4 main() : COLOR {{ return 1; }}\n')
-    items = [(str(tmp_path / n), ()) for n in sorted(names)]
+    for d in ("x", "y"):
+        (tmp_path / d).mkdir()
+        (tmp_path / d / "common.h").write_text(f"float {d}_f(float v) {{ return v; }}\n" * 300)
+        for k in range(3):
+            (tmp_path / d / f"{k}.cg").write_text('#include "common.h"\nfloat4 main() : COLOR { return 1; }\n')
+    items = [(str(tmp_path / d / f"{k}.cg"), ()) for k in range(3) for d in ("x", "y")]   # given interleaved
     order, bounds = worksplit.plan(items, 2)
     _plan_ok(order, bounds, len(items))
-    runs = [{os.path.basename(items[i][0])[1] for i in order[bounds[2 * k]:bounds[2 * k + 1]]} for k in range(2)]
-    assert sorted(runs) == [{"a"}, {"b"}]
-    # contiguous runs of the sorted list would have mixed them
-    assert {n[1] for n in sorted(names)[:3]} == {"a", "b"}
+    runs = [[os.path.relpath(items[i][0], tmp_path) for i in order[bounds[2 * k]:bounds[2 * k + 1]]] for k in range(2)]
+    assert runs == [["x/0.cg", "x/1.cg", "x/2.cg"], ["y/0.cg", "y/1.cg", "y/2.cg"]]
 
 
-def test_plan_starts_each_run_with_its_costliest_file_and_balances_the_runs(tmp_path):
+def test_plan_puts_header_less_files_last_and_balances_the_runs(tmp_path):
     (tmp_path / "inc").mkdir()
     (tmp_path / "inc/big.h").write_text("// a long header\n" * 4000)
     (tmp_path / "heavy.cg").write_text('#include <big.h>\nfloat4 main() : COLOR { return 1; }\n')
     for k in range(6):
-        (tmp_path / f"small{k}.cg").write_text("float4 main() : COLOR { return 1; }\n")
+        (tmp_path / f"a{k}.cg").write_text("float4 main() : COLOR { return 1; }\n")
     items = [(str(p), [str(tmp_path / "inc")]) for p in sorted(tmp_path.glob("*.cg"))]
     order, bounds = worksplit.plan(items, 2)
     _plan_ok(order, bounds, len(items))
     heavy = next(i for i, (p, _) in enumerate(items) if p.endswith("heavy.cg"))
-    assert order[0] == heavy                                    # the dearest file starts first
-    assert bounds[1] - bounds[0] == 1                           # ... alone: the small ones balance it
+    assert bounds == [0, 6, 6, 7] and order[6] == heavy       # heavy.cg alone; the six small ones beside it
     # an angled include searches only -I folders: without one, heavy.cg is as cheap as the others
     order, bounds = worksplit.plan([(p, ()) for p, _ in items], 2)
     assert abs((bounds[1] - bounds[0]) - (bounds[3] - bounds[2])) <= 1
+
+
+def test_plan_cuts_between_files_that_share_no_header(tmp_path):
+    """Equal halves would cut the three files of a.h; the cut goes where the neighbours share nothing."""
+    (tmp_path / "a.h").write_text("// a\n" * 20000)
+    names = ["1.cg", "2.cg", "3.cg", "4.cg"]
+    for n in names[:3]:
+        (tmp_path / n).write_text('#include "a.h"\nfloat4 main() : COLOR { return 1; }\n')
+    (tmp_path / "4.cg").write_text("// b\n" * 30000 + "float4 main() : COLOR { return 1; }\n")
+    items = [(str(tmp_path / n), ()) for n in names]
+    order, bounds = worksplit.plan(items, 2)
+    assert bounds == [0, 3, 3, 4] and order == [0, 1, 2, 3]
 
 
 def test_plan_follows_nested_includes_and_ignores_commented_ones(tmp_path):

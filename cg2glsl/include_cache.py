@@ -35,6 +35,7 @@ compare both ways).
 from __future__ import annotations
 
 import os
+import sys
 from .records import dataclass, field
 
 MAX_KEYS = 256
@@ -60,6 +61,9 @@ def enabled() -> bool:
 def clear() -> None:
     _CACHE.clear()
     _held[0] = 0
+    lexed = sys.modules.get(__package__ + ".pcpp_fast")   # headers' tokens, kept while this cache is on
+    if lexed is not None:
+        lexed.LEXED.clear()
 
 
 def pack(tok) -> tuple:

@@ -126,7 +126,7 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
         return Preprocessed(text, lm, comments=_comments(lm), header_comments=_header(text))
     try:
         from pcpp import OutputDirective, Action
-        from .pcpp_fast import MARK, Fast, Mark, install
+        from .pcpp_fast import LEXED, MARK, Fast, Mark, install
         install()
         from . import include_cache      # only where pcpp runs (a cold start without directives needs neither)
     except ImportError as e:  # pragma: no cover - a dependency of the package
@@ -346,6 +346,8 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
             return None   # #pragma, #line, anything else: pass through
 
     cpp = _Cpp()
+    if include_cache.enabled():
+        cpp.lex_store = LEXED
     # every line's tokens pass through expand_macros once: the budget is the source's share plus a margin
     cpp.token_budget = MAX_EXPANSION_TOKENS + 2 * len(text)
     cpp.deadline = time.monotonic() + MAX_PREPROCESS_SECONDS

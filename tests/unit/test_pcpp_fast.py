@@ -174,6 +174,47 @@ def test_keep_lines_moves_only_newlines(text):
     assert ours != theirs[0]
 
 
+def test_lex_store_hands_out_a_headers_tokens_as_fresh_copies(monkeypatch):
+    """A header lexed a third time (Fast.lex_store, on with the include cache; the second lexing keeps
+    its tokens) gets the tokens lexing makes, without their `lexer`, new ones each time (pcpp changes
+    tokens in place); the main file, and a lexing not run to its end, are not kept; the store holds
+    up to MAX_TOKENS, the least recently used going first."""
+    from cg2glsl.pcpp_fast import LexStore
+    install()
+    store = LexStore()
+    cpp = Fast()
+    cpp.lex_store = store
+    text = LINES + "/* a\n b */ x\n"
+
+    def attrs(lines):
+        return [[{k: v for k, v in t.__dict__.items() if k != "lexer"} for t in ln] for ln in lines]
+    want = attrs(Fast().group_lines(text, "/x/y.cg"))
+    for _ in range(3):                                              # include_depth 0: the main file
+        assert attrs(cpp.group_lines(text, "/x/y.cg")) == want and not store.lines
+    cpp.include_depth = 1
+    list(cpp.group_lines(text, "/x/y.cg"))                          # seen once: noted, not kept
+    assert not store.lines
+    gen = cpp.group_lines(text, "/x/y.cg")
+    next(gen)
+    gen.close()
+    assert not store.lines                                         # stopped before its end
+    first = list(cpp.group_lines(text, "/x/y.cg"))
+    assert len(store.lines) == 1 and attrs(first) == want
+    for line in first:
+        for t in line:
+            t.value, t.lineno = "changed", -1
+    again = list(cpp.group_lines(text, "/x/y.cg"))
+    assert attrs(again) == want and all("lexer" not in t.__dict__ for ln in again for t in ln)
+    assert not {id(t) for ln in again for t in ln} & {id(t) for ln in first for t in ln}
+    monkeypatch.setattr(LexStore, "MAX_TOKENS", sum(map(len, first)) + 5)
+    for _ in range(2):
+        list(cpp.group_lines("y z\n", "/x/a.h"))
+    assert len(store.lines) == 2
+    for _ in range(2):
+        list(cpp.group_lines("w " * 10 + "\n", "/x/b.h"))         # no room: the oldest goes
+    assert ("y z\n", "/x/a.h") in store.lines and (text, "/x/y.cg") not in store.lines
+
+
 def test_budgeted_writelines_stops_where_token_writes_stop(monkeypatch):
     monkeypatch.setattr(pp, "MAX_EXPANDED_CHARS", 10)
     for first in (["x"], ["x", "y"], []):

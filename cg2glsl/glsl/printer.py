@@ -15,6 +15,7 @@ from ..lower.lower import lower
 from ..records import dataclass, field
 from ..sema.check import Program
 from ..source import Span
+from ..syntax import ast
 from ..tables.charset import ascii_text, utf8_text
 from .features import needs
 from .names import Namer
@@ -97,12 +98,17 @@ class CommentLayout:
         # where each top-level item of the source ends, written or not: a comment goes with the code
         # after it only up to the item before, so one of a dropped function or a header stays out
         ends, last = [], -1
+        function = ast.Function
         for item in items or ():
-            # a Function's span is its head; its body and a TypeRef's struct have their own
-            for part in (item, getattr(item, "body", None), getattr(item, "struct", None)):
-                span = getattr(part, "span", None)
-                if span is not None:
-                    last = max(last, span.end)
+            span = item.span
+            if span is not None and span.end > last:
+                last = span.end
+            # a Function's span is its head; its body and a TypeRef's or GlobalDecl's struct have their own
+            part = item.body if item.__class__ is function else getattr(item, "struct", None)
+            if part is not None:
+                span = part.span
+                if span is not None and span.end > last:
+                    last = span.end
             ends.append(last)
         self.item_ends = ends
         # the comments before the program's first item open it (a file's description) where that item
@@ -158,6 +164,7 @@ class Printer:
         self.hoisted: list[str] | None = None
         self.hoist_count = 0
         self.numeric_names: dict = {}         # id(Numeric) -> (it, its GLSL name) (Writer.type_name)
+        self.struct_defs: dict | None = None  # id(StructType) -> its StructDef (Writer.write_struct)
         self.numeric_names_plain: dict = {}   # the same without precision qualifiers
         self.matrix_structs: set[tuple] = set()  # (rows, cols) of non-square matrices written as rows
 

@@ -283,9 +283,14 @@ class Writer(StatementWriter, ExpressionWriter, ArrayFlattening, MatrixLowering,
         return Output(text, spans, reflection, dict(self.namer.renamed))
 
     def write_struct(self, st: StructType):
-        sd = next((i.struct for i in self.prog.module.items
-                   if isinstance(i, (ast.TypeRef, ast.GlobalDecl)) and i.struct is not None and i.struct.symbol is st),
-                  None)
+        defs = self.struct_defs
+        if defs is None:        # the first definition of each struct, by the type's id (one scan of the items)
+            defs = self.struct_defs = {}
+            for i in self.prog.module.items:
+                if isinstance(i, (ast.TypeRef, ast.GlobalDecl)) and i.struct is not None \
+                        and i.struct.symbol is not None:
+                    defs.setdefault(id(i.struct.symbol), i.struct)
+        sd = defs.get(id(st))
         if sd is not None:
             self.comments_before(sd.span.start)
         self.emit(f"struct {self.struct_names[st]}", sd.span if sd else None)

@@ -148,8 +148,10 @@ def plan(items, workers: int) -> tuple[list[int], list[int]]:
         cost = COST_FILE + COST_OWN * own[k] + COST_SEEN * (total - new) + COST_NEW * new
         fixed.append(fixed[-1] + (cost if heads[k] else 0.0))
         free.append(free[-1] + (0.0 if heads[k] else cost))
-    # Cutting between k-1 and k makes the next run see their shared headers afresh.
-    cut_cost = [0.0] + [COST_NEW * sum(size for h, size in heads[k].items() if h in heads[k - 1])
+    # Cutting between k-1 and k makes the next run see their shared headers afresh: counted twice over,
+    # since the estimates are rough and only a cut can cost that (the include cache keys a header by the
+    # macros before it, so a second run meets each variant again; imbalance the workers still even out).
+    cut_cost = [0.0] + [2 * COST_NEW * sum(size for h, size in heads[k].items() if h in heads[k - 1])
                         for k in range(1, n)] + [0.0]
     cuts = [0]
     for w in range(workers - 1, 0, -1):            # w workers left after this run

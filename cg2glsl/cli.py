@@ -245,18 +245,15 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
     rel = mirrored_paths(files, root) if out_dir else {}
 
     opts = _profile_options(profile_options, max_vertices)
-    if len(files) > 1:
-        from .compiler import for_files
-        for_files(len(files))     # before the workers fork: they inherit it
     work = [(path, entry, stage, tlist, defs, list(include_dirs), include_root, max_errors, opts, uniform_defaults)
             for path in files]
     if jobs > 1 and len(files) > 1:
         from concurrent.futures import ProcessPoolExecutor
-        from .compiler import preload
-        preload()             # the grammar and every stage loaded once; forked workers inherit them
         # One file per work item (a file's cost varies 100-fold: bigger chunks left one worker
         # finishing a run of heavy files alone), each worker taking the next of its own run: files
-        # that share headers together, the costliest first (worksplit.py).
+        # that share headers together, header-less ones last (worksplit.py). The parent translates
+        # nothing: each worker turns its caches on and loads the stages itself, side by side
+        # (_pool_worker), instead of the parent doing it before the fork, alone.
         import multiprocessing
         from . import worksplit
         ctx = multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods() else None)
@@ -269,6 +266,9 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
             done = list(pool.map(_translate_next, range(len(work)), chunksize=1))
         chunks = [chunk for _idx, chunk in sorted(done, key=lambda d: d[0])]
     else:
+        if len(files) > 1:
+            from .compiler import for_files
+            for_files(len(files))
         chunks = [_translate_one(w) for w in work]
     results = [r for chunk in chunks for r in chunk]
 
@@ -323,10 +323,13 @@ _POOL: list = []        # in a translate --jobs worker: (work, order, runs, lock
 
 
 def _pool_worker(work, order, runs, lock, count, validating) -> None:
+    from .compiler import for_files, preload
     with lock:
         number = count.value
         count.value += 1
     _POOL[:] = [work, order, runs, lock, validating, number]
+    for_files(len(work))
+    preload()
 
 
 def _translate_next(_call: int):

@@ -77,3 +77,20 @@ def test_jobs_render_diagnostics_as_one_process_does(tmp_path):
         assert seen[0][0] == 1 and "h.h:2:22" in seen[0][1] and "a.cg:1" in seen[0][1]
         assert "bad() { return nope; }" in seen[0][1] and "truncation" in seen[0][1]
     assert not (tmp_path / "out").exists()
+
+
+def test_each_translate_worker_turns_its_caches_on_and_loads_the_stages(tmp_path):
+    """The parent of `translate --jobs` translates nothing and enables nothing: a worker does both
+    itself (whatever the start method), in a fresh process here as in a forked one."""
+    code = ("import multiprocessing as mp, sys\n"
+            "from cg2glsl import cli, include_cache\n"
+            "from cg2glsl.syntax import decl_memo\n"
+            "ctx = mp.get_context('spawn')\n"
+            "assert not include_cache.enabled() and not decl_memo.enabled()\n"
+            "cli._pool_worker([('a.cg',)] * 3, [0, 1, 2], ctx.Array('i', [0, 3]), ctx.Lock(), ctx.Value('i', 0), False)\n"
+            "assert include_cache.enabled() and decl_memo.enabled()\n"
+            "assert 'cg2glsl.sema.check' in sys.modules and 'cg2glsl.glsl.writer' in sys.modules\n"
+            "assert cli._POOL[-1] == 0\n")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT,
+                       env={**os.environ, "PYTHONPATH": str(ROOT)})
+    assert p.returncode == 0, p.stderr

@@ -152,6 +152,7 @@ class Printer:
         self.comment_pos = layout.comment_pos
         self.n_comments = len(self.comments)
         self.first_undone = 0                                # comments before it are all written
+        self.scan_from: dict[int, int] = {}                  # comments_before: its starts, their first not written
         self.trailing_at = layout.trailing_at
         self.line_starts = layout.line_starts
         self.item_ends = layout.item_ends
@@ -255,9 +256,20 @@ class Printer:
         first = self._first_undone()
         if first == self.n_comments or self.comment_pos[first] > offset:
             return                    # every comment up to `offset` is written (positions are sorted)
-        own_line = self.line_start(offset)
         comments = self.comments
-        for i in range(max(first, bisect_right(self.comment_pos, lo)), len(comments)):
+        done = self.comment_done
+        n = len(comments)
+        # past the comments written already from where this scan starts (only ever more are: the scans of
+        # one item's statements, each further on, would each walk again all that the item wrote before)
+        start = max(first, bisect_right(self.comment_pos, lo))
+        i = self.scan_from.get(start, start)
+        while i < n and done[i]:
+            i += 1
+        self.scan_from[start] = i
+        if i == n or comments[i][0] > offset:
+            return
+        own_line = self.line_start(offset)
+        for i in range(i, n):
             c = comments[i]
             pos, text = c[0], c[1]
             if pos > offset:

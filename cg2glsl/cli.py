@@ -247,28 +247,12 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
     opts = _profile_options(profile_options, max_vertices)
     work = [(path, entry, stage, tlist, defs, list(include_dirs), include_root, max_errors, opts, uniform_defaults)
             for path in files]
+    if len(files) > 1:
+        from .compiler import for_files
+        for_files(len(files))
     if jobs > 1 and len(files) > 1:
-        from concurrent.futures import ProcessPoolExecutor
-        # One file per work item (a file's cost varies 100-fold: bigger chunks left one worker
-        # finishing a run of heavy files alone), each worker taking the next of its own run: files
-        # that share headers together, header-less ones last (worksplit.py). The parent translates
-        # nothing: each worker turns its caches on and loads the stages itself, side by side
-        # (_pool_worker), instead of the parent doing it before the fork, alone.
-        import multiprocessing
-        from . import worksplit
-        ctx = multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods() else None)
-        workers = min(jobs, len(files))
-        order, bounds = worksplit.plan([(path, include_dirs) for path in files], workers)
-        runs = ctx.Array("i", bounds, lock=False)
-        shared = (work, order, runs, ctx.Lock(), ctx.Value("i", 0, lock=False), not no_validate)
-        with ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_pool_worker,
-                                 initargs=shared) as pool:
-            done = list(pool.map(_translate_next, range(len(work)), chunksize=1))
-        chunks = [chunk for _idx, chunk in sorted(done, key=lambda d: d[0])]
+        chunks = _translate_parallel(work, min(jobs, len(files)), validating=not no_validate)
     else:
-        if len(files) > 1:
-            from .compiler import for_files
-            for_files(len(files))
         chunks = [_translate_one(w) for w in work]
     results = [r for chunk in chunks for r in chunk]
 
@@ -322,32 +306,79 @@ def _failure_status(results) -> int:
 _POOL: list = []        # in a translate --jobs worker: (work, order, runs, lock, validating, worker number)
 
 
+def _translate_parallel(work, workers: int, *, validating: bool) -> list:
+    """Every work item's results, in order, from `workers` processes: this one and workers - 1 forked.
+
+    Each takes the next file of its own run (files that share headers together, header-less ones
+    last: worksplit.py), one file at a time (a file's cost varies 100-fold), then the last of the
+    longest run left. This process is one of the workers: it has the stages loaded and its caches on
+    already, and translating here instead of waiting spares a process on the cores and the pickling
+    of its share of the results.
+    """
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+    from . import worksplit
+    from .compiler import preload
+    preload()                     # the grammar and every stage, shared with the forked workers
+    ctx = multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods() else None)
+    order, bounds = worksplit.plan([(w[0], w[5]) for w in work], workers)
+    runs, lock = ctx.Array("i", bounds, lock=False), ctx.Lock()
+    shared = (work, order, runs, lock, ctx.Value("i", 1, lock=False), validating)   # numbers 1.. forked
+    chunks: list = [None] * len(work)
+    pool = ProcessPoolExecutor(max_workers=workers - 1, mp_context=ctx, initializer=_pool_worker, initargs=shared)
+    try:
+        forked = [pool.submit(_translate_run) for _ in range(workers - 1)]
+        while True:
+            with lock:
+                pos = worksplit.take(runs, 0)
+            if pos is None:
+                break
+            chunks[order[pos]] = _translate_one(work[order[pos]])
+        for f in forked:
+            for idx, results in f.result():
+                chunks[idx] = results
+    except BaseException:
+        # Ctrl-C (or a worker lost): nothing is written, so the workers are stopped, not waited for
+        # (one may be blocked reading an input that never ends).
+        for proc in list((getattr(pool, "_processes", None) or {}).values()):
+            proc.terminate()
+        pool.shutdown(wait=True, cancel_futures=True)
+        raise
+    pool.shutdown(wait=True)
+    return chunks
+
+
 def _pool_worker(work, order, runs, lock, count, validating) -> None:
     from .compiler import for_files, preload
     with lock:
         number = count.value
         count.value += 1
     _POOL[:] = [work, order, runs, lock, validating, number]
-    for_files(len(work))
+    for_files(len(work))          # inherited where forked; a worker started otherwise turns them on here
     preload()
 
 
-def _translate_next(_call: int):
-    """A pool call: translate the next file of this worker's run (each call takes one, so every file is
-    taken once); (its index, its results)."""
+def _translate_run() -> list:
+    """A pool call: translate files of this worker's run, then others' (worksplit.take), until none is
+    left; [(index, results)]. Each file is taken once, whichever worker takes it."""
     from . import worksplit
     work, order, runs, lock, validating, number = _POOL
-    with lock:
-        idx = order[worksplit.take(runs, number)]
-    results = _translate_one(work[idx])
-    for r in results:
-        # What the parent does not read is not sent back (a file's line map pickles to ~50 KB):
-        # the line map renders diagnostics, the line spans map validator messages onto Cg lines.
-        if not validating:
-            r.line_spans = []
-            if not r.diagnostics:
-                r.line_map = None
-    return idx, results
+    out = []
+    while True:
+        with lock:
+            pos = worksplit.take(runs, number)
+        if pos is None:
+            return out
+        idx = order[pos]
+        results = _translate_one(work[idx])
+        for r in results:
+            # What the parent does not read is not sent back (a file's line map pickles to ~50 KB):
+            # the line map renders diagnostics, the line spans map validator messages onto Cg lines.
+            if not validating:
+                r.line_spans = []
+                if not r.diagnostics:
+                    r.line_map = None
+        out.append((idx, results))
 
 
 def _translate_one(job):

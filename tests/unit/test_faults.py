@@ -302,6 +302,7 @@ def _wait_until_reading(fifo: Path, proc, timeout=60.0) -> int:
 
 @pytest.mark.parametrize("command", [
     ["translate", "a.cg", "b.cg", "z-stuck.cg", "-t", "110,330", "--no-validate", "--out-dir", "out"],
+    ["translate", "a.cg", "b.cg", "z-stuck.cg", "-t", "110,330", "--no-validate", "--out-dir", "out", "--jobs", "2"],
     ["check", "a.cg", "b.cg", "z-stuck.cg", "--no-validate", "--no-config", "--jobs", "2", "--out-dir", "out",
      "-o", "r.txt"],
 ])

@@ -326,17 +326,32 @@ class Fast(Preprocessor):
         """pcpp's expand_macros(), with the tokens that cannot start an expansion (not an identifier,
         or one that names no macro, __LINE__ or __COUNTER__) passed over in a tight loop: for them
         pcpp's loop body only sets self.linemacro and resets it, which nothing reads in between.
-        Token copies call _copy_token directly (what copy.copy calls once install() ran)."""
+        Token copies call _copy_token directly (what copy.copy calls once install() ran). Where the
+        macro table logs look-ups (include_cache.ReadLog, while headers are recorded), a name passed
+        over is looked up through it once a call: no #define runs during an expansion, so what the
+        first look-up noted stands for the others."""
         for tok in tokens:
             if not hasattr(tok, 'expanded_from'):
                 tok.expanded_from = []
         macros = self.macros
+        logged = type(macros) is not dict
+        known = {}
         t_ID = self.t_ID
         special = (('__LINE__',) if self.expand_linemacro else ()) + (('__COUNTER__',) if self.expand_countermacro else ())
         i = 0
         while i < len(tokens):
             t = tokens[i]
-            if t.type != t_ID or (t.value not in macros and t.value not in special):
+            if t.type != t_ID:
+                i += 1
+                continue
+            v = t.value
+            if logged:
+                found = known.get(v)
+                if found is None:
+                    found = known[v] = v in macros
+            else:
+                found = v in macros
+            if not found and v not in special:
                 i += 1
                 continue
             if self.linemacrodepth == 0:

@@ -141,14 +141,23 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
     root = os.path.realpath(include_root) if include_root else None
     # each include's file -> the name it is shown by (the including file's folder or the -I dir, joined
     # with the name as written), and the chain of (file, line) #include directives that brought it in
-    display: dict[str, str] = {os.path.realpath(path): path} if path else {}
+    reals: dict[str, str] = {}
+
+    def real_path(file):
+        """os.path.realpath, once a name a call (pcpp names a file again at each of its #includes)."""
+        r = reals.get(file)
+        if r is None:
+            r = reals[file] = os.path.realpath(file)
+        return r
+
+    display: dict[str, str] = {real_path(path): path} if path else {}
     events: list[tuple[str, tuple]] = []          # (real path of the file opened, its include chain)
 
     def shown(file):
         """pcpp names files by absolute path; show the user's spelling."""
         if not file:
             return path
-        return display.get(os.path.realpath(file), file)
+        return display.get(real_path(file), file)
 
     recorders: list[include_cache.Recorder] = []     # the headers being recorded, outermost first
     config = (tuple(include_dirs), root)
@@ -195,7 +204,7 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
             return io.StringIO(data)
 
         def _open(self, is_system_include, includepath):
-            real = os.path.realpath(includepath)
+            real = real_path(includepath)
             if self._outside is not None:
                 raise IOError("resolves outside the include root")   # the first match decides, as in C
             if is_system_include and not include_dirs:
@@ -369,7 +378,7 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
         diags.append(Diagnostic(Severity.ERROR, "macro expansion nested too deeply", code="limit", file=path))
     except Exception as e:  # pcpp raises plain exceptions on some malformed input
         diags.append(Diagnostic(Severity.ERROR, f"preprocessor failed: {e}", code="preprocess", file=path))
-    expanded, origins, chains, pragmas = _strip_markers(out.getvalue(), path, shown, events)
+    expanded, origins, chains, pragmas = _strip_markers(out.getvalue(), path, shown, events, real_path)
     sources = {shown(p): t for p, t in sources.items()}
     macros = frozenset(defines).union(*(_scan(t)[2] for t in sources.values()))
     lm = LineMap(expanded, origins, sources, chains, macros)
@@ -436,7 +445,7 @@ class _BudgetedOutput(io.StringIO):
         super().write(s)
 
 
-def _strip_markers(text: str, path: str, shown, events):
+def _strip_markers(text: str, path: str, shown, events, realpath=os.path.realpath):
     """Remove #line markers and #pragma lines; return (text, origins, include chains, pragmas).
 
     A marker naming another file either enters the next file opened (`events`, in order; a file
@@ -468,7 +477,7 @@ def _strip_markers(text: str, path: str, shown, events):
                         else:
                             real = real_of.get(marker)
                             if real is None:
-                                real = real_of[marker] = os.path.realpath(marker)
+                                real = real_of[marker] = realpath(marker)
                             for k in range(next_event, len(events)):
                                 if events[k][0] == real:
                                     chain, next_event = events[k][1], k + 1

@@ -153,6 +153,7 @@ class Printer:
         self.n_comments = len(self.comments)
         self.first_undone = 0                                # comments before it are all written
         self.scan_from: dict[int, int] = {}                  # comments_before: its starts, their first not written
+        self.quiet_lo = self.quiet_hi = -1                   # comments_before has none to write in (lo, hi]
         self.trailing_at = layout.trailing_at
         self.line_starts = layout.line_starts
         self.item_ends = layout.item_ends
@@ -242,6 +243,9 @@ class Printer:
     def comments_before(self, offset: int, lo: int = -1):
         """Write the comments not yet written between the top-level item before `offset` (or `lo`)
         and `offset`: those directly before or inside code that is written, never a dropped one's."""
+        quiet = lo == -1
+        if quiet and self.quiet_lo < offset <= self.quiet_hi:
+            return                    # none to write there (set below)
         first = self._first_undone()
         if first == self.n_comments or self.comment_pos[first] > offset:
             # every comment up to `offset` is written (positions are sorted); the opening ones too, which
@@ -267,6 +271,13 @@ class Printer:
             i += 1
         self.scan_from[start] = i
         if i == n or comments[i][0] > offset:
+            # nor will there be any up to the next comment not written, for an offset of this item (this
+            # `lo`, the scan's start, or a later one): only ever more are written
+            if quiet:
+                ends = self.item_ends
+                item_end = ends[k] if k < len(ends) else offset
+                self.quiet_lo = lo
+                self.quiet_hi = min(item_end, comments[i][0] - 1) if i < n else item_end
             return
         own_line = self.line_start(offset)
         for i in range(i, n):

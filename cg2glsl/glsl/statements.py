@@ -18,8 +18,10 @@ class StatementWriter:
             self.emit(line)
         for s in b.body:
             self.write_stmt(s)
-        if self.first_undone < self.n_comments and self.comment_pos[self.first_undone] <= b.span.end:
-            self.comments_before(b.span.end)    # (else none is left to write up to there)
+        end = b.span.end
+        if self.first_undone < self.n_comments and self.comment_pos[self.first_undone] <= end \
+                and not self.quiet_lo < end <= self.quiet_hi:
+            self.comments_before(end)           # (else none is left to write up to there)
         for line in extra_last or []:
             self.emit(line)
         self.indent -= 1
@@ -49,8 +51,10 @@ class StatementWriter:
 
     def _write_stmt(self, s):
         self.cur_span = s.span
-        if self.first_undone < self.n_comments and self.comment_pos[self.first_undone] <= s.span.start:
-            self.comments_before(s.span.start)  # (else none is left to write up to there)
+        start = s.span.start
+        if self.first_undone < self.n_comments and self.comment_pos[self.first_undone] <= start \
+                and not self.quiet_lo < start <= self.quiet_hi:
+            self.comments_before(start)         # (else none is left to write up to there)
         # the statements whose expressions run once, before anything else of the statement: an
         # array constructor used as a value may go into a temporary first (GLSL 1.10, ES 1.00)
         if not self.target.array_constructors and isinstance(s, (ast.DeclStmt, ast.ExprStmt, ast.Return, ast.If)) \

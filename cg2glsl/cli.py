@@ -275,7 +275,7 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
     if failed:
         if len(results) > 1:
             diags.summary(f"{failed} of {len(results)} translations failed; nothing written")
-        sys.exit(_failure_status(results))
+        _end(_failure_status(results))
 
     # Every output of the command is staged and committed together (outputs.py).
     with Outputs(create_under=out_dir) as out:
@@ -291,6 +291,22 @@ def translate(files, entry, stage, targets, output, out_dir, reflect, reflect_al
                 out.add(base, r.glsl, origin=r.path)
                 if reflect_all:
                     out.add(base + ".json", json.dumps(r.reflection, indent=2) + "\n", origin=r.path)
+    _end(0)
+
+
+AS_PROGRAM = False      # set by quick.main when this process is the cg2glsl program (not a caller's library)
+
+
+def _end(code: int) -> None:
+    """Leave translate with `code`. As the program everything is written by now, and the interpreter's
+    teardown would only free the caches and trees one by one (after the 121 bench files ~70 ms at
+    load 0.5, more than the commit): the process ends at once (exits.end_process, as the fast path
+    does). As a library (tests, callers of cli.main), the usual exit."""
+    if AS_PROGRAM:
+        from .exits import end_process
+        end_process(code)
+    if code:
+        sys.exit(code)
 
 
 def _failure_status(results) -> int:

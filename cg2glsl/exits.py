@@ -4,6 +4,9 @@ A light module (no click): the fast translate path imports it.
 """
 from __future__ import annotations
 
+import os
+import sys
+
 OK = 0             # success
 FAILED = 1         # the input has errors: diagnostics, validation, links or renders that differ
 USAGE = 2          # bad option or value, unknown target, a missing or unreadable input, an impossible output path
@@ -24,3 +27,15 @@ class CommandError(Exception):
     def __init__(self, message: str, exit_code: int = USAGE):
         super().__init__(message)
         self.exit_code = exit_code
+
+
+def end_process(code: int):
+    """End the process now, as the program: everything is written and flushed, so the interpreter's
+    teardown (freeing every module and object: ~5 ms of a ~40 ms cold run, ~70 ms after a batch that
+    holds its caches) has nothing left to do."""
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except (OSError, ValueError):    # a closed or broken stdout: what sys.exit's own flush would meet
+        code = code or 120
+    os._exit(code)

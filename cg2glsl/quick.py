@@ -48,22 +48,18 @@ def main(argv: list[str] | None = None):
             sys.exit(code)
         if gc_was_on:
             gc.enable()
+    from . import cli
     from .cli import main as click_main
     if argv is None:
+        cli.AS_PROGRAM = True        # commands that hold much may end the process themselves (cli._end)
         click_main()
     else:
         click_main(args)
 
 
 def _exit(code: int):
-    """End the process now, as the program: everything is written and flushed, so the interpreter's
-    teardown (freeing every module and object, ~5 ms of a ~40 ms run) has nothing left to do."""
-    try:
-        sys.stdout.flush()
-        sys.stderr.flush()
-    except (OSError, ValueError):    # a closed or broken stdout: what sys.exit's own flush would meet
-        code = code or 120
-    os._exit(code)
+    from .exits import end_process
+    end_process(code)
 
 
 def parse(args: list[str]) -> dict | None:

@@ -130,7 +130,8 @@ def plan(items, workers: int) -> tuple[list[int], list[int]]:
     bounds are the workers' runs over positions (see the module docstring)."""
     scan = _Scanner()
     n = len(items)
-    byname = sorted(range(n), key=lambda i: os.path.split(os.path.abspath(items[i][0])) if items[i][0] != "-" else ("", ""))
+    byname = sorted(range(n), key=lambda i: ("", "") if items[i][0] == "-" else
+                    os.path.split(os.path.abspath(items[i][0])))
     own, heads = [], []
     for i in byname:
         path, include_dirs = items[i]

@@ -94,3 +94,24 @@ def test_each_translate_worker_turns_its_caches_on_and_loads_the_stages(tmp_path
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT,
                        env={**os.environ, "PYTHONPATH": str(ROOT)})
     assert p.returncode == 0, p.stderr
+
+
+def test_a_batch_run_as_the_program_ends_without_the_interpreter_teardown(tmp_path):
+    """After a batch, translate ends the process at once (its caches and trees are not freed one by one):
+    outputs and exit status as before, but nothing registered to run at exit runs any more."""
+    (tmp_path / "bad.cg").write_text("float4 main() : COLOR { return undefined_name; }\n")
+    good = [str(ROOT / "tests/in" / n) for n in INPUTS[:3]]
+    for files, status in ((good, 0), (good + [str(tmp_path / "bad.cg")], 1)):
+        out, marker = tmp_path / f"out{status}", tmp_path / f"teardown{status}"
+        code = ("import atexit, sys\n"
+                f"atexit.register(lambda: open({str(marker)!r}, 'w').close())\n"
+                f"sys.argv = ['cg2glsl', 'translate', *{files!r}, '--no-validate', '-q', '--out-dir', {str(out)!r},"
+                " '--jobs', '2']\n"
+                "from cg2glsl.quick import main\n"
+                "main()\n")
+        p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT,
+                           env={**os.environ, "PYTHONPATH": str(ROOT)})
+        assert p.returncode == status, p.stderr
+        assert not marker.exists()
+        assert len(list(out.rglob("*.frag"))) == (3 if status == 0 else 0)
+        assert ("undefined_name" in p.stderr) == bool(status)

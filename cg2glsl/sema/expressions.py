@@ -653,6 +653,10 @@ class ExpressionChecker:
                        notes=[f"candidates: {self.describe_user(scored[0][1])}, {self.describe_user(scored[1][1])}"])
             raise Fail()
         f = scored[0][1]
+        if f.decl.body is None:         # a prototype no definition followed (cgc: C3002)
+            self.error(e.name_span, f"call to undefined function '{f.ret.cg()} {self.describe_user(f)}' "
+                       "(declared, never defined)")
+            raise Fail()
         for i, (a, p) in enumerate(zip(e.args, f.params)):
             if p.type.__class__ is not Numeric:     # (a number parameter takes no sampler: passed() ignores it)
                 self.generic_samplers.passed(a, p)

@@ -353,12 +353,16 @@ def _translate_parallel(work, workers: int, *, validating: bool) -> list:
         for f in forked:
             for idx, results in f.result():
                 chunks[idx] = results
-    except BaseException:
+    except BaseException as e:
         # Ctrl-C (or a worker lost): nothing is written, so the workers are stopped, not waited for
         # (one may be blocked reading an input that never ends).
         for proc in list((getattr(pool, "_processes", None) or {}).values()):
             proc.terminate()
         pool.shutdown(wait=True, cancel_futures=True)
+        from concurrent.futures.process import BrokenProcessPool
+        if isinstance(e, BrokenProcessPool):      # killed from outside (the OOM killer, a container's limit)
+            raise CommandError("error: a --jobs worker process was killed (out of memory?); nothing was "
+                               "written", ENVIRONMENT) from None
         raise
     pool.shutdown(wait=True)
     return chunks

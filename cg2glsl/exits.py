@@ -11,6 +11,7 @@ OK = 0             # success
 FAILED = 1         # the input has errors: diagnostics, validation, links or renders that differ
 USAGE = 2          # bad option or value, unknown target, a missing or unreadable input, an impossible output path
 ENVIRONMENT = 3    # a tool (glslangValidator, cgc, OpenGL) missing or failing; the system refused to write
+                   # or killed a --jobs worker
 
 TABLE = """Exit status (every subcommand):
   0  success
@@ -18,7 +19,7 @@ TABLE = """Exit status (every subcommand):
   2  usage: bad option, unknown target, missing or unreadable input file, an impossible output path
      (its folder missing, a folder named as the file, two outputs of one command colliding)
   3  environment: a tool (glslangValidator, cgc, OpenGL) missing or failing, or the system refused to
-     write (permission, read-only or full file system)"""
+     write (permission, read-only or full file system) or killed a --jobs worker (out of memory)"""
 
 
 class CommandError(Exception):

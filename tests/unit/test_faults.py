@@ -300,6 +300,34 @@ def _wait_until_reading(fifo: Path, proc, timeout=60.0) -> int:
     pytest.fail("the command never opened its input")
 
 
+def test_a_jobs_worker_killed_from_outside_is_an_environment_error_and_writes_nothing(work):
+    """The OOM killer (or a container's memory limit) ending a forked worker: exit status 3, one line,
+    no traceback, nothing written. Both processes block on a FIFO each, so the forked one is mid-file."""
+    (work / "a.cg").write_text(FRAG)
+    (work / "b.cg").write_text(VERT)
+    os.mkfifo(work / "y-stuck.cg")
+    os.mkfifo(work / "z-stuck.cg")
+    before = tree(work)
+    proc = subprocess.Popen([sys.executable, "-m", "cg2glsl", "translate", "a.cg", "b.cg", "y-stuck.cg",
+                             "z-stuck.cg", "--no-validate", "--out-dir", "out", "--jobs", "2"], cwd=work,
+                            env=_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    fds = [_wait_until_reading(work / "y-stuck.cg", proc), _wait_until_reading(work / "z-stuck.cg", proc)]
+    try:
+        children = Path(f"/proc/{proc.pid}/task/{proc.pid}/children").read_text().split()
+        assert children
+        for pid in children:
+            os.kill(int(pid), signal.SIGKILL)
+        time.sleep(0.2)
+    finally:
+        for fd in fds:
+            os.close(fd)
+    out, err = proc.communicate(timeout=60)
+    assert proc.returncode == 3, err
+    assert err.strip().splitlines()[-1] == "error: a --jobs worker process was killed (out of memory?); nothing was written"
+    assert "Traceback" not in err
+    assert tree(work) == before
+
+
 @pytest.mark.parametrize("command", [
     ["translate", "a.cg", "b.cg", "z-stuck.cg", "-t", "110,330", "--no-validate", "--out-dir", "out"],
     ["translate", "a.cg", "b.cg", "z-stuck.cg", "-t", "110,330", "--no-validate", "--out-dir", "out", "--jobs", "2"],

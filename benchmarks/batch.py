@@ -1,7 +1,7 @@
 """One cg2glsl process translating many programs: `python -m benchmarks.batch [--validate] [--target T]`.
 
-Reads (path, entry, stage) lines from stdin (tab-separated; stage may be empty)
-so the benchmark measures exactly one process start plus the translations.
+Reads (path, entry, stage) lines from stdin (tab-separated; stage may be empty; a file's lines one after
+another) so the benchmark measures exactly one process start plus the translations.
 """
 from __future__ import annotations
 
@@ -16,11 +16,14 @@ def main(argv):
     for_files(len({path for path, _e, _s in jobs}))     # as check and translate of many files do
     results = []
     sources = {}
-    for path, entry, stage in jobs:
+    for i, (path, entry, stage) in enumerate(jobs):
         if path not in sources:       # one Source a file: preprocessed once for all its entries
             with open(path, encoding="utf-8", errors="replace") as fh:
                 sources = {path: Source(fh.read(), path)}
-        results.append(sources[path].translate(entry, stage=stage or None, target=target))
+        # the file's last entry checks the parsed tree itself, no working copy (last=True), as
+        # `translate FILE...` and `check` translate a file's last entry point
+        last = i + 1 == len(jobs) or jobs[i + 1][0] != path
+        results.append(sources[path].translate(entry, stage=stage or None, target=target, last=last))
     if validate:
         from cg2glsl.tools import glslang
         ok = [r for r in results if r.ok]

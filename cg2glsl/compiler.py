@@ -19,7 +19,7 @@ from itertools import accumulate
 from .records import dataclass, field
 
 from .diagnostics import Diagnostic, Severity, Sink, TooManyErrors
-from .gcpause import gc_paused
+from .gcpause import gc_paused, many_files
 from .preprocess import MAX_SOURCE_BYTES, Preprocessed, preprocess
 from .source import LineMap
 
@@ -246,8 +246,10 @@ class Source:
 def for_files(n: int) -> None:
     """A process about to translate `n` files: where there is more than one, the include cache and the
     declaration memo are turned on, so the headers the files share are preprocessed and parsed once
-    (for a single file recording them would only cost)."""
+    (for a single file recording them would only cost), and the cyclic collector runs less often
+    (gcpause.many_files)."""
     if n > 1:
+        many_files()
         from . import include_cache
         include_cache.enable()
         from .syntax import decl_memo

@@ -1,3 +1,4 @@
+import gc
 import os
 import shutil
 
@@ -21,13 +22,17 @@ def update_goldens(request):
     return request.config.getoption("--update-goldens")
 
 
+_GC_THRESHOLD = gc.get_threshold()
+
+
 @pytest.fixture(autouse=True)
 def _batch_caches_as_a_new_process():
     """A test that runs `check` or a multi-file `translate` in-process turns the include cache and the
-    declaration memo on for the process (compiler.for_files); the
-    tests after it start with both as a new process has them (off unless the environment says)."""
+    declaration memo on for the process, and makes young collections rarer (compiler.for_files); the
+    tests after it start with all three as a new process has them (off unless the environment says)."""
     yield
     import sys
+    gc.set_threshold(*_GC_THRESHOLD)
     for name, env in (("cg2glsl.include_cache", "CG2GLSL_INCLUDE_CACHE"),
                       ("cg2glsl.syntax.decl_memo", "CG2GLSL_DECL_MEMO")):
         module = sys.modules.get(name)

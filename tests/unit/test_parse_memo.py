@@ -328,7 +328,12 @@ def test_on_where_a_process_handles_several_files():
     from cg2glsl.compiler import for_files
     decl_memo.enable(False)
     include_cache.enable(False)
+    import gc
+    from cg2glsl.gcpause import MANY_FILES_YOUNG
+    default = gc.get_threshold()
     for_files(1)
     assert not decl_memo.enabled() and not include_cache.enabled()
+    assert gc.get_threshold() == default        # one file: the collector as CPython sets it
     for_files(3)
     assert decl_memo.enabled() and include_cache.enabled()
+    assert gc.get_threshold() == (max(default[0], MANY_FILES_YOUNG),) + default[1:] and gc.isenabled()

@@ -168,14 +168,11 @@ class Source:
             if module is not None and not sink.has_errors:
                 if last:
                     self._tree = None     # sema's to annotate; a retry in deep_call parses again
-                    memo = sys.modules.get("cg2glsl.syntax.decl_memo")    # its bodies move as they are checked
-                    prog = analyze(module, entry, stage, sink, options,
-                                   own_body=None if memo is None else memo.own_in_place)
+                    prog = analyze(module, entry, stage, sink, options)
                 else:
                     from .syntax.tree_copy import WorkingCopy
                     work = WorkingCopy(module)
-                    prog = analyze(work.module, entry, stage, sink, options, own_body=work.own_body,
-                                   own_function=work.own_function)
+                    prog = analyze(work.module, entry, stage, sink, options, work=work)
             if prog is not None and naming is not None and not sink.has_errors:
                 naming.lower(prog, lambda span, msg: sink.warning(span, msg, code="host"),
                              lambda span, msg: sink.error(span, msg, code="host"))

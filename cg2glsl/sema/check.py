@@ -37,13 +37,12 @@ _FOLD_OPS = {"+": lambda a, b: a + b, "-": lambda a, b: a - b, "*": lambda a, b:
 
 
 def analyze(module: ast.Module, entry_name: str, stage: str | None, sink: Sink,
-            options=None, own_body=None, own_function=None) -> Program | None:
+            options=None, work=None) -> Program | None:
     """`options`: cgc-style profile options for geometry and tessellation entries (sema/stages.py).
-    `own_body(function)`: called before a function's body is checked, where `module` is a working copy
-    whose bodies are copied on demand (syntax/tree_copy.py); None where the tree is sema's to annotate.
-    `own_function(function)`: the working copy's own function in place of a parsed one of `module.items`,
-    called before a function is declared (None: the same tree)."""
-    checker = _Checker(module, sink, ST.parse_options(options), own_body, own_function)
+    `work`: the syntax/tree_copy.WorkingCopy whose `module` this is: sema has it copy a function's head
+    as it declares the function (`own_function`) and its body before checking it (`own_body`), so the
+    parsed tree stays untouched. None: `module` is sema's to annotate (_InPlace)."""
+    checker = _Checker(module, sink, ST.parse_options(options), work or _InPlace)
     prog = None
     try:
         prog = checker.run(entry_name, stage)
@@ -59,11 +58,11 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
     # Python's default recursion allows is translated in a deep thread (compiler.deep_call).
     MAX_DEPTH = 20_000
 
-    def __init__(self, module: ast.Module, sink: Sink, options: dict | None = None, own_body=None,
-                 own_function=None):
+    def __init__(self, module: ast.Module, sink: Sink, options: dict | None = None, work=None):
         self.module = module
-        self.own_body = own_body
-        self.own_function = own_function or _same
+        work = work or _InPlace
+        self.own_body = work.own_body
+        self.own_function = work.own_function
         self.options = options or {}
         self.stage_info: ST.StageInfo | None = None
         self.attrib_size: int | None = None   # length of AttribArray<T> (the entry's primitive or patch)
@@ -529,8 +528,20 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
                 p.kind = "uniform"
 
 
-def _same(fn):
-    return fn
+class _InPlace:
+    """analyze's `work` where the tree is sema's own (compiler.Source's last translation, a tree parsed
+    for one use): nothing is copied, but a body the declaration memo handed out unread (ast.Shifted) is
+    moved where it lies before it is checked."""
+
+    @staticmethod
+    def own_function(fn: ast.Function) -> ast.Function:
+        return fn
+
+    @staticmethod
+    def own_body(fn: ast.Function) -> None:
+        body = fn.body
+        if body.__class__ is ast.Shifted:
+            fn.body = body.copy({})
 
 
 def _visit_struct(t, seen: list) -> None:

@@ -14,8 +14,7 @@ _NONE = frozenset()
 class StatementChecker:
     # ---- function bodies
     def check_function(self, f: FuncSym):
-        if self.own_body is not None:
-            self.own_body(f.decl)        # the parsed body stays untouched (syntax/tree_copy.py)
+        self.own_body(f.decl)        # a working copy's own body: the parsed one stays untouched (syntax/tree_copy.py)
         self.current = f
         scope = Scope(self.globals)
         for p in f.params:

@@ -317,7 +317,7 @@ class Shifted:
     """A function body the declaration memo (syntax/decl_memo.py) handed out unread: the block it stored,
     parsed at another offset and never handed out itself, and how far its offsets are to move. Whoever
     checks the body first puts a moved copy in its place (tree_copy.WorkingCopy.own_body, on the tree
-    itself decl_memo.own_in_place): most bodies of a big shared header are never reached by an entry.
+    itself sema/check.py's _InPlace): most bodies of a big shared header are never reached by an entry.
     Of a Block's fields it has only `span` (moved as it is read: the writer reads where every item ends,
     glsl/printer.py), on purpose: a reader of its statements that skipped that step fails instead of
     seeing offsets that were not moved (check/discover.py walks `block`, reading no offsets)."""

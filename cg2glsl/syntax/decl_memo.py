@@ -12,8 +12,9 @@ region lies now. Only copies are handed out (sema annotates the trees it checks,
 Source.translate(last=True) checks the tree itself); a region is stored on its second sighting,
 so a file seen once pays for the split and a hash a region, not for copies. A function's body is
 handed out as the stored one with the move still to make (ast.Shifted), and copied moved only when
-sema checks it (tree_copy.WorkingCopy.own_body; own_in_place for the tree itself): most bodies of a
-big shared header are reached by no entry, and copying them all was ~17 % of a full-corpus batch.
+sema checks it (tree_copy.WorkingCopy.own_body; on the tree itself sema/check.py's _InPlace): most
+bodies of a big shared header are reached by no entry, and copying them all was ~17 % of a full-corpus
+batch.
 
 Why a region can be lexed and parsed alone: the grammar is `start: external*` (LALR(1), no
 conflicts) and a region that parses holds whole declarations, so its brackets balance and the
@@ -346,11 +347,3 @@ def shifted(items: list, d: int) -> list:
     a function's body is the stored one until it is checked (ast.Shifted)."""
     memo: dict = {}
     return [S[x.__class__](x, memo, d) for x in items]
-
-
-def own_in_place(fn: ast.Function) -> None:
-    """sema's own_body where it checks the handed-out tree itself (compiler.Source, `last=True`): the
-    function's body moved where it lies, if the memo handed it out unread."""
-    body = fn.body
-    if body.__class__ is ast.Shifted:
-        fn.body = body.copy({})

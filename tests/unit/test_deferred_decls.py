@@ -96,7 +96,7 @@ def test_a_function_no_entry_reaches_is_neither_declared_nor_copied():
     module = parse("float unused(float x) { return x; }\nfloat used(float x) { return x; }\n"
                    "float4 main() : COLOR { return used(1); }\n", Sink())
     work = WorkingCopy(module)
-    prog = analyze(work.module, "main", None, Sink(), own_body=work.own_body, own_function=work.own_function)
+    prog = analyze(work.module, "main", None, Sink(), work=work)
     assert prog is not None and [f.name for f in prog.functions] == ["used", "main"]
     unused, used, main = work.module.items
     assert unused is module.items[0] and unused.symbol is None            # still the parsed one, unread

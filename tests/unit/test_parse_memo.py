@@ -11,7 +11,7 @@ from cg2glsl import compiler
 from cg2glsl.check.discover import entry_points
 from cg2glsl.compiler import Source
 from cg2glsl.diagnostics import Sink, render
-from cg2glsl.sema.check import analyze
+from cg2glsl.sema.check import _InPlace, analyze
 from cg2glsl.syntax import ast, decl_memo
 from cg2glsl.syntax.parser import parse
 from cg2glsl.syntax.tree_copy import WorkingCopy, copy_module
@@ -185,7 +185,7 @@ def test_no_sharing_between_hand_outs():
     bodies = [x for x in a.items + b.items if isinstance(x, ast.Function) and x.body is not None]
     assert len(bodies) == 10 and all(isinstance(x.body, ast.Shifted) for x in bodies)
     for x in bodies:                                   # moved as sema checks them: nothing shared after
-        decl_memo.own_in_place(x)
+        _InPlace.own_body(x)
 
     def nodes(n, out):
         if isinstance(n, list):
@@ -265,11 +265,11 @@ def test_a_body_is_copied_moved_when_sema_checks_it_and_only_then(in_place):
     fns = _functions(module)
     assert all(isinstance(f.body, ast.Shifted) for f in fns.values())
     if in_place:                                                # Source.translate(last=True)
-        checked, own, head = module, decl_memo.own_in_place, None
+        checked, work = module, None
     else:
         work = WorkingCopy(module)
-        checked, own, head = work.module, work.own_body, work.own_function
-    assert analyze(checked, "main", None, Sink(), own_body=own, own_function=head) is not None
+        checked = work.module
+    assert analyze(checked, "main", None, Sink(), work=work) is not None
     fresh = _functions(parse(moved, Sink()))
     got = _functions(checked)
     assert isinstance(got["unused"].body, ast.Shifted)         # reached by no entry: never copied

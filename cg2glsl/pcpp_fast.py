@@ -226,7 +226,12 @@ class Fast(Preprocessor):
             yield from Preprocessor.group_lines(self, input, abssource)   # a lexer this loop was not written for
             return
         lex = lexer.clone()
-        lines = [x.rstrip() for x in input.splitlines()]
+        # lines end at LF only (preprocess._normalize made every line end one), as cgc and the LineMap count
+        # them: splitlines() would also end one at a form feed, vertical tab, \x1c-\x1e, \x85 or U+2028,
+        # numbering every later line one too far on; a blank as rstrip() sees it is left out at a line's end
+        lines = [x.rstrip() for x in input.split("\n")]
+        if lines[-1] == "" and input.endswith("\n"):
+            lines.pop()                 # no line after the last LF, as splitlines()
         data = "\n".join(lines)
         lex.input(data)
         lex.lineno = 1

@@ -55,7 +55,7 @@ def test_lexer_shape_and_token_class():
 
 
 TRICKY = [
-    "a\\  \nb", "\"str\\\ning\" x", "'c' L'\\n' '", "@ $ ` \u00e9 \x0c x", "/* a\n b */ c // d\n",
+    "a\\  \nb", "\"str\\\ning\" x", "'c' L'\\n' '", "@ $ ` \u00e9 \t x", "/* a\n b */ c // d\n",
     "1.5e3f 0x1FUL 07 .5 1e5 3.f", "x", "", "\n\n", "\"unterminated\n", "/* unterminated", "a ?? b ??= c", "\\",
     "a\\\n", "x;\r\ny\t \n\n\n\n\n\n\n\n\nz", "->-=--<<=>>=||&&!=^=*=/=+=++%=##",
 ]
@@ -305,3 +305,22 @@ def test_headers_taken_straight_from_their_generator_give_pcpps_output(tmp_path)
     got, want = run(Fast), run(Preprocessor)
     assert got == want
     assert got[0].count("deep.h") >= 3 and "top.h" in got[0] and got[1]
+
+
+@pytest.mark.parametrize("sep", ["\x0c", "\x0b", "\x1c", "\x1e", "\x85", "\u2028", "\u2029"])
+def test_lines_end_at_lf_only_where_pcpp_parts(sep):
+    """Where Fast parts from pcpp on purpose: pcpp ends a line at every separator str.splitlines() knows
+    (form feed, vertical tab, \\x1c-\\x1e, \\x85, U+2028/9), numbering every later line one too far on;
+    Fast ends lines at LF only, as cgc and the LineMap count them. Files with and without a directive
+    (pcpp's path and the fast path) point at what they report: the undeclared name, or the separator as
+    an invalid character (the fast path; pcpp's path drops blanks at a line's end, as str.rstrip sees them)."""
+    from cg2glsl.compiler import Source
+    from cg2glsl.diagnostics import render
+    body = f"{sep}\nfloat4 main() : COLOR {{\n  float q = err;\n  return q;\n}}\n"
+    for text in ("#define K 1\n" + body, "// no directive\n" + body):
+        r = Source(text, "t.cg").translate("main")
+        errors = [d for d in r.diagnostics if d.is_error]
+        assert errors, r.diagnostics
+        at = r.line_map.locate(errors[0].span.start)
+        assert text.split("\n")[at.line - 1][at.column - 1:].startswith(("err;", sep)), \
+            [render(d, r.line_map) for d in r.diagnostics]

@@ -566,7 +566,7 @@ def _scan(text: str) -> tuple:
         line_start = text.rfind("\n", 0, m.start()) + 1
         found.append((line, tok, text[line_start:m.start()].strip() != "", line + nl))
     directives = [i for i, ln in enumerate(lines, 1) if ln.lstrip().startswith("#") and i not in inside]
-    got = (found, directives, frozenset(m.group(1) for m in _DEFINE.finditer(text)))
+    got = (found, directives, frozenset(_defined_names(text, inside)))
     while _SCANS and _SCANNED[0] + len(text) > MAX_SCANNED_CHARS:
         oldest = next(iter(_SCANS))
         del _SCANS[oldest]
@@ -575,6 +575,16 @@ def _scan(text: str) -> tuple:
         _SCANS[text] = got
         _SCANNED[0] += len(text)
     return got
+
+
+def _defined_names(text: str, inside: set):
+    """The names the text's #define lines name, but for lines a block comment continues on (`inside`)."""
+    line, last = 1, 0
+    for m in _DEFINE.finditer(text):
+        line += text.count("\n", last, m.start())
+        last = m.start()
+        if line not in inside:
+            yield m.group(1)
 
 
 def _header(text: str) -> list[str]:

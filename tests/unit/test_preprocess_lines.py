@@ -86,3 +86,15 @@ def test_the_same_tokens_on_the_same_lines():
     assert "".join(pp.text.split()) == "".join(
         "float4main():COLOR{floatw=(1+bad1);floatz=bad2;floatv=bad3;floatu=(2+bad4)+1;floats=(bad5+3);floatt=bad6;"
         "returnw;}".split())
+
+
+def test_a_define_inside_a_block_comment_names_no_macro():
+    """A source line that differs from its preprocessed line is explained by the macros the file
+    #defines (the LineMap's note "in expansion of macro"): a `#define` on a line a block comment continues
+    on defines nothing, so a name it spells gets no such note."""
+    from cg2glsl.diagnostics import render
+    text = "#define W 3\n/* old:\n#define Z 2\n*/ float4 main() : COLOR {\n  return W + Z; }\n"
+    r = Source(text, "t.cg").translate("main")
+    shown = "\n".join(render(d, r.line_map) for d in r.diagnostics)
+    assert "t.cg:5:14: error: undeclared identifier 'Z'" in shown and "macro 'Z'" not in shown, shown
+    assert preprocess(text, "t.cg").line_map.macros == {"W"}

@@ -444,6 +444,10 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
         fields = []
         names = set()
         for f in sd.fields:
+            if sd.name and f.type.struct is None and f.type.name == sd.name and sd.name not in self.structs:
+                # (cgc crashes here) the member is left out, so later uses of the struct are checked
+                self.error(f.type.span, f"struct '{sd.name}' cannot contain itself (member '{f.name}')")
+                continue
             ft = self.resolve_type(f.type, f.dims)
             if f.name in names:
                 self.error(f.span, f"duplicate member '{f.name}' in struct '{sd.name}'")

@@ -210,8 +210,9 @@ def check(paths, targets, entries, defines, include_dirs, include_root, config_p
 
 
 def exit_status(reports, s) -> int:
-    """exits.py's table: 2 an input could not be read, 3 the validator failed, else 0 or 1."""
+    """exits.py's table: 2 an input could not be read, 3 the validator failed or the system killed a
+    worker, else 0 or 1."""
     if s.ok:
         return 0
     codes = {i.code for rep in reports for i in rep.all_issues() if i.is_error}
-    return USAGE if "io" in codes else ENVIRONMENT if "validator" in codes else 1
+    return USAGE if "io" in codes else ENVIRONMENT if codes & {"validator", "killed"} else 1

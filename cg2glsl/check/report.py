@@ -29,6 +29,7 @@ class Summary:
     warnings: int = 0
     internal: int = 0
     timeouts: int = 0
+    killed: int = 0           # files whose worker the system killed (out of memory?)
     seconds: float = 0.0
 
     @property
@@ -40,7 +41,8 @@ def summarize(reports: list[FileReport], seconds: float = 0.0) -> Summary:
     s = Summary(files=len(reports), seconds=seconds)
     for rep in reports:
         s.files_failed += not rep.ok
-        s.files_untranslated += any(i.is_error and i.code not in ("timeout", "internal") for i in rep.issues)
+        s.files_untranslated += any(i.is_error and i.code not in ("timeout", "internal", "killed")
+                                    for i in rep.issues)
         s.cases += len(rep.cases)
         s.failed += sum(not c.ok for c in rep.cases)
         for i in rep.all_issues():
@@ -48,6 +50,7 @@ def summarize(reports: list[FileReport], seconds: float = 0.0) -> Summary:
             s.warnings += i.severity == "warning"
             s.internal += i.internal
             s.timeouts += i.code == "timeout"
+            s.killed += i.code == "killed"
     return s
 
 
@@ -63,6 +66,8 @@ def summary_line(s: Summary) -> str:
         parts.append(f"{s.internal} internal error{'s' * (s.internal != 1)} (cg2glsl bugs: please report)")
     if s.timeouts:
         parts.append(f"{s.timeouts} timed out")
+    if s.killed:
+        parts.append(f"{s.killed} killed by the system (out of memory?)")
     verdict = "passed" if s.ok else "FAILED"
     return (f"cg2glsl check {verdict}: {s.files} file{'s' * (s.files != 1)}, {s.cases} "
             f"check{'s' * (s.cases != 1)}: {', '.join(parts)} ({s.seconds:.1f} s)")
@@ -111,7 +116,7 @@ def to_json(reports: list[FileReport], s: Summary) -> str:
         "summary": {"files": s.files, "files_failed": s.files_failed,
                     "files_failed_before_translation": s.files_untranslated, "checks": s.cases, "failed": s.failed,
                     "errors": s.errors, "warnings": s.warnings, "internal_errors": s.internal,
-                    "timeouts": s.timeouts, "seconds": round(s.seconds, 3)},
+                    "timeouts": s.timeouts, "killed": s.killed, "seconds": round(s.seconds, 3)},
         "files": [{
             "path": rep.path, "ok": rep.ok, "seconds": round(rep.seconds, 3),
             "entries": [{"name": n, "stage": st} for n, st in rep.entries],
@@ -142,7 +147,7 @@ def junit(reports: list[FileReport], s: Summary) -> str:
             body = ""
             bad = [i for i in issues if i.is_error]
             if not ok:
-                internal = any(i.internal or i.code == "timeout" for i in bad)
+                internal = any(i.internal or i.code in ("timeout", "killed") for i in bad)
                 tag = "error" if internal else "failure"
                 errors += internal
                 failures += not internal

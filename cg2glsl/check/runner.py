@@ -537,12 +537,15 @@ def _run_jobs(jobs: list[Job], *, workers: int, timeout: float | None, on_done, 
                         code = s.proc.exitcode
                         s.proc.join(1)
                         code = s.proc.exitcode if code is None else code
-                        msg = (f"internal error: the worker checking this file died (exit status {code})"
-                               if code != -signal.SIGKILL else
-                               "the worker checking this file was killed (out of memory?)")
-                        finish(s.idx, FileReport(jobs[s.idx].path, issues=[_plain(
-                            jobs[s.idx].path, msg, code="internal",
-                            notes=[f"please report it with the input file {jobs[s.idx].path}"])]))
+                        if code == -signal.SIGKILL:    # the system's doing (the OOM killer), not a bug
+                            issue = _plain(jobs[s.idx].path, "the worker checking this file was killed (out of "
+                                           "memory?)", code="killed",
+                                           notes=["fewer --jobs, or more memory for the container, may let it finish"])
+                        else:
+                            issue = _plain(jobs[s.idx].path, "internal error: the worker checking this file died "
+                                           f"(exit status {code})", code="internal",
+                                           notes=[f"please report it with the input file {jobs[s.idx].path}"])
+                        finish(s.idx, FileReport(jobs[s.idx].path, issues=[issue]))
                 elif timeout and time.monotonic() - s.started >= timeout:
                     finish(s.idx, FileReport(jobs[s.idx].path, seconds=timeout, issues=[_plain(
                         jobs[s.idx].path, f"checking this file took longer than {timeout:g} s; stopped "

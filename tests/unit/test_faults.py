@@ -300,6 +300,61 @@ def _wait_until_reading(fifo: Path, proc, timeout=60.0) -> int:
     pytest.fail("the command never opened its input")
 
 
+def _descendants(pid: int) -> list[int]:
+    out, todo = [], [pid]
+    while todo:
+        p = todo.pop()
+        for task in os.listdir(f"/proc/{p}/task"):
+            with contextlib.suppress(OSError):
+                kids = [int(k) for k in Path(f"/proc/{p}/task/{task}/children").read_text().split()]
+                out += kids
+                todo += kids
+    return out
+
+
+def _holding(pids, path: Path) -> list[int]:
+    """Those of `pids` with `path` open."""
+    found = []
+    for pid in pids:
+        with contextlib.suppress(OSError):
+            if any(os.readlink(f"/proc/{pid}/fd/{fd}") == str(path) for fd in os.listdir(f"/proc/{pid}/fd")):
+                found.append(pid)
+    return found
+
+
+def test_a_check_worker_killed_from_outside_is_reported_as_the_systems_and_exits_3(work):
+    """check's worker for a file ended by SIGKILL (the OOM killer): that file's issue says so, with no
+    "please report" (it is no cg2glsl bug), the summary counts it apart, the exit status is 3 and the
+    other files are still checked."""
+    (work / "a.cg").write_text(FRAG)
+    (work / "b.cg").write_text(VERT)
+    os.mkfifo(work / "z-stuck.cg")
+    proc = subprocess.Popen([sys.executable, "-m", "cg2glsl", "check", "a.cg", "b.cg", "z-stuck.cg", "--no-validate",
+                             "--no-config", "--jobs", "2", "--format", "json"], cwd=work, env=_env(),
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    fd = _wait_until_reading(work / "z-stuck.cg", proc)
+    try:
+        end = time.monotonic() + 30
+        while not (held := _holding(_descendants(proc.pid), work / "z-stuck.cg")) and time.monotonic() < end:
+            time.sleep(0.05)
+        assert held
+        for pid in held:
+            os.kill(pid, signal.SIGKILL)
+        out, err = proc.communicate(timeout=60)
+    finally:
+        os.close(fd)
+    assert proc.returncode == 3, (out, err)
+    assert "Traceback" not in err
+    import json
+    doc = json.loads(out[out.index("{"):])
+    assert doc["summary"]["killed"] == 1 and doc["summary"]["internal_errors"] == 0
+    stuck = [f for f in doc["files"] if f["path"].endswith("z-stuck.cg")][0]
+    issue = stuck["issues"][0]
+    assert issue["code"] == "killed" and "killed (out of memory?)" in issue["message"]
+    assert not any("please report" in n for n in issue["notes"])
+    assert all(f["ok"] for f in doc["files"] if not f["path"].endswith("z-stuck.cg"))
+
+
 def test_a_jobs_worker_killed_from_outside_is_an_environment_error_and_writes_nothing(work):
     """The OOM killer (or a container's memory limit) ending a forked worker: exit status 3, one line,
     no traceback, nothing written. Both processes block on a FIFO each, so the forked one is mid-file."""

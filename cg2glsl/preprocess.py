@@ -445,11 +445,12 @@ class _BudgetedOutput(io.StringIO):
         super().write(s)
 
 
-def _strip_markers(text: str, path: str, shown, events, realpath=os.path.realpath):
+def _strip_markers(text: str, path: str, shown, events, realpath):
     """Remove #line markers and #pragma lines; return (text, origins, include chains, pragmas).
 
     A marker naming another file either enters the next file opened (`events`, in order; a file
     that printed nothing has no marker) or returns to one of the files that included this one.
+    `shown` and `realpath` are preprocess()'s, which look each file name up once a call.
     """
     origins: list[tuple[str, int]] = []
     chains: list[tuple] = []
@@ -457,7 +458,6 @@ def _strip_markers(text: str, path: str, shown, events, realpath=os.path.realpat
     lines_out: list[str] = []
     file, line = path, 1
     chain: tuple = ()
-    real_of, shown_of = {}, {}
     next_event = 0
     for raw in text.split("\n"):
         stripped = raw.lstrip()
@@ -467,17 +467,13 @@ def _strip_markers(text: str, path: str, shown, events, realpath=os.path.realpat
                 line = int(m.group(1))
                 if m.group(2) is not None:
                     marker = m.group(2).replace("\\\\", "\\")
-                    new = shown_of.get(marker)
-                    if new is None:
-                        new = shown_of[marker] = shown(marker)     # a realpath each: once a file
+                    new = shown(marker)      # preprocess's shown and realpath look each file up once
                     if new != file:
                         up = [k for k, (f, _l) in enumerate(chain) if f == new]
                         if up:
                             chain = chain[:up[-1]]
                         else:
-                            real = real_of.get(marker)
-                            if real is None:
-                                real = real_of[marker] = realpath(marker)
+                            real = realpath(marker)
                             for k in range(next_event, len(events)):
                                 if events[k][0] == real:
                                     chain, next_event = events[k][1], k + 1

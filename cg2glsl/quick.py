@@ -44,7 +44,8 @@ def main(argv: list[str] | None = None):
             sys.exit(130)
         if code is not None:
             if argv is None:
-                _exit(code)
+                from .exits import end_process
+                end_process(code)
             sys.exit(code)
         if gc_was_on:
             gc.enable()
@@ -55,11 +56,6 @@ def main(argv: list[str] | None = None):
         click_main()
     else:
         click_main(args)
-
-
-def _exit(code: int):
-    from .exits import end_process
-    end_process(code)
 
 
 def parse(args: list[str]) -> dict | None:

@@ -57,6 +57,7 @@ class Source:
         self.pre: Preprocessed | None = None
         self.pre_diags: list[Diagnostic] = []
         self._tree = None             # (module, diagnostics) of the one parse; sema only sees copies of it
+        self._shared = False          # the tree shares nodes with other Sources' (syntax/decl_memo.py): never in place
         self._bracket_depth: int | None = None  # _nesting(pre.text), worked out once for all the translations
         self._layout = None           # the writer's glsl.printer.CommentLayout, the same for every translation
         if len(text) > MAX_SOURCE_BYTES:
@@ -100,7 +101,7 @@ class Source:
         start = len(sink.items)
         memo = _decl_memo()
         if memo is not None:
-            module = memo.parse(self.pre.text, sink)
+            module, self._shared = memo.parse_shared(self.pre.text, sink)
         else:
             from .syntax.parser import parse
             module = parse(self.pre.text, sink)
@@ -122,7 +123,8 @@ class Source:
         The Source parses once for all its translations, and each checks a copy of that tree
         (syntax/tree_copy.py). `last=True` says no translation of this Source follows: this one
         checks the parsed tree itself and the Source lets it go (no copy, no second tree alive; a
-        later translation would parse again).
+        later translation would parse again); a tree from the declaration memo, which shares nodes
+        with other files' trees, is checked through a copy then too.
 
         `naming`: an interface naming profile (glsl.retroarch.RetroArchNaming) that renames the
         entry point's interface for a host; it lowers the checked program once, before writing.
@@ -166,10 +168,12 @@ class Source:
             from .sema.check import analyze
             module = self._parse(sink)
             if module is not None and not sink.has_errors:
-                if last:
+                if last and not self._shared:
                     self._tree = None     # sema's to annotate; a retry in deep_call parses again
                     prog = analyze(module, entry, stage, sink, options)
                 else:
+                    if last:              # a tree sharing nodes with the memo's other hand-outs: read-only
+                        self._tree = None
                     from .syntax.tree_copy import WorkingCopy
                     work = WorkingCopy(module)
                     prog = analyze(work.module, entry, stage, sink, options, work=work)

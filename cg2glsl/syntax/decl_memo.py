@@ -8,13 +8,14 @@ top-level declaration boundaries (a `;` at brace depth 0, or a function body's `
 word that starts a declaration: not `struct S {...} s;`), found by one regular expression that
 skips comments and strings as the lexer does. A region of text seen before is neither lexed nor
 parsed: its stored declarations (and comments) are copied with every offset moved to where the
-region lies now. Only copies are handed out (sema annotates the trees it checks, and
-Source.translate(last=True) checks the tree itself); a region is stored on its second sighting,
+region lies now. The stored declarations are never handed out, and the moved copies are read-only:
+one copy serves every file that has the region at the same offset (Entry.at), and a tree built here
+is checked through a working copy by every translation, the last one too (parse_shared tells
+compiler.Source so; sema annotates the trees it checks). A region is stored on its second sighting,
 so a file seen once pays for the split and a hash a region, not for copies. A function's body is
 handed out as the stored one with the move still to make (ast.Shifted), and copied moved only when
-sema checks it (tree_copy.WorkingCopy.own_body; on the tree itself sema/check.py's _InPlace): most
-bodies of a big shared header are reached by no entry, and copying them all was ~17 % of a full-corpus
-batch.
+sema checks it (tree_copy.WorkingCopy.own_body): most bodies of a big shared header are reached by no
+entry, and copying them all was ~17 % of a full-corpus batch.
 
 Why a region can be lexed and parsed alone: the grammar is `start: external*` (LALR(1), no
 conflicts) and a region that parses holds whole declarations, so its brackets balance and the
@@ -52,6 +53,7 @@ MAX_TOKENS = 200_000        # tokens of the regions whose trees are held (a libr
                             # ~200 bytes a token held, tracemalloc: ~40 MiB at most)
 MAX_SEEN = 200_000          # regions seen once (a hash each) before that record starts afresh
 MAX_STATES = 4              # lexer states (which of its names are types) kept for one region text
+MAX_OUTS = 4                # offsets whose moved copy of a region's declarations is kept (Entry.at)
 MIN_CHARS = 4096            # a shorter text is parsed as without the memo: it could gain a millisecond at
                             # most, and the split and a hash a region cost it ~5 % when nothing is reused
 
@@ -82,7 +84,7 @@ def held_tokens() -> int:
 
 
 class Entry:
-    __slots__ = ("items", "comments", "names", "types", "declared", "ntokens")
+    __slots__ = ("items", "comments", "names", "types", "declared", "ntokens", "outs")
 
     def __init__(self, items, comments, names, types, declared, ntokens):
         self.items = items           # the declarations as parsed at offset 0; never handed out
@@ -91,6 +93,22 @@ class Entry:
         self.types = types           # frozenset: those of them that were struct or typedef names before it
         self.declared = declared     # frozenset: the struct and typedef names it declares
         self.ntokens = ntokens
+        self.outs: dict = {}         # offset -> (declarations, comments) handed out there (read-only, shared)
+
+    def at(self, p: int):
+        """The declarations and comments moved to offset p: the ones handed out there before, if any.
+
+        Hand-outs are read-only (every translation checks a working copy: compiler.Source uses
+        parse_shared's answer), so one copy serves every file that has the region at the same offset:
+        most do (the same includes after the same lines), and moving every function head again
+        was most of a hit's cost."""
+        out = self.outs.get(p)
+        if out is None:
+            out = (shifted(self.items, p), [(a + p, c) for a, c in self.comments])
+            if len(self.outs) >= MAX_OUTS:
+                del self.outs[next(iter(self.outs))]      # the oldest offset
+            self.outs[p] = out
+        return out
 
 
 # ---- splitting ----------------------------------------------------------------------------------
@@ -152,7 +170,14 @@ class _Fallback(Exception):
 
 
 def parse(text: str, sink) -> ast.Module | None:
-    """parser.parse(text, sink), with the declarations seen before copied from the memo."""
+    """parser.parse(text, sink), with the declarations seen before taken from the memo (read-only: see
+    parse_shared)."""
+    return parse_shared(text, sink)[0]
+
+
+def parse_shared(text: str, sink) -> tuple[ast.Module | None, bool]:
+    """(parse(text, sink), whether the tree shares nodes with other hand-outs): such a tree is to be
+    read, never annotated (a translation checks a tree_copy.WorkingCopy of it, the last one too)."""
     from ..gcpause import gc_paused
     with gc_paused():
         try:
@@ -161,8 +186,8 @@ def parse(text: str, sink) -> ast.Module | None:
             module = None
         if module is None:
             stats["fallbacks"] += len(text) >= MIN_CHARS
-            return parser.parse(text, sink)       # looked up here: whoever wraps it sees the call
-        return module
+            return parser.parse(text, sink), False     # looked up here: whoever wraps it sees the call
+        return module, True
 
 
 class _State:
@@ -200,8 +225,9 @@ def _parse(text: str) -> ast.Module | None:
             for e in entries:
                 if e.names & types == e.types:
                     memo[region] = memo.pop(region)        # most recently used last
-                    st.items += shifted(e.items, p)
-                    st.comments += [(a + p, c) for a, c in e.comments] if e.comments else ()
+                    items, comments = e.at(p)
+                    st.items += items
+                    st.comments += comments
                     types |= e.declared
                     stats["hits"] += 1
                     break
@@ -259,13 +285,16 @@ def _store(st: _State, region: str, p: int) -> None:
     tokens = list(_lex(st, region, comments))
     items = get_parser().parse(tokens, _EOF).items
     _check_shadows(st)
-    st.items += shifted(items, p)
-    st.comments += [(a + p, c) for a, c in comments]
     n = len(tokens)
     if n > MAX_TOKENS // 4:
+        st.items += shifted(items, p)
+        st.comments += [(a + p, c) for a, c in comments]
         return
     names = frozenset([str(t) for t in tokens if t.type in _NAME_TYPES])
     e = Entry(items, comments, names, names & before, frozenset(st.types - before), n)
+    moved, moved_comments = e.at(p)
+    st.items += moved
+    st.comments += moved_comments
     entries = _MEMO.pop(region, None) or []
     if len(entries) >= MAX_STATES:
         _held[0] -= entries.pop(0).ntokens

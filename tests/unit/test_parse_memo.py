@@ -11,7 +11,7 @@ from cg2glsl import compiler
 from cg2glsl.check.discover import entry_points
 from cg2glsl.compiler import Source
 from cg2glsl.diagnostics import Sink, render
-from cg2glsl.sema.check import _InPlace, analyze
+from cg2glsl.sema.check import analyze
 from cg2glsl.syntax import ast, decl_memo
 from cg2glsl.syntax.parser import parse
 from cg2glsl.syntax.tree_copy import WorkingCopy, copy_module
@@ -175,37 +175,37 @@ def test_lexical_errors_and_effect_files_fall_back():
             _same(text)
 
 
-def test_no_sharing_between_hand_outs():
+def _nodes(n, out):
+    if isinstance(n, list):
+        for x in n:
+            _nodes(x, out)
+    elif hasattr(n, "__record_fields__") and n.__class__.__module__ == ast.__name__:
+        out.append(n)
+        for f in n.__record_fields__:
+            _nodes(getattr(n, f), out)
+    return out
+
+
+@pytest.mark.parametrize("last", [False, True])
+def test_hand_outs_at_one_offset_share_nodes_and_no_translation_changes_them(last):
+    # one moved copy serves every file with the region at that offset (Entry.at): read-only, so every
+    # translation of such a tree checks a working copy, the last one (last=True) too
     text = HEADER + MAIN
     for _ in range(2):
-        decl_memo.parse(text, Sink())
+        decl_memo.parse(text, Sink())                              # seen, stored
     a = decl_memo.parse(text, Sink())
-    b = decl_memo.parse(text, Sink())
-    assert a == b
-    bodies = [x for x in a.items + b.items if isinstance(x, ast.Function) and x.body is not None]
-    assert len(bodies) == 10 and all(isinstance(x.body, ast.Shifted) for x in bodies)
-    for x in bodies:                                   # moved as sema checks them: nothing shared after
-        _InPlace.own_body(x)
-
-    def nodes(n, out):
-        if isinstance(n, list):
-            for x in n:
-                nodes(x, out)
-        elif hasattr(n, "__record_fields__") and n.__class__.__module__ == ast.__name__:
-            out.append(n)
-            for f in n.__record_fields__:
-                nodes(getattr(n, f), out)
-        return out
-    na, nb = nodes(a.items, []), nodes(b.items, [])
-    assert len(na) > 100
-    assert not {id(x) for x in na} & {id(x) for x in nb}
-    for x in na:                                       # what sema does to the tree it checks
-        if hasattr(x, "ty"):
-            x.ty = "annotated"
-    for x in na:
-        if isinstance(x, ast.Function) and x.body is not None:
-            x.body.body.clear()
-    assert decl_memo.parse(text, Sink()) == b == parse(text, Sink())
+    b, shared = decl_memo.parse_shared(text, Sink())
+    assert shared and a == b
+    na, nb = _nodes(a.items, []), _nodes(b.items, [])
+    assert len(na) > 50 and {id(x) for x in na} & {id(x) for x in nb}
+    moved = decl_memo.parse("float pad;\n" + text, Sink())         # another offset: copies of its own
+    assert not {id(x) for x in na} & {id(x) for x in _nodes(moved.items, [])}
+    fresh = parse(text, Sink())
+    for k in range(3):
+        src = Source(text, f"t{k}.cg")
+        assert src.translate("main", target="330", last=last).ok
+    assert a == b == fresh == decl_memo.parse(text, Sink())         # nothing annotated, no body moved in place
+    assert all(isinstance(x.body, ast.Shifted) for x in a.items if isinstance(x, ast.Function) and x.body)
 
 
 def test_the_tree_checked_in_place_is_a_copy():
@@ -255,8 +255,7 @@ def _functions(module):
     return {f.name: f for f in module.items if isinstance(f, ast.Function)}
 
 
-@pytest.mark.parametrize("in_place", [False, True])
-def test_a_body_is_copied_moved_when_sema_checks_it_and_only_then(in_place):
+def test_a_body_is_copied_moved_when_sema_checks_it_and_only_then():
     text = HEADER + "float unused(float x) { float y = x * 3.0; return y; }\n" + MAIN
     for _ in range(2):
         decl_memo.parse(text, Sink())                           # seen, stored
@@ -264,11 +263,8 @@ def test_a_body_is_copied_moved_when_sema_checks_it_and_only_then(in_place):
     module = decl_memo.parse(moved, Sink())
     fns = _functions(module)
     assert all(isinstance(f.body, ast.Shifted) for f in fns.values())
-    if in_place:                                                # Source.translate(last=True)
-        checked, work = module, None
-    else:
-        work = WorkingCopy(module)
-        checked = work.module
+    work = WorkingCopy(module)          # as every translation of a memo's tree, the last one too
+    checked = work.module
     assert analyze(checked, "main", None, Sink(), work=work) is not None
     fresh = _functions(parse(moved, Sink()))
     got = _functions(checked)
@@ -278,8 +274,7 @@ def test_a_body_is_copied_moved_when_sema_checks_it_and_only_then(in_place):
         b, f = got[name].body, fresh[name].body
         assert b.__class__ is ast.Block and b.span == f.span
         assert [x.span for x in b.body] == [x.span for x in f.body]
-    if not in_place:                                            # the handed-out tree stays as handed out
-        assert all(isinstance(f.body, ast.Shifted) for f in fns.values())
+    assert all(isinstance(f.body, ast.Shifted) for f in fns.values())     # the hand-out stays as handed out
     assert copy_module(decl_memo.parse(moved, Sink())) == parse(moved, Sink())
 
 

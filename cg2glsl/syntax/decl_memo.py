@@ -84,16 +84,18 @@ def held_tokens() -> int:
 
 
 class Entry:
-    __slots__ = ("items", "comments", "names", "types", "declared", "ntokens", "outs")
+    __slots__ = ("items", "comments", "names", "types", "declared", "ntokens", "outs", "base")
 
-    def __init__(self, items, comments, names, types, declared, ntokens):
-        self.items = items           # the declarations as parsed at offset 0; never handed out
-        self.comments = comments     # (offset in the region, text)
+    def __init__(self, items, comments, names, types, declared, ntokens, base):
+        self.items = items           # the declarations as parsed, where the region lay (`base`)
+        self.comments = comments     # (offset, text), the same
         self.names = names           # frozenset: every IDENT or TYPE_NAME spelling in the region
         self.types = types           # frozenset: those of them that were struct or typedef names before it
         self.declared = declared     # frozenset: the struct and typedef names it declares
         self.ntokens = ntokens
-        self.outs: dict = {}         # offset -> (declarations, comments) handed out there (read-only, shared)
+        self.base = base
+        # offset -> (declarations, comments) handed out there (read-only, shared); the parsed ones too
+        self.outs: dict = {base: (items, comments)}
 
     def at(self, p: int):
         """The declarations and comments moved to offset p: the ones handed out there before, if any.
@@ -104,7 +106,8 @@ class Entry:
         was most of a hit's cost."""
         out = self.outs.get(p)
         if out is None:
-            out = (shifted(self.items, p), [(a + p, c) for a, c in self.comments])
+            d = p - self.base
+            out = (shifted(self.items, d), [(a + d, c) for a, c in self.comments])
             if len(self.outs) >= MAX_OUTS:
                 del self.outs[next(iter(self.outs))]      # the oldest offset
             self.outs[p] = out
@@ -250,10 +253,11 @@ def _parse(text: str) -> ast.Module | None:
     return ast.Module(st.items, st.comments)
 
 
-def _lex(st: _State, text: str, comments: list):
+def _lex(st: _State, start: int, stop: int, comments: list):
+    """The tokens of st.text[start:stop], at their offsets in st.text."""
     # shared punctuation (no positions): an error is reported by the ordinary parse, from real tokens
-    return tokenize(text, type_names=st.types, comments=comments, texture_words=EFFECT_TEXTURE_TYPES,
-                    shared_punctuation=True, shadowed=st.shadowed)
+    return tokenize(st.text, type_names=st.types, comments=comments, texture_words=EFFECT_TEXTURE_TYPES,
+                    shared_punctuation=True, shadowed=st.shadowed, start=start, stop=stop)
 
 
 def _check_shadows(st: _State) -> None:
@@ -270,31 +274,26 @@ def _flush(st: _State, stop: int) -> None:
         return
     st.run = None
     comments: list = []
-    # the text before `start` as spaces: the lexer skips them in one match, and every offset is the real one
-    text = st.text[:stop] if start == 0 else " " * start + st.text[start:stop]
-    items = get_parser().parse(_lex(st, text, comments), _EOF).items
+    items = get_parser().parse(_lex(st, start, stop, comments), _EOF).items
     st.comments += comments
     _check_shadows(st)
     st.items += items
 
 
 def _store(st: _State, region: str, p: int) -> None:
-    """Lex and parse one region alone (at offset 0), keep it, hand out a copy where it lies."""
+    """Lex and parse one region alone (where it lies: the declarations handed out are the ones kept), keep it."""
     before = frozenset(st.types)
     comments: list = []
-    tokens = list(_lex(st, region, comments))
+    tokens = list(_lex(st, p, p + len(region), comments))
     items = get_parser().parse(tokens, _EOF).items
     _check_shadows(st)
+    st.items += items
+    st.comments += comments
     n = len(tokens)
     if n > MAX_TOKENS // 4:
-        st.items += shifted(items, p)
-        st.comments += [(a + p, c) for a, c in comments]
         return
     names = frozenset([str(t) for t in tokens if t.type in _NAME_TYPES])
-    e = Entry(items, comments, names, names & before, frozenset(st.types - before), n)
-    moved, moved_comments = e.at(p)
-    st.items += moved
-    st.comments += moved_comments
+    e = Entry(items, comments, names, names & before, frozenset(st.types - before), n, p)
     entries = _MEMO.pop(region, None) or []
     if len(entries) >= MAX_STATES:
         _held[0] -= entries.pop(0).ntokens

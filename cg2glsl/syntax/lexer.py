@@ -132,7 +132,7 @@ _SPACE = re.compile(r"[ \t\r\n\f\v]*")
 
 
 def tokenize(text, type_names: set[str] | None = None, comments: list | None = None, texture_words=None,
-             shared_punctuation: bool = False, shadowed: dict | None = None):
+             shared_punctuation: bool = False, shadowed: dict | None = None, start: int = 0, stop: int | None = None):
     """Tokens of `text` (an iterator); identifiers declared as struct/typedef names lex as TYPE_NAME after that.
 
     `texture_words` (for parsing straight from the lexer, no token pass run): raise Rewrite where a
@@ -142,16 +142,17 @@ def tokenize(text, type_names: set[str] | None = None, comments: list | None = N
     `shared_punctuation`: the punctuation the grammar drops (`;` `,` `(` `)` `[` `]` `.` `:`, never a
     child of a rule) is one shared token per spelling, without positions: for a parse that only
     builds the tree (a syntax error there is reported by parsing again, from real tokens).
-    `type_names` and `shadowed` (a dict) carry the lexer's state from one text to the next (decl_memo.py)."""
+    `type_names` and `shadowed` (a dict) carry the lexer's state from one text to the next (decl_memo.py).
+    `start`, `stop`: lex text[start:stop] only, every offset the one in `text` (no slice, no padding)."""
     # The tokens come in lists of a few hundred (cut at a `;` or brace), flattened in C: a
     # generator resumed once a token cost ~10 % of a parse.
     return chain.from_iterable(_chunks(text, type_names, comments, texture_words, shared_punctuation,
-                                         {} if shadowed is None else shadowed))
+                                         {} if shadowed is None else shadowed, start,
+                                         len(text) if stop is None else stop))
 
 
-def _chunks(text, type_names, comments, texture_words, shared_punctuation, shadowed):
+def _chunks(text, type_names, comments, texture_words, shared_punctuation, shadowed, start, n):
     user_types = set() if type_names is None else type_names
-    n = len(text)
     words = _WORDS.get
     op_type = OPERATOR_TYPES.__getitem__
     new = str.__new__
@@ -166,8 +167,8 @@ def _chunks(text, type_names, comments, texture_words, shared_punctuation, shado
     shared = _SHARED if shared_punctuation else {}
     out: list[Token] = []
     put = out.append
-    end = 0
-    scanner = _MASTER.scanner(text)
+    end = start
+    scanner = _MASTER.scanner(text, start, n)
     while True:
         # iter(match, None): the loop runs in C until the text ends or nothing matches; it starts
         # again (a new scanner) only after `[precise]`, which the lexer reads as one token
@@ -243,7 +244,7 @@ def _chunks(text, type_names, comments, texture_words, shared_punctuation, shado
                             and len(out) > 1 and out[-2].type == "_LBRACKET":
                         raise Rewrite()                 # `[ precise ]` where merge_precise would merge it
                 elif prev_type in _STATEMENT_START:         # "["
-                    attr = _PRECISE_ATTR.match(text, pos)
+                    attr = _PRECISE_ATTR.match(text, pos, n)
                     if attr is not None:
                         # `[precise] float4 p = ...;` (cgc's attribute form) is the `precise` qualifier
                         end = attr.end()
@@ -286,11 +287,11 @@ def _chunks(text, type_names, comments, texture_words, shared_punctuation, shado
         else:
             # no token at `end`: the end of the text (maybe after white space), or a character
             # that starts none
-            pos = _SPACE.match(text, end).end()
+            pos = _SPACE.match(text, end, n).end()
             if pos == n:
                 yield out
                 return
             ch = text[pos]
             shown = repr(ch) if ch.isprintable() else f"\\x{ord(ch):02x}"
             raise LexError(f"invalid character {shown} in program text", pos)
-        scanner = _MASTER.scanner(text, end)
+        scanner = _MASTER.scanner(text, end, n)

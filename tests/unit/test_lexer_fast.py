@@ -82,6 +82,22 @@ def test_tokens_cover_their_text_and_come_in_order():
     assert [t.type for t in toks if t == "T"] == ["IDENT", "TYPE_NAME"]    # typedef'd, then a type
 
 
+def test_a_stretch_lexes_as_its_slice_at_its_offsets():
+    # tokenize(text, start=, stop=) (the declaration memo's regions, lexed in place)
+    text = _program()
+    cuts = [i + 1 for i, ch in enumerate(text) if ch in ";}"]
+    for a, b in [(0, cuts[0]), (cuts[3], cuts[40]), (cuts[41], len(text)), (cuts[-2], cuts[-1])]:
+        ca, cb = [], []
+        whole = [(t.type, str(t), t.start_pos + a, t.end_pos + a) for t in tokenize(text[a:b], comments=ca)]
+        part = [(t.type, str(t), t.start_pos, t.end_pos) for t in tokenize(text, comments=cb, start=a, stop=b)]
+        assert part == whole and len(part) > 0
+        assert cb == [(x + a, c) for x, c in ca]
+    bad = "float a; @ float b;"                        # an error beyond `stop` is not met; one before it is
+    assert [str(t) for t in tokenize(bad, stop=8)] == ["float", "a", ";"]
+    assert [str(t) for t in tokenize(bad, start=10)] == ["float", "b", ";"]
+    with pytest.raises(LexError) as e:
+        list(tokenize(bad, stop=10))
+    assert e.value.pos == 9
 def test_shared_punctuation_changes_nothing_but_the_dropped_tokens():
     text = _program()
     real = list(tokenize(text))

@@ -192,7 +192,7 @@ def test_hand_outs_at_one_offset_share_nodes_and_no_translation_changes_them(las
     # translation of such a tree checks a working copy, the last one (last=True) too
     text = HEADER + MAIN
     for _ in range(2):
-        decl_memo.parse(text, Sink())                              # seen, stored
+        decl_memo.parse("\n" + text, Sink())                       # seen, stored one line further on
     a = decl_memo.parse(text, Sink())
     b, shared = decl_memo.parse_shared(text, Sink())
     assert shared and a == b
@@ -228,8 +228,8 @@ def test_memory_is_bounded(monkeypatch):
 def test_a_tree_too_deep_to_copy_falls_back():
     text = "static const float g = " + " + ".join(["1.0"] * 3000) + ";\nfloat4 main() : COLOR { return g; }"
     before = decl_memo.stats["fallbacks"]
-    for _ in range(3):
-        a, da, b, db = _both(text)
+    for k in range(3):                  # seen, stored (where it lies: no copy), reused at another offset
+        a, da, b, db = _both(f"float p{'a' * k};" + text)
         assert compiler.deep_call(lambda: a == b) and da == db == []
     assert decl_memo.stats["fallbacks"] > before
 
@@ -286,7 +286,7 @@ def test_entries_are_found_through_bodies_not_yet_moved():
     want = entry_points(parse(text, Sink()))
     assert ("vs_main", None) in want and all(n != "vs_helper" for n, _ in want)
     for k in range(3):
-        module = decl_memo.parse(text, Sink())
+        module = decl_memo.parse("\n" * k + text, Sink())     # seen, stored, reused at another offset
         if k == 2:
             assert isinstance(_functions(module)["vs_main"].body, ast.Shifted)
         assert entry_points(module) == want

@@ -6,16 +6,19 @@ translates many files (`check` over a library, a multi-file `translate`, benchma
 preset conversion) would lex and parse that code again for every file. Here the text is split at
 top-level declaration boundaries (a `;` at brace depth 0, or a function body's `}` followed by a
 word that starts a declaration: not `struct S {...} s;`), found by one regular expression that
-skips comments and strings as the lexer does. A region of text seen before is neither lexed nor
-parsed: its stored declarations (and comments) are copied with every offset moved to where the
-region lies now. The stored declarations are never handed out, and the moved copies are read-only:
-one copy serves every file that has the region at the same offset (Entry.at), and a tree built here
-is checked through a working copy by every translation, the last one too (parse_shared tells
-compiler.Source so; sema annotates the trees it checks). A region is stored on its second sighting,
-so a file seen once pays for the split and a hash a region, not for copies. A function's body is
-handed out as the stored one with the move still to make (ast.Shifted), and copied moved only when
-sema checks it (tree_copy.WorkingCopy.own_body): most bodies of a big shared header are reached by no
-entry, and copying them all was ~17 % of a full-corpus batch.
+skips comments and strings as the lexer does. Each region is lexed and parsed alone where it lies
+(tokenize's start/stop) and stored as parsed. A region of text seen before is neither lexed nor
+parsed: its declarations (and comments) are handed out as stored where it lies at the same offset,
+else as a copy with every offset moved, which then serves that offset in turn (Entry.at). Hand-outs
+are read-only: a tree built here is checked through a working copy by every translation, the last
+one too (parse_shared tells compiler.Source so; sema annotates the trees it checks). Files that
+include the same headers after the same lines share their nodes. A moved function body is handed out
+as the stored one with the move still to make (ast.Shifted), and copied moved only when sema checks
+it (tree_copy.WorkingCopy.own_body): most bodies of a big shared header are reached by no entry, and
+copying them all was ~17 % of a full-corpus batch. A region is stored the first time it is seen (a
+per-region parse costs about what the whole text's does, and a header's second sighting is then no
+parse): regions not reused yet are kept apart and let go first (_TRIAL), so a file's own code does
+not push out the headers others share.
 
 Why a region can be lexed and parsed alone: the grammar is `start: external*` (LALR(1), no
 conflicts) and a region that parses holds whole declarations, so its brackets balance and the
@@ -33,7 +36,8 @@ rewrite tokens (CgFX state, `unsigned`, `precise`, `interface`), a tree too deep
 
 It is off unless a process turns it on (`enable()`, or `CG2GLSL_DECL_MEMO=1`; `CG2GLSL_NO_DECL_MEMO=1`
 turns it off whatever a process asked): for a single cold `translate` it would only cost. Memory is
-bounded by the tokens of the stored regions (MAX_TOKENS, the least recently used out first).
+bounded by the tokens of the stored regions (MAX_TOKENS: regions not reused yet out first, the
+oldest first, then the least recently used).
 """
 from __future__ import annotations
 
@@ -50,17 +54,18 @@ from .tokens import EFFECT_TEXTURE_TYPES
 from .tree_copy import _SHARED_CLASSES, _SHARED_LISTS, _copied_fields, _list_memo, generate
 
 MAX_TOKENS = 200_000        # tokens of the regions whose trees are held (a libretro blur file: ~29k;
-                            # ~200 bytes a token held, tracemalloc: ~40 MiB at most)
-MAX_SEEN = 200_000          # regions seen once (a hash each) before that record starts afresh
+                            # ~200 bytes a token held, tracemalloc: ~40 MiB at most; the whole libretro
+                            # corpus in one process: ~100k)
 MAX_STATES = 4              # lexer states (which of its names are types) kept for one region text
 MAX_OUTS = 4                # offsets whose moved copy of a region's declarations is kept (Entry.at)
 MIN_CHARS = 4096            # a shorter text is parsed as without the memo: it could gain a millisecond at
                             # most, and the split and a hash a region cost it ~5 % when nothing is reused
 
 _on = [os.environ.get("CG2GLSL_DECL_MEMO") == "1"]
-_MEMO: dict = {}            # region text -> [Entry]; insertion order is use order (a hit moves it last)
-_SEEN: set = set()          # hash of each region text seen once
-_held = [0]                 # tokens of the regions in _MEMO
+_MEMO: dict = {}            # region text -> [Entry] of regions reused; insertion order is use order (a hit moves it last)
+_TRIAL: dict = {}           # the same for regions not reused yet, the oldest first: they go first (at most
+                            # half of MAX_TOKENS), so a file's own code never pushes out a header others share
+_held = [0, 0]              # tokens of the regions in _MEMO, in _TRIAL
 stats = {"hits": 0, "stored": 0, "fallbacks": 0}
 
 
@@ -75,12 +80,12 @@ def enabled() -> bool:
 
 def clear() -> None:
     _MEMO.clear()
-    _SEEN.clear()
-    _held[0] = 0
+    _TRIAL.clear()
+    _held[0] = _held[1] = 0
 
 
 def held_tokens() -> int:
-    return _held[0]
+    return _held[0] + _held[1]
 
 
 class Entry:
@@ -194,7 +199,7 @@ def parse_shared(text: str, sink) -> tuple[ast.Module | None, bool]:
 
 
 class _State:
-    __slots__ = ("text", "items", "comments", "types", "shadowed", "run")
+    __slots__ = ("text", "items", "comments", "types", "shadowed")
 
     def __init__(self, text):
         self.text = text
@@ -202,7 +207,6 @@ class _State:
         self.comments: list = []
         self.types: set = set()          # the lexer's struct and typedef names so far
         self.shadowed: dict = {}         # and the names it reads as identifiers where they are declared
-        self.run = None                  # start of the regions not yet lexed (seen once): lexed together
 
 
 def _parse(text: str) -> ast.Module | None:
@@ -217,17 +221,18 @@ def _parse(text: str) -> ast.Module | None:
     if ends is None:
         return None
     st = _State(text)
-    memo, seen = _MEMO, _SEEN
+    memo, trial = _MEMO, _TRIAL
     p = 0
     for q in ends:
         region = text[p:q]
         entries = memo.get(region)
+        if entries is None:
+            entries = trial.get(region)
         if entries is not None:
-            _flush(st, p)
             types = st.types
             for e in entries:
                 if e.names & types == e.types:
-                    memo[region] = memo.pop(region)        # most recently used last
+                    _used(region)
                     items, comments = e.at(p)
                     st.items += items
                     st.comments += comments
@@ -237,20 +242,20 @@ def _parse(text: str) -> ast.Module | None:
             else:
                 _store(st, region, p)
         else:
-            h = hash(region)
-            if h in seen:
-                seen.discard(h)
-                _flush(st, p)
-                _store(st, region, p)
-            else:
-                if len(seen) >= MAX_SEEN:
-                    seen.clear()
-                seen.add(h)
-                if st.run is None:
-                    st.run = p
+            _store(st, region, p)
         p = q
-    _flush(st, len(text))
     return ast.Module(st.items, st.comments)
+
+
+def _used(region: str) -> None:
+    """A region reused: the most recently used of _MEMO (from _TRIAL the first time)."""
+    entries = _MEMO.pop(region, None)
+    if entries is None:
+        entries = _TRIAL.pop(region)
+        n = sum(e.ntokens for e in entries)
+        _held[1] -= n
+        _held[0] += n
+    _MEMO[region] = entries
 
 
 def _lex(st: _State, start: int, stop: int, comments: list):
@@ -267,19 +272,6 @@ def _check_shadows(st: _State) -> None:
         raise _Fallback()
 
 
-def _flush(st: _State, stop: int) -> None:
-    """Lex and parse the regions seen once, [st.run, stop), as one text."""
-    start = st.run
-    if start is None:
-        return
-    st.run = None
-    comments: list = []
-    items = get_parser().parse(_lex(st, start, stop, comments), _EOF).items
-    st.comments += comments
-    _check_shadows(st)
-    st.items += items
-
-
 def _store(st: _State, region: str, p: int) -> None:
     """Lex and parse one region alone (where it lies: the declarations handed out are the ones kept), keep it."""
     before = frozenset(st.types)
@@ -294,15 +286,32 @@ def _store(st: _State, region: str, p: int) -> None:
         return
     names = frozenset([str(t) for t in tokens if t.type in _NAME_TYPES])
     e = Entry(items, comments, names, names & before, frozenset(st.types - before), n, p)
-    entries = _MEMO.pop(region, None) or []
+    tier = 0                               # a region reused before, stored again in another lexer state
+    entries = _MEMO.pop(region, None)
+    if entries is None:
+        tier = 1
+        entries = _TRIAL.pop(region, None) or []
     if len(entries) >= MAX_STATES:
-        _held[0] -= entries.pop(0).ntokens
-    while _MEMO and _held[0] + n > MAX_TOKENS:
-        _held[0] -= sum(x.ntokens for x in _MEMO.pop(next(iter(_MEMO))))     # the least recently used
+        _held[tier] -= entries.pop(0).ntokens
+    _make_room(n, tier)
     entries.append(e)
-    _MEMO[region] = entries
-    _held[0] += n
+    (_TRIAL if tier else _MEMO)[region] = entries
+    _held[tier] += n
     stats["stored"] += 1
+
+
+def _make_room(n: int, tier: int) -> None:
+    """Let go of the oldest regions not reused yet, then of the least recently used, till n more tokens fit."""
+    if tier:
+        while _TRIAL and _held[1] + n > MAX_TOKENS // 2:
+            _held[1] -= sum(x.ntokens for x in _TRIAL.pop(next(iter(_TRIAL))))
+    while _held[0] + _held[1] + n > MAX_TOKENS:
+        if _TRIAL:
+            _held[1] -= sum(x.ntokens for x in _TRIAL.pop(next(iter(_TRIAL))))
+        elif _MEMO:
+            _held[0] -= sum(x.ntokens for x in _MEMO.pop(next(iter(_MEMO))))
+        else:
+            break
 
 
 # ---- copies with spans moved ----------------------------------------------------------------------

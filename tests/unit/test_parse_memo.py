@@ -132,7 +132,7 @@ def test_comments_around_reused_declarations_stay_where_they_were(last):
     "float f(float x);\nfloat f(float x) { return x; }\nfloat4 main() : COLOR { return f(1); }",
 ])
 def test_boundaries(text):
-    for _ in range(3):                                  # seen, stored, reused
+    for _ in range(3):                                  # stored, reused, reused
         _same(text)
         _same("float pad;\n" + text)
 
@@ -192,7 +192,7 @@ def test_hand_outs_at_one_offset_share_nodes_and_no_translation_changes_them(las
     # translation of such a tree checks a working copy, the last one (last=True) too
     text = HEADER + MAIN
     for _ in range(2):
-        decl_memo.parse("\n" + text, Sink())                       # seen, stored one line further on
+        decl_memo.parse("\n" + text, Sink())                       # stored one line further on
     a = decl_memo.parse(text, Sink())
     b, shared = decl_memo.parse_shared(text, Sink())
     assert shared and a == b
@@ -225,10 +225,33 @@ def test_memory_is_bounded(monkeypatch):
     assert decl_memo.stats["stored"] > 0 and decl_memo.held_tokens() > 0
 
 
+def test_a_region_is_reused_from_its_second_sighting_on():
+    text = HEADER + MAIN
+    _same(text)
+    assert decl_memo.stats["hits"] == 0 and decl_memo.stats["stored"] > 5
+    _same("float pad;\n" + text)
+    assert decl_memo.stats["hits"] > 5
+
+
+def test_regions_not_reused_yet_go_first(monkeypatch):
+    # a file's own code (stored on its first sighting) must not push out a header that files share
+    monkeypatch.setattr(decl_memo, "MAX_TOKENS", 2000)
+    text = HEADER + MAIN
+    for k in range(2):
+        _same("\n" * k + text)                           # stored, reused: kept as reused
+    shared = decl_memo.stats["hits"]
+    for k in range(40):                                   # ~100 tokens of a file's own code each
+        _same("".join(f"float own{k}_{i} = {i}.0;\n" for i in range(20)) + f"float4 main{k}() : COLOR {{ return 1; }}")
+        assert decl_memo.held_tokens() <= 2000
+    hits = decl_memo.stats["hits"]
+    _same(text)
+    assert decl_memo.stats["hits"] - hits >= shared
+
+
 def test_a_tree_too_deep_to_copy_falls_back():
     text = "static const float g = " + " + ".join(["1.0"] * 3000) + ";\nfloat4 main() : COLOR { return g; }"
     before = decl_memo.stats["fallbacks"]
-    for k in range(3):                  # seen, stored (where it lies: no copy), reused at another offset
+    for k in range(3):                  # stored where it lies (no copy), reused at other offsets
         a, da, b, db = _both(f"float p{'a' * k};" + text)
         assert compiler.deep_call(lambda: a == b) and da == db == []
     assert decl_memo.stats["fallbacks"] > before
@@ -258,7 +281,7 @@ def _functions(module):
 def test_a_body_is_copied_moved_when_sema_checks_it_and_only_then():
     text = HEADER + "float unused(float x) { float y = x * 3.0; return y; }\n" + MAIN
     for _ in range(2):
-        decl_memo.parse(text, Sink())                           # seen, stored
+        decl_memo.parse(text, Sink())                           # stored, reused
     moved = "uniform float pad;\n\n" + text
     module = decl_memo.parse(moved, Sink())
     fns = _functions(module)
@@ -286,7 +309,7 @@ def test_entries_are_found_through_bodies_not_yet_moved():
     want = entry_points(parse(text, Sink()))
     assert ("vs_main", None) in want and all(n != "vs_helper" for n, _ in want)
     for k in range(3):
-        module = decl_memo.parse("\n" * k + text, Sink())     # seen, stored, reused at another offset
+        module = decl_memo.parse("\n" * k + text, Sink())     # stored, reused at other offsets
         if k == 2:
             assert isinstance(_functions(module)["vs_main"].body, ast.Shifted)
         assert entry_points(module) == want
@@ -296,7 +319,7 @@ def test_short_texts_are_parsed_as_without_the_memo(monkeypatch):
     monkeypatch.setattr(decl_memo, "MIN_CHARS", len(HEADER + MAIN) + 1)
     for _ in range(3):
         _same(HEADER + MAIN)
-    assert decl_memo.stats["hits"] == decl_memo.stats["stored"] == 0 and not decl_memo._SEEN
+    assert decl_memo.stats["hits"] == decl_memo.stats["stored"] == 0 and not decl_memo.held_tokens()
 
 
 def test_off_unless_turned_on(monkeypatch):

@@ -61,7 +61,7 @@ def enabled() -> bool:
 def clear() -> None:
     _CACHE.clear()
     _held[0] = 0
-    lexed = sys.modules.get(__package__ + ".pcpp_fast")   # headers' tokens, kept while this cache is on
+    lexed = sys.modules.get(__package__ + ".lex_store")   # headers' tokens, kept while this cache is on
     if lexed is not None:
         lexed.LEXED.clear()
 

@@ -24,6 +24,8 @@ the stand-ins keep its algorithms and only cut that overhead:
   have been written as (see `Mark`). And it takes a header's tokens straight from the header's
   own generator (`Fast.parsegen` hands it over in a "pull" mark) rather than through each
   includer's parsegen and include(), which only pass them on.
+- Plain lines (pcpp_text.py): a line that can hold no directive, comment or literal is lexed as one
+  token, opened into its tokens only where a macro could change it (`Fast.expand_macros`).
 
 tests/unit/test_pcpp_fast.py compares each stand-in with pcpp's own code on tricky inputs and
 fails when the installed pcpp's versions of the replaced functions change (a hash of their
@@ -37,6 +39,9 @@ import sys
 import pcpp.parser as _rules
 from pcpp import Preprocessor
 from pcpp.parser import LexToken
+
+from . import pcpp_text
+from .lex_store import LEXED, LexStore, copies as _copies, keeping as _keeping  # noqa: F401 (LEXED, LexStore: re-exported)
 
 _new = object.__new__
 
@@ -108,80 +113,6 @@ def _pull(gen):
     yield Mark("pull", gen)
 
 
-def _copies(kept):
-    """The lines of tokens of a header lexed before: tokens like the ones lexing made, new ones each
-    time (pcpp changes tokens in place: comments into blanks, __LINE__ into its number, expanded_from),
-    without the `lexer` lexing gives most (nothing after lexing reads it; include_cache.pack drops it too)."""
-    for source, line in kept:
-        out = []
-        for value, lineno, lexpos, typ in line:
-            t = _new(LexToken)
-            t.__dict__ = {"value": value, "lineno": lineno, "lexpos": lexpos, "type": typ, "source": source}
-            out.append(t)
-        yield out
-
-
-def _keeping(lines, store, key):
-    """Lexing's lines passed on, their tokens' attributes kept as they were made, stored once all are
-    (tuples of strings and numbers: 88 bytes a token, and the collector soon stops visiting them)."""
-    kept = []
-    for line in lines:
-        kept.append((line[0].source, tuple([(t.value, t.lineno, t.lexpos, t.type) for t in line])))
-        yield line
-    store.put(key, tuple(kept))
-
-
-class LexStore:
-    """Headers' lines of tokens by (text, file), for texts lexed a second time (the first time only
-    its hash is noted: a header lexed once costs nothing more), the most recently used last, up to
-    MAX_TOKENS in all. Lexing a header costs ~3x making its tokens again from what is kept."""
-    MAX_TOKENS = 250_000
-    MAX_SEEN = 4096
-
-    def __init__(self):
-        self.lines: dict = {}
-        self.sizes: dict = {}
-        self.seen: set = set()
-        self.held = 0
-
-    def get(self, key):
-        got = self.lines.pop(key, None)
-        if got is not None:
-            self.lines[key] = got
-        return got
-
-    def again(self, key) -> bool:
-        """Whether `key` was asked for before (then it is worth keeping what its lexing makes)."""
-        h = hash(key)
-        if h in self.seen:
-            return True
-        if len(self.seen) >= self.MAX_SEEN:
-            self.seen.clear()
-        self.seen.add(h)
-        return False
-
-    def put(self, key, kept):
-        n = sum(len(line) for _source, line in kept)
-        if n > self.MAX_TOKENS or key in self.lines:
-            return
-        while self.lines and self.held + n > self.MAX_TOKENS:
-            old = next(iter(self.lines))
-            del self.lines[old]
-            self.held -= self.sizes.pop(old)
-        self.lines[key] = kept
-        self.sizes[key] = n
-        self.held += n
-
-    def clear(self):
-        self.lines.clear()
-        self.sizes.clear()
-        self.seen.clear()
-        self.held = 0
-
-
-LEXED = LexStore()
-
-
 def _directive(line, skip) -> bool:
     """Whether the tokens of a line so far begin a directive (a `#` first, after blanks and comments)."""
     for t in line:
@@ -226,6 +157,8 @@ class Fast(Preprocessor):
             yield from Preprocessor.group_lines(self, input, abssource)   # a lexer this loop was not written for
             return
         lex = lexer.clone()
+        # plain lines as one token each (pcpp_text); not where write() would change their blanks
+        plain = pcpp_text.PLAIN.match if self.compress == 0 else None
         # lines end at LF only (preprocess._normalize made every line end one), as cgc and the LineMap count
         # them: splitlines() would also end one at a form feed, vertical tab, \x1c-\x1e, \x85 or U+2028,
         # numbering every later line one too far on; a blank as rstrip() sees it is left out at a line's end
@@ -242,12 +175,27 @@ class Fast(Preprocessor):
         t_COMMENT1, t_NEWLINE, t_SPACE = self.t_COMMENT1, self.t_NEWLINE, self.t_SPACE
         skip = (*t_WS, *self.t_COMMENT)
         ws, linecont, integer, comment2 = _rules.t_CPP_WS, _rules.t_CPP_LINECONT, _rules.CPP_INTEGER, _rules.t_CPP_COMMENT2
+        ws_type = next(e[1] for e in index if e and e[0] is ws)
+        TEXT = pcpp_text.TEXT
         n = len(data)
         pos = 0
         lineno = 1
         current_line = []
         append = current_line.append
         while pos < n:
+            if plain is not None and not current_line and pos:
+                p = plain(data, pos)
+                if p is not None:
+                    end = p.end()
+                    tok, nl = _new(LexToken), _new(LexToken)
+                    tok.__dict__ = {"value": data[pos:end], "lineno": lineno, "lexpos": pos, "type": TEXT,
+                                    "lexer": lex, "source": abssource}
+                    nl.__dict__ = {"value": "\n", "lineno": lineno, "lexpos": end, "type": ws_type, "lexer": lex,
+                                   "source": abssource}
+                    pos = end + 1
+                    lineno += 1
+                    yield [tok, nl]
+                    continue
             m = match(data, pos)
             if m is None:
                 # no rule matches: ply's own token() (literals, then t_error) from here
@@ -335,9 +283,14 @@ class Fast(Preprocessor):
         macro table logs look-ups (include_cache.ReadLog, while headers are recorded), a name passed
         over is looked up through it once a call: no #define runs during an expansion, so what the
         first look-up noted stands for the others."""
+        TEXT = pcpp_text.TEXT
+        size = len(tokens)
         for tok in tokens:
             if not hasattr(tok, 'expanded_from'):
                 tok.expanded_from = []
+            if tok.type == TEXT:
+                size += pcpp_text.count(tok, self.lexer.lexre[0][0]) - 1
+        self.expanding(size)
         macros = self.macros
         logged = type(macros) is not dict
         known = {}
@@ -347,7 +300,10 @@ class Fast(Preprocessor):
         while i < len(tokens):
             t = tokens[i]
             if t.type != t_ID:
-                i += 1
+                if t.type == TEXT and self._names_macro(t, known if logged else None, special):
+                    self._open_plain(tokens, i)       # its tokens scanned from its first on
+                else:
+                    i += 1
                 continue
             v = t.value
             if logged:
@@ -373,12 +329,17 @@ class Fast(Preprocessor):
                 else:
                     # A macro with arguments
                     j = i + 1
-                    while j < len(tokens) and (tokens[j].type in self.t_WS or tokens[j].type in self.t_COMMENT):
-                        j += 1
+                    while j < len(tokens) and (tokens[j].type in self.t_WS or tokens[j].type in self.t_COMMENT
+                                               or tokens[j].type == TEXT):
+                        if tokens[j].type == TEXT:
+                            self._open_plain(tokens, j)
+                        else:
+                            j += 1
                     # A function like macro without an invocation list is to be ignored
                     if j == len(tokens) or tokens[j].value != '(':
                         i = j
                     else:
+                        self._open_plain_args(tokens, j)
                         tokcount, args, positions = self.collect_args(tokens[j:], True)
                         if tokcount == 0:
                             # Unclosed parameter list, just bail out
@@ -439,6 +400,56 @@ class Fast(Preprocessor):
             if self.linemacrodepth == 0:
                 self.linemacro = 0
         return tokens
+
+    def expanding(self, n):
+        """Called as an expansion begins, with how many tokens it starts from (a plain line counted as
+        the tokens it holds): preprocess.py keeps its budget here."""
+
+    def _names_macro(self, tok, known, special) -> bool:
+        """Whether a plain line must be opened: an identifier of it names a macro, or __LINE__ or
+        __COUNTER__. Its names are looked up (through `known` where the table logs look-ups) up to the
+        first such one, as the scan over its tokens would have looked them up."""
+        macros = self.macros
+        for v in pcpp_text.names(tok.value):
+            if not v:
+                continue
+            if known is not None:
+                found = known.get(v)
+                if found is None:
+                    found = known[v] = v in macros
+            else:
+                found = v in macros
+            if found or v in special:
+                return True
+        return False
+
+    def _open_plain(self, tokens, i):
+        """The plain line tokens[i] replaced by the tokens lexing would have made of it."""
+        lexre, index = self.lexer.lexre[0]
+        new = pcpp_text.tokens(tokens[i], lexre, index, _rules.t_CPP_WS, _rules.CPP_INTEGER)
+        for t in new:
+            t.expanded_from = []
+        tokens[i:i + 1] = new
+
+    def _open_plain_args(self, tokens, j):
+        """The plain lines a function-like macro's arguments from tokens[j] (its `(`) reach into, opened
+        (collect_args reads their tokens); up to the `)` that closes it, or to the end."""
+        TEXT = pcpp_text.TEXT
+        depth = 0
+        k = j
+        while k < len(tokens):
+            t = tokens[k]
+            if t.type == TEXT:
+                self._open_plain(tokens, k)
+                continue
+            v = t.value
+            if v == '(':
+                depth += 1
+            elif v == ')':
+                depth -= 1
+                if depth == 0:
+                    return
+            k += 1
 
     def _join_lines(self, tokens, start, end):
         """keep_lines: the newlines of an invocation's arguments `tokens[start:end]` as blanks, in place;

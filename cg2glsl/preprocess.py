@@ -332,13 +332,12 @@ def preprocess(text: str, path: str, *, defines: dict[str, str] | None = None,
 
         expanded_tokens = 0
 
-        def expand_macros(self, tokens, expanding_from=[]):
+        def expanding(self, n):
             # pcpp builds each expansion in memory before anything is written, so an
             # exponential macro (#define A1 A0 A0 ... 30 levels) must be stopped here
-            self.expanded_tokens += len(tokens)
+            self.expanded_tokens += n
             if self.expanded_tokens > self.token_budget or time.monotonic() > self.deadline:
                 raise _TooLarge()
-            return super().expand_macros(tokens, expanding_from)
 
         def on_directive_unknown(self, directive, toks, ifpassthru, precedingtoks):
             words = "".join(t.value for t in toks).strip()

@@ -3,6 +3,7 @@ and the pcpp installed is the one they were written against."""
 from __future__ import annotations
 
 import hashlib
+import re
 import inspect
 import io
 from importlib.metadata import version
@@ -14,6 +15,7 @@ pcpp = pytest.importorskip("pcpp")
 from pcpp import Preprocessor                      # noqa: E402
 import pcpp.parser as rules                         # noqa: E402
 
+from cg2glsl import pcpp_text                      # noqa: E402
 from cg2glsl import preprocess as pp                # noqa: E402
 from cg2glsl.pcpp_fast import MARK, Fast, Mark, install  # noqa: E402
 
@@ -92,10 +94,24 @@ d
 """
 
 
-def _lines(cpp, text):
+def _lines(cpp, text, plain=None):
+    """The tokens of each line lexing makes, a plain line (pcpp_text) opened into the tokens it
+    stands for (counted in `plain`: how many, and how many tokens they held, as pcpp_text counts them)."""
     out = []
+    lexre, index = cpp.lexer.lexre[0]
     for line in cpp.group_lines(text, "/x/y.cg"):
-        out.append([tuple((k, "LEXER" if k == "lexer" else v) for k, v in t.__dict__.items()) for t in line])
+        toks = []
+        for t in line:
+            if t.type == pcpp_text.TEXT:
+                opened = pcpp_text.tokens(t, lexre, index, rules.t_CPP_WS, rules.CPP_INTEGER)
+                assert pcpp_text.count(t, lexre) == len(opened)
+                if plain is not None:
+                    plain[0] += 1
+                    plain[1] += len(opened)
+                toks.extend(opened)
+            else:
+                toks.append(t)
+        out.append([tuple((k, "LEXER" if k == "lexer" else v) for k, v in t.__dict__.items()) for t in toks])
     return out
 
 
@@ -110,6 +126,27 @@ def _texts():
 def test_group_lines_same_tokens(text):
     install()
     assert _lines(Fast(), text) == _lines(Preprocessor(), text)
+
+
+def test_plain_lines_stand_for_exactly_the_tokens_lexing_makes():
+    """Every line without a directive, comment, quote, backslash or other odd character lexes as one
+    plain-line token; opened, it is the tokens pcpp's lexer makes (operators as ply's rule order takes
+    them, integers before identifiers, a '=' that starts a file's later line not XOREQUAL)."""
+    install()
+    text = "first line\n" + "\n".join([
+        "  a<<=b<<c<=d<e ->x->>=y++ +=z ||w|=v|u &&t&=s&r ^=q^p !=o!n ==m=l",
+        "=k %=j%i *=h*g /=f/e --d-=c-b ... ? : ; , . ( ) [ ] { } ~",
+        "1e5f 0x1FUL 07 .5 1.5h 3.f 0xg 12abc _x9 x_ 9_",
+        "\t float3 color = tex2D(s0, uv + float2(1.0, 0.5) * dx).rgb;",
+        "/ a / b /", "not plain: /* c */", "not plain // c", "\"q\"", "#x", "é", "last"])
+    plain = [0, 0]
+    assert _lines(Fast(), text, plain) == _lines(Preprocessor(), text)
+    assert plain[0] == 5 and plain[1] > 100, plain      # the first and last lines and the odd ones: not plain
+    cpp = Fast()
+    cpp.compress = 1                  # write() would change a plain line's blanks: no plain lines
+    plain = [0, 0]
+    _lines(cpp, text, plain)
+    assert plain == [0, 0]
 
 
 def _run(cls, text):
@@ -179,7 +216,7 @@ def test_lex_store_hands_out_a_headers_tokens_as_fresh_copies(monkeypatch):
     its tokens) gets the tokens lexing makes, without their `lexer`, new ones each time (pcpp changes
     tokens in place); the main file, and a lexing not run to its end, are not kept; the store holds
     up to MAX_TOKENS, the least recently used going first."""
-    from cg2glsl.pcpp_fast import LexStore
+    from cg2glsl.lex_store import LexStore
     install()
     store = LexStore()
     cpp = Fast()
@@ -324,3 +361,29 @@ def test_lines_end_at_lf_only_where_pcpp_parts(sep):
         at = r.line_map.locate(errors[0].span.start)
         assert text.split("\n")[at.line - 1][at.column - 1:].startswith(("err;", sep)), \
             [render(d, r.line_map) for d in r.diagnostics]
+
+
+class _Counting(_KeepLines):
+    expanded = 0
+
+    def expanding(self, n):
+        self.expanded += n
+
+
+@pytest.mark.parametrize("text", [LINES, MACROS, MACROS.replace("\n", "\\\n", 3), *list(_texts())[-6:]])
+def test_plain_lines_give_the_output_and_expansion_count_of_their_tokens(text, monkeypatch):
+    """With and without plain lines: the same output, errors, counter, and the same number of tokens
+    counted into the expansion budget (a plain line counts as the tokens it stands for)."""
+    install()
+    # invocations whose arguments reach into plain lines, or whose '(' starts one
+    text = ("\n" + text + "\n#define ADD(a, b) ((a) + (b))\nADD(1,\n 2) q\nADD\n(3,\n4) r\nADD(F(\n(1)),\n2) + E\n()"
+            " + SELF\nend\n")
+
+    def run():
+        cpp = _Counting()
+        got = _run(lambda: cpp, text)
+        return got, cpp.expanded
+
+    with_plain = run()
+    monkeypatch.setattr(pcpp_text, "PLAIN", re.compile(r"(?!)"))
+    assert with_plain == run()

@@ -37,8 +37,10 @@ import copy
 import sys
 
 import pcpp.parser as _rules
+import pcpp.preprocessor as _pcpp
 from pcpp import Preprocessor
-from pcpp.parser import LexToken
+from pcpp.evaluator import Evaluator
+from pcpp.parser import LexToken, default_lexer
 
 from . import pcpp_text
 from .lex_store import LEXED, LexStore, copies as _copies, keeping as _keeping  # noqa: F401 (LEXED, LexStore: re-exported)
@@ -121,6 +123,29 @@ def _directive(line, skip) -> bool:
     return False
 
 
+_LEXER: list = []
+
+
+def _pristine_lexer():
+    """One lexer as pcpp's default_lexer() makes it, never used itself: each Fast lexes with a clone."""
+    if not _LEXER:
+        _LEXER.append(default_lexer())
+    return _LEXER[0]
+
+
+class _SharedEvaluator(Evaluator):
+    """pcpp's #if evaluator, with the LR parser ply's yacc() built for the first one."""
+    parser_made = None
+
+    def __init__(self, lexer=None):
+        if _SharedEvaluator.parser_made is None:
+            Evaluator.__init__(self, lexer)     # ply's yacc() finds pcpp's grammar from its caller's module
+            _SharedEvaluator.parser_made = self.parser
+            return
+        self.lexer = lexer if lexer is not None else default_lexer()
+        self.parser = _SharedEvaluator.parser_made
+
+
 class Fast(Preprocessor):
     """pcpp's Preprocessor with group_lines() and write() done in fewer Python operations.
 
@@ -136,6 +161,18 @@ class Fast(Preprocessor):
     one blank; a macro's arguments are tokens, newlines among them are blanks)."""
 
     keep_lines = False
+
+    def __init__(self, lexer=None):
+        # pcpp's __init__ builds a lexer (ply's lex(), ~0.13 ms) and an #if evaluator (ply's yacc(), ~0.11 ms)
+        # for every preprocessor, the same each time: a pristine lexer's clone and one shared LR parser
+        # serve instead (ply's parse() keeps no state between calls; the evaluator is given tokens, so its
+        # lexer goes unused, but it is this preprocessor's own as pcpp's would be)
+        saved = _pcpp.Evaluator
+        _pcpp.Evaluator = _SharedEvaluator
+        try:
+            super().__init__(lexer if lexer is not None else _pristine_lexer().clone())
+        finally:
+            _pcpp.Evaluator = saved
 
     lex_store = None      # a LexStore: a header's lines of tokens, kept to be handed out again as copies
 

@@ -14,6 +14,7 @@ import pytest
 pcpp = pytest.importorskip("pcpp")
 from pcpp import Preprocessor                      # noqa: E402
 import pcpp.parser as rules                         # noqa: E402
+from pcpp.evaluator import Evaluator                # noqa: E402
 
 from cg2glsl import pcpp_text                      # noqa: E402
 from cg2glsl import preprocess as pp                # noqa: E402
@@ -33,6 +34,10 @@ KNOWN = {
     "t_CPP_LINECONT": (rules.t_CPP_LINECONT, "a2c33084624d9bc7"),
     "CPP_INTEGER": (rules.CPP_INTEGER, "0648a69a941e331f"),
     "t_CPP_COMMENT2": (rules.t_CPP_COMMENT2, "0636bca8ba5fde1d"),
+    "Preprocessor.__init__": (Preprocessor.__init__, "f86429f84e8d95bb"),
+    "Evaluator.__init__": (Evaluator.__init__, "a562fb8a1206c80e"),
+    "Evaluator.__call__": (Evaluator.__call__, "986a1d981df4c3c2"),
+    "default_lexer": (rules.default_lexer, "0caf9eca746583bb"),
 }
 
 
@@ -387,3 +392,20 @@ def test_plain_lines_give_the_output_and_expansion_count_of_their_tokens(text, m
     with_plain = run()
     monkeypatch.setattr(pcpp_text, "PLAIN", re.compile(r"(?!)"))
     assert with_plain == run()
+
+
+def test_each_preprocessor_has_a_fresh_lexer_and_the_shared_if_parser():
+    """Fast() clones a pristine lexer and reuses the first evaluator's LR parser instead of building
+    both anew: each lexer starts as pcpp's own would (same attributes and values after pcpp's probing
+    and predefined macros), is no other's, and #if still evaluates as pcpp evaluates it."""
+    a, b, theirs = Fast(), Fast(), Preprocessor()
+    assert a.lexer is not b.lexer and a.evaluator.lexer is a.lexer
+    assert a.evaluator.parser is b.evaluator.parser
+    assert type(theirs.evaluator) is Evaluator          # pcpp's own class is left as it was
+
+    def state(lexer):
+        return {k: (v.span(), v.group()) if k == "lexmatch" else v for k, v in vars(lexer).items()
+                if not callable(v) and k not in ("lexre", "lexstatere", "lexstateinfo", "lexstatestack")}
+    assert state(a.lexer) == state(theirs.lexer)
+    text = "#define A 3\n#if A * 2 == 6 && defined(A) && !B\nyes\n#else\nno\n#endif\n"
+    assert _run(Fast, text) == _run(Preprocessor, text)

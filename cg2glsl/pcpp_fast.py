@@ -198,8 +198,9 @@ class Fast(Preprocessor):
         plain = pcpp_text.PLAIN.match if self.compress == 0 else None
         # lines end at LF only (preprocess._normalize made every line end one), as cgc and the LineMap count
         # them: splitlines() would also end one at a form feed, vertical tab, \x1c-\x1e, \x85 or U+2028,
-        # numbering every later line one too far on; a blank as rstrip() sees it is left out at a line's end
-        lines = [x.rstrip() for x in input.split("\n")]
+        # numbering every later line one too far on; blanks of Cg's (space, tab, CR, FF, VT) are left out at a
+        # line's end, not what else str.rstrip() drops (\x1c-\x1f, \x85, NBSP, U+2028...): cgc rejects those
+        lines = [x.rstrip(" \t\r\f\v") for x in input.split("\n")]
         if lines[-1] == "" and input.endswith("\n"):
             lines.pop()                 # no line after the last LF, as splitlines()
         data = "\n".join(lines)

@@ -354,18 +354,25 @@ def test_lines_end_at_lf_only_where_pcpp_parts(sep):
     """Where Fast parts from pcpp on purpose: pcpp ends a line at every separator str.splitlines() knows
     (form feed, vertical tab, \\x1c-\\x1e, \\x85, U+2028/9), numbering every later line one too far on;
     Fast ends lines at LF only, as cgc and the LineMap count them. Files with and without a directive
-    (pcpp's path and the fast path) point at what they report: the undeclared name, or the separator as
-    an invalid character (the fast path; pcpp's path drops blanks at a line's end, as str.rstrip sees them)."""
+    (pcpp's path and the fast path) report the same first error at the same place: the undeclared name
+    where the separator is a blank to Cg's lexer (form feed, vertical tab), else the separator as an
+    invalid character, at a line's end too (cgc rejects all of them; pcpp's path used to drop what
+    str.rstrip() sees as blank at a line's end, and compiled it)."""
     from cg2glsl.compiler import Source
     from cg2glsl.diagnostics import render
-    body = f"{sep}\nfloat4 main() : COLOR {{\n  float q = err;\n  return q;\n}}\n"
-    for text in ("#define K 1\n" + body, "// no directive\n" + body):
-        r = Source(text, "t.cg").translate("main")
-        errors = [d for d in r.diagnostics if d.is_error]
-        assert errors, r.diagnostics
-        at = r.line_map.locate(errors[0].span.start)
-        assert text.split("\n")[at.line - 1][at.column - 1:].startswith(("err;", sep)), \
-            [render(d, r.line_map) for d in r.diagnostics]
+    seen = []
+    for body in (f"{sep}\nfloat4 main() : COLOR {{\n  float q = err;\n  return q;\n}}\n",
+                 f"float4 main() : COLOR {{{sep}\n  float q = err;\n  return q;\n}}\n"):
+        for text in ("#define K 1\n" + body, "// no directive\n" + body):
+            r = Source(text, "t.cg").translate("main")
+            errors = [d for d in r.diagnostics if d.is_error]
+            assert errors, r.diagnostics
+            at = r.line_map.locate(errors[0].span.start)
+            assert text.split("\n")[at.line - 1][at.column - 1:].startswith(("err;", sep)), \
+                [render(d, r.line_map) for d in r.diagnostics]
+            seen.append((errors[0].message, at.line, at.column))
+        assert seen[-1] == seen[-2], seen
+        assert (seen[-1][0] == "undeclared identifier 'err'") == (sep in "\x0c\x0b"), seen
 
 
 class _Counting(_KeepLines):

@@ -89,7 +89,7 @@ def held_tokens() -> int:
 
 
 class Entry:
-    __slots__ = ("items", "comments", "names", "types", "declared", "ntokens", "outs", "base")
+    __slots__ = ("items", "comments", "names", "types", "declared", "ntokens", "outs", "base", "next")
 
     def __init__(self, items, comments, names, types, declared, ntokens, base):
         self.items = items           # the declarations as parsed, where the region lay (`base`)
@@ -101,6 +101,7 @@ class Entry:
         self.base = base
         # offset -> (declarations, comments) handed out there (read-only, shared); the parsed ones too
         self.outs: dict = {base: (items, comments)}
+        self.next: str | None = None  # the region text that followed it last time (a key of the memo's)
 
     def at(self, p: int):
         """The declarations and comments moved to offset p: the ones handed out there before, if any.
@@ -139,11 +140,21 @@ _STARTS = frozenset(BUILTIN_TYPES | QUALIFIERS | {"struct", "typedef"})
 def split(text: str) -> list[int] | None:
     """The end offset of each top-level region, the last one len(text); None where braces do not balance."""
     ends = []
+    pos, n = 0, len(text)
+    while pos < n:
+        pos = next_end(text, pos, n)
+        if pos < 0:
+            return None
+        ends.append(pos)
+    return ends or [n]
+
+
+def next_end(text: str, pos: int, n: int) -> int:
+    """The end of the region that starts at `pos` (at brace depth 0): after its `;` or closing `}`, or n;
+    -1 where a `}` closes more than was opened."""
     depth = 0
     word = _NEXT_WORD.match
     top, inner = _TOP, _INNER
-    pos = 0
-    n = len(text)
     while pos < n:
         m = top(text, pos) if depth == 0 else inner(text, pos)
         pos = m.end()
@@ -151,20 +162,32 @@ def split(text: str) -> list[int] | None:
         if c is None:                   # a comment, a string, a lone character, the end
             continue
         if c == ";":
-            ends.append(pos)
-        elif c == "{":
+            return pos
+        if c == "{":
             depth += 1
         else:
             depth -= 1
             if depth == 0:
                 w = word(text, pos)
                 if w is not None and w.group(1) in _STARTS:
-                    ends.append(pos)
+                    return pos
             elif depth < 0:
-                return None
-    if not ends or ends[-1] != n:
-        ends.append(n)
-    return ends
+                return -1
+    return n
+
+
+def _ends_here(text: str, q: int, n: int, region: str) -> bool:
+    """Whether a region spelt `region` that starts at a boundary of `text` ends at q, as next_end would
+    find: next_end reads nothing beyond a region's last character but the word after a closing `}`."""
+    if q == n:
+        return True
+    last = region[-1]
+    if last == ";":
+        return True
+    if last == "}":
+        w = _NEXT_WORD.match(text, q)
+        return w is not None and w.group(1) in _STARTS
+    return False                        # the old text's end
 
 
 # ---- parsing --------------------------------------------------------------------------------------
@@ -212,22 +235,32 @@ class _State:
 def _parse(text: str) -> ast.Module | None:
     if len(text) < MIN_CHARS:
         return None
-    for w in _REWRITE_WORDS:
-        if w in text:
-            return None
-    if text.count("/*") > text.count("*/"):
+    if text.rfind("/*") > text.rfind("*/"):
         return None                      # a comment left open: a lexical error (and a slow scan)
-    ends = split(text)
-    if ends is None:
-        return None
+    # (the words that make the parser rewrite tokens are looked for in the regions parsed here,
+    # _store: a region reused was stored, so it has none of them, and is not searched again)
     st = _State(text)
     memo, trial = _MEMO, _TRIAL
+    n = len(text)
     p = 0
-    for q in ends:
-        region = text[p:q]
+    prev = None                          # the entry of the region before
+    while p < n:
+        # the region that followed the previous one last time, if the text goes on with it: no scan
+        # for its end, no slice, and its hash is the key's own
+        region = None if prev is None else prev.next
+        if region is not None:
+            q = p + len(region)
+            if not (text.startswith(region, p) and _ends_here(text, q, n, region)):
+                region = None
+        if region is None:
+            q = next_end(text, p, n)
+            if q < 0:
+                return None
+            region = text[p:q]
         entries = memo.get(region)
         if entries is None:
             entries = trial.get(region)
+        e = None
         if entries is not None:
             types = st.types
             for e in entries:
@@ -240,9 +273,12 @@ def _parse(text: str) -> ast.Module | None:
                     stats["hits"] += 1
                     break
             else:
-                _store(st, region, p)
+                e = _store(st, region, p)
         else:
-            _store(st, region, p)
+            e = _store(st, region, p)
+        if prev is not None:
+            prev.next = region
+        prev = e
         p = q
     return ast.Module(st.items, st.comments)
 
@@ -272,8 +308,12 @@ def _check_shadows(st: _State) -> None:
         raise _Fallback()
 
 
-def _store(st: _State, region: str, p: int) -> None:
-    """Lex and parse one region alone (where it lies: the declarations handed out are the ones kept), keep it."""
+def _store(st: _State, region: str, p: int) -> Entry | None:
+    """Lex and parse one region alone (where it lies: the declarations handed out are the ones kept), keep it
+    (its Entry; None where it is too big to keep)."""
+    for w in _REWRITE_WORDS:
+        if w in region:
+            raise _Fallback()            # CgFX state, `unsigned`, `precise`, `interface`: parser.parse's passes
     before = frozenset(st.types)
     comments: list = []
     tokens = list(_lex(st, p, p + len(region), comments))
@@ -283,7 +323,7 @@ def _store(st: _State, region: str, p: int) -> None:
     st.comments += comments
     n = len(tokens)
     if n > MAX_TOKENS // 4:
-        return
+        return None
     names = frozenset([str(t) for t in tokens if t.type in _NAME_TYPES])
     e = Entry(items, comments, names, names & before, frozenset(st.types - before), n, p)
     tier = 0                               # a region reused before, stored again in another lexer state
@@ -298,6 +338,7 @@ def _store(st: _State, region: str, p: int) -> None:
     (_TRIAL if tier else _MEMO)[region] = entries
     _held[tier] += n
     stats["stored"] += 1
+    return e
 
 
 def _make_room(n: int, tier: int) -> None:

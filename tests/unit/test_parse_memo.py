@@ -137,6 +137,31 @@ def test_boundaries(text):
         _same("float pad;\n" + text)
 
 
+def test_the_region_that_followed_last_time_is_taken_only_where_it_ends_the_same():
+    # a hit takes the region that followed it last time without scanning for its end, where the text
+    # goes on with it and next_end would end it there too (a `}` ends one only before a declaration)
+    base = "float a;\nfloat4 f() { return 1; }\n"
+    texts = [base + "float b;\nfloat4 main() : COLOR { return f() + b; }",
+             base + ";\nfloat4 main() : COLOR { return f(); }",
+             base + "struct S { float x; } s;\nfloat4 main() : COLOR { return f() + s.x; }",
+             "float a;\nfloat4 f() { return 1; }",
+             "float a;\nfloat4 f() { return 1; }  ",
+             base + "float bb;\nfloat4 main() : COLOR { return f() + bb; }"]
+    for _ in range(3):
+        for t in texts:
+            _same(t)
+            _same("float pad;\n" + t)
+    calls = []
+    real = decl_memo.next_end
+    try:
+        decl_memo.next_end = lambda *a: calls.append(1) or real(*a)
+        for t in texts:
+            _same(t)
+    finally:
+        decl_memo.next_end = real
+    assert 0 < len(calls) < sum(len(decl_memo.split(t)) for t in texts)
+
+
 def test_a_region_lexed_in_another_state_is_not_reused():
     # ` float g = T(1.0);` is a constructor after `typedef float T;` and a call after a function T
     a = "typedef float T; float g = T(1.0); float4 main() : COLOR { return g; }"

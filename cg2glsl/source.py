@@ -146,6 +146,24 @@ _LINE_COMMENT = re.compile(r"//.*|/\*.*?(\*/|$)")
 _DEPTH = {"(": 1, "[": 1, "{": 1, ")": -1, "]": -1, "}": -1}
 
 
+def _invocation_start(a, first: int, macros) -> int:
+    """`first`, or the index of a macro name before it whose parenthesised arguments reach it (a macro
+    expanding to nothing right after the left-out text: `1)E() + x` where pcpp left `1)` blank)."""
+    k = 0
+    while k < first:
+        if a[k][1] in macros and k + 1 < len(a) and a[k + 1][1] == "(":
+            depth = 0
+            for close in range(k + 1, len(a)):
+                depth += _DEPTH.get(a[close][1], 0)
+                if depth == 0:
+                    break
+            if close >= first:
+                return k
+            k = close
+        k += 1
+    return first
+
+
 def _align(src: str, pp: str, col: int, macros) -> tuple[int, int, str | None]:
     """Map column `col` of the preprocessed line `pp` back onto the source line `src`.
 
@@ -162,7 +180,8 @@ def _align(src: str, pp: str, col: int, macros) -> tuple[int, int, str | None]:
         # the source's text before the preprocessed line's first token is not in it: the end of a comment
         # or macro invocation begun on an earlier line (pcpp_fast.Fast.keep_lines leaves its width blank),
         # or a macro that expands to nothing
-        a = [t for t in a if t[0] + len(t[1]) > b[0][0]]
+        first = next((k for k, t in enumerate(a) if t[0] + len(t[1]) > b[0][0]), len(a))
+        a = a[_invocation_start(a, first, macros):]
     j = next((k for k, (start, t) in enumerate(b) if start + len(t) > col), None)
     if j is None:
         return min(col, len(src)), 0, None

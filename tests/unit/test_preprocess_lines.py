@@ -37,6 +37,10 @@ CASES = {
     "a comment over more lines than a #line marker spares": (
         "#define K 1\nfloat4 main() : COLOR {\n  /*\n\n\n\n\n\n\n\n\n  */ float a = bad1;\n  float b = bad2;\n"
         "  return K; }\n", ["bad1", "bad2"]),
+    "a macro expanding to nothing after an invocation over lines": (
+        "#define E()\n#define F(a, b) b\n#define G(a) a\nfloat4 main() : COLOR {\n  float q = F(E(),\n 1)E() + bad1;\n"
+        "  float r = F(1,\n 2)E() + G(bad2);\n  float t = bad3; float s = F(G(1),\n G(2))E(\n) + bad4;\n  return q; }\n",
+        ["bad1", ("bad2", "G(bad2"), "bad3", "bad4"]),
     "comments in an inactive branch": (
         "#if 0\n/* a\n b */ float q;\n#endif\nfloat4 main() : COLOR {\n  float a = 1; /* c\n */ float b = bad1;\n"
         "  return a; }\n", ["bad1"]),

@@ -123,9 +123,10 @@ class Entry:
 # ---- splitting ----------------------------------------------------------------------------------
 
 # Comments as the lexer reads them. Every pattern here matches one way only (no backtracking that
-# grows with the text): a line comment runs to the end of its line, the scan's runs of ordinary
+# grows with the text): a line comment runs to the end of its line, a block comment left open to the
+# end of the text (the lexer then reports it: the ordinary parse), the scan's runs of ordinary
 # characters are followed by something that always matches (a lone `"` or `/`, the end of the text).
-_COMMENT = r"//[^\n]*(?![^\n])|/\*(?:[^*]|\*(?!/))*\*/"
+_COMMENT = r"//[^\n]*(?![^\n])|/\*(?:[^*]|\*(?!/))*(?:\*/|\Z)"
 # each match: the characters that matter to no one (in C, at once), then a brace or `;` (group 1), a
 # comment, a string, a lone `"` or `/`, or the end of the text; inside braces `;` matters to no one
 _TOP = re.compile(r'[^{};/"]*(?:([{};])|' + _COMMENT + r'|"(?:\\.|[^"\\\n])*"|["/]|\Z)').match
@@ -235,8 +236,6 @@ class _State:
 def _parse(text: str) -> ast.Module | None:
     if len(text) < MIN_CHARS:
         return None
-    if text.rfind("/*") > text.rfind("*/"):
-        return None                      # a comment left open: a lexical error (and a slow scan)
     # (the words that make the parser rewrite tokens are looked for in the regions parsed here,
     # _store: a region reused was stored, so it has none of them, and is not searched again)
     st = _State(text)

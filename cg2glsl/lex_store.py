@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from pcpp.parser import LexToken
 
+from .pcpp_text import TEXT, newline
+
 _new = object.__new__
 
 
@@ -13,6 +15,13 @@ def copies(kept):
     time (pcpp changes tokens in place: comments into blanks, __LINE__ into its number, expanded_from),
     without the `lexer` lexing gives most (nothing after lexing reads it; include_cache.pack drops it too)."""
     for source, line in kept:
+        if line[0][3] == TEXT:                 # a plain line and its newline
+            (value, lineno, lexpos, typ), (nv, nlineno, nlexpos, ntyp) = line
+            t = _new(LexToken)
+            t.__dict__ = {"value": value, "lineno": lineno, "lexpos": lexpos, "type": typ, "source": source}
+            yield [t, newline(value, {"value": nv, "lineno": nlineno, "lexpos": nlexpos, "type": ntyp,
+                                      "source": source})]
+            continue
         out = []
         for value, lineno, lexpos, typ in line:
             t = _new(LexToken)

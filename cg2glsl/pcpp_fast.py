@@ -43,6 +43,7 @@ from pcpp.evaluator import Evaluator
 from pcpp.parser import LexToken, default_lexer
 
 from . import pcpp_text
+from .pcpp_text import PlainNewline
 from .lex_store import LEXED, LexStore, copies as _copies, keeping as _keeping  # noqa: F401 (LEXED, LexStore: re-exported)
 
 _new = object.__new__
@@ -225,11 +226,12 @@ class Fast(Preprocessor):
                 p = plain(data, pos)
                 if p is not None:
                     end = p.end()
-                    tok, nl = _new(LexToken), _new(LexToken)
-                    tok.__dict__ = {"value": data[pos:end], "lineno": lineno, "lexpos": pos, "type": TEXT,
-                                    "lexer": lex, "source": abssource}
-                    nl.__dict__ = {"value": "\n", "lineno": lineno, "lexpos": end, "type": ws_type, "lexer": lex,
-                                   "source": abssource}
+                    tok = _new(LexToken)
+                    v = data[pos:end]
+                    tok.__dict__ = {"value": v, "lineno": lineno, "lexpos": pos, "type": TEXT, "lexer": lex,
+                                    "source": abssource}
+                    nl = pcpp_text.newline(v, {"value": "\n", "lineno": lineno, "lexpos": end, "type": ws_type,
+                                               "lexer": lex, "source": abssource})
                     pos = end + 1
                     lineno += 1
                     yield [tok, nl]
@@ -328,6 +330,8 @@ class Fast(Preprocessor):
                 tok.expanded_from = []
             if tok.type == TEXT:
                 size += pcpp_text.count(tok, self.lexer.lexre[0][0]) - 1
+            elif type(tok) is PlainNewline:
+                size += getattr(tok, "blanks", 0)
         self.expanding(size)
         macros = self.macros
         logged = type(macros) is not dict

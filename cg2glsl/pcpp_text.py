@@ -42,11 +42,30 @@ def names(text: str) -> list[str]:
     return _NAMES.findall(text)
 
 
+_BLANKS = re.compile(r"[ \t]+")
+
+
+class PlainNewline(LexToken):
+    """The newline token after a plain line, holding how many blank tokens the line has (`blanks`): the
+    expansion budget counts them with it, and the other tokens with the plain line (`count`), so a line
+    counts as its tokens also where pcpp keeps only its blanks and newline (an inactive #if branch).
+    A copy of it (pcpp copies tokens into macro arguments) counts as one token, as any other."""
+    __slots__ = ("blanks",)
+
+
+def newline(text: str, attrs: dict) -> PlainNewline:
+    nl = object.__new__(PlainNewline)
+    nl.__dict__ = attrs
+    nl.blanks = len(_BLANKS.findall(text))
+    return nl
+
+
 _counters: dict = {}
 
 
 def count(tok, lexer_re) -> int:
-    """How many tokens lexing makes of a plain line's text (pcpp_fast.Fast.expanding counts them)."""
+    """How many tokens but blanks lexing makes of a plain line's text (pcpp_fast.Fast.expanding counts
+    them; its PlainNewline counts the blanks)."""
     pattern = _counters.get(lexer_re)
     if pattern is None:
         pattern = _counters[lexer_re] = _counter(lexer_re)
@@ -54,9 +73,10 @@ def count(tok, lexer_re) -> int:
 
 
 def _counter(lexer_re):
-    """A pattern with lexing's tokens as its matches on a plain line: blanks, identifiers and
+    """A pattern with lexing's tokens but blanks as its matches on a plain line: identifiers and
     integers, then the operators in the order of the lexer's own master pattern (ply tries its
-    rules in that order: `<<=` before `<<` before `<`)."""
+    rules in that order: `<<=` before `<<` before `<`; blanks end every token, so findall() passing
+    over them takes the same tokens)."""
     order = sorted(lexer_re.groupindex.items(), key=lambda kv: kv[1])
     ops = []
     for name, _group in order:
@@ -65,7 +85,7 @@ def _counter(lexer_re):
             ops.append(rx)
     # t_CPP_XOREQUAL is r'^=': an anchor and '=', so '=' at the start of a file only; a plain line
     # never starts a file, and there it is the '^' and '=' rules that match
-    return re.compile("|".join([r"[ \t]+", r"[A-Za-z_]\w*", f"(?:{_INTEGER})", *map(_uncaptured, ops)]))
+    return re.compile("|".join([r"[A-Za-z_]\w*", f"(?:{_INTEGER})", *map(_uncaptured, ops)]))
 
 
 def tokens(tok, lexer_re, index, ws, integer):

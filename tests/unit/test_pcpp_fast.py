@@ -109,7 +109,9 @@ def _lines(cpp, text, plain=None):
         for t in line:
             if t.type == pcpp_text.TEXT:
                 opened = pcpp_text.tokens(t, lexre, index, rules.t_CPP_WS, rules.CPP_INTEGER)
-                assert pcpp_text.count(t, lexre) == len(opened)
+                assert type(line[-1]) is pcpp_text.PlainNewline and len(line) == 2
+                assert pcpp_text.count(t, lexre) + line[-1].blanks == len(opened)
+                assert line[-1].blanks == sum(o.type == "CPP_WS" for o in opened)
                 if plain is not None:
                     plain[0] += 1
                     plain[1] += len(opened)
@@ -228,9 +230,11 @@ def test_lex_store_hands_out_a_headers_tokens_as_fresh_copies(monkeypatch):
     cpp.lex_store = store
     text = LINES + "/* a\n b */ x\n"
 
-    def attrs(lines):
-        return [[{k: v for k, v in t.__dict__.items() if k != "lexer"} for t in ln] for ln in lines]
+    def attrs(lines):      # a plain line's newline with the blanks it counts
+        return [[({k: v for k, v in t.__dict__.items() if k != "lexer"}, type(t), getattr(t, "blanks", None))
+                 for t in ln] for ln in lines]
     want = attrs(Fast().group_lines(text, "/x/y.cg"))
+    assert any(t[1] is pcpp_text.PlainNewline and t[2] for ln in want for t in ln)
     for _ in range(3):                                              # include_depth 0: the main file
         assert attrs(cpp.group_lines(text, "/x/y.cg")) == want and not store.lines
     cpp.include_depth = 1
@@ -382,7 +386,20 @@ class _Counting(_KeepLines):
         self.expanded += n
 
 
-@pytest.mark.parametrize("text", [LINES, MACROS, MACROS.replace("\n", "\\\n", 3), *list(_texts())[-6:]])
+LIBRETRO = Path(__file__).resolve().parents[2].parent / "shared" / "corpora" / "libretro-dev"
+# real headers that use macros heavily (function-like ones, arguments over lines among them)
+MACRO_HEAVY = ["include/blur-functions.h", "include/gamma-management.h", "crt/shaders/crt-royale/src/tex2Dantialias.h",
+               "crt/shaders/crt-royale/src/bloom-functions.h", "crt/shaders/crt-royale/src/scanline-functions.h"]
+
+
+def _plain_texts():
+    yield from [LINES, MACROS, MACROS.replace("\n", "\\\n", 3), *list(_texts())[-6:]]
+    for name in MACRO_HEAVY:
+        if (LIBRETRO / name).is_file():
+            yield (LIBRETRO / name).read_text(encoding="utf-8", errors="replace")
+
+
+@pytest.mark.parametrize("text", list(_plain_texts()))
 def test_plain_lines_give_the_output_and_expansion_count_of_their_tokens(text, monkeypatch):
     """With and without plain lines: the same output, errors, counter, and the same number of tokens
     counted into the expansion budget (a plain line counts as the tokens it stands for)."""

@@ -342,8 +342,8 @@ class Fast(Preprocessor):
         while i < len(tokens):
             t = tokens[i]
             if t.type != t_ID:
-                if t.type == TEXT and self._names_macro(t, known if logged else None, special):
-                    self._open_plain(tokens, i)       # its tokens scanned from its first on
+                if t.type == TEXT and pcpp_text.names_macro(macros, t, known if logged else None, special):
+                    pcpp_text.open_line(self.lexer, tokens, i)    # its tokens scanned from its first on
                 else:
                     i += 1
                 continue
@@ -374,14 +374,14 @@ class Fast(Preprocessor):
                     while j < len(tokens) and (tokens[j].type in self.t_WS or tokens[j].type in self.t_COMMENT
                                                or tokens[j].type == TEXT):
                         if tokens[j].type == TEXT:
-                            self._open_plain(tokens, j)
+                            pcpp_text.open_line(self.lexer, tokens, j)
                         else:
                             j += 1
                     # A function like macro without an invocation list is to be ignored
                     if j == len(tokens) or tokens[j].value != '(':
                         i = j
                     else:
-                        self._open_plain_args(tokens, j)
+                        pcpp_text.open_args(self.lexer, tokens, j)
                         tokcount, args, positions = self.collect_args(tokens[j:], True)
                         if tokcount == 0:
                             # Unclosed parameter list, just bail out
@@ -446,52 +446,6 @@ class Fast(Preprocessor):
     def expanding(self, n):
         """Called as an expansion begins, with how many tokens it starts from (a plain line counted as
         the tokens it holds): preprocess.py keeps its budget here."""
-
-    def _names_macro(self, tok, known, special) -> bool:
-        """Whether a plain line must be opened: an identifier of it names a macro, or __LINE__ or
-        __COUNTER__. Its names are looked up (through `known` where the table logs look-ups) up to the
-        first such one, as the scan over its tokens would have looked them up."""
-        macros = self.macros
-        for v in pcpp_text.names(tok.value):
-            if not v:
-                continue
-            if known is not None:
-                found = known.get(v)
-                if found is None:
-                    found = known[v] = v in macros
-            else:
-                found = v in macros
-            if found or v in special:
-                return True
-        return False
-
-    def _open_plain(self, tokens, i):
-        """The plain line tokens[i] replaced by the tokens lexing would have made of it."""
-        lexre, index = self.lexer.lexre[0]
-        new = pcpp_text.tokens(tokens[i], lexre, index, _rules.t_CPP_WS, _rules.CPP_INTEGER)
-        for t in new:
-            t.expanded_from = []
-        tokens[i:i + 1] = new
-
-    def _open_plain_args(self, tokens, j):
-        """The plain lines a function-like macro's arguments from tokens[j] (its `(`) reach into, opened
-        (collect_args reads their tokens); up to the `)` that closes it, or to the end."""
-        TEXT = pcpp_text.TEXT
-        depth = 0
-        k = j
-        while k < len(tokens):
-            t = tokens[k]
-            if t.type == TEXT:
-                self._open_plain(tokens, k)
-                continue
-            v = t.value
-            if v == '(':
-                depth += 1
-            elif v == ')':
-                depth -= 1
-                if depth == 0:
-                    return
-            k += 1
 
     def _join_lines(self, tokens, start, end):
         """keep_lines: the newlines of an invocation's arguments `tokens[start:end]` as blanks, in place;

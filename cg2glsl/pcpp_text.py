@@ -6,11 +6,12 @@ and for them all that work writes the line's own text again. So pcpp_fast.Fast l
 as ONE token of type TEXT (the line's text; its newline token after it), where nothing in it can
 begin a token that goes on over lines, a directive or a token pcpp's lexer does not know: only
 ASCII letters, digits, blanks and the operators and punctuators of C (no `#`, quote, backslash,
-comment or other character). Fast.expand_macros opens it (`tokens`: exactly the tokens lexing
-would have made) where one of its identifiers (`names`) names a macro or is __LINE__/__COUNTER__,
-or where a function-like macro's arguments reach into it; otherwise it passes through whole and
-write() writes its text, which is what its tokens' texts joined are (with `compress` 0).
-The expansion budget counts it as the tokens it holds (`count`).
+comment or other character). Fast.expand_macros opens it (`open_line`: exactly the tokens lexing
+would have made) where one of its identifiers names a macro or is __LINE__/__COUNTER__
+(`names_macro`), or where a function-like macro's arguments reach into it (`open_args`); otherwise
+it passes through whole and write() writes its text, which is what its tokens' texts joined are
+(with `compress` 0). The expansion budget counts it as the tokens it holds (`count`, and the
+blanks its PlainNewline holds).
 """
 from __future__ import annotations
 
@@ -32,14 +33,9 @@ def _uncaptured(rx: str) -> str:
 
 
 _INTEGER = _uncaptured(_rules.CPP_INTEGER.__doc__)
-# pcpp's lexer tries its integer rule before its identifier rule; on a plain line an identifier
-# token begins at a letter or '_' that no integer token (digits, a 0x, a suffix) has taken
+# a plain line's identifier tokens ('' for each integer token): pcpp's lexer tries its integer rule
+# before its identifier rule, so an identifier begins at a letter or '_' no integer token has taken
 _NAMES = re.compile(rf"(?:{_INTEGER})|({_rules.t_CPP_ID})")
-
-
-def names(text: str) -> list[str]:
-    """The identifier tokens of a plain line, in order ('' for each integer token)."""
-    return _NAMES.findall(text)
 
 
 _BLANKS = re.compile(r"[ \t]+")
@@ -88,7 +84,7 @@ def _counter(lexer_re):
     return re.compile("|".join([r"[A-Za-z_]\w*", f"(?:{_INTEGER})", *map(_uncaptured, ops)]))
 
 
-def tokens(tok, lexer_re, index, ws, integer):
+def tokens_of(tok, lexer_re, index, ws=_rules.t_CPP_WS, integer=_rules.CPP_INTEGER):
     """The tokens lexing makes of a plain line: the lexer's master pattern from the line's start,
     each token's attributes as pcpp_fast.Fast._lex gives them (a `lexer` where the rule is a
     function and the plain line has one: a line rebuilt by the LexStore has none, as its tokens)."""
@@ -115,3 +111,50 @@ def tokens(tok, lexer_re, index, ws, integer):
         out.append(t)
         at = stop
     return out
+
+
+def names_macro(macros, tok, known, special) -> bool:
+    """Whether a plain line must be opened: an identifier of it names a macro, or __LINE__ or
+    __COUNTER__. Its names are looked up (through `known` where the table logs look-ups) up to the
+    first such one, as the scan over its tokens would have looked them up."""
+    for v in _NAMES.findall(tok.value):
+        if not v:
+            continue
+        if known is not None:
+            found = known.get(v)
+            if found is None:
+                found = known[v] = v in macros
+        else:
+            found = v in macros
+        if found or v in special:
+            return True
+    return False
+
+
+def open_line(lexer, tokens, i):
+    """The plain line tokens[i] replaced by the tokens lexing would have made of it."""
+    lexre, index = lexer.lexre[0]
+    new = tokens_of(tokens[i], lexre, index)
+    for t in new:
+        t.expanded_from = []
+    tokens[i:i + 1] = new
+
+
+def open_args(lexer, tokens, j):
+    """The plain lines a function-like macro's arguments from tokens[j] (its `(`) reach into, opened
+    (collect_args reads their tokens); up to the `)` that closes it, or to the end."""
+    depth = 0
+    k = j
+    while k < len(tokens):
+        t = tokens[k]
+        if t.type == TEXT:
+            open_line(lexer, tokens, k)
+            continue
+        v = t.value
+        if v == '(':
+            depth += 1
+        elif v == ')':
+            depth -= 1
+            if depth == 0:
+                return
+        k += 1

@@ -108,7 +108,7 @@ def _lines(cpp, text, plain=None):
         toks = []
         for t in line:
             if t.type == pcpp_text.TEXT:
-                opened = pcpp_text.tokens(t, lexre, index, rules.t_CPP_WS, rules.CPP_INTEGER)
+                opened = pcpp_text.tokens_of(t, lexre, index)
                 assert type(line[-1]) is pcpp_text.PlainNewline and len(line) == 2
                 assert pcpp_text.count(t, lexre) + line[-1].blanks == len(opened)
                 assert line[-1].blanks == sum(o.type == "CPP_WS" for o in opened)

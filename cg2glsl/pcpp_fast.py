@@ -147,6 +147,14 @@ class _SharedEvaluator(Evaluator):
         self.parser = _SharedEvaluator.parser_made
 
 
+class _Replacement:
+    """A macro's replacement with its arguments in, as pcpp's macro_expand_args() reads a macro with none."""
+    __slots__ = ("value", "str_patch", "patch", "variadic")
+
+    def __init__(self, value):
+        self.value, self.str_patch, self.patch, self.variadic = value, [], [], False
+
+
 class Fast(Preprocessor):
     """pcpp's Preprocessor with group_lines() and write() done in fewer Python operations.
 
@@ -442,6 +450,30 @@ class Fast(Preprocessor):
             if self.linemacrodepth == 0:
                 self.linemacro = 0
         return tokens
+
+    def macro_expand_args(self, macro, args):
+        """pcpp's macro_expand_args() for a macro whose parameters are only ever replaced by their
+        expanded arguments (no `#`, `##` or variadic comma): the same steps, with token copies made by
+        _copy_token directly instead of copy.copy's dispatch; any other macro goes to pcpp's own."""
+        simple = macro.__dict__.get("cg2glsl_simple")
+        if simple is None:
+            simple = macro.cg2glsl_simple = (not macro.str_patch and not macro.var_comma_patch
+                                             and all(p[0] == 'e' for p in macro.patch)
+                                             and all(t.type != self.t_DPOUND for t in macro.value))
+        if not simple:
+            return Preprocessor.macro_expand_args(self, macro, args)
+        rep = [_copy_token(x) for x in macro.value]
+        expanded = {}
+        for _ptype, argnum, i in macro.patch:       # sorted last first: each replacement leaves the others' places
+            got = expanded.get(argnum)
+            if got is None:
+                got = expanded[argnum] = self.expand_macros(list(args[argnum]))
+            rep[i:i + 1] = got
+        if any(t.type == self.t_DPOUND for t in rep):
+            # a `##` an argument's expansion brought in (#define H a ## b, then F(H)): pcpp pastes it
+            # too, which is its own function's last step, on these tokens (copied again: the same values)
+            return Preprocessor.macro_expand_args(self, _Replacement(rep), [])
+        return rep
 
     def expanding(self, n):
         """Called as an expansion begins, with how many tokens it starts from (a plain line counted as

@@ -28,6 +28,8 @@ KNOWN = {
     "Preprocessor.group_lines": (Preprocessor.group_lines, "50e78c510a5cf3cf"),
     "Preprocessor.write": (Preprocessor.write, "5a23ab84fbc5e5d5"),
     "Preprocessor.expand_macros": (Preprocessor.expand_macros, "6115f15523af5c73"),
+    "Preprocessor.macro_expand_args": (Preprocessor.macro_expand_args, "28086ee6485159e9"),
+    "Preprocessor.macro_prescan": (Preprocessor.macro_prescan, "e6096eacf76b72eb"),
     "Lexer.token": (rules.lex.Lexer.token, "6cd08a5fff33895c"),
     "Lexer.clone": (rules.lex.Lexer.clone, "160caa35ceae752d"),
     "t_CPP_WS": (rules.t_CPP_WS, "15e0ea870062e456"),
@@ -167,7 +169,19 @@ def _run(cls, text):
     return out.getvalue(), errors, cpp.countermacro
 
 
-@pytest.mark.parametrize("text", [MACROS, *TRICKY, MACROS.replace("\n", "\\\n", 3)])
+PASTES = """#define H a ## b
+#define F(x) [x] x
+#define D(x) x + x
+#define P(x, y) x ## y
+#define S(x) #x
+#define V(x, ...) x, ## __VA_ARGS__
+#define I(x) D(x) F(x)
+F(H) F(a ## b) D(__COUNTER__) P(H, 1) S(H) V(1) V(1, 2) I(H) F(F(H)) D(F(1 ## 2)) F() F(,) I(
+  S(x) ## 3)
+"""
+
+
+@pytest.mark.parametrize("text", [MACROS, *TRICKY, MACROS.replace("\n", "\\\n", 3), PASTES])
 def test_expansion_and_output_same(text):
     install()
     assert _run(Fast, text) == _run(Preprocessor, text)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 from bisect import bisect_left, bisect_right
+from operator import itemgetter
 
 from ..diagnostics import Sink
 from ..lower.lower import lower
@@ -48,6 +49,7 @@ COMPARE_FUNCS = {"<": "lessThan", ">": "greaterThan", "<=": "lessThanEqual", ">=
 
 
 _INFINITIES = (float("inf"), float("-inf"))
+_POSITION = itemgetter(0)         # a comment's (position, text, ...) -> its position
 
 
 def fmt_float(v: float) -> str:
@@ -77,28 +79,34 @@ class CommentLayout:
         header = list(header_comments or [])
         self.header_comments = header
         # the header block is printed once, at the top: drop it from the positioned comments
-        remaining = list(header)
-        kept = []
-        for c in sorted(comments or [], key=lambda c: c[0]):
-            if remaining and c[1] == remaining[0]:
-                remaining.pop(0)
-                continue
-            kept.append(c)
+        kept = sorted(comments or [], key=_POSITION)
+        if header:
+            remaining = list(header)
+            every, kept = kept, []
+            for c in every:
+                if remaining and c[1] == remaining[0]:
+                    remaining.pop(0)
+                    continue
+                kept.append(c)
         self.comments = kept
-        self.comment_pos = [c[0] for c in self.comments]     # sorted: bisect, never a scan from the start
+        self.comment_pos = list(map(_POSITION, kept))     # sorted: bisect, never a scan from the start
         # one-line comments that trail code, by the index of their line (each stands at its line's
         # start: trailing_comment); emit() finds its line with one bisect of the line starts
-        self.trailing_at: dict[int, list[int]] = {}
-        self.line_starts = line_map._line_starts if line_map is not None else None
-        for i, c in enumerate(kept):
-            if len(c) > 2 and c[2] and "\n" not in c[1] and line_map is not None:
-                line = line_map.line_of(c[0])
-                if line_map.line_start(line) == c[0]:
-                    self.trailing_at.setdefault(line, []).append(i)
+        trailing: dict[int, list[int]] = {}
+        self.trailing_at = trailing
+        self.line_starts = starts = line_map._line_starts if line_map is not None else None
+        if line_map is not None:
+            n_starts = len(starts)
+            for i, c in enumerate(kept):
+                if len(c) > 2 and c[2] and "\n" not in c[1]:
+                    pos = c[0]
+                    line = bisect_right(starts, pos) - 1          # line_map.line_of, line_start inline
+                    if (starts[line] if line < n_starts else len(line_map.text)) == pos:
+                        trailing.setdefault(line, []).append(i)
         # where each top-level item of the source ends, written or not: a comment goes with the code
         # after it only up to the item before, so one of a dropped function or a header stays out
         ends, last = [], -1
-        function = ast.Function
+        function, shifted = ast.Function, ast.Shifted
         for item in items or ():
             span = item.span
             if span is not None and span.end > last:
@@ -106,9 +114,14 @@ class CommentLayout:
             # a Function's span is its head; its body and a TypeRef's or GlobalDecl's struct have their own
             part = item.body if item.__class__ is function else getattr(item, "struct", None)
             if part is not None:
-                span = part.span
-                if span is not None and span.end > last:
-                    last = span.end
+                if part.__class__ is shifted:       # a body the memo handed out: its end moved, no Span made
+                    end = part.block.span.end + part.shift
+                    if end > last:
+                        last = end
+                else:
+                    span = part.span
+                    if span is not None and span.end > last:
+                        last = span.end
             ends.append(last)
         self.item_ends = ends
         # the comments before the program's first item open it (a file's description) where that item

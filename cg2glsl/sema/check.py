@@ -113,9 +113,14 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
             if stage in ST.STAGES[2:]:
                 self.stage_info = ST.stage_info(fn, stage, self.options, self.sink)
                 self.attrib_size = self.stage_info.array_size
+        function, defer = ast.Function, self._defer
         for item in self.module.items:      # (own_function replaces the item it is at: the walk goes on)
             try:
-                self.declare_top(item)
+                if item.__class__ is function:      # declare_top's most frequent case, without its call
+                    if not defer(item):
+                        self.declare_function(self.own_function(item))
+                else:
+                    self.declare_top(item)
             except Fail:
                 pass
         cands = self.lookup_functions(entry_name) or []
@@ -282,14 +287,26 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
         name = fn.name
         if name == self.entry_name or name in self.functions:
             return False
-        ret = self._quiet_type(fn.ret)
+        # _quiet_type of the return and parameter types, inline (this runs for every function of every
+        # header an entry includes): a built-in name is one lookup, a struct or typedef name three
+        quiet = self._quiet_type
+        tref = fn.ret
+        ret = _BUILTIN.get(tref.name) if tref.struct is None else None
+        if ret is None:
+            ret = quiet(tref)
         types = [] if ret is not None else None
         if types is not None:
             for p in fn.params:
-                t = None if p.dims else self._quiet_type(p.type)
-                if t is None:
+                tref = p.type
+                if p.dims or tref.struct is not None:
                     types = None
                     break
+                t = _BUILTIN.get(tref.name)
+                if t is None:
+                    t = quiet(tref)
+                    if t is None:
+                        types = None
+                        break
                 types.append(t)
         if types is None:
             if name in self.deferred:
@@ -364,6 +381,12 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
                 self.warn(d.init.span, f"initializer of sampler '{d.name}' ignored (a sampler state block: "
                           "the application sets texture state)")
                 d.init = None
+            elif d.init.__class__ is ast.Literal and t.__class__ is Numeric and t.is_scalar:
+                # `static const float x = 0.5;`, most globals of the big headers: what check_init and fold
+                # do for it (a literal to a scalar: converted in place, no diagnostic), without the calls
+                d.init = self.convert(self.expr_Literal(d.init, None), t)
+                if kind == "const":
+                    sym.const_value = self.fold(d.init)
             else:
                 scope = Scope(self.globals)
                 try:

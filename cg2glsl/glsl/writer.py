@@ -168,8 +168,9 @@ class Writer(StatementWriter, ExpressionWriter, ArrayFlattening, MatrixLowering,
     # ---- top level
     def write(self) -> Output:
         prog = self.prog
+        decl = ast.GlobalDecl
         self.block_types = {i.struct.symbol for i in prog.module.items
-                            if isinstance(i, ast.GlobalDecl) and i.struct is not None and i.struct.block}
+                            if i.__class__ is decl and i.struct is not None and i.struct.block}
         iface = Interface(self) if prog.stage in ("vertex", "fragment") else StageInterface(self)
         self.iface = iface
         iface.plan()
@@ -286,9 +287,9 @@ class Writer(StatementWriter, ExpressionWriter, ArrayFlattening, MatrixLowering,
         defs = self.struct_defs
         if defs is None:        # the first definition of each struct, by the type's id (one scan of the items)
             defs = self.struct_defs = {}
+            kinds = (ast.TypeRef, ast.GlobalDecl)
             for i in self.prog.module.items:
-                if isinstance(i, (ast.TypeRef, ast.GlobalDecl)) and i.struct is not None \
-                        and i.struct.symbol is not None:
+                if i.__class__ in kinds and i.struct is not None and i.struct.symbol is not None:
                     defs.setdefault(id(i.struct.symbol), i.struct)
         sd = defs.get(id(st))
         if sd is not None:

@@ -171,7 +171,8 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
     def prescan_entry(self, name: str, stage: str | None):
         """The entry's declaration before anything is declared, for its profile modifiers (which size
         every AttribArray); with several definitions, the one whose modifiers name `stage`."""
-        fns = [self.own_function(it) for it in self.module.items if isinstance(it, ast.Function)
+        function = ast.Function
+        fns = [self.own_function(it) for it in self.module.items if it.__class__ is function
                and it.name == name and it.body is not None]
         if len(fns) > 1:
             fns = [f for f in fns if ST.qualifier_stage(f.qualifiers) == stage] if stage else []
@@ -312,7 +313,7 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
             if name in self.deferred:
                 self.lookup_functions(name)
             return False
-        order = self.next_order()
+        order = self._order = self._order + 1      # next_order(), inline
         records = self.deferred.get(name)
         if records is None:
             self.deferred[name] = [(fn, ret, types, order)]

@@ -21,7 +21,7 @@ from . import types as T
 from .aliases import resolve_sampler_aliases
 from .builtins import BuiltinCalls, Fail
 from .dead_uniforms import unread_uniforms_to_globals
-from .expressions import ExpressionChecker
+from .expressions import ExpressionChecker, literal_type
 from .samplers import GenericSamplers
 from .statements import StatementChecker
 from .symbols import ERROR, FuncSym, Program, Scope, VarSym, release_symbols
@@ -63,6 +63,7 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
         work = work or _InPlace
         self.own_body = work.own_body
         self.own_function = work.own_function
+        self.own_decl = work.own_decl
         self.options = options or {}
         self.stage_info: ST.StageInfo | None = None
         self.attrib_size: int | None = None   # length of AttribArray<T> (the entry's primitive or patch)
@@ -73,6 +74,7 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
         self.typedefs: dict[str, Type] = {}
         self.globals = Scope()
         self.global_list: list[VarSym] = []
+        self.literal_globals: list = []     # (symbol, parsed GlobalDecl, index): _declare_literals
         self.functions: dict[str, list[FuncSym]] = {}   # declared; see lookup_functions
         # name -> [(parsed function, return type, parameter types, order)]: functions whose declaration
         # waits until a call or the entry names them (_defer)
@@ -151,6 +153,7 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
             if not f.checked:
                 f.checked = True
                 self.check_function(f)
+        self.own_literal_globals()
         self.generic_samplers.resolve(self.error)
         if self.sink.has_errors:
             return None
@@ -267,7 +270,9 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
                 t = named
             self.typedefs[item.name] = t
         elif isinstance(item, ast.GlobalDecl):
-            for d in item.decls:
+            if item.struct is None and self._declare_literals(item):
+                return
+            for d in self.own_decl(item).decls:
                 self.declare_global(d)
         elif isinstance(item, ast.Function):
             if not self._defer(item):
@@ -404,6 +409,59 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
             self.error(d.name_span, f"redefinition of '{d.name}'")
         self.globals.names[d.name] = sym
         self.global_list.append(sym)
+
+    # Most globals of the big headers are `static const float x = 0.5;`, and most are read by no entry.
+    # Such a declaration (every declarator a literal of a scalar built-in type, not a uniform) is declared
+    # from the parsed item, which is left as it is: its symbols are made as declare_global makes them
+    # (same order, same redefinition errors; a literal to a scalar reports nothing), the value folded from
+    # the literal as declare_global folds the converted one; the item is copied and its literals converted
+    # only for the symbols an entry read (own_literal_globals, after the functions are checked: nothing
+    # reads a global's declaration before).
+    def _declare_literals(self, item: ast.GlobalDecl) -> bool:
+        found = []
+        for d in item.decls:
+            init = d.init
+            tref = d.type
+            if init.__class__ is not ast.Literal or d.dims or tref.struct is not None:
+                return False
+            t = _BUILTIN.get(tref.name) or T.builtin_type(tref.name)
+            if t.__class__ is not Numeric or not t.is_scalar:
+                return False
+            q = d.qualifiers
+            if "static" in q:
+                kind = "const" if "const" in q else "global"
+            elif "const" in q and "uniform" not in q:
+                kind = "const"
+            else:
+                return False            # a uniform (with a default)
+            found.append((d, t, kind))
+        for j, (d, t, kind) in enumerate(found):
+            sym = VarSym(d.name, t, kind, d.name_span, semantic=d.semantic, is_const=kind == "const",
+                         decl=d, order=self.next_order())
+            if kind == "const":         # fold(convert(the literal, t))
+                lit = d.init
+                v = lit.value
+                lt = literal_type(lit)
+                sym.const_value = v if lt is t or lt == t else \
+                    float(v) if t.is_float else int(v) if t.is_int else bool(v)
+            self.symbols.append(sym)
+            if d.name in self.globals.names:
+                self.error(d.name_span, f"redefinition of '{d.name}'")
+            self.globals.names[d.name] = sym
+            self.global_list.append(sym)
+            self.literal_globals.append((sym, item, j))
+        return True
+
+    def own_literal_globals(self):
+        """_declare_literals' declarations that an entry read: copied (the working copy's own), their
+        literals converted as declare_global converts them, the symbols pointed at the copies."""
+        for sym, item, j in self.literal_globals:
+            if sym.used:
+                d = self.own_decl(item).decls[j]
+                d.init = self.convert(self.expr_Literal(d.init, None), sym.type)
+                d.symbol = sym
+                sym.decl = d
+                sym.semantic = d.semantic
 
     def declare_function(self, fn: ast.Function):
         ret = self.resolve_type(fn.ret, [])
@@ -564,6 +622,10 @@ class _InPlace:
     @staticmethod
     def own_function(fn: ast.Function) -> ast.Function:
         return fn
+
+    @staticmethod
+    def own_decl(item: ast.GlobalDecl) -> ast.GlobalDecl:
+        return item
 
     @staticmethod
     def own_body(fn: ast.Function) -> None:

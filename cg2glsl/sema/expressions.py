@@ -19,6 +19,15 @@ def _cost(scored):
 _LITERAL_TYPES = {"float": T.FLOAT, "int": T.INT, "bool": T.BOOL}
 
 
+def literal_type(e: ast.Literal) -> Type:
+    """The Cg type of a literal (`0.5h` is a half, `0.5x` a fixed)."""
+    if e.kind == "float" and e.text[-1:] in "hH":
+        return T.HALF
+    if e.kind == "float" and e.text[-1:] in "xX":
+        return Numeric("fixed")
+    return _LITERAL_TYPES[e.kind]
+
+
 class ExpressionChecker:
     # ---- conversions
     def convert(self, e, t):
@@ -111,11 +120,7 @@ class ExpressionChecker:
         return m
 
     def expr_Literal(self, e, scope):
-        e.ty = _LITERAL_TYPES[e.kind]
-        if e.kind == "float" and e.text[-1:] in "hH":
-            e.ty = T.HALF
-        elif e.kind == "float" and e.text[-1:] in "xX":
-            e.ty = Numeric("fixed")
+        e.ty = literal_type(e)
         return e
 
     def expr_Name(self, e, scope):

@@ -3,10 +3,11 @@
 Sema annotates the tree it checks (`.ty`, `.symbol`, a call's `.target`, swizzles) and rewrites it
 (children wrapped in `ast.Convert`, struct splitting, sampler aliases), so a tree can be checked
 once. `WorkingCopy(module)` gives a translation a tree indistinguishable from a fresh parse while
-the parsed one stays untouched: the top level (structs, typedefs, globals and their initialisers,
-function headers and parameter defaults) is copied at once, a function's body only when sema checks
-the function (`own_body`): most functions of a big header are never reached by an entry. (A Source's
-last translation checks the parsed tree itself: compiler.Source.translate_targets' `last`.)
+the parsed one stays untouched: the top level (structs, typedefs) is copied at once, a function's head
+when sema declares it, its body only when sema checks the function (`own_body`): most functions of a
+big header are never reached by an entry; a global declaration when sema annotates it (`own_decl`:
+not the plain `static const float x = 0.5;` that no entry reads). (A Source's last translation checks
+the parsed tree itself: compiler.Source.translate_targets' `last`.)
 
 Each AST class gets a generated copier (built at import, compiled once: records.compiled) that
 copies the syntax fields and leaves the analysis fields (ast.ANALYSIS_FIELDS) at their defaults.
@@ -126,7 +127,12 @@ def copy_module(module: ast.Module) -> ast.Module:
     for item in list(work.module.items):
         if item.__class__ is ast.Function:
             work.own_body(work.own_function(item))
+        elif item.__class__ is ast.GlobalDecl:
+            work.own_decl(item)
     return work.module
+
+
+_LATE = (ast.Function, ast.GlobalDecl)      # items a WorkingCopy copies when sema first needs them
 
 
 class WorkingCopy:
@@ -134,17 +140,33 @@ class WorkingCopy:
     `own_function(function)` puts a copy of its head in their place (sema calls it as it declares a
     function: one that no entry reaches is never declared, sema/check.py's deferred functions), and
     whose bodies are the parsed ones until `own_body(function)` copies them (sema calls it before
-    checking a function). The parsed functions in `module.items` meanwhile are read, never annotated.
-    One memo serves the whole session, so the parser's sharing is kept across items copied at any time."""
+    checking a function). Global declarations too are the parsed ones until `own_decl(item)` copies
+    one (sema reads a `static const float x = 0.5;` without annotating it, and copies it only where an
+    entry reads it: sema/check.py's _declare_literals). The parsed items in `module.items` meanwhile are
+    read, never annotated. One memo serves the whole session, so the parser's sharing is kept across
+    items copied at any time."""
 
     __slots__ = ("module", "_heads", "_pending", "_memo")
 
     def __init__(self, parsed: ast.Module):
         memo = self._memo = {}
-        items = [it if it.__class__ is ast.Function else K[it.__class__](it, memo) for it in parsed.items]
+        late = _LATE
+        items = [it if it.__class__ in late else K[it.__class__](it, memo) for it in parsed.items]
         self.module = ast.Module(items, list(parsed.comments))
-        self._heads = {id(it): i for i, it in enumerate(parsed.items) if it.__class__ is ast.Function}
+        self._heads = {id(it): i for i, it in enumerate(parsed.items) if it.__class__ in late}
         self._pending: dict = {}
+
+    def own_decl(self, item: ast.GlobalDecl) -> ast.GlobalDecl:
+        """The copy's own global declaration `item` (a parsed one of `module.items`, or one already owned),
+        copied once."""
+        i = self._heads.get(id(item))
+        if i is None:
+            return item                 # the copy's own already
+        items = self.module.items
+        if items[i] is not item:
+            return items[i]             # owned before
+        c = items[i] = K[ast.GlobalDecl](item, self._memo)
+        return c
 
     def own_function(self, fn: ast.Function) -> ast.Function:
         """The copy's own `fn` (a parsed function of `module.items`, or one already owned), its head copied

@@ -293,6 +293,8 @@ class Printer:
                 self.quiet_hi = min(item_end, comments[i][0] - 1) if i < n else item_end
             return
         own_line = self.line_start(offset)
+        utf8 = None
+        emit = self.emit
         for i in range(i, n):
             c = comments[i]
             pos, text = c[0], c[1]
@@ -300,10 +302,12 @@ class Printer:
                 break
             if pos == own_line and len(c) > 2 and c[2] and "\n" not in text:
                 continue              # it trails the code about to be written on this line
-            if pos > lo and not self.comment_done[i]:
-                self.comment_done[i] = True
-                for line in comment_lines(text, self.target.has("utf8_comments")):
-                    self.emit(line)
+            if pos > lo and not done[i]:
+                done[i] = True
+                if utf8 is None:
+                    utf8 = self.target.has("utf8_comments")
+                for line in _comment_lines_of(text, utf8):
+                    emit(line)
 
 
 
@@ -315,6 +319,11 @@ _LOADER_DIRECTIVE = re.compile(r"#\s*(include|version|extension)\b")
 def comment_lines(text: str, utf8: bool = False) -> list[str]:
     """A Cg comment as GLSL comment lines (remembered: a Source's comments are written again for every
     target and entry, and the answer depends on the text and `utf8` alone)."""
+    return list(_comment_lines_of(text, utf8))
+
+
+def _comment_lines_of(text: str, utf8: bool) -> tuple:
+    """comment_lines' remembered tuple (for reading it: no copy)."""
     key = (text, utf8)
     found = _COMMENT_LINES.get(key)
     if found is None:
@@ -322,7 +331,7 @@ def comment_lines(text: str, utf8: bool = False) -> list[str]:
         if len(_COMMENT_LINES) >= 4096:
             _COMMENT_LINES.clear()
         _COMMENT_LINES[key] = found
-    return list(found)
+    return found
 
 
 _COMMENT_LINES: dict = {}

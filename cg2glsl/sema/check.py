@@ -153,6 +153,7 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
             if not f.checked:
                 f.checked = True
                 self.check_function(f)
+        self.reached_globals()
         self.own_literal_globals()
         self.generic_samplers.resolve(self.error)
         if self.sink.has_errors:
@@ -395,6 +396,7 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
                     sym.const_value = self.fold(d.init)
             else:
                 scope = Scope(self.globals)
+                self.initializing = sym
                 try:
                     d.init = self.check_init(d.init, t, scope)
                     if isinstance(t, Array) and t.size is None and isinstance(d.init.ty, Array):
@@ -403,6 +405,8 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
                         sym.const_value = self.fold(d.init)
                 except Fail:
                     d.init = None
+                finally:
+                    self.initializing = None
         d.symbol = sym
         self.symbols.append(sym)
         if d.name in self.globals.names:
@@ -451,6 +455,19 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
             self.global_list.append(sym)
             self.literal_globals.append((sym, item, j))
         return True
+
+    initializing = None        # the global whose initializer is being checked: what it names is noted, not used
+
+    def reached_globals(self):
+        """The globals the initializers of used globals name, used too (and theirs): a global only an
+        unused global's initializer names is left out, as cgc leaves both out."""
+        work = [g for g in self.global_list if g.used and g.reads]
+        while work:
+            for r in work.pop().reads:
+                if not r.used:
+                    r.used = True
+                    if r.reads:
+                        work.append(r)
 
     def own_literal_globals(self):
         """_declare_literals' declarations that an entry read: copied (the working copy's own), their

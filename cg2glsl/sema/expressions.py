@@ -141,7 +141,13 @@ class ExpressionChecker:
             else:
                 self.error(e.span, f"undeclared identifier '{e.name}'")
             raise Fail()
-        sym.used = True
+        reader = self.initializing
+        if reader is None:
+            sym.used = True
+        elif reader.reads is None:
+            reader.reads = [sym]       # used once the global whose initializer this is is (Checker.reached_globals)
+        else:
+            reader.reads.append(sym)
         e.symbol = sym
         e.ty = sym.type
         return e

@@ -26,6 +26,7 @@ class VarSym:
     const_value: object = None      # folded value of a const scalar, for array sizes
     glsl: str | None = None         # name in the output, set by the namer
     order: int = 0
+    reads: list | None = None       # a global's: the globals its initializer names (used if it is)
 
 
 @dataclass(eq=False)

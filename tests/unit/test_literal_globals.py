@@ -39,6 +39,9 @@ CASES = {
     # an initializer that names a global reads it: that one is written even where nothing else reads it
     "read_by_unread_global": "static const float a = 1.0;\nstatic const float b = a * 2.0;\n"
                              "float4 main(float2 uv : TEXCOORD0) : COLOR { return float4(uv, 0, 1); }\n",
+    "read_by_read_global": "static const float c = 3.0;\nstatic const float e = c + 1.0;\n"
+                           "static const float f = e * 2.0;\nstatic const float g = c;\n"
+                           "float4 main() : COLOR { return float4(f); }\n",
     "mixed_declarators": "static const float a = 1, b = 2, c = a;\nstatic const float d = 4, e = 5;\n"
                          "float4 main() : COLOR { return b + e; }\n",
     "uniform_default": "float u = 1.5;\nuniform float w = 2;\nconst uniform float z = 3;\n"
@@ -76,8 +79,10 @@ def test_literal_globals_give_what_declaring_them_as_any_global_gives(name, last
     glsl = lazy[0][0] or ""
     if name == "converted":
         assert "float v[3]" in glsl and "const int i = 2;" in glsl
-    if name == "read_by_unread_global":
-        assert "const float a = 1.0;" in glsl and " b " not in glsl
+    if name == "read_by_unread_global":         # as cgc: a global only an unread global's initializer names goes too
+        assert "const float a" not in glsl and " b " not in glsl
+    if name == "read_by_read_global":           # ... and one a read global's initializer names (at any depth) stays
+        assert "const float c = 3.0;" in glsl and "const float e = c + 1.0;" in glsl and "const float f" in glsl
     if name == "folded_condition":
         assert glsl and not said
     if name == "unread":

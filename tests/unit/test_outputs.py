@@ -222,16 +222,27 @@ def test_many_outputs_are_each_fsynced_before_any_rename_and_at_most_a_window_op
 
 
 def test_many_outputs_fsync_side_by_side(tmp_path, monkeypatch):
+    # How many fsyncs are in flight at once, each held long enough for the others to start. (A barrier
+    # of two was flaky, ~1 run in 20: the last thread's first fsync could be left waiting for a partner
+    # that only its own second one would have been.)
     import threading
+    import time
     real_fsync = os.fsync
-    both = threading.Barrier(2, timeout=10)       # passes only if two fsyncs wait at once
+    lock = threading.Lock()
+    active = [0, 0]                               # in flight now, the most at once
 
     def fsync(fd):
-        both.wait()
+        with lock:
+            active[0] += 1
+            active[1] = max(active)
+        time.sleep(0.02)
         real_fsync(fd)
+        with lock:
+            active[0] -= 1
     monkeypatch.setattr(os, "fsync", fsync)
     write_all(_many(tmp_path, 16))
     assert len(os.listdir(tmp_path)) == 16
+    assert active[1] >= 2, active
 
 
 @pytest.mark.parametrize("sync_fails,write_fails,expected", [

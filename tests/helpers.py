@@ -1,8 +1,32 @@
 """Small helpers shared by the tests."""
 from __future__ import annotations
 
+from pathlib import Path
+
 from cg2glsl.compiler import Source
 from cg2glsl.diagnostics import render
+
+
+TESTS = Path(__file__).resolve().parent
+
+
+def snapshot_and_error_inputs() -> list[Path]:
+    """Every program the snapshot and diagnostics tests read (tests/in, tests/errors)."""
+    return sorted((TESTS / "in").glob("*.cg")) + sorted((TESTS / "errors").glob("*.cg"))
+
+
+def same_lazy_and_eager(path: Path, outcome, monkeypatch) -> None:
+    """`outcome(text, path, entry, stage, last, eager, monkeypatch)` alike declared lazily and eagerly, for
+    every entry point of the file at `path` (its `main` where it has none found)."""
+    from cg2glsl.check.discover import entry_points
+    from cg2glsl.diagnostics import Sink
+    from cg2glsl.preprocess import read_text
+    text = read_text(path.read_bytes())
+    module = Source(text, str(path)).parse(Sink())
+    entries = (entry_points(module) if module is not None else []) or [("main", None)]
+    for entry, stage in entries:
+        lazy = outcome(text, str(path), entry, stage, False, False, monkeypatch)
+        assert lazy == outcome(text, str(path), entry, stage, False, True, monkeypatch), entry
 
 
 def translate(src: str, entry: str = "main", target: str = "330", stage: str | None = None, path="t.cg"):

@@ -156,29 +156,27 @@ class WorkingCopy:
         self._heads = {id(it): i for i, it in enumerate(parsed.items) if it.__class__ in late}
         self._pending: dict = {}
 
+    def _own(self, item, cls):
+        """(the copy's own `item`, copied now?): a parsed top-level item of `module.items` copied once."""
+        i = self._heads.get(id(item))
+        if i is None:
+            return item, False          # the copy's own already
+        items = self.module.items
+        if items[i] is not item:
+            return items[i], False      # owned before
+        c = items[i] = K[cls](item, self._memo)
+        return c, True
+
     def own_decl(self, item: ast.GlobalDecl) -> ast.GlobalDecl:
         """The copy's own global declaration `item` (a parsed one of `module.items`, or one already owned),
         copied once."""
-        i = self._heads.get(id(item))
-        if i is None:
-            return item                 # the copy's own already
-        items = self.module.items
-        if items[i] is not item:
-            return items[i]             # owned before
-        c = items[i] = K[ast.GlobalDecl](item, self._memo)
-        return c
+        return self._own(item, ast.GlobalDecl)[0]
 
     def own_function(self, fn: ast.Function) -> ast.Function:
         """The copy's own `fn` (a parsed function of `module.items`, or one already owned), its head copied
         once."""
-        i = self._heads.get(id(fn))
-        if i is None:
-            return fn                   # the copy's own already
-        items = self.module.items
-        if items[i] is not fn:
-            return items[i]             # owned before
-        c = items[i] = K[ast.Function](fn, self._memo)
-        if c.body is not None:
+        c, new = self._own(fn, ast.Function)
+        if new and c.body is not None:
             self._pending[id(c)] = c
         return c
 

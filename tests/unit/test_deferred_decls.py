@@ -4,20 +4,16 @@ declaration (`_defer` patched to decline every function), on programs that weigh
 redefinitions, types redefined after a use and names that cannot wait, and on every test input."""
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
+from helpers import same_lazy_and_eager, snapshot_and_error_inputs
 
-from cg2glsl.check.discover import entry_points
 from cg2glsl.compiler import Source
 from cg2glsl.diagnostics import Sink
-from cg2glsl.preprocess import read_text
 from cg2glsl.sema import check
 from cg2glsl.sema.check import analyze
 from cg2glsl.syntax.parser import parse
 from cg2glsl.syntax.tree_copy import WorkingCopy
 
-HERE = Path(__file__).resolve().parents[1]
 
 CASES = {
     "redefined_unreached": "float f(float x) { return x; }\nfloat f(float x) { return 2 * x; }\n"
@@ -78,18 +74,9 @@ def test_deferred_declaration_gives_what_eager_declaration_gives(name, last, mon
         assert all(glsl for glsl, _ in lazy)
 
 
-def _inputs():
-    return sorted((HERE / "in").glob("*.cg")) + sorted((HERE / "errors").glob("*.cg"))
-
-
-@pytest.mark.parametrize("path", _inputs(), ids=lambda p: p.name)
+@pytest.mark.parametrize("path", snapshot_and_error_inputs(), ids=lambda p: p.name)
 def test_every_test_input_is_the_same_declared_either_way(path, monkeypatch):
-    text = read_text(path.read_bytes())
-    module = Source(text, str(path)).parse(Sink())
-    entries = (entry_points(module) if module is not None else []) or [("main", None)]
-    for entry, stage in entries:
-        lazy = _outcome(text, str(path), entry, stage, False, False, monkeypatch)
-        assert lazy == _outcome(text, str(path), entry, stage, False, True, monkeypatch), entry
+    same_lazy_and_eager(path, _outcome, monkeypatch)
 
 
 def test_a_function_no_entry_reaches_is_neither_declared_nor_copied():

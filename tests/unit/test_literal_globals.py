@@ -5,20 +5,16 @@ patched to decline every declaration), on programs that convert, fold, redefine 
 on every test input."""
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
+from helpers import same_lazy_and_eager, snapshot_and_error_inputs
 
-from cg2glsl.check.discover import entry_points
 from cg2glsl.compiler import Source
 from cg2glsl.diagnostics import Sink
-from cg2glsl.preprocess import read_text
 from cg2glsl.sema import check
 from cg2glsl.sema.check import analyze
 from cg2glsl.syntax.parser import parse
 from cg2glsl.syntax.tree_copy import WorkingCopy
 
-HERE = Path(__file__).resolve().parents[1]
 
 CASES = {
     "unread": "static const float a = 0.5;\nstatic const int n = 3;\nconst float c = 2;\n"
@@ -89,18 +85,9 @@ def test_literal_globals_give_what_declaring_them_as_any_global_gives(name, last
         assert "0.5" not in glsl and "const" not in glsl
 
 
-def _inputs():
-    return sorted((HERE / "in").glob("*.cg")) + sorted((HERE / "errors").glob("*.cg"))
-
-
-@pytest.mark.parametrize("path", _inputs(), ids=lambda p: p.name)
+@pytest.mark.parametrize("path", snapshot_and_error_inputs(), ids=lambda p: p.name)
 def test_every_test_input_is_the_same_declared_either_way(path, monkeypatch):
-    text = read_text(path.read_bytes())
-    module = Source(text, str(path)).parse(Sink())
-    entries = (entry_points(module) if module is not None else []) or [("main", None)]
-    for entry, stage in entries:
-        lazy = _outcome(text, str(path), entry, stage, False, False, monkeypatch)
-        assert lazy == _outcome(text, str(path), entry, stage, False, True, monkeypatch), entry
+    same_lazy_and_eager(path, _outcome, monkeypatch)
 
 
 def test_a_literal_global_no_entry_reads_is_neither_copied_nor_annotated():

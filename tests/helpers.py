@@ -15,6 +15,23 @@ def snapshot_and_error_inputs() -> list[Path]:
     return sorted((TESTS / "in").glob("*.cg")) + sorted((TESTS / "errors").glob("*.cg"))
 
 
+def outcome_with(decline: str, targets: list[str], reflection: bool = False):
+    """An `outcome` for the lazy-declaration tests: the translations of an entry to `targets` (one to the
+    first before, where not `last`, so that these are a working copy's too), with their diagnostics;
+    `eager` patches sema's `decline` method to decline every declaration (everything declared at once)."""
+    def outcome(text, path, entry, stage, last, eager, monkeypatch):
+        from cg2glsl.sema import check
+        with monkeypatch.context() as m:
+            if eager:
+                m.setattr(check._Checker, decline, lambda self, item: False)
+            src = Source(text, path)
+            if not last:
+                src.translate_targets(entry, targets[:1], stage=stage)
+            rs = src.translate_targets(entry, targets, stage=stage, last=last)
+        return [(r.glsl, *((r.reflection,) if reflection else ()), [str(d) for d in r.diagnostics]) for r in rs]
+    return outcome
+
+
 def same_lazy_and_eager(path: Path, outcome, monkeypatch) -> None:
     """`outcome(text, path, entry, stage, last, eager, monkeypatch)` alike declared lazily and eagerly, for
     every entry point of the file at `path` (its `main` where it has none found)."""

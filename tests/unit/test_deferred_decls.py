@@ -5,11 +5,9 @@ redefinitions, types redefined after a use and names that cannot wait, and on ev
 from __future__ import annotations
 
 import pytest
-from helpers import same_lazy_and_eager, snapshot_and_error_inputs
+from helpers import outcome_with, same_lazy_and_eager, snapshot_and_error_inputs
 
-from cg2glsl.compiler import Source
 from cg2glsl.diagnostics import Sink
-from cg2glsl.sema import check
 from cg2glsl.sema.check import analyze
 from cg2glsl.syntax.parser import parse
 from cg2glsl.syntax.tree_copy import WorkingCopy
@@ -47,15 +45,7 @@ CASES = {
 }
 
 
-def _outcome(text, path, entry, stage, last, eager, monkeypatch):
-    with monkeypatch.context() as m:
-        if eager:
-            m.setattr(check._Checker, "_defer", lambda self, fn: False)
-        src = Source(text, path)
-        if not last:
-            src.translate_targets(entry, ["330"], stage=stage)     # so the second is a working copy's too
-        rs = src.translate_targets(entry, ["330", "100es"], stage=stage, last=last)
-    return [(r.glsl, [str(d) for d in r.diagnostics]) for r in rs]
+_outcome = outcome_with("_defer", ["330", "100es"])
 
 
 @pytest.mark.parametrize("name", sorted(CASES))

@@ -6,11 +6,9 @@ on every test input."""
 from __future__ import annotations
 
 import pytest
-from helpers import same_lazy_and_eager, snapshot_and_error_inputs
+from helpers import outcome_with, same_lazy_and_eager, snapshot_and_error_inputs
 
-from cg2glsl.compiler import Source
 from cg2glsl.diagnostics import Sink
-from cg2glsl.sema import check
 from cg2glsl.sema.check import analyze
 from cg2glsl.syntax.parser import parse
 from cg2glsl.syntax.tree_copy import WorkingCopy
@@ -51,15 +49,7 @@ CASES = {
 }
 
 
-def _outcome(text, path, entry, stage, last, eager, monkeypatch):
-    with monkeypatch.context() as m:
-        if eager:
-            m.setattr(check._Checker, "_declare_literals", lambda self, item: False)
-        src = Source(text, path)
-        if not last:
-            src.translate_targets(entry, ["330"], stage=stage)     # so the second is a working copy's too
-        rs = src.translate_targets(entry, ["330", "100es", "110"], stage=stage, last=last)
-    return [(r.glsl, r.reflection, [str(d) for d in r.diagnostics]) for r in rs]
+_outcome = outcome_with("_declare_literals", ["330", "100es", "110"], reflection=True)
 
 
 @pytest.mark.parametrize("name", sorted(CASES))

@@ -35,7 +35,7 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    # the process ends as `cg2glsl translate FILE...` and `check` end (exits.end_process): without the
+    # the process ends as `cg2glsl translate FILE...` ends (exits.end_process): without the
     # interpreter's teardown, which would free the caches and trees object by object (~0.1 s here)
     from cg2glsl.exits import end_process
     end_process(main(sys.argv[1:]))

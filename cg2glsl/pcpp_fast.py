@@ -230,6 +230,7 @@ class Fast(Preprocessor):
         current_line = []
         append = current_line.append
         while pos < n:
+            # a line's start; not the text's first line, where ply's r'^=' rule could take a '='
             if plain is not None and not current_line and pos:
                 p = plain(data, pos)
                 if p is not None:

@@ -36,8 +36,6 @@ _INTEGER = _uncaptured(_rules.CPP_INTEGER.__doc__)
 # a plain line's identifier tokens ('' for each integer token): pcpp's lexer tries its integer rule
 # before its identifier rule, so an identifier begins at a letter or '_' no integer token has taken
 _NAMES = re.compile(rf"(?:{_INTEGER})|({_rules.t_CPP_ID})")
-
-
 _BLANKS = re.compile(r"[ \t]+")
 
 

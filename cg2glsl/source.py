@@ -146,17 +146,23 @@ _LINE_COMMENT = re.compile(r"//.*|/\*.*?(\*/|$)")
 _DEPTH = {"(": 1, "[": 1, "{": 1, ")": -1, "]": -1, "}": -1}
 
 
+def _closing(a, k: int) -> int:
+    """The index of the token that closes the bracket a[k] opens (the last token where none does)."""
+    depth = 0
+    for close in range(k, len(a)):
+        depth += _DEPTH.get(a[close][1], 0)
+        if depth == 0:
+            return close
+    return len(a) - 1
+
+
 def _invocation_start(a, first: int, macros) -> int:
     """`first`, or the index of a macro name before it whose parenthesised arguments reach it (a macro
     expanding to nothing right after the left-out text: `1)E() + x` where pcpp left `1)` blank)."""
     k = 0
     while k < first:
         if a[k][1] in macros and k + 1 < len(a) and a[k + 1][1] == "(":
-            depth = 0
-            for close in range(k + 1, len(a)):
-                depth += _DEPTH.get(a[close][1], 0)
-                if depth == 0:
-                    break
+            close = _closing(a, k + 1)
             if close >= first:
                 return k
             k = close
@@ -192,11 +198,7 @@ def _align(src: str, pp: str, col: int, macros) -> tuple[int, int, str | None]:
         if tok in macros:
             items.append(("mac", start, tok))
             if k + 1 < len(a) and a[k + 1][1] == "(":
-                depth = 0
-                for k in range(k + 1, len(a)):
-                    depth += _DEPTH.get(a[k][1], 0)
-                    if depth == 0:
-                        break
+                k = _closing(a, k + 1)
         else:
             items.append(("lit", start, tok))
         k += 1

@@ -1,15 +1,14 @@
 """Which file a worker takes next: its own run of files first, then another's from the back.
 
 A worker's include cache and declaration memo serve only the files that worker handles, so files
-that include the same headers should go to one worker. `plan` orders the files by folder and name
-(neighbours share headers, and macro settings the include cache keys a header by) and cuts that
-list into one contiguous run a worker, from an estimate of each file's cost: a textual scan of
-its #include lines gives the sizes of the file and of the headers it reaches (COST: a header a
-run has seen before costs a fraction the second time). A cut falls where the longest run is
-shortest, counting what a cut between two files that share headers costs (the second run parses
-them again) and counting header-less files as free to move: in each run they go last, since they
-cost the same in any worker. `take` hands out the next of a worker's own run, else the last file
-of the longest run left, so no worker idles while files remain. Only the order changes: every
+that include the same headers should go to one worker. `plan` groups the files by the biggest header
+each reaches (a textual scan of #include lines gives the sizes of the file and of its headers:
+blurs/ and crt/'s bloom passes share include/blur-functions.h across the folders between them), and
+gives each group whole to the worker with the least to do so far, the costliest group first, then
+the header-less files one by one (they cost the same in any worker: in each run they go last). A
+group's cost is estimated as one process meets its files (COST: a header a worker has seen before
+costs a fraction the second time). `take` hands out the next of a worker's own run, else the last
+file of the longest run left, so no worker idles while files remain. Only the order changes: every
 file is still translated exactly once, by one worker.
 
 The runs live in a flat list `bounds` = [start0, end0, start1, end1, ...] over the positions of
@@ -22,11 +21,12 @@ import os
 import re
 import stat
 
-# Microseconds a translation costs, measured over NVIDIA's examples and libretro-dev (least squares,
-# --entry auto, one target): per byte of the file itself, per byte of a header this worker has
-# seen before (the include cache replays it, the declaration memo reuses its parse), per byte of a
-# header it has not, and per file. Only their ratios matter.
-COST_OWN, COST_SEEN, COST_NEW, COST_FILE = 1.3, 0.27, 1.3, 370.0
+# Microseconds a translation costs, measured over `make bench`'s 121 files (least squares of each file's
+# time in one `--jobs 1` process, --entry auto, one target; session 7): per byte of the file itself,
+# per byte of a header this worker has seen before (the include cache replays it, the declaration
+# memo reuses its parse), per byte of a header it has not, and per file. Only their ratios matter.
+COST_OWN, COST_SEEN, COST_NEW, COST_FILE = 2.2, 0.03, 0.92, 750.0
+COST_OWN_PLAIN = 0.82       # a byte of a file that includes no header (it never goes through pcpp)
 SCAN_LIMIT = 4 << 20          # a file bigger than this is not scanned for #include lines
 _INCLUDE = re.compile(rb'#[ \t]*include[ \t]*(?:"([^"\n]+)"|<([^>\n]+)>)')   # unanchored: 15x faster
 
@@ -130,48 +130,52 @@ def plan(items, workers: int) -> tuple[list[int], list[int]]:
     bounds are the workers' runs over positions (see the module docstring)."""
     scan = _Scanner()
     n = len(items)
-    byname = sorted(range(n), key=lambda i: ("", "") if items[i][0] == "-" else
-                    os.path.split(os.path.abspath(items[i][0])))
-    own, heads = [], []
-    for i in byname:
-        path, include_dirs = items[i]
+    heads, own = [], []
+    for path, include_dirs in items:
         readable = path != "-" and scan.size(path) >= 0
-        own.append(max(scan.size(path), 0) if readable else 0)
         heads.append(scan.headers(path, include_dirs) if readable else {})
-    # Each file's cost in that order in one process (a header an earlier file included costs COST_SEEN),
-    # summed separately for files with headers (they stay in their run) and without (free to move).
-    fixed, free = [0.0], [0.0]
-    seen: set = set()
-    for k in range(n):
-        total = sum(heads[k].values())
-        new = sum(size for p, size in heads[k].items() if p not in seen)
-        seen.update(heads[k])
-        cost = COST_FILE + COST_OWN * own[k] + COST_SEEN * (total - new) + COST_NEW * new
-        fixed.append(fixed[-1] + (cost if heads[k] else 0.0))
-        free.append(free[-1] + (0.0 if heads[k] else cost))
-    # Cutting between k-1 and k makes the next run see their shared headers afresh: counted twice over,
-    # since the estimates are rough and only a cut can cost that (the include cache keys a header by the
-    # macros before it, so a second run meets each variant again; imbalance the workers still even out).
-    cut_cost = [0.0] + [2 * COST_NEW * sum(size for h, size in heads[k].items() if h in heads[k - 1])
-                        for k in range(1, n)] + [0.0]
-    cuts = [0]
-    for w in range(workers - 1, 0, -1):            # w workers left after this run
-        a = cuts[-1]
+        own.append(max(scan.size(path), 0) if readable else 0)
 
-        def makespan(k):
-            """The longest any worker of [a, n) would take cut at k, header-less files shared out at the end."""
-            rest = fixed[n] - fixed[k] + cut_cost[k]
-            return max(fixed[k] - fixed[a], rest / w, (rest + fixed[k] - fixed[a] + free[n] - free[a]) / (w + 1))
-        share = (fixed[n] - fixed[a] + free[n] - free[a]) / (w + 1)
-        cuts.append(min(range(a, n + 1), key=lambda k: (
-            makespan(k), cut_cost[k], abs(fixed[k] - fixed[a] + free[k] - free[a] - share), k)))
-    cuts.append(n)
+    def where(i):
+        path = items[i][0]
+        return ("", "") if path == "-" else os.path.split(os.path.abspath(path))
+    # A group: the files whose biggest header is the same one (blurs/ and crt/'s bloom passes share
+    # include/blur-functions.h, 110 KB, across the folders between them), in folder and name order.
+    groups: dict = {}
+    loose = []                                    # header-less: they cost the same in any worker
+    for i in sorted(range(n), key=where):
+        if heads[i]:
+            big = max(heads[i].items(), key=lambda hs: (hs[1], hs[0]))[0]
+            groups.setdefault(big, []).append(i)
+        else:
+            loose.append(i)
+
+    def cost(files):
+        """What `files` cost one process in that order: a header it has not met yet COST_NEW a byte, one
+        an earlier file included COST_SEEN."""
+        seen: set = set()
+        total = 0.0
+        for i in files:
+            new = sum(size for h, size in heads[i].items() if h not in seen)
+            seen.update(heads[i])
+            total += COST_FILE + (COST_OWN if heads[i] else COST_OWN_PLAIN) * own[i] \
+                + COST_SEEN * (sum(heads[i].values()) - new) + COST_NEW * new
+        return total
+    # each group whole to the worker with least to do so far, the costliest first (a group split over
+    # workers would be parsed in each); then the header-less files, one by one, to even the runs out
+    runs: list[list[int]] = [[] for _ in range(max(workers, 1))]
+    load = [0.0] * len(runs)
+    for files, c in sorted(((f, cost(f)) for f in groups.values()), key=lambda fc: -fc[1]):
+        w = min(range(len(runs)), key=lambda k: (load[k], k))
+        runs[w] += files
+        load[w] += c
+    for i in loose:
+        w = min(range(len(runs)), key=lambda k: (load[k], k))
+        runs[w].append(i)
+        load[w] += cost([i])
+    # a run's header-less files last: the ones another worker takes from the back
     order, bounds = [], []
-    for w in range(workers):
-        # Files with headers first, in name order (neighbours share macro settings too, and the include
-        # cache serves a header by the macros it depends on); header-less files last: they cost the same
-        # in any worker, the ones another worker takes from the back.
-        run = sorted(range(cuts[w], cuts[w + 1]), key=lambda k: (not heads[k], k))
+    for run in runs:
         bounds += [len(order), len(order) + len(run)]
-        order += [byname[k] for k in run]
+        order += run
     return order, bounds

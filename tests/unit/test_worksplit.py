@@ -71,14 +71,14 @@ def test_plan_puts_header_less_files_last_and_balances_the_runs(tmp_path):
     order, bounds = worksplit.plan(items, 2)
     _plan_ok(order, bounds, len(items))
     heavy = next(i for i, (p, _) in enumerate(items) if p.endswith("heavy.cg"))
-    assert bounds == [0, 6, 6, 7] and order[6] == heavy       # heavy.cg alone; the six small ones beside it
+    assert bounds == [0, 1, 1, 7] and order[0] == heavy       # heavy.cg alone; the six small ones beside it
     # an angled include searches only -I folders: without one, heavy.cg is as cheap as the others
     order, bounds = worksplit.plan([(p, ()) for p, _ in items], 2)
     assert abs((bounds[1] - bounds[0]) - (bounds[3] - bounds[2])) <= 1
 
 
 def test_plan_cuts_between_files_that_share_no_header(tmp_path):
-    """Equal halves would cut the three files of a.h; the cut goes where the neighbours share nothing."""
+    """Equal halves would cut the three files of a.h; they stay together, the big header-less file apart."""
     (tmp_path / "a.h").write_text("// a\n" * 20000)
     names = ["1.cg", "2.cg", "3.cg", "4.cg"]
     for n in names[:3]:
@@ -127,3 +127,24 @@ def test_every_planned_file_is_handed_out_once():
     while (pos := worksplit.take(bounds, rng.randrange(3))) is not None:
         taken.append(order[pos])
     assert sorted(taken) == list(range(23))
+
+
+def test_plan_keeps_a_biggest_header_s_files_together_across_folders(tmp_path):
+    """Files in different folders that reach the same big header (blurs/ and crt/'s bloom passes share
+    include/blur-functions.h) go to one worker, though other folders sort between them; the lighter groups
+    and the header-less files even the runs out."""
+    (tmp_path / "include").mkdir()
+    (tmp_path / "include/big.h").write_text("// big\n" * 30000)
+    (tmp_path / "include/small.h").write_text("// small\n" * 3000)
+    files = {"a/0.cg": "big", "a/1.cg": "big", "m/0.cg": "small", "m/1.cg": "small", "m/2.cg": "small",
+             "z/0.cg": "big", "n/0.cg": None, "n/1.cg": None}
+    for name, header in files.items():
+        (tmp_path / name).parent.mkdir(exist_ok=True)
+        inc = f'#include "../include/{header}.h"\n' if header else ""
+        (tmp_path / name).write_text(inc + "float4 main() : COLOR { return 1; }\n")
+    items = [(str(tmp_path / name), ()) for name in files]
+    order, bounds = worksplit.plan(items, 2)
+    _plan_ok(order, bounds, len(items))
+    runs = [[os.path.relpath(items[i][0], tmp_path) for i in order[bounds[2 * k]:bounds[2 * k + 1]]] for k in range(2)]
+    assert runs[0] == ["a/0.cg", "a/1.cg", "z/0.cg"]
+    assert runs[1][:3] == ["m/0.cg", "m/1.cg", "m/2.cg"] and sorted(runs[1][3:]) == ["n/0.cg", "n/1.cg"]

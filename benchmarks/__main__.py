@@ -146,15 +146,17 @@ def batch(corpora, tmp):
 
 def jobs(files, tmp):
     """Throughput of --jobs 1..cores. The goal is wall-clock scaling, which only a quiet machine shows;
-    CPU per program says whether the workers repeat work (it should not grow with N)."""
+    CPU per program says whether the workers repeat work (it should not grow with N). The runs take
+    turns (--jobs 1, 2, ..., then again), so a machine whose speed drifts meanwhile moves them alike."""
     cores = os.cpu_count() or 1
     rows = []
     base = None
-    for n in range(1, cores + 1):
+    was_quiet = quiet(cores)
+    runs = run_interleaved({n: CG2GLSL + ["translate", *files, "--entry", "auto", "--no-validate", "--out-dir",
+                                          os.path.join(tmp, f"jobs{n}"), "-q", "--jobs", str(n)]
+                            for n in range(1, cores + 1)}, repeat=REPEAT_LONG, warm=0)
+    for n, r in runs.items():
         out = os.path.join(tmp, f"jobs{n}")
-        was_quiet = quiet(cores)
-        r = run(CG2GLSL + ["translate", *files, "--entry", "auto", "--no-validate", "--out-dir", out, "-q",
-                           "--jobs", str(n)], repeat=REPEAT_LONG, warm=0)
         count = sum(len(fs) for _, _, fs in os.walk(out))
         shutil.rmtree(out, ignore_errors=True)
         failed = re.search(r"(\d+) of (\d+) translations failed", r.output)

@@ -372,13 +372,7 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
 
     def declare_global(self, d: ast.VarDecl):
         t = self.resolve_type(d.type, d.dims)
-        q = set(d.qualifiers)
-        if "static" in q:
-            kind = "const" if "const" in q else "global"
-        elif "const" in q and d.init is not None and "uniform" not in q:
-            kind = "const"
-        else:
-            kind = "uniform"       # Cg: a non-static global is a uniform parameter
+        kind = _global_kind(d.qualifiers, d.init is not None)
         if isinstance(t, Sampler):
             kind = "uniform"
         sym = VarSym(d.name, t, kind, d.name_span, semantic=d.semantic, is_const=kind in ("const", "uniform"),
@@ -431,12 +425,8 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
             t = _BUILTIN.get(tref.name) or T.builtin_type(tref.name)
             if t.__class__ is not Numeric or not t.is_scalar:
                 return False
-            q = d.qualifiers
-            if "static" in q:
-                kind = "const" if "const" in q else "global"
-            elif "const" in q and "uniform" not in q:
-                kind = "const"
-            else:
+            kind = _global_kind(d.qualifiers, True)
+            if kind == "uniform":
                 return False            # a uniform (with a default)
             found.append((d, t, kind))
         for j, (d, t, kind) in enumerate(found):
@@ -631,10 +621,20 @@ class _Checker(StatementChecker, ExpressionChecker, BuiltinCalls):
                 p.kind = "uniform"
 
 
+def _global_kind(qualifiers, has_init: bool) -> str:
+    """A global's kind by its qualifiers: a static one is a const or a plain global; a const with an
+    initializer and not `uniform` is a const; any other is a uniform parameter (Cg: a non-static global)."""
+    if "static" in qualifiers:
+        return "const" if "const" in qualifiers else "global"
+    if "const" in qualifiers and has_init and "uniform" not in qualifiers:
+        return "const"
+    return "uniform"
+
+
 class _InPlace:
-    """analyze's `work` where the tree is sema's own (compiler.Source's last translation, a tree parsed
-    for one use): nothing is copied, but a body the declaration memo handed out unread (ast.Shifted) is
-    moved where it lies before it is checked."""
+    """analyze's `work` where the tree is sema's own (compiler.Source's last translation of a tree parsed
+    for it alone): nothing is copied. A tree the declaration memo shares with other hand-outs (its bodies
+    still to move, ast.Shifted) is always checked through a tree_copy.WorkingCopy (decl_memo.parse_shared)."""
 
     @staticmethod
     def own_function(fn: ast.Function) -> ast.Function:
@@ -646,9 +646,7 @@ class _InPlace:
 
     @staticmethod
     def own_body(fn: ast.Function) -> None:
-        body = fn.body
-        if body.__class__ is ast.Shifted:
-            fn.body = body.copy({})
+        pass
 
 
 def _visit_struct(t, seen: list) -> None:

@@ -115,7 +115,7 @@ class CommentLayout:
             part = item.body if item.__class__ is function else getattr(item, "struct", None)
             if part is not None:
                 if part.__class__ is shifted:       # a body the memo handed out: its end moved, no Span made
-                    end = part.block.span.end + part.shift
+                    end = part.end
                     if end > last:
                         last = end
                 else:

@@ -316,8 +316,8 @@ class Module:
 class Shifted:
     """A function body the declaration memo (syntax/decl_memo.py) handed out unread: the block it stored,
     parsed at another offset and never handed out itself, and how far its offsets are to move. Whoever
-    checks the body first puts a moved copy in its place (tree_copy.WorkingCopy.own_body, on the tree
-    itself sema/check.py's _InPlace): most bodies of a big shared header are never reached by an entry.
+    checks the body first puts a moved copy in its place (tree_copy.WorkingCopy.own_body: a tree with one
+    is always checked through a working copy): most bodies of a big shared header are never reached.
     Of a Block's fields it has only `span` (moved as it is read: the writer reads where every item ends,
     glsl/printer.py), on purpose: a reader of its statements that skipped that step fails instead of
     seeing offsets that were not moved (check/discover.py walks `block`, reading no offsets)."""
@@ -332,6 +332,11 @@ class Shifted:
     def span(self) -> Span:
         s, d = self.block.span, self.shift
         return Span(s.start + d, s.end + d)
+
+    @property
+    def end(self) -> int:
+        """span.end without making the Span (the writer reads every item's end)."""
+        return self.block.span.end + self.shift
 
     def __eq__(self, other):        # compares as the body it stands for (the memo's tests compare trees)
         if other.__class__ is Shifted:
